@@ -1,0 +1,14 @@
+# harness/: orchestration (SUMO world, episode loop, suite runner, reports, CLI). Only module that
+# touches libsumo.
+add_library(wrft_harness doctor.cc image_probe.cc sumo_home.cc sumo_probe.cc version.cc
+            ${WRFT_GIT_REVISION_CC})
+add_dependencies(wrft_harness wrft_git_revision)
+target_compile_definitions(wrft_harness PRIVATE WRFT_SUMO_HOME="${WRFT_SUMO_HOME}"
+                           WRFT_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(wrft_harness PUBLIC wrft_core wrft_scoring wrft_render wrft_scenarios wrft_model
+                      PRIVATE wrft::sumo ${OpenCV_LIBS})
+add_library(wrft::harness ALIAS wrft_harness)
+
+add_executable(wrft cli/main.cc)
+target_link_libraries(wrft PRIVATE wrft_harness CLI11::CLI11)
+set_target_properties(wrft PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

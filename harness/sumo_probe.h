@@ -1,0 +1,15 @@
+// `wrft doctor` check of embedded SUMO (libsumo), and SUMO's version string.
+#pragma once
+
+#include <string>
+
+#include "core/probe.h"
+
+namespace wrft::harness {
+
+// Writes a 200 m one-lane network into `work_dir`, loads it in libsumo, inserts a vehicle,
+// steps 3 s at 0.1 s and checks the vehicle moved. Closes the simulation before returning.
+ProbeResult ProbeSumo(const std::string& work_dir);
+std::string SumoVersion();
+
+}  // namespace wrft::harness
