@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "harness/doctor.h"
+#include "harness/score_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -25,6 +26,26 @@ int main(int argc, char** argv) {
     doctor_failures = wrft::harness::PrintDoctorReport(wrft::harness::RunDoctorProbes(), std::cout);
   });
 
-  CLI11_PARSE(app, argc, argv);
+  wrft::harness::ScoreCommandOptions score_options;
+  CLI::App* score = app.add_subcommand(
+      "score", "Score plans against a scene file with NAVSIM v1.1 PDMS (docs/scene-format.md)");
+  score->add_option("--scene", score_options.scene_path, "Scene JSON")->required();
+  score->add_option("--trajectory", score_options.trajectory_path, "One plan (JSON)");
+  score->add_option("--trajectories", score_options.trajectories_path,
+                    "Many plans, one JSON per line, scored in one batch");
+  score->add_flag("--json", score_options.json,
+                  "Print JSON with the 41 simulated states and each comfort check's values");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*score) return wrft::harness::RunScoreCommand(score_options, std::cout);
+  } catch (const std::exception& e) {
+    std::cerr << "wrft " << (*score ? "score" : "") << ": " << e.what() << "\n";
+    return 2;
+  }
   return doctor_failures == 0 ? 0 : 1;
 }

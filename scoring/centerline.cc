@@ -1,0 +1,122 @@
+// Start-lane choice and Dijkstra over on-route lanes.
+#include "scoring/centerline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace wrft::scoring {
+
+namespace {
+
+double HeadingError(const Lane& lane, const Pose2& pose) {
+  const Path path(lane.centerline);
+  const Pose2 on_lane = path.PoseAt(path.Project({pose.x, pose.y}));
+  return std::abs(WrapAngle(on_lane.yaw_rad - pose.yaw_rad));
+}
+
+}  // namespace
+
+Centerline FindCenterline(const ScoringScene& scene, const MapIndex& index,
+                          const VehicleParams& vehicle, int search_depth) {
+  const Map& map = scene.map;
+  // On-route lanes and the order of their road segments along the route.
+  std::unordered_map<std::string, int> segment_order;
+  std::unordered_map<int, int> lane_segment;  // lane index -> segment order
+  for (const std::string& id : scene.route.lane_ids) {
+    const Lane* lane = map.FindLane(id);
+    if (!lane) continue;
+    const std::string seg = lane->road_segment_id.empty() ? lane->id : lane->road_segment_id;
+    auto it = segment_order.find(seg);
+    if (it == segment_order.end()) {
+      it = segment_order.emplace(seg, static_cast<int>(segment_order.size())).first;
+    }
+    lane_segment[static_cast<int>(lane - map.lanes.data())] = it->second;
+  }
+  if (lane_segment.empty()) throw std::invalid_argument("centerline: the route has no map lanes");
+
+  // Start: on-route lane under the rear axle with the smallest heading error; else one under the
+  // box center; else the nearest on-route lane.
+  const Pose2& X = scene.ego.X_W_rear_axle;
+  int start = -1;
+  std::vector<int> under;
+  index.route_lanes.Containing({X.x, X.y}, &under);
+  if (under.empty()) {
+    const Point2 center = X * Point2{vehicle.RearAxleToCenterM(), 0.0};
+    index.route_lanes.Containing(center, &under);
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (int lane : under) {
+    const double err = HeadingError(map.lanes[lane], X);
+    if (err < best) best = err, start = lane;
+  }
+  if (start < 0) {
+    for (const auto& [lane, order] : lane_segment) {
+      const Path path(map.lanes[lane].centerline);
+      const double d = std::abs(path.LateralOffset({X.x, X.y}));
+      const double s = path.Project({X.x, X.y});
+      const double d_end = s <= 0.0 || s >= path.LengthM()
+                               ? std::hypot(X.x - path.PoseAt(s).x, X.y - path.PoseAt(s).y)
+                               : d;
+      if (d_end < best || (d_end == best && lane < start)) best = d_end, start = lane;
+    }
+  }
+
+  // Dijkstra by lane length over on-route successors, up to search_depth segments ahead.
+  const int start_order = lane_segment.at(start);
+  const int target_order =
+      std::min(start_order + search_depth - 1, static_cast<int>(segment_order.size()) - 1);
+  std::unordered_map<int, double> cost;
+  std::unordered_map<int, int> parent;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  cost[start] = 1.0;
+  open.push({1.0, start});
+  int goal = -1, deepest = start;
+  while (!open.empty()) {
+    const auto [c, lane] = open.top();
+    open.pop();
+    if (c > cost[lane]) continue;
+    const int order = lane_segment.at(lane);
+    if (order == target_order) {
+      goal = lane;
+      break;
+    }
+    const int deepest_order = lane_segment.at(deepest);
+    if (order > deepest_order || (order == deepest_order && c < cost[deepest])) deepest = lane;
+    for (const std::string& succ_id : map.lanes[lane].successor_ids) {
+      const Lane* succ = map.FindLane(succ_id);
+      if (!succ) continue;
+      const int s = static_cast<int>(succ - map.lanes.data());
+      auto seg = lane_segment.find(s);
+      if (seg == lane_segment.end() || seg->second < order) continue;
+      const double nc = c + PolylineLength(succ->centerline);
+      auto it = cost.find(s);
+      if (it == cost.end() || nc < it->second) {
+        cost[s] = nc;
+        parent[s] = lane;
+        open.push({nc, s});
+      }
+    }
+  }
+  if (goal < 0) goal = deepest;
+
+  std::vector<int> chain{goal};
+  while (chain.back() != start) chain.push_back(parent.at(chain.back()));
+  std::reverse(chain.begin(), chain.end());
+
+  Centerline out;
+  std::vector<Point2> points;
+  for (int lane : chain) {
+    out.lane_ids.push_back(map.lanes[lane].id);
+    for (const Point2& p : map.lanes[lane].centerline) points.push_back(p);
+  }
+  out.path = Path(points);
+  out.speed_limit_mps = map.lanes[start].speed_limit_mps;
+  return out;
+}
+
+}  // namespace wrft::scoring

@@ -1,0 +1,40 @@
+// NAVSIM v1.1's six comfort checks on the simulated ego states (shared/spec/pdms.md, "Comfort").
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "scoring/sim_state.h"
+
+namespace wrft::scoring {
+
+struct ComfortBounds {
+  // (lower, upper), strict. Source: nuPlan / NAVSIM ego comfort thresholds.
+  double lon_accel_min_mps2 = -4.05, lon_accel_max_mps2 = 2.40;
+  double lat_accel_max_mps2 = 4.89;
+  double jerk_max_mps3 = 8.37;
+  double lon_jerk_max_mps3 = 4.13;
+  double yaw_accel_max_radps2 = 1.93;
+  double yaw_rate_max_radps = 0.95;
+};
+
+struct ComfortCheck {
+  std::string name;  // lon_accel, lat_accel, jerk, lon_jerk, yaw_accel, yaw_rate
+  double min_value = 0.0;
+  double max_value = 0.0;
+  double lower_bound = 0.0;
+  double upper_bound = 0.0;
+  bool passed = false;
+};
+
+struct ComfortResult {
+  std::array<ComfortCheck, 6> checks;
+  bool passed = false;  // all six
+};
+
+// states are at spacing dt_s (0.1 s in NAVSIM).
+ComfortResult EvaluateComfort(const std::vector<SimState>& states, double dt_s,
+                              const ComfortBounds& bounds);
+
+}  // namespace wrft::scoring

@@ -1,0 +1,27 @@
+// Exact 2D predicates the scorer needs per step: strict point-in-polygon (a point on the boundary
+// is outside, as Shapely's `contains`) and segment / convex-polygon intersection.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/pose2.h"
+
+namespace wrft::scoring {
+
+struct Box2 {
+  double min_x, min_y, max_x, max_y;
+};
+
+Box2 BoundsOf(const std::vector<Point2>& ring);
+// True when p lies strictly inside the ring (even-odd rule); false on the boundary.
+bool PointStrictlyInside(const std::vector<Point2>& ring, const Point2& p);
+// Closed segments a-b and c-d share a point.
+bool SegmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
+// Segment a-b and the convex quadrilateral `quad` (either winding) share a point.
+bool SegmentIntersectsQuad(const Point2& a, const Point2& b, const std::array<Point2, 4>& quad);
+// Corners of a box centered at X_W_center, order FL, RL, RR, FR.
+std::array<Point2, 4> BoxCorners(const Pose2& X_W_center, double half_length_m,
+                                 double half_width_m);
+
+}  // namespace wrft::scoring

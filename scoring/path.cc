@@ -1,0 +1,70 @@
+// Path projection and interpolation.
+#include "scoring/path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wrft::scoring {
+
+Path::Path(const std::vector<Point2>& points) {
+  for (const Point2& p : points) {
+    if (!points_.empty() && std::hypot(p.x - points_.back().x, p.y - points_.back().y) < 1e-6) {
+      continue;
+    }
+    s_.push_back(points_.empty()
+                     ? 0.0
+                     : s_.back() + std::hypot(p.x - points_.back().x, p.y - points_.back().y));
+    points_.push_back(p);
+  }
+}
+
+Path::Projection Path::ProjectFull(const Point2& p) const {
+  Projection best{0.0, 0.0};
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < points_.size(); ++i) {
+    const Point2& a = points_[i];
+    const Point2& b = points_[i + 1];
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double len2 = dx * dx + dy * dy;
+    const double u = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0);
+    const double qx = a.x + u * dx, qy = a.y + u * dy;
+    const double d2 = (p.x - qx) * (p.x - qx) + (p.y - qy) * (p.y - qy);
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      const double cross = dx * (p.y - a.y) - dy * (p.x - a.x);
+      best = {s_[i] + u * std::sqrt(len2), std::copysign(std::sqrt(d2), cross)};
+    }
+  }
+  return best;
+}
+
+double Path::Project(const Point2& p) const { return empty() ? 0.0 : ProjectFull(p).s_m; }
+double Path::LateralOffset(const Point2& p) const {
+  return empty() ? 0.0 : ProjectFull(p).lateral_m;
+}
+
+Pose2 Path::PoseAt(double s_m) const {
+  if (empty()) return points_.empty() ? Pose2{} : Pose2{points_[0].x, points_[0].y, 0.0};
+  s_m = std::clamp(s_m, 0.0, s_.back());
+  size_t i = std::upper_bound(s_.begin(), s_.end(), s_m) - s_.begin();
+  i = std::clamp<size_t>(i, 1, points_.size() - 1) - 1;
+  const Point2& a = points_[i];
+  const Point2& b = points_[i + 1];
+  const double u = (s_m - s_[i]) / (s_[i + 1] - s_[i]);
+  return Pose2{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), std::atan2(b.y - a.y, b.x - a.x)};
+}
+
+Path Path::Offset(double offset_m) const {
+  std::vector<Point2> out;
+  out.reserve(points_.size());
+  for (size_t i = 0; i < points_.size(); ++i) {
+    const Point2& prev = points_[i == 0 ? 0 : i - 1];
+    const Point2& next = points_[i + 1 < points_.size() ? i + 1 : i];
+    const double h = std::atan2(next.y - prev.y, next.x - prev.x);
+    out.push_back({points_[i].x - std::sin(h) * offset_m, points_[i].y + std::cos(h) * offset_m});
+  }
+  return Path(out);
+}
+
+}  // namespace wrft::scoring

@@ -1,0 +1,209 @@
+// PDM-Closed proposals: forecast, lead finding per path, IDM rollouts, scoring and choice.
+#include "scoring/pdm_closed.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "scoring/trajectory_sim.h"
+
+namespace wrft::scoring {
+
+namespace {
+
+struct Forecast {
+  Pose2 X_W_center0;
+  Point2 velocity_world_mps;
+  double half_length_m, half_width_m;
+  bool is_static;
+};
+
+// Current agents within the radius, nearest first, at most the per-class limits.
+std::vector<Forecast> ForecastAgents(const ScoringScene& scene, const PdmClosedParams& p) {
+  struct Candidate {
+    double distance_m;
+    size_t index;
+  };
+  std::vector<Candidate> candidates;
+  const Pose2& X = scene.ego.X_W_rear_axle;
+  for (size_t i = 0; i < scene.agents.size(); ++i) {
+    const AgentTrack& a = scene.agents[i];
+    if (a.steps.empty() || !a.steps[0]) continue;
+    const double d = std::hypot(a.steps[0]->X_W_center.x - X.x, a.steps[0]->X_W_center.y - X.y);
+    if (d <= p.forecast_radius_m) candidates.push_back({d, i});
+  }
+  std::stable_sort(
+      candidates.begin(), candidates.end(),
+      [](const Candidate& a, const Candidate& b) { return a.distance_m < b.distance_m; });
+  int vehicles = 0, pedestrians = 0, bicycles = 0, statics = 0;
+  std::vector<Forecast> out;
+  for (const Candidate& c : candidates) {
+    const AgentTrack& a = scene.agents[c.index];
+    int* count = &vehicles;
+    int limit = p.max_vehicles;
+    if (a.cls == AgentClass::kPedestrian) count = &pedestrians, limit = p.max_pedestrians;
+    if (a.cls == AgentClass::kBicycle) count = &bicycles, limit = p.max_bicycles;
+    if (IsStaticClass(a.cls)) count = &statics, limit = p.max_static_objects;
+    if (*count >= limit) continue;
+    ++*count;
+    const AgentSample& s = *a.steps[0];
+    const bool is_static = IsStaticClass(a.cls);
+    out.push_back({s.X_W_center, is_static ? Point2{0.0, 0.0} : s.velocity_world_mps,
+                   0.5 * a.length_m, 0.5 * a.width_m, is_static});
+  }
+  return out;
+}
+
+// What an agent at one time is to a path: where it is along it and whether it blocks it.
+struct PathObstacle {
+  double s_rear_m;  // arc length of its nearest extent along the path
+  double s_center_m;
+  double speed_along_mps;
+};
+
+// Obstacles on `path` at time t_s: forecast agents overlapping a corridor of the ego's width,
+// and the starts of red-light lanes on the centerline.
+std::vector<PathObstacle> ObstaclesOnPath(const Path& path, const std::vector<Forecast>& agents,
+                                          const std::vector<double>& red_light_s, double t_s,
+                                          double ego_half_width_m) {
+  std::vector<PathObstacle> out;
+  for (const Forecast& f : agents) {
+    const Point2 c{f.X_W_center0.x + f.velocity_world_mps.x * t_s,
+                   f.X_W_center0.y + f.velocity_world_mps.y * t_s};
+    const double s = path.Project(c);
+    const double lateral = path.LateralOffset(c);
+    const double h = path.PoseAt(s).yaw_rad;
+    const double rel = f.X_W_center0.yaw_rad - h;
+    const double half_across =
+        std::abs(f.half_length_m * std::sin(rel)) + std::abs(f.half_width_m * std::cos(rel));
+    if (std::abs(lateral) - half_across >= ego_half_width_m) continue;
+    const double half_along =
+        std::abs(f.half_length_m * std::cos(rel)) + std::abs(f.half_width_m * std::sin(rel));
+    const double v_along =
+        f.velocity_world_mps.x * std::cos(h) + f.velocity_world_mps.y * std::sin(h);
+    out.push_back({s - half_along, s, f.is_static ? 0.0 : v_along});
+  }
+  for (double s : red_light_s) out.push_back({s, s, 0.0});
+  return out;
+}
+
+struct Lead {
+  double gap_m;
+  double speed_mps;
+};
+
+Lead FindLead(const std::vector<PathObstacle>& obstacles, double s_rear_axle_m,
+              double path_length_m, const VehicleParams& veh) {
+  const double s_front = s_rear_axle_m + veh.front_length_m;
+  // Nothing ahead: the end of the path.
+  Lead lead{path_length_m - s_front, 0.0};
+  for (const PathObstacle& o : obstacles) {
+    if (o.s_center_m <= s_rear_axle_m) continue;
+    const double gap = o.s_rear_m - s_front;
+    if (gap < lead.gap_m) lead = {gap, o.speed_along_mps};
+  }
+  return lead;
+}
+
+double IdmAccel(double v, double v_target, const Lead& lead, const IdmParams& p) {
+  const double free_road = 1.0 - std::pow(std::max(v, 0.0) / v_target, p.exponent);
+  const double dv = v - lead.speed_mps;
+  const double desired_gap =
+      p.min_gap_m +
+      std::max(0.0,
+               v * p.headway_s + v * dv / (2.0 * std::sqrt(p.accel_max_mps2 * p.decel_max_mps2)));
+  const double gap = std::max(lead.gap_m, p.min_gap_m);
+  const double a = p.accel_max_mps2 * (free_road - (desired_gap / gap) * (desired_gap / gap));
+  return std::clamp(a, -p.decel_max_mps2, p.accel_max_mps2);
+}
+
+}  // namespace
+
+PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& params) {
+  const ScoringScene& scene = scorer.scene();
+  const VehicleParams& veh = scorer.config().vehicle;
+  const Centerline& centerline = scorer.centerline();
+  const std::vector<Forecast> agents = ForecastAgents(scene, params);
+  double limit = centerline.speed_limit_mps;
+  if (!std::isfinite(limit) || limit <= 0.0) limit = params.fallback_speed_limit_mps;
+
+  std::vector<double> red_light_s;
+  for (const std::string& lane_id : centerline.lane_ids) {
+    if (std::find(scene.red_light_lane_ids.begin(), scene.red_light_lane_ids.end(), lane_id) ==
+        scene.red_light_lane_ids.end()) {
+      continue;
+    }
+    const Lane* lane = scene.map.FindLane(lane_id);
+    if (lane) red_light_s.push_back(centerline.path.Project(lane->centerline.front()));
+  }
+
+  const Pose2& X_ego = scene.ego.X_W_rear_axle;
+  const double v_ego = scene.ego.velocity_body_mps.x;
+  const int steps = std::max(params.proposal_steps, params.output_steps);
+  const double dt = params.dt_s;
+
+  PdmClosedPlan plan;
+  std::vector<std::vector<double>> progress;  // [proposal] -> s at steps 0..steps
+  std::vector<const Path*> proposal_path;
+  std::vector<Path> paths;
+  paths.reserve(params.lateral_offsets_m.size());
+  for (double offset : params.lateral_offsets_m) {
+    paths.push_back(offset == 0.0 ? centerline.path : centerline.path.Offset(offset));
+  }
+  for (const Path& path : paths) {
+    // Obstacles per lead-update time, shared by the five speeds on this path.
+    std::vector<std::vector<PathObstacle>> obstacles(steps + 1);
+    for (int t = 0; t <= steps; t += params.lead_update_every_steps) {
+      obstacles[t] = ObstaclesOnPath(path, agents, red_light_s, t * dt, veh.HalfWidthM());
+    }
+    const double s0 = path.Project({X_ego.x, X_ego.y});
+    for (double fraction : params.speed_fractions) {
+      const double v_target = fraction * limit;
+      std::vector<double> s(steps + 1), v(steps + 1);
+      s[0] = s0;
+      v[0] = v_ego;
+      Lead lead{0.0, 0.0};  // NAVSIM's zeroed lead array
+      for (int t = 1; t <= steps; ++t) {
+        const bool quirk_step = params.navsim_quirks && t == 1;
+        const int update = t - t % params.lead_update_every_steps;
+        if (!quirk_step && (t % params.lead_update_every_steps == 0 || t == 1)) {
+          lead = FindLead(obstacles[t == 1 ? 0 : update], s[t - 1], path.LengthM(), veh);
+        }
+        const double a = IdmAccel(v[t - 1], v_target, lead, params.idm);
+        s[t] = s[t - 1] + v[t - 1] * dt;
+        v[t] = std::max(0.0, v[t - 1] + a * dt);
+      }
+      progress.push_back(std::move(s));
+      proposal_path.push_back(&path);
+    }
+  }
+
+  // Execute and score the 4 s proposals; EP is normalised among them.
+  const int n_ref = params.proposal_steps + 1;
+  for (size_t i = 0; i < progress.size(); ++i) {
+    std::vector<Pose2> reference(n_ref);
+    for (int t = 0; t < n_ref; ++t) reference[t] = proposal_path[i]->PoseAt(progress[i][t]);
+    if (!params.navsim_quirks) reference[0] = X_ego;
+    std::vector<SimState> states =
+        TrackReference(InitialSimState(scene.ego), reference, dt, veh, scorer.config().lqr);
+    plan.proposals.push_back(scorer.EvaluateStates(std::move(states)));
+  }
+  scorer.NormaliseProgress(&plan.proposals);
+  plan.chosen = 0;
+  for (size_t i = 1; i < plan.proposals.size(); ++i) {
+    if (plan.proposals[i].pdms > plan.proposals[plan.chosen].pdms)
+      plan.chosen = static_cast<int>(i);
+  }
+
+  std::vector<TrajectoryPoint> points;
+  for (int t = 1; t <= params.output_steps; ++t) {
+    const Pose2 X_E =
+        WorldToEgo(X_ego, proposal_path[plan.chosen]->PoseAt(progress[plan.chosen][t]));
+    points.push_back({t * dt, X_E.x, X_E.y, X_E.yaw_rad});
+  }
+  plan.traj_ego = Trajectory(std::move(points));
+  plan.reference = scorer.EvaluatePlan(plan.traj_ego);
+  return plan;
+}
+
+}  // namespace wrft::scoring

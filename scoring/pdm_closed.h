@@ -1,0 +1,52 @@
+// PDM-Closed (NAVSIM's privileged rule-based planner): IDM along the centerline and two lateral
+// offsets at five target speeds, against a constant-velocity forecast of the agents, each
+// proposal executed and scored by the PDM scorer; the best proposal wins. It is the EP reference
+// of every PDMS and a baseline policy.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/trajectory.h"
+#include "scoring/pdm_scorer.h"
+
+namespace wrft::scoring {
+
+struct IdmParams {
+  double min_gap_m = 1.0;
+  double headway_s = 1.5;
+  double accel_max_mps2 = 1.5;
+  double decel_max_mps2 = 3.0;  // also the braking clip
+  double exponent = 10.0;
+};
+
+struct PdmClosedParams {
+  std::array<double, 3> lateral_offsets_m = {0.0, -1.0, 1.0};
+  std::array<double, 5> speed_fractions = {0.2, 0.4, 0.6, 0.8, 1.0};
+  double fallback_speed_limit_mps = 15.0;  // when the starting lane has none
+  IdmParams idm;
+  int proposal_steps = 40;  // scored horizon, 4 s at dt_s
+  int output_steps = 50;    // the chosen proposal is extended to 5 s
+  double dt_s = 0.1;
+  int lead_update_every_steps = 2;
+  double forecast_radius_m = 100.0;
+  int max_vehicles = 50;
+  int max_pedestrians = 25;
+  int max_bicycles = 10;
+  int max_static_objects = 50;
+  // NAVSIM quirks, kept so EP matches NAVSIM: the first IDM step sees a lead at 0 m and 0 m/s
+  // (NAVSIM's lead array starts zeroed), which brakes a moving ego by up to decel_max; and each
+  // proposal starts at the ego's projection on its path instead of at the ego pose.
+  bool navsim_quirks = true;
+};
+
+struct PdmClosedPlan {
+  Trajectory traj_ego;                   // output_steps poses, t = dt .. output_steps * dt
+  int chosen = -1;                       // index into proposals
+  std::vector<ProposalScore> proposals;  // scored jointly (path-major: offset, then speed)
+  ProposalScore reference;  // traj_ego executed and evaluated: the EP reference for plans
+};
+
+PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& params = {});
+
+}  // namespace wrft::scoring

@@ -1,0 +1,208 @@
+// Golden PDMS cases on scenes built here; each asserts the exact sub-scores NAVSIM's rules give.
+#include "scoring/pdm_scorer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include "scoring/pdm_closed.h"
+#include "tests/scoring/scene_builder.h"
+
+namespace wrft::scoring {
+namespace {
+
+using testing::ConstantSpeedPlan;
+using testing::ConstantVelocityAgent;
+using testing::kLane0CenterY;
+using testing::kLane1CenterY;
+using testing::PlanFrom;
+using testing::StraightRoadScene;
+
+// Scores one plan the way `wrft score` does: PDM-Closed first, then the plan against it.
+ProposalScore ScoreOne(const ScoringScene& scene, const Trajectory& plan) {
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan reference = PlanPdmClosed(scorer);
+  return scorer.ScorePlans(reference.reference, {plan}).at(0);
+}
+
+TEST(PdmScorer, StraightRoadAtConstantSpeedScoresOne) {
+  const ScoringScene scene = StraightRoadScene(10.0);
+  const ProposalScore s = ScoreOne(scene, ConstantSpeedPlan(10.0));
+  ASSERT_TRUE(s.valid) << s.invalid_reason;
+  EXPECT_EQ(s.nc, 1.0);
+  EXPECT_EQ(s.dac, 1.0);
+  EXPECT_EQ(s.ddc, 1.0);
+  EXPECT_EQ(s.ttc, 1.0);
+  EXPECT_EQ(s.comfort, 1.0);
+  EXPECT_EQ(s.ep, 1.0);
+  EXPECT_EQ(s.pdms, 1.0);
+  EXPECT_NEAR(s.progress_m, 40.0, 1e-6);
+  ASSERT_EQ(s.states.size(), 41u);
+}
+
+TEST(PdmScorer, DrivingIntoStoppedCarIsAtFault) {
+  ScoringScene scene = StraightRoadScene(10.0);
+  scene.agents.push_back(
+      ConstantVelocityAgent("parked", AgentClass::kCar, {25.0, kLane0CenterY, 0.0}, {0.0, 0.0}));
+  const ProposalScore s = ScoreOne(scene, ConstantSpeedPlan(10.0));
+  EXPECT_EQ(s.nc, 0.0);
+  EXPECT_EQ(s.pdms, 0.0);
+  EXPECT_EQ(s.collision_agent_id, "parked");
+  EXPECT_GT(s.collision_step, 0);
+}
+
+TEST(PdmScorer, StoppedEgoHitFromBehindIsNotAtFault) {
+  ScoringScene scene = StraightRoadScene(0.0);
+  scene.agents.push_back(ConstantVelocityAgent("tailgater", AgentClass::kCar,
+                                               {-12.0, kLane0CenterY, 0.0}, {10.0, 0.0}));
+  const ProposalScore s = ScoreOne(scene, ConstantSpeedPlan(0.0));
+  ASSERT_TRUE(s.valid) << s.invalid_reason;
+  EXPECT_EQ(s.nc, 1.0);
+  EXPECT_EQ(s.collision_step, -1);
+}
+
+// An agent keeping pace beside the ego and drifting into it from the left at 1 m/s.
+AgentTrack SideSwiper(double ego_lateral_m) {
+  const double ego_top_y = kLane0CenterY + ego_lateral_m + 0.5 * 2.297;
+  // Its right edge meets the ego's left side at t = 1 s.
+  const double y0 = ego_top_y + 0.9 + 1.0;
+  return ConstantVelocityAgent("swiper", AgentClass::kCar, {1.461, y0, 0.0}, {10.0, -1.0});
+}
+
+TEST(PdmScorer, SideSwipeInsideOneLaneIsNotAtFault) {
+  ScoringScene scene = StraightRoadScene(10.0);
+  scene.agents.push_back(SideSwiper(0.0));
+  const ProposalScore s = ScoreOne(scene, ConstantSpeedPlan(10.0));
+  EXPECT_EQ(s.nc, 1.0);
+}
+
+TEST(PdmScorer, SideSwipeWhileStraddlingLanesIsAtFault) {
+  ScoringScene scene = StraightRoadScene(10.0);
+  scene.ego.X_W_rear_axle.y = 0.0;  // on the lane divider
+  scene.agents.push_back(SideSwiper(-kLane0CenterY));
+  const ProposalScore s = ScoreOne(scene, ConstantSpeedPlan(10.0));
+  EXPECT_EQ(s.nc, 0.0);
+  EXPECT_EQ(s.collision_agent_id, "swiper");
+}
+
+TEST(PdmScorer, StaticObjectCollisionScoresHalf) {
+  ScoringScene scene = StraightRoadScene(10.0);
+  scene.agents.push_back(ConstantVelocityAgent("cone", AgentClass::kStaticObject,
+                                               {25.0, kLane0CenterY, 0.0}, {0.0, 0.0}, 0.5, 0.5));
+  const ProposalScore s = ScoreOne(scene, ConstantSpeedPlan(10.0));
+  EXPECT_EQ(s.nc, 0.5);
+  EXPECT_EQ(s.dac, 1.0);
+  EXPECT_EQ(s.pdms, 0.5 * (5.0 * s.ep + 5.0 * s.ttc + 2.0 * s.comfort) / 12.0);
+}
+
+TEST(PdmScorer, LeavingDrivableAreaByThirtyCentimetresAtOneStep) {
+  // The road ends 0.3 m short of where the front bumper is at t = 4 s (rear axle at 40 m).
+  testing::RoadSpec road;
+  road.x_end_m = 40.0 + 4.049 - 0.3;
+  const ProposalScore off = ScoreOne(StraightRoadScene(10.0, road), ConstantSpeedPlan(10.0));
+  EXPECT_EQ(off.dac, 0.0);
+  EXPECT_EQ(off.off_road_step, 40);
+  EXPECT_EQ(off.pdms, 0.0);
+  road.x_end_m = 40.0 + 4.049 + 0.3;
+  const ProposalScore on = ScoreOne(StraightRoadScene(10.0, road), ConstantSpeedPlan(10.0));
+  EXPECT_EQ(on.dac, 1.0);
+}
+
+TEST(PdmScorer, ClosingOnStoppedCarWithoutContactViolatesTtc) {
+  ScoringScene scene = StraightRoadScene(10.0);
+  // A parked car whose rear is 22.5 m ahead of our front bumper. The plan brakes at 2.5 m/s^2
+  // to a stop after 20 m. The LQR tracker lags a braking plan (1.75 m behind it at 4 s here, as
+  // in NAVSIM), so the executed ego stops 0.75 m short: no contact, but with 1.2 m/s left the
+  // ego box moved 0.9 s ahead overlaps the car.
+  scene.agents.push_back(ConstantVelocityAgent("parked", AgentClass::kCar,
+                                               {4.049 + 22.5 + 2.25, kLane0CenterY, 0.0}, {0, 0}));
+  const ProposalScore s = ScoreOne(scene, PlanFrom([](double t) {
+                                     return Pose2{10.0 * t - 1.25 * t * t, 0.0, 0.0};
+                                   }));
+  EXPECT_EQ(s.nc, 1.0);
+  EXPECT_EQ(s.collision_step, -1);
+  EXPECT_EQ(s.ttc, 0.0);
+  EXPECT_GE(s.ttc_violation_step, 30);
+}
+
+TEST(PdmScorer, StoppingGivesZeroProgressWhenPdmClosedProgresses) {
+  const ScoringScene scene = StraightRoadScene(0.0);
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan reference = PlanPdmClosed(scorer);
+  ASSERT_GT(reference.reference.progress_m, 5.0);
+  const ProposalScore s = scorer.ScorePlans(reference.reference, {ConstantSpeedPlan(0.0)}).at(0);
+  EXPECT_EQ(s.nc, 1.0);
+  EXPECT_EQ(s.dac, 1.0);
+  EXPECT_EQ(s.ep, 0.0);
+}
+
+TEST(PdmScorer, BothUnderFiveMetresGivesFullProgress) {
+  ScoringScene scene = StraightRoadScene(0.0);
+  // A parked car 3 m ahead of the bumper keeps PDM-Closed under 5 m.
+  scene.agents.push_back(ConstantVelocityAgent("parked", AgentClass::kCar,
+                                               {4.049 + 3.0 + 2.25, kLane0CenterY, 0.0}, {0, 0}));
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan reference = PlanPdmClosed(scorer);
+  ASSERT_LT(reference.reference.progress_m, 5.0);
+  const ProposalScore s = scorer.ScorePlans(reference.reference, {ConstantSpeedPlan(0.0)}).at(0);
+  EXPECT_EQ(s.nc, 1.0);
+  EXPECT_EQ(s.ep, 1.0);
+}
+
+TEST(PdmScorer, InvalidPlansScoreZeroWithReason) {
+  const ScoringScene scene = StraightRoadScene(10.0);
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan reference = PlanPdmClosed(scorer);
+  std::vector<TrajectoryPoint> pts = ConstantSpeedPlan(10.0).points();
+  std::vector<TrajectoryPoint> nan_pts = pts;
+  nan_pts[3].y_m = std::numeric_limits<double>::quiet_NaN();
+  std::vector<TrajectoryPoint> backwards = pts;
+  backwards[4].t_s = backwards[3].t_s;
+  const std::vector<Trajectory> plans = {Trajectory(nan_pts), Trajectory({pts[0]}),
+                                         Trajectory(backwards)};
+  const std::vector<ProposalScore> scores = scorer.ScorePlans(reference.reference, plans);
+  const char* expected[] = {"not finite", "needs at least 2", "not after the previous"};
+  for (size_t i = 0; i < scores.size(); ++i) {
+    EXPECT_FALSE(scores[i].valid);
+    EXPECT_EQ(scores[i].pdms, 0.0);
+    EXPECT_NE(scores[i].invalid_reason.find(expected[i]), std::string::npos)
+        << scores[i].invalid_reason;
+  }
+}
+
+TEST(PdmScorer, BatchEqualsOneAtATimeBitForBit) {
+  ScoringScene scene = StraightRoadScene(8.0);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 12; ++i) {
+    scene.agents.push_back(ConstantVelocityAgent(
+        "a" + std::to_string(i), AgentClass::kCar,
+        {10.0 + 8.0 * i + 2.0 * u(rng), i % 2 ? kLane1CenterY : kLane0CenterY, 0.05 * u(rng)},
+        {5.0 + 3.0 * u(rng), 0.2 * u(rng)}));
+  }
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan reference = PlanPdmClosed(scorer);
+  std::vector<Trajectory> plans;
+  for (int p = 0; p < 16; ++p) {
+    const double v = 4.0 + 8.0 * (u(rng) + 1.0) / 2.0, lat = 2.0 * u(rng), yaw = 0.1 * u(rng);
+    plans.push_back(PlanFrom([&](double t) { return Pose2{v * t, lat * t / 4.0, yaw * t / 4.0}; }));
+  }
+  const std::vector<ProposalScore> batch = scorer.ScorePlans(reference.reference, plans);
+  for (size_t p = 0; p < plans.size(); ++p) {
+    const ProposalScore one = scorer.ScorePlans(reference.reference, {plans[p]}).at(0);
+    const double a[] = {batch[p].nc,      batch[p].dac, batch[p].ddc,  batch[p].ttc,
+                        batch[p].comfort, batch[p].ep,  batch[p].pdms, batch[p].progress_m};
+    const double b[] = {one.nc,      one.dac, one.ddc,  one.ttc,
+                        one.comfort, one.ep,  one.pdms, one.progress_m};
+    EXPECT_EQ(std::memcmp(a, b, sizeof(a)), 0) << "plan " << p;
+    ASSERT_EQ(batch[p].states.size(), one.states.size());
+    EXPECT_EQ(std::memcmp(batch[p].states.data(), one.states.data(),
+                          one.states.size() * sizeof(SimState)),
+              0);
+  }
+}
+
+}  // namespace
+}  // namespace wrft::scoring
