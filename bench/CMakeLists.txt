@@ -1,3 +1,8 @@
 # Google Benchmark programs; `cmake -DWRFT_BUILD_BENCH=ON` builds them.
 add_executable(core_bench core_bench.cc)
 target_link_libraries(core_bench PRIVATE wrft_core benchmark::benchmark benchmark::benchmark_main)
+
+add_executable(scoring_bench scoring_bench.cc synthetic_scene.cc)
+target_include_directories(scoring_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(scoring_bench PRIVATE wrft_scoring benchmark::benchmark
+                      benchmark::benchmark_main)

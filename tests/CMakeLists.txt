@@ -18,6 +18,30 @@ add_test(NAME wrft_doctor COMMAND wrft doctor)
 set_tests_properties(wrft_doctor PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "all 6 checks passed")
 
 wrft_add_test(scoring_test
-  SOURCES scoring/scene_builder.cc scoring/pdm_scorer_test.cc
-  LIBS wrft_scoring)
+  SOURCES scoring/scene_builder.cc scoring/pdm_scorer_test.cc scoring/lqr_tracker_test.cc
+          scoring/savgol_test.cc scoring/scene_json_test.cc
+  LIBS wrft_scoring nlohmann_json::nlohmann_json)
 target_include_directories(scoring_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+# `wrft score` end to end on hand-written fixtures.
+set(WRFT_SCORE_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/scoring)
+add_test(NAME wrft_score_single
+         COMMAND wrft score --scene ${WRFT_SCORE_FIXTURES}/two_lane_parked_car.scene.json
+                 --trajectory ${WRFT_SCORE_FIXTURES}/straight_10mps.plan.json)
+set_tests_properties(wrft_score_single PROPERTIES PASS_REGULAR_EXPRESSION
+  "plan 0      NC 1.0000  DAC 1.0000  DDC 1.0000  TTC 1.0000  C 1.0000  EP 1.0000  PDMS 1.0000")
+add_test(NAME wrft_score_batch
+         COMMAND wrft score --scene ${WRFT_SCORE_FIXTURES}/two_lane_parked_car.scene.json
+                 --trajectories ${WRFT_SCORE_FIXTURES}/batch.plans.jsonl)
+set_tests_properties(wrft_score_batch PROPERTIES PASS_REGULAR_EXPRESSION
+  "plan 1      invalid: pose 2 field y is not finite.*plan 3      NC 1.0000  DAC 0.0000")
+add_test(NAME wrft_score_json
+         COMMAND wrft score --scene ${WRFT_SCORE_FIXTURES}/two_lane_parked_car.scene.json
+                 --trajectory ${WRFT_SCORE_FIXTURES}/straight_10mps.plan.json --json)
+set_tests_properties(wrft_score_json PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"angular_acceleration\".*\"comfort_checks\"")
+add_test(NAME wrft_score_missing_scene
+         COMMAND wrft score --scene ${WRFT_SCORE_FIXTURES}/no_such.scene.json
+                 --trajectory ${WRFT_SCORE_FIXTURES}/straight_10mps.plan.json)
+set_tests_properties(wrft_score_missing_scene PROPERTIES
+  PASS_REGULAR_EXPRESSION "no_such.scene.json: cannot open scene file")

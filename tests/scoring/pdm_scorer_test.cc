@@ -151,6 +151,31 @@ TEST(PdmScorer, BothUnderFiveMetresGivesFullProgress) {
   EXPECT_EQ(s.ep, 1.0);
 }
 
+TEST(PdmScorer, EmergencyStopFailsComfort) {
+  // 10 m/s to 0 within 1.25 s asks for -8 m/s^2, beyond the -4.05 m/s^2 bound.
+  const ScoringScene scene = StraightRoadScene(10.0);
+  const ProposalScore s = ScoreOne(scene, PlanFrom([](double t) {
+                                     const double tt = std::min(t, 1.25);
+                                     return Pose2{10.0 * tt - 4.0 * tt * tt, 0.0, 0.0};
+                                   }));
+  EXPECT_EQ(s.comfort, 0.0);
+  EXPECT_FALSE(s.comfort_detail.checks[0].passed);
+  EXPECT_EQ(s.comfort_detail.checks[0].name, "lon_accel");
+  EXPECT_LT(s.comfort_detail.checks[0].min_value, -4.05);
+}
+
+TEST(PdmScorer, DrivingInTheOncomingLaneFailsDdcOnly) {
+  ScoringScene scene = StraightRoadScene(10.0);
+  scene.route.lane_ids = {"road_0"};  // lane 1 is not on the route: treat it as oncoming
+  scene.ego.X_W_rear_axle.y = kLane1CenterY;
+  const ProposalScore s = ScoreOne(scene, ConstantSpeedPlan(10.0));
+  EXPECT_EQ(s.ddc, 0.0);  // 10 m in the last second, over 6 m
+  EXPECT_EQ(s.dac, 1.0);
+  EXPECT_EQ(s.nc, 1.0);
+  // DDC has weight 0 in v1.1.
+  EXPECT_EQ(s.pdms, (5.0 * s.ep + 5.0 * s.ttc + 2.0 * s.comfort) / 12.0);
+}
+
 TEST(PdmScorer, InvalidPlansScoreZeroWithReason) {
   const ScoringScene scene = StraightRoadScene(10.0);
   const PdmScorer scorer(scene);
