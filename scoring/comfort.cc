@@ -38,8 +38,12 @@ ComfortResult EvaluateComfort(const std::vector<SimState>& states, double dt_s,
     heading[i] = i == 0 ? states[0].heading_rad
                         : heading[i - 1] + WrapAngle(states[i].heading_rad - heading[i - 1]);
   }
+  // Every filter output is rounded to 8 decimals, the window-8 smoothing too (NAVSIM rounds the
+  // smoothed acceleration before differentiating it).
   const auto jerk = [&](const std::vector<double>& accel) {
-    return SavgolFilter(SavgolFilter(accel, 8, 2, 0, dt_s), 41, 2, 1, dt_s);
+    std::vector<double> smoothed = SavgolFilter(accel, 8, 2, 0, dt_s);
+    for (double& v : smoothed) v = Round8(v);
+    return SavgolFilter(smoothed, 41, 2, 1, dt_s);
   };
   ComfortResult r;
   r.checks[0] = Check("lon_accel", SavgolFilter(ax, 41, 2, 0, dt_s), b.lon_accel_min_mps2,

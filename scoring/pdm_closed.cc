@@ -106,12 +106,12 @@ Lead FindLead(const std::vector<PathObstacle>& obstacles, double s_rear_axle_m,
 }
 
 double IdmAccel(double v, double v_target, const Lead& lead, const IdmParams& p) {
-  const double free_road = 1.0 - std::pow(std::max(v, 0.0) / v_target, p.exponent);
+  // As NAVSIM's batch IDM: no floor on the dynamic part of the desired gap (a faster lead shrinks
+  // it below min_gap). Speeds stay >= 0 because the rollout floors them (see PlanPdmClosed).
+  const double free_road = 1.0 - std::pow(v / v_target, p.exponent);
   const double dv = v - lead.speed_mps;
-  const double desired_gap =
-      p.min_gap_m +
-      std::max(0.0,
-               v * p.headway_s + v * dv / (2.0 * std::sqrt(p.accel_max_mps2 * p.decel_max_mps2)));
+  const double desired_gap = p.min_gap_m + v * p.headway_s +
+                             v * dv / (2.0 * std::sqrt(p.accel_max_mps2 * p.decel_max_mps2));
   const double gap = std::max(lead.gap_m, p.min_gap_m);
   const double a = p.accel_max_mps2 * (free_road - (desired_gap / gap) * (desired_gap / gap));
   return std::clamp(a, -p.decel_max_mps2, p.accel_max_mps2);
@@ -171,6 +171,7 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
         }
         const double a = IdmAccel(v[t - 1], v_target, lead, params.idm);
         s[t] = s[t - 1] + v[t - 1] * dt;
+        // wrft floors the speed at 0 so a proposal never reverses (NAVSIM does not).
         v[t] = std::max(0.0, v[t - 1] + a * dt);
       }
       progress.push_back(std::move(s));

@@ -153,14 +153,14 @@ ProposalScore PdmScorer::EvaluateStates(std::vector<SimState> states) const {
   };
 
   // NC: first match of the at-fault rules, in time order.
-  std::vector<char> ignored(scene_.agents.size(), 0), at_fault(scene_.agents.size(), 0);
+  std::vector<char> ignored(scene_.agents.size(), 0);
   out.nc = 1.0;
   const int agent_steps = static_cast<int>(g.steps.size());
   for (int t = 0; t < T && t < agent_steps; ++t) {
     const double ego_speed = std::hypot(states[t].vx_mps, states[t].vy_mps);
     const Pose2 X_rear{states[t].x_m, states[t].y_m, states[t].heading_rad};
     for (const AgentGeometry::AtStep& a : g.steps[t]) {
-      if (ignored[a.agent] || at_fault[a.agent]) continue;
+      if (ignored[a.agent]) continue;  // at-fault agents are classified again each step
       if (!collides(ego[t].X_W_center, a)) continue;
       bool fault = false;
       if (ego_speed <= config_.stopped_speed_mps) {
@@ -179,7 +179,6 @@ ProposalScore PdmScorer::EvaluateStates(std::vector<SimState> states) const {
         ignored[a.agent] = 1;
         continue;
       }
-      at_fault[a.agent] = 1;
       const double score = g.is_static[a.agent] ? config_.static_collision_score : 0.0;
       if (out.collision_step < 0) {
         out.collision_step = t;
@@ -189,9 +188,11 @@ ProposalScore PdmScorer::EvaluateStates(std::vector<SimState> states) const {
     }
   }
 
-  // TTC: the ego box moved ahead by lookahead * speed against the agents at that time.
+  // TTC: the ego box moved ahead by lookahead * speed against the agents at that time. TTC keeps
+  // its own ignore set, starting empty: NAVSIM v1.1 gives each metric its own copy of the
+  // (initially empty) collided-track set, so NC's not-at-fault agents still count here.
   out.ttc = 1.0;
-  std::vector<char> ttc_ignored = ignored;
+  std::vector<char> ttc_ignored(scene_.agents.size(), 0);
   for (int t = 0; t < T && out.ttc > 0.0; ++t) {
     const double speed = std::hypot(states[t].vx_mps, states[t].vy_mps);
     if (speed < config_.ttc_min_ego_speed_mps) continue;
