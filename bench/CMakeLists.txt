@@ -6,3 +6,8 @@ add_executable(scoring_bench scoring_bench.cc synthetic_scene.cc)
 target_include_directories(scoring_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(scoring_bench PRIVATE wrft_scoring benchmark::benchmark
                       benchmark::benchmark_main)
+
+add_executable(world_bench world_bench.cc)
+target_include_directories(world_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(world_bench PRIVATE wrft_harness wrft_scenarios benchmark::benchmark
+                      benchmark::benchmark_main)

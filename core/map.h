@@ -49,6 +49,8 @@ struct Map {
   std::vector<RoadSegment> road_segments;
   std::vector<Intersection> intersections;
   std::vector<CarPark> car_parks;
+  // Not drivable, not scored; for the renderer: sidewalks and pedestrian crossings.
+  std::vector<Polygon2> walkways;
 
   // Rebuilds the id -> index table; call after filling lanes.
   void IndexLanes();

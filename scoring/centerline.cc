@@ -20,13 +20,12 @@ double HeadingError(const Lane& lane, const Pose2& pose) {
 
 }  // namespace
 
-Centerline FindCenterline(const ScoringScene& scene, const MapIndex& index,
-                          const VehicleParams& vehicle, int search_depth) {
-  const Map& map = scene.map;
+Centerline FindCenterline(const Map& map, const Route& route, const Pose2& X_W_rear_axle,
+                          const MapIndex& index, const VehicleParams& vehicle, int search_depth) {
   // On-route lanes and the order of their road segments along the route.
   std::unordered_map<std::string, int> segment_order;
   std::unordered_map<int, int> lane_segment;  // lane index -> segment order
-  for (const std::string& id : scene.route.lane_ids) {
+  for (const std::string& id : route.lane_ids) {
     const Lane* lane = map.FindLane(id);
     if (!lane) continue;
     const std::string seg = lane->road_segment_id.empty() ? lane->id : lane->road_segment_id;
@@ -40,7 +39,7 @@ Centerline FindCenterline(const ScoringScene& scene, const MapIndex& index,
 
   // Start: on-route lane under the rear axle with the smallest heading error; else one under the
   // box center; else the nearest on-route lane.
-  const Pose2& X = scene.ego.X_W_rear_axle;
+  const Pose2& X = X_W_rear_axle;
   int start = -1;
   std::vector<int> under;
   index.route_lanes.Containing({X.x, X.y}, &under);

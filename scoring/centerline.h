@@ -5,9 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "core/map.h"
+#include "core/route.h"
 #include "scoring/map_index.h"
 #include "scoring/path.h"
-#include "scoring/scene.h"
 #include "scoring/vehicle_params.h"
 
 namespace wrft::scoring {
@@ -18,8 +19,10 @@ struct Centerline {
   double speed_limit_mps = 0.0;       // of the starting lane (NaN if unknown)
 };
 
+// From the ego's rear-axle pose X_W_rear_axle. `index` must be BuildMapIndex(map, route).
 // Throws std::invalid_argument when the route has no lane in the map.
-Centerline FindCenterline(const ScoringScene& scene, const MapIndex& index,
-                          const VehicleParams& vehicle, int search_depth = 30);
+Centerline FindCenterline(const Map& map, const Route& route, const Pose2& X_W_rear_axle,
+                          const MapIndex& index, const VehicleParams& vehicle,
+                          int search_depth = 30);
 
 }  // namespace wrft::scoring

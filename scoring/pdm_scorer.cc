@@ -63,7 +63,8 @@ PdmScorer::PdmScorer(const ScoringScene& scene, const ScorerConfig& config)
     : scene_(scene), config_(config), agents_(std::make_unique<AgentGeometry>()) {
   config_.ValidateOrThrow();
   index_ = BuildMapIndex(scene_.map, scene_.route);
-  centerline_ = FindCenterline(scene_, index_, config_.vehicle);
+  centerline_ =
+      FindCenterline(scene_.map, scene_.route, scene_.ego.X_W_rear_axle, index_, config_.vehicle);
 
   AgentGeometry& g = *agents_;
   const size_t n = scene_.agents.size();

@@ -45,3 +45,16 @@ add_test(NAME wrft_score_missing_scene
                  --trajectory ${WRFT_SCORE_FIXTURES}/straight_10mps.plan.json)
 set_tests_properties(wrft_score_missing_scene PROPERTIES
   PASS_REGULAR_EXPRESSION "no_such.scene.json: cannot open scene file")
+
+wrft_add_test(harness_world_test
+  SOURCES harness/world_test.cc
+  LIBS wrft_harness wrft_scenarios wrft_scoring wrft::sumo)
+target_include_directories(harness_world_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+wrft_add_test(scenarios_test
+  SOURCES scenarios/scenario_loader_test.cc
+  LIBS wrft_scenarios)
+
+# Every shipped suite loads and each scenario runs 2 s in SUMO.
+add_test(NAME wrft_scenarios_check COMMAND wrft scenarios check --run 2)
+set_tests_properties(wrft_scenarios_check PROPERTIES PASS_REGULAR_EXPRESSION "0 problems" TIMEOUT 300)

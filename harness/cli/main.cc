@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "harness/doctor.h"
+#include "harness/scenarios_command.h"
 #include "harness/score_command.h"
 
 int main(int argc, char** argv) {
@@ -36,6 +37,21 @@ int main(int argc, char** argv) {
   score->add_flag("--json", score_options.json,
                   "Print JSON with the 41 simulated states and each comfort check's values");
 
+  CLI::App* scen = app.add_subcommand("scenarios", "List, check and show scenario suites");
+  scen->require_subcommand(1);
+  std::string scen_suite, scen_name;
+  double scen_run_s = 0.0;
+  CLI::App* scen_list = scen->add_subcommand("list", "Shipped suites, or a suite's scenarios");
+  scen_list->add_option("--suite", scen_suite, "Suite name or file");
+  CLI::App* scen_check =
+      scen->add_subcommand("check", "Validate suite files; --run also runs them");
+  scen_check->add_option("--suite", scen_suite,
+                         "Suite name or file (default: every shipped suite)");
+  scen_check->add_option("--run", scen_run_s, "Open each scenario in SUMO and step this many s");
+  CLI::App* scen_show = scen->add_subcommand("show", "Print a scenario's resolved parameters");
+  scen_show->add_option("--suite", scen_suite, "Suite name or file")->required();
+  scen_show->add_option("scenario", scen_name, "Scenario name")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -43,8 +59,13 @@ int main(int argc, char** argv) {
   }
   try {
     if (*score) return wrft::harness::RunScoreCommand(score_options, std::cout);
+    if (*scen_list) return wrft::harness::RunScenariosList(scen_suite, std::cout);
+    if (*scen_check) {
+      return wrft::harness::RunScenariosCheck(scen_suite, scen_run_s, std::cout) == 0 ? 0 : 1;
+    }
+    if (*scen_show) return wrft::harness::RunScenariosShow(scen_suite, scen_name, std::cout);
   } catch (const std::exception& e) {
-    std::cerr << "wrft " << (*score ? "score" : "") << ": " << e.what() << "\n";
+    std::cerr << "wrft: " << e.what() << "\n";
     return 2;
   }
   return doctor_failures == 0 ? 0 : 1;

@@ -1,0 +1,85 @@
+// The simulated world: SUMO (embedded through libsumo) drives the traffic; wrft drives the ego,
+// a SUMO vehicle of vType "ego" that other traffic reacts to, whose pose wrft sets every step.
+// libsumo is a process-wide singleton, so there is at most one World per process (opening a
+// second one is an error); parallel work uses processes.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/agent_box.h"
+#include "core/ego_state.h"
+#include "core/map.h"
+#include "core/route.h"
+#include "scenarios/scenario.h"
+
+namespace wrft::harness {
+
+struct WorldOptions {
+  double step_s = 0.1;
+  // false: the ego is not inserted into SUMO, so traffic cannot react to it (recordings for the
+  // non-reactive mode). wrft still tracks the ego's state.
+  bool ego_in_sumo = true;
+};
+
+struct TrafficLightLink {
+  std::string connector_lane_id;  // internal lane the link leads through
+  char state = 'G';               // SUMO state letter: r, y, g, G, o, ...
+};
+
+struct WorldSnapshot {
+  double time_s = 0.0;  // since the ego appeared
+  EgoState ego;
+  std::vector<AgentBox> agents;  // vehicles and pedestrians, ego excluded
+  std::vector<TrafficLightLink> traffic_lights;
+  DrivingCommand command = DrivingCommand::kStraight;
+  std::string ego_edge_id;  // SUMO's edge for the ego ("" when not in SUMO)
+};
+
+struct WorldCounters {
+  int teleports = 0;
+  int sumo_collisions = 0;
+};
+
+class World {
+ public:
+  // Loads the scenario's network and traffic with `seed`, runs the warm-up, inserts the ego at
+  // its start. Throws std::runtime_error naming the scenario file and the field for bad input
+  // (unknown edge, unconnected route, start beyond the lane, network SUMO cannot read).
+  static std::unique_ptr<World> Open(const scenarios::ScenarioSpec& scenario, uint64_t seed,
+                                     const WorldOptions& options = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Advances SUMO one step (step_s) and runs the scenario's events due by then.
+  void Step();
+  double TimeS() const;
+  WorldSnapshot Snapshot() const;
+  // Puts the ego (rear-axle pose in world, speed along its heading) where wrft says it is.
+  void ApplyEgo(const Pose2& X_W_rear_axle, double speed_mps, double accel_mps2 = 0.0);
+
+  struct SavedState;
+  // The full SUMO state (saveState, RNG included) plus wrft's ego; Restore brings both back.
+  std::shared_ptr<const SavedState> Save();
+  void Restore(const std::shared_ptr<const SavedState>& state);
+
+  // Where SUMO has the ego's front bumper (its vehicle position) and heading; nullopt before it is
+  // inserted or when not in SUMO. SUMO's heading on a lane is the chord from its back to its
+  // front, so on a curve it differs from wrft's rear-axle yaw; the front is placed exactly.
+  std::optional<Pose2> SumoEgoFront() const;
+
+  const Map& map() const;
+  const Route& route() const;
+  const scenarios::ScenarioSpec& scenario() const;
+  WorldCounters counters() const;
+
+ private:
+  struct Impl;
+  explicit World(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wrft::harness

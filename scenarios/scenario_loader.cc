@@ -1,0 +1,418 @@
+// yaml-cpp based loading with strict field checks (unknown keys are errors: a typo must not
+// silently fall back to a default).
+#include "scenarios/scenario_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <set>
+
+namespace wrft::scenarios {
+
+namespace fs = std::filesystem;
+
+const char* EvalModeName(EvalMode mode) {
+  switch (mode) {
+    case EvalMode::kOpenLoop:
+      return "open-loop";
+    case EvalMode::kClosedLoopNonReactive:
+      return "closed-loop-nonreactive";
+    case EvalMode::kClosedLoopReactive:
+      return "closed-loop-reactive";
+  }
+  return "unknown";
+}
+
+EvalMode EvalModeFromString(const std::string& name) {
+  for (EvalMode m :
+       {EvalMode::kOpenLoop, EvalMode::kClosedLoopNonReactive, EvalMode::kClosedLoopReactive}) {
+    if (name == EvalModeName(m)) return m;
+  }
+  throw std::invalid_argument("unknown mode '" + name +
+                              "'; expected open-loop, closed-loop-nonreactive or "
+                              "closed-loop-reactive");
+}
+
+namespace {
+
+// Reads fields of one YAML document, prefixing errors with file:line and the dotted field path.
+class Fields {
+ public:
+  Fields(std::string source, std::string base_dir)
+      : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
+
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& path,
+                         const std::string& what) const {
+    std::string where = source_;
+    if (at.IsDefined() && at.Mark().line >= 0) where += ":" + std::to_string(at.Mark().line + 1);
+    throw ScenarioError(where + ": " + (path.empty() ? "(document)" : path) + ": " + what);
+  }
+  void OnlyKeys(const YAML::Node& map, const std::string& path,
+                const std::set<std::string>& allowed) const {
+    if (!map.IsMap()) Fail(map, path, "expected a mapping");
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        std::string choices;
+        for (const std::string& a : allowed) choices += (choices.empty() ? "" : ", ") + a;
+        Fail(kv.first, Join(path, key), "unknown field; valid fields: " + choices);
+      }
+    }
+  }
+  YAML::Node Required(const YAML::Node& map, const std::string& key,
+                      const std::string& path) const {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull()) Fail(map, Join(path, key), "missing (required field)");
+    return n;
+  }
+  double Number(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) Fail(n, path, "expected a number");
+    try {
+      return n.as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(n, path, "expected a number, got '" + n.Scalar() + "'");
+    }
+  }
+  double NumberOr(const YAML::Node& map, const std::string& key, const std::string& path,
+                  double fallback) const {
+    const YAML::Node n = map[key];
+    return n.IsDefined() && !n.IsNull() ? Number(n, Join(path, key)) : fallback;
+  }
+  double PositiveOr(const YAML::Node& map, const std::string& key, const std::string& path,
+                    double fallback) const {
+    const double v = NumberOr(map, key, path, fallback);
+    if (!(v > 0.0)) Fail(map[key], Join(path, key), "must be > 0");
+    return v;
+  }
+  double NonNegativeOr(const YAML::Node& map, const std::string& key, const std::string& path,
+                       double fallback) const {
+    const double v = NumberOr(map, key, path, fallback);
+    if (!(v >= 0.0)) Fail(map[key], Join(path, key), "must be >= 0");
+    return v;
+  }
+  std::string String(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) Fail(n, path, "expected a string");
+    return n.Scalar();
+  }
+  std::string StringOr(const YAML::Node& map, const std::string& key, const std::string& path,
+                       const std::string& fallback) const {
+    const YAML::Node n = map[key];
+    return n.IsDefined() && !n.IsNull() ? String(n, Join(path, key)) : fallback;
+  }
+  std::vector<std::string> Strings(const YAML::Node& n, const std::string& path) const {
+    std::vector<std::string> out;
+    if (!n.IsDefined() || n.IsNull()) return out;
+    if (!n.IsSequence()) Fail(n, path, "expected a list of strings");
+    for (size_t i = 0; i < n.size(); ++i) out.push_back(String(n[i], Index(path, i)));
+    return out;
+  }
+  // A path in the file, relative to the file's folder; must exist.
+  std::string ExistingPath(const YAML::Node& n, const std::string& path, const char* what) const {
+    const std::string rel = String(n, path);
+    const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(base_dir_) / rel;
+    if (!fs::exists(p)) Fail(n, path, std::string(what) + " '" + p.string() + "' does not exist");
+    return fs::weakly_canonical(p).string();
+  }
+  static std::string Join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  static std::string Index(const std::string& path, size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+  }
+  const std::string& source() const { return source_; }
+  const std::string& base_dir() const { return base_dir_; }
+
+ private:
+  std::string source_;
+  std::string base_dir_;
+};
+
+YAML::Node LoadYaml(const std::string& path) {
+  if (!fs::exists(path)) throw ScenarioError(path + ": file does not exist");
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) +
+                        ": malformed YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ": cannot read YAML: " + e.what());
+  }
+}
+
+const std::set<std::string> kVehicleTypes = {"car", "truck", "bus", "bicycle"};
+const std::set<std::string> kEventTypes = {"stopped_vehicle", "cut_in", "red_light",
+                                           "pedestrian_crossing"};
+
+ScenarioSpec ParseScenario(const YAML::Node& doc, const Fields& f) {
+  f.OnlyKeys(doc, "",
+             {"name", "network", "duration_s", "seed", "mode", "tags", "traffic", "ego", "events",
+              "planning_period_s"});
+  ScenarioSpec s;
+  s.source = f.source();
+  s.name = f.String(f.Required(doc, "name", ""), "name");
+  s.network_path = f.ExistingPath(f.Required(doc, "network", ""), "network", "network file");
+  s.duration_s = f.PositiveOr(doc, "duration_s", "", s.duration_s);
+  s.planning_period_s = f.PositiveOr(doc, "planning_period_s", "", s.planning_period_s);
+  const double seed = f.NonNegativeOr(doc, "seed", "", 0.0);
+  if (seed != static_cast<double>(static_cast<uint64_t>(seed))) {
+    f.Fail(doc["seed"], "seed", "must be a whole number");
+  }
+  s.seed = static_cast<uint64_t>(seed);
+  if (doc["mode"].IsDefined()) {
+    try {
+      s.mode = EvalModeFromString(f.String(doc["mode"], "mode"));
+    } catch (const std::invalid_argument& e) {
+      f.Fail(doc["mode"], "mode", e.what());
+    }
+  }
+  s.tags = f.Strings(doc["tags"], "tags");
+
+  if (const YAML::Node t = doc["traffic"]; t.IsDefined() && !t.IsNull()) {
+    f.OnlyKeys(t, "traffic", {"route_files", "flows", "pedestrians", "warmup_s"});
+    s.warmup_s = f.NonNegativeOr(t, "warmup_s", "traffic", 0.0);
+    if (const YAML::Node rf = t["route_files"]; rf.IsDefined() && !rf.IsNull()) {
+      if (!rf.IsSequence()) f.Fail(rf, "traffic.route_files", "expected a list of paths");
+      for (size_t i = 0; i < rf.size(); ++i) {
+        s.route_files.push_back(
+            f.ExistingPath(rf[i], Fields::Index("traffic.route_files", i), "route file"));
+      }
+    }
+    if (const YAML::Node flows = t["flows"]; flows.IsDefined() && !flows.IsNull()) {
+      if (!flows.IsSequence()) f.Fail(flows, "traffic.flows", "expected a list");
+      for (size_t i = 0; i < flows.size(); ++i) {
+        const std::string p = Fields::Index("traffic.flows", i);
+        const YAML::Node& n = flows[i];
+        f.OnlyKeys(n, p,
+                   {"from", "to", "vehicles_per_hour", "begin_s", "end_s", "type", "depart_lane",
+                    "depart_speed"});
+        FlowSpec fl;
+        fl.from_edge = f.String(f.Required(n, "from", p), Fields::Join(p, "from"));
+        fl.to_edge = f.String(f.Required(n, "to", p), Fields::Join(p, "to"));
+        fl.vehicles_per_hour = f.PositiveOr(n, "vehicles_per_hour", p, fl.vehicles_per_hour);
+        fl.begin_s = f.NonNegativeOr(n, "begin_s", p, fl.begin_s);
+        fl.end_s = f.PositiveOr(n, "end_s", p, fl.end_s);
+        fl.vehicle_type = f.StringOr(n, "type", p, fl.vehicle_type);
+        if (!kVehicleTypes.count(fl.vehicle_type)) {
+          f.Fail(n["type"], Fields::Join(p, "type"),
+                 "unknown vehicle type '" + fl.vehicle_type +
+                     "'; expected car, truck, bus or bicycle");
+        }
+        fl.depart_lane = f.StringOr(n, "depart_lane", p, fl.depart_lane);
+        fl.depart_speed = f.StringOr(n, "depart_speed", p, fl.depart_speed);
+        s.flows.push_back(fl);
+      }
+    }
+    if (const YAML::Node peds = t["pedestrians"]; peds.IsDefined() && !peds.IsNull()) {
+      if (!peds.IsSequence()) f.Fail(peds, "traffic.pedestrians", "expected a list");
+      for (size_t i = 0; i < peds.size(); ++i) {
+        const std::string p = Fields::Index("traffic.pedestrians", i);
+        const YAML::Node& n = peds[i];
+        f.OnlyKeys(n, p, {"from", "to", "persons_per_hour", "begin_s", "end_s"});
+        PedestrianFlowSpec pf;
+        pf.from_edge = f.String(f.Required(n, "from", p), Fields::Join(p, "from"));
+        pf.to_edge = f.String(f.Required(n, "to", p), Fields::Join(p, "to"));
+        pf.persons_per_hour = f.PositiveOr(n, "persons_per_hour", p, pf.persons_per_hour);
+        pf.begin_s = f.NonNegativeOr(n, "begin_s", p, pf.begin_s);
+        pf.end_s = f.PositiveOr(n, "end_s", p, pf.end_s);
+        s.pedestrian_flows.push_back(pf);
+      }
+    }
+  }
+
+  const YAML::Node ego = f.Required(doc, "ego", "");
+  f.OnlyKeys(ego, "ego", {"route", "start"});
+  s.ego.route_edges = f.Strings(f.Required(ego, "route", "ego"), "ego.route");
+  if (s.ego.route_edges.empty()) f.Fail(ego["route"], "ego.route", "needs at least one edge");
+  if (const YAML::Node st = ego["start"]; st.IsDefined() && !st.IsNull()) {
+    f.OnlyKeys(st, "ego.start", {"lane", "position_m", "speed_mps"});
+    const double lane = f.NonNegativeOr(st, "lane", "ego.start", 0.0);
+    if (lane != static_cast<int>(lane))
+      f.Fail(st["lane"], "ego.start.lane", "must be a lane index");
+    s.ego.start_lane_index = static_cast<int>(lane);
+    s.ego.start_position_m = f.NonNegativeOr(st, "position_m", "ego.start", 0.0);
+    s.ego.start_speed_mps = f.NonNegativeOr(st, "speed_mps", "ego.start", 0.0);
+  }
+
+  if (const YAML::Node ev = doc["events"]; ev.IsDefined() && !ev.IsNull()) {
+    if (!ev.IsSequence()) f.Fail(ev, "events", "expected a list");
+    for (size_t i = 0; i < ev.size(); ++i) {
+      const std::string p = Fields::Index("events", i);
+      const YAML::Node& n = ev[i];
+      f.OnlyKeys(n, p, {"type", "time_s", "lane", "position_m", "duration_s", "tls", "from", "to"});
+      EventSpec e;
+      e.type = f.String(f.Required(n, "type", p), Fields::Join(p, "type"));
+      if (!kEventTypes.count(e.type)) {
+        f.Fail(n["type"], Fields::Join(p, "type"),
+               "unknown event '" + e.type +
+                   "'; expected stopped_vehicle, cut_in, red_light or pedestrian_crossing");
+      }
+      e.time_s = f.NonNegativeOr(n, "time_s", p, 0.0);
+      e.lane = f.StringOr(n, "lane", p, "");
+      e.position_m = f.NonNegativeOr(n, "position_m", p, 0.0);
+      e.duration_s = f.PositiveOr(n, "duration_s", p, e.duration_s);
+      e.tls = f.StringOr(n, "tls", p, "");
+      e.from_edge = f.StringOr(n, "from", p, "");
+      e.to_edge = f.StringOr(n, "to", p, "");
+      if (e.type == "stopped_vehicle" && e.lane.empty()) f.Fail(n, p, "stopped_vehicle needs lane");
+      if (e.type == "red_light" && e.tls.empty()) f.Fail(n, p, "red_light needs tls");
+      if (e.type == "pedestrian_crossing" && (e.from_edge.empty() || e.to_edge.empty())) {
+        f.Fail(n, p, "pedestrian_crossing needs from and to");
+      }
+      s.events.push_back(e);
+    }
+  }
+  return s;
+}
+
+Fields FieldsFor(const std::string& path) {
+  return Fields(path, fs::absolute(path).parent_path().string());
+}
+
+// Sets a dotted path ("traffic.flows.0.vehicles_per_hour") inside a cloned document.
+void SetPath(YAML::Node root, const std::string& dotted, double value, const Fields& f,
+             const YAML::Node& at) {
+  YAML::Node cur;
+  cur.reset(root);
+  size_t start = 0;
+  while (true) {
+    const size_t dot = dotted.find('.', start);
+    const std::string key =
+        dotted.substr(start, dot == std::string::npos ? dotted.npos : dot - start);
+    YAML::Node next;
+    if (cur.IsSequence()) {
+      char* end = nullptr;
+      const long idx = std::strtol(key.c_str(), &end, 10);
+      if (*end != '\0' || idx < 0 || static_cast<size_t>(idx) >= cur.size()) {
+        f.Fail(at, "vary." + dotted, "'" + key + "' is not an index of the list in base");
+      }
+      next.reset(cur[static_cast<size_t>(idx)]);
+    } else if (cur.IsMap() && cur[key].IsDefined()) {
+      next.reset(cur[key]);
+    } else {
+      f.Fail(at, "vary." + dotted, "'" + key + "' is not a field of base");
+    }
+    if (dot == std::string::npos) {
+      if (!next.IsScalar()) f.Fail(at, "vary." + dotted, "only numbers can be varied");
+      next = value;
+      return;
+    }
+    cur.reset(next);
+    start = dot + 1;
+  }
+}
+
+}  // namespace
+
+ScenarioSpec LoadScenarioFile(const std::string& path) {
+  return ParseScenario(LoadYaml(path), FieldsFor(path));
+}
+
+std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_override) {
+  const YAML::Node doc = LoadYaml(path);
+  const Fields f = FieldsFor(path);
+  f.OnlyKeys(doc, "", {"family", "base", "vary", "count", "seed_base", "tags"});
+  const std::string family = f.String(f.Required(doc, "family", ""), "family");
+  const YAML::Node base = f.Required(doc, "base", "");
+  const int count =
+      count_override >= 0 ? count_override : static_cast<int>(f.PositiveOr(doc, "count", "", 1.0));
+  const uint64_t seed_base = static_cast<uint64_t>(f.NonNegativeOr(doc, "seed_base", "", 0.0));
+  std::map<std::string, std::pair<double, double>> ranges;  // sorted: a stable draw order
+  if (const YAML::Node vary = doc["vary"]; vary.IsDefined() && !vary.IsNull()) {
+    if (!vary.IsMap()) f.Fail(vary, "vary", "expected field: [low, high] pairs");
+    for (const auto& kv : vary) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string p = "vary." + key;
+      if (!kv.second.IsSequence() || kv.second.size() != 2)
+        f.Fail(kv.second, p, "expected [low, high]");
+      const double lo = f.Number(kv.second[0], p), hi = f.Number(kv.second[1], p);
+      if (hi < lo) f.Fail(kv.second, p, "high must be >= low");
+      ranges[key] = {lo, hi};
+    }
+  }
+  std::vector<ScenarioSpec> out;
+  for (int i = 0; i < count; ++i) {
+    const uint64_t seed = seed_base + static_cast<uint64_t>(i);
+    YAML::Node instance = YAML::Clone(base);
+    std::mt19937_64 rng(seed);
+    for (const auto& [key, range] : ranges) {
+      std::uniform_real_distribution<double> u(range.first, range.second);
+      SetPath(instance, key, u(rng), f, doc["vary"]);
+    }
+    char name[256];
+    std::snprintf(name, sizeof(name), "%s_%03d", family.c_str(), i);
+    instance["name"] = std::string(name);
+    instance["seed"] = seed;
+    ScenarioSpec s = ParseScenario(instance, f);
+    s.family = family;
+    for (const std::string& tag : f.Strings(doc["tags"], "tags")) s.tags.push_back(tag);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+SuiteSpec LoadSuiteFile(const std::string& path) {
+  const YAML::Node doc = LoadYaml(path);
+  const Fields f = FieldsFor(path);
+  f.OnlyKeys(doc, "", {"name", "scenarios", "families", "mode"});
+  SuiteSpec suite;
+  suite.source = path;
+  suite.name = f.String(f.Required(doc, "name", ""), "name");
+  for (const YAML::Node& n : {doc["scenarios"]}) {
+    if (!n.IsDefined() || n.IsNull()) continue;
+    if (!n.IsSequence()) f.Fail(n, "scenarios", "expected a list of scenario files");
+    for (size_t i = 0; i < n.size(); ++i) {
+      suite.scenarios.push_back(
+          LoadScenarioFile(f.ExistingPath(n[i], Fields::Index("scenarios", i), "scenario file")));
+    }
+  }
+  if (const YAML::Node fam = doc["families"]; fam.IsDefined() && !fam.IsNull()) {
+    if (!fam.IsSequence()) f.Fail(fam, "families", "expected a list of {file, count}");
+    for (size_t i = 0; i < fam.size(); ++i) {
+      const std::string p = Fields::Index("families", i);
+      f.OnlyKeys(fam[i], p, {"file", "count"});
+      const std::string file =
+          f.ExistingPath(f.Required(fam[i], "file", p), Fields::Join(p, "file"), "family file");
+      const int count = static_cast<int>(f.NumberOr(fam[i], "count", p, -1));
+      for (ScenarioSpec& s : LoadFamilyFile(file, count)) suite.scenarios.push_back(std::move(s));
+    }
+  }
+  if (doc["mode"].IsDefined()) {
+    EvalMode mode;
+    try {
+      mode = EvalModeFromString(f.String(doc["mode"], "mode"));
+    } catch (const std::invalid_argument& e) {
+      f.Fail(doc["mode"], "mode", e.what());
+    }
+    for (ScenarioSpec& s : suite.scenarios) s.mode = mode;
+  }
+  std::set<std::string> names;
+  for (const ScenarioSpec& s : suite.scenarios) {
+    if (!names.insert(s.name).second) {
+      throw ScenarioError(path + ": scenario name '" + s.name + "' appears twice");
+    }
+  }
+  if (suite.scenarios.empty()) throw ScenarioError(path + ": the suite lists no scenarios");
+  return suite;
+}
+
+std::string ScenariosDir() {
+  if (const char* env = std::getenv("WRFT_SCENARIOS_DIR")) return env;
+  return WRFT_SCENARIOS_DIR;
+}
+
+SuiteSpec LoadSuite(const std::string& name_or_path) {
+  if (fs::exists(name_or_path)) return LoadSuiteFile(name_or_path);
+  const fs::path shipped = fs::path(ScenariosDir()) / "suites" / (name_or_path + ".yaml");
+  if (fs::exists(shipped)) return LoadSuiteFile(shipped.string());
+  std::string known;
+  for (const auto& e : fs::directory_iterator(fs::path(ScenariosDir()) / "suites")) {
+    if (e.path().extension() == ".yaml") known += " " + e.path().stem().string();
+  }
+  throw ScenarioError("unknown suite '" + name_or_path + "'; shipped suites:" + known +
+                      " (or give a path to a suite file)");
+}
+
+}  // namespace wrft::scenarios

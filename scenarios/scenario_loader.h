@@ -1,0 +1,29 @@
+// YAML loading of scenarios, families and suites, with every field validated. Errors name the
+// file, the line, the field and the valid choices, e.g.
+//   "scenarios/suites/smoke.yaml:12: ego.start.speed_mps: expected a number, got 'fast'".
+// Paths inside a file are relative to that file's folder.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "scenarios/scenario.h"
+
+namespace wrft::scenarios {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+ScenarioSpec LoadScenarioFile(const std::string& path);
+// A family: `base` (a scenario) + `vary` (dotted field -> [low, high]) + `count`; scenario i gets
+// seed seed_base + i and each varied number drawn uniformly from its range with that seed.
+std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_override = -1);
+SuiteSpec LoadSuiteFile(const std::string& path);
+// A suite by name from the shipped folder (smoke, navmini, hard), or a path to a suite file.
+SuiteSpec LoadSuite(const std::string& name_or_path);
+// The shipped scenarios/ folder (compiled in; WRFT_SCENARIOS_DIR overrides).
+std::string ScenariosDir();
+
+}  // namespace wrft::scenarios

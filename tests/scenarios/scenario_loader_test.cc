@@ -1,0 +1,146 @@
+// Scenario, family and suite YAML: expansion by seed and every validation message.
+#include "scenarios/scenario_loader.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace wrft::scenarios {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+class ScenarioFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("wrft_scen_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "road.net.xml") << "<net/>";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  std::string ErrorOf(const std::string& path) {
+    try {
+      LoadScenarioFile(path);
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  fs::path dir_;
+};
+
+constexpr const char* kValid = R"(name: s1
+network: road.net.xml
+duration_s: 12
+seed: 4
+mode: closed-loop-reactive
+tags: [a, b]
+traffic:
+  warmup_s: 5
+  flows:
+    - {from: e0, to: e1, vehicles_per_hour: 900}
+ego:
+  route: [e0, e1]
+  start: {lane: 1, position_m: 10, speed_mps: 8}
+)";
+
+TEST_F(ScenarioFiles, LoadsEveryField) {
+  const ScenarioSpec s = LoadScenarioFile(Write("s.yaml", kValid));
+  EXPECT_EQ(s.name, "s1");
+  EXPECT_EQ(s.seed, 4u);
+  EXPECT_EQ(s.mode, EvalMode::kClosedLoopReactive);
+  EXPECT_EQ(s.tags, (std::vector<std::string>{"a", "b"}));
+  ASSERT_EQ(s.flows.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.flows[0].vehicles_per_hour, 900.0);
+  EXPECT_EQ(s.ego.route_edges, (std::vector<std::string>{"e0", "e1"}));
+  EXPECT_EQ(s.ego.start_lane_index, 1);
+  EXPECT_DOUBLE_EQ(s.warmup_s, 5.0);
+  EXPECT_TRUE(fs::path(s.network_path).is_absolute());
+}
+
+TEST_F(ScenarioFiles, TypeErrorNamesFileLineAndField) {
+  std::string text = kValid;
+  text.replace(text.find("speed_mps: 8"), 12, "speed_mps: fast");
+  const std::string why = ErrorOf(Write("bad.yaml", text));
+  EXPECT_THAT(why, HasSubstr("bad.yaml:13: ego.start.speed_mps: expected a number, got 'fast'"));
+}
+
+TEST_F(ScenarioFiles, UnknownFieldListsTheValidOnes) {
+  std::string text = kValid;
+  text.replace(text.find("duration_s"), 10, "durration_s");
+  EXPECT_THAT(ErrorOf(Write("typo.yaml", text)),
+              HasSubstr("durration_s: unknown field; valid fields: duration_s, ego, events"));
+}
+
+TEST_F(ScenarioFiles, MalformedYamlAndMissingFiles) {
+  EXPECT_THAT(ErrorOf(Write("broken.yaml", "name: [unclosed\n")), HasSubstr("malformed YAML"));
+  std::string text = kValid;
+  text.replace(text.find("road.net.xml"), 12, "gone.net.xml");
+  EXPECT_THAT(ErrorOf(Write("nonet.yaml", text)), HasSubstr("network: network file '"));
+  EXPECT_THAT(ErrorOf((dir_ / "absent.yaml").string()),
+              HasSubstr("absent.yaml: file does not exist"));
+  std::string mode = kValid;
+  mode.replace(mode.find("closed-loop-reactive"), 20, "sideways");
+  EXPECT_THAT(ErrorOf(Write("mode.yaml", mode)),
+              HasSubstr("mode: unknown mode 'sideways'; expected open-loop"));
+}
+
+TEST_F(ScenarioFiles, FamilyExpandsDeterministicallyWithinRanges) {
+  std::string base = kValid;
+  std::string indented;
+  for (size_t pos = 0; pos < base.size();) {
+    const size_t nl = base.find('\n', pos);
+    indented += "  " + base.substr(pos, nl - pos) + "\n";
+    pos = nl + 1;
+  }
+  const std::string fam = Write("fam.yaml",
+                                "family: f\ncount: 6\nseed_base: 100\nvary:\n"
+                                "  traffic.flows.0.vehicles_per_hour: [500, 700]\n"
+                                "  ego.start.speed_mps: [2, 3]\nbase:\n" +
+                                    indented);
+  const std::vector<ScenarioSpec> a = LoadFamilyFile(fam), b = LoadFamilyFile(fam);
+  ASSERT_EQ(a.size(), 6u);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].name, "f_00" + std::to_string(i));
+    EXPECT_EQ(a[i].seed, 100u + i);
+    EXPECT_EQ(a[i].family, "f");
+    EXPECT_GE(a[i].flows[0].vehicles_per_hour, 500.0);
+    EXPECT_LE(a[i].flows[0].vehicles_per_hour, 700.0);
+    EXPECT_GE(a[i].ego.start_speed_mps, 2.0);
+    EXPECT_LE(a[i].ego.start_speed_mps, 3.0);
+    EXPECT_EQ(a[i].flows[0].vehicles_per_hour, b[i].flows[0].vehicles_per_hour);
+  }
+  EXPECT_NE(a[0].flows[0].vehicles_per_hour, a[1].flows[0].vehicles_per_hour);
+  const std::string bad =
+      Write("badfam.yaml", "family: f\nvary:\n  ego.nothing: [1, 2]\nbase:\n" + indented);
+  try {
+    LoadFamilyFile(bad);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("vary.ego.nothing: 'nothing' is not a field of base"));
+  }
+}
+
+TEST(ShippedSuites, LoadWithTheirSizes) {
+  EXPECT_EQ(LoadSuite("smoke").scenarios.size(), 5u);
+  EXPECT_EQ(LoadSuite("navmini").scenarios.size(), 100u);
+  EXPECT_EQ(LoadSuite("hard").scenarios.size(), 60u);
+  try {
+    LoadSuite("nosuch");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("unknown suite 'nosuch'; shipped suites:"));
+  }
+}
+
+}  // namespace
+}  // namespace wrft::scenarios
