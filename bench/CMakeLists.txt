@@ -11,3 +11,8 @@ add_executable(world_bench world_bench.cc)
 target_include_directories(world_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(world_bench PRIVATE wrft_harness wrft_scenarios benchmark::benchmark
                       benchmark::benchmark_main)
+
+add_executable(render_bench render_bench.cc)
+target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(render_bench PRIVATE wrft_harness wrft_render wrft_scenarios
+                      benchmark::benchmark benchmark::benchmark_main)

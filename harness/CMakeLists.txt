@@ -1,6 +1,6 @@
 # harness/: orchestration (SUMO world, episode loop, suite runner, reports, CLI). Only module that
 # touches libsumo.
-add_library(wrft_harness agent_futures.cc doctor.cc image_probe.cc scenarios_command.cc score_command.cc sumo_home.cc
+add_library(wrft_harness agent_futures.cc doctor.cc route_follower.cc render_command.cc frame_images.cc image_probe.cc scenarios_command.cc score_command.cc sumo_home.cc
             sumo_map.cc
             sumo_probe.cc version.cc world.cc
             ${WRFT_GIT_REVISION_CC})

@@ -16,32 +16,6 @@ bool OnSegment(const Point2& a, const Point2& b, const Point2& p) {
 }
 }  // namespace
 
-Box2 BoundsOf(const std::vector<Point2>& ring) {
-  Box2 b{ring.front().x, ring.front().y, ring.front().x, ring.front().y};
-  for (const Point2& p : ring) {
-    b.min_x = std::min(b.min_x, p.x);
-    b.min_y = std::min(b.min_y, p.y);
-    b.max_x = std::max(b.max_x, p.x);
-    b.max_y = std::max(b.max_y, p.y);
-  }
-  return b;
-}
-
-bool PointStrictlyInside(const std::vector<Point2>& ring, const Point2& p) {
-  bool inside = false;
-  const size_t n = ring.size();
-  for (size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Point2& a = ring[j];
-    const Point2& b = ring[i];
-    if (Cross(a, b, p) == 0.0 && OnSegment(a, b, p)) return false;  // on the boundary
-    if ((a.y > p.y) != (b.y > p.y)) {
-      const double x_cross = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
-      if (p.x < x_cross) inside = !inside;
-    }
-  }
-  return inside;
-}
-
 bool SegmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   const int d1 = Sign(Cross(c, d, a)), d2 = Sign(Cross(c, d, b));
   const int d3 = Sign(Cross(a, b, c)), d4 = Sign(Cross(a, b, d));

@@ -5,17 +5,15 @@
 #include <array>
 #include <vector>
 
+#include "core/polygon2.h"
 #include "core/pose2.h"
 
 namespace wrft::scoring {
 
-struct Box2 {
-  double min_x, min_y, max_x, max_y;
-};
+using ::wrft::BoundsOf;
+using ::wrft::Box2;
+using ::wrft::PointStrictlyInside;
 
-Box2 BoundsOf(const std::vector<Point2>& ring);
-// True when p lies strictly inside the ring (even-odd rule); false on the boundary.
-bool PointStrictlyInside(const std::vector<Point2>& ring, const Point2& p);
 // Closed segments a-b and c-d share a point.
 bool SegmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 // Segment a-b and the convex quadrilateral `quad` (either winding) share a point.

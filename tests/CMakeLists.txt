@@ -58,3 +58,7 @@ wrft_add_test(scenarios_test
 # Every shipped suite loads and each scenario runs 2 s in SUMO.
 add_test(NAME wrft_scenarios_check COMMAND wrft scenarios check --run 2)
 set_tests_properties(wrft_scenarios_check PROPERTIES PASS_REGULAR_EXPRESSION "0 problems" TIMEOUT 300)
+
+wrft_add_test(render_test
+  SOURCES render/renderer_test.cc
+  LIBS wrft_render)

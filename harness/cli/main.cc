@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "harness/doctor.h"
+#include "harness/render_command.h"
 #include "harness/scenarios_command.h"
 #include "harness/score_command.h"
 
@@ -52,6 +53,18 @@ int main(int argc, char** argv) {
   scen_show->add_option("--suite", scen_suite, "Suite name or file")->required();
   scen_show->add_option("scenario", scen_name, "Scenario name")->required();
 
+  wrft::harness::RenderCommandOptions render_options;
+  CLI::App* render = app.add_subcommand("render", "Debug frames of a scenario at a time");
+  render->add_option("--scenario", render_options.scenario, "Scenario file or shipped name")
+      ->required();
+  render->add_option("--time", render_options.time_s, "Seconds after the start");
+  render->add_option("--rig", render_options.rig, "navsim, nuscenes, bev or a rig YAML file");
+  render->add_option("--scale", render_options.scale, "Override the rig's scale (0.0625: tiny)");
+  render->add_option("--out", render_options.out_dir, "Output folder")->required();
+  render->add_flag("--bev", render_options.bev, "Also a top-down view");
+  render->add_flag("--randomize-lighting", render_options.randomize_lighting,
+                   "Sun, sky and colours drawn from the scenario seed");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -59,6 +72,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*score) return wrft::harness::RunScoreCommand(score_options, std::cout);
+    if (*render) return wrft::harness::RunRenderCommand(render_options, std::cout);
     if (*scen_list) return wrft::harness::RunScenariosList(scen_suite, std::cout);
     if (*scen_check) {
       return wrft::harness::RunScenariosCheck(scen_suite, scen_run_s, std::cout) == 0 ? 0 : 1;

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "harness/agent_futures.h"
+#include "harness/route_follower.h"
 #include "harness/sumo_map.h"
 #include "scenarios/scenario_loader.h"
 #include "scoring/centerline.h"
@@ -38,29 +39,6 @@ scenarios::ScenarioSpec Simple(const std::string& net, std::vector<std::string> 
   s.ego.start_speed_mps = speed_mps;
   return s;
 }
-
-// Drives the ego along its route's centerline at constant speed.
-class RouteFollower {
- public:
-  RouteFollower(const World& world, double speed_mps) : speed_mps_(speed_mps) {
-    const scoring::MapIndex index = scoring::BuildMapIndex(world.map(), world.route());
-    const Pose2 start = world.Snapshot().ego.X_W_rear_axle;
-    path_ =
-        scoring::FindCenterline(world.map(), world.route(), start, index, scoring::VehicleParams())
-            .path;
-    s_ = path_.Project({start.x, start.y});
-  }
-  void Advance(World& world, double dt_s) {
-    s_ = std::min(s_ + speed_mps_ * dt_s, path_.LengthM() - 5.0);
-    world.ApplyEgo(path_.PoseAt(s_), speed_mps_);
-  }
-  double remaining_m() const { return path_.LengthM() - s_; }
-
- private:
-  scoring::Path path_;
-  double s_ = 0.0;
-  double speed_mps_;
-};
 
 bool OnRoute(const World& world, const Pose2& X) {
   const scoring::MapIndex index = scoring::BuildMapIndex(world.map(), world.route());
@@ -136,8 +114,12 @@ TEST(World, MapMatchesSumoForEveryShippedNetwork) {
             return !l.is_connector && l.road_segment_id == seg.id;
           })));
     }
-    if (std::string(net) == "grid_town") EXPECT_GT(map.walkways.size(), 40u);
-    if (std::string(net) != "rural_curvy") EXPECT_GT(map.intersections.size(), 0u);
+    if (std::string(net) == "grid_town") {
+      EXPECT_GT(map.walkways.size(), 40u);
+    }
+    if (std::string(net) != "rural_curvy") {
+      EXPECT_GT(map.intersections.size(), 0u);
+    }
   }
 }
 
@@ -313,14 +295,18 @@ TEST(AgentFutures, RecordingMatchesAnEgoFreeRunAndSlicesIntoTracks) {
   EXPECT_EQ(tracks[0].id, a.id);
   EXPECT_EQ(tracks[0].steps[0]->X_W_center.x, a.X_W_center.x);
   for (const AgentBox& b : rec.steps[30]) {
-    if (b.id == a.id) EXPECT_EQ(tracks[0].steps[20]->X_W_center.x, b.X_W_center.x);
+    if (b.id == a.id) {
+      EXPECT_EQ(tracks[0].steps[20]->X_W_center.x, b.X_W_center.x);
+    }
   }
   // The recording is deterministic: the same scenario and seed record the same traffic.
   const TrafficRecording again = RecordTraffic(s, s.seed, 5.0);
   ASSERT_EQ(again.steps.size(), rec.steps.size());
   EXPECT_EQ(again.steps.back().size(), rec.steps.back().size());
-  EXPECT_EQ(Flatten(WorldSnapshot{0.0, {}, again.steps.back()}),
-            Flatten(WorldSnapshot{0.0, {}, rec.steps.back()}));
+  WorldSnapshot last_again, last;
+  last_again.agents = again.steps.back();
+  last.agents = rec.steps.back();
+  EXPECT_EQ(Flatten(last_again), Flatten(last));
 }
 
 TEST(AgentFutures, ReactiveForkLeavesTheWorldAsItWas) {

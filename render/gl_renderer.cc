@@ -1,0 +1,362 @@
+// OpenGL 3.3 core renderer: one program, static + dynamic vertex buffers, an FBO with four
+// colour attachments (RGB, depth in m, semantic, instance); all cameras of a rig drawn side by
+// side into one framebuffer and read back once per attachment.
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+#include "core/rigid3.h"
+#include "render/renderer.h"
+
+namespace wrft::render {
+
+Lighting RandomLighting(uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Lighting l;
+  l.sun_azimuth_rad = 2.0 * 3.14159265358979323846 * u(rng);
+  l.sun_elevation_rad = 0.25 + 1.0 * u(rng);
+  l.ambient = 0.3 + 0.3 * u(rng);
+  l.diffuse = 0.4 + 0.4 * u(rng);
+  l.sky_rgb[0] = static_cast<uint8_t>(110 + 80 * u(rng));
+  l.sky_rgb[1] = static_cast<uint8_t>(150 + 60 * u(rng));
+  l.sky_rgb[2] = static_cast<uint8_t>(190 + 50 * u(rng));
+  return l;
+}
+
+namespace {
+
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_color;
+layout(location = 3) in uint a_semantic;
+layout(location = 4) in uint a_instance;
+uniform mat4 u_proj;   // camera -> clip
+uniform mat4 u_view;   // world -> camera (OpenCV axes)
+uniform vec3 u_sun;    // world, unit, towards the sun
+uniform float u_ambient;
+uniform float u_diffuse;
+out vec3 v_color;
+out float v_depth;
+flat out uint v_semantic;
+flat out uint v_instance;
+void main() {
+  vec4 p_cam = u_view * vec4(a_pos, 1.0);
+  gl_Position = u_proj * p_cam;
+  float light = u_ambient + u_diffuse * max(dot(a_normal, u_sun), 0.0);
+  v_color = min(a_color * light, vec3(1.0));
+  v_depth = p_cam.z;
+  v_semantic = a_semantic;
+  v_instance = a_instance;
+})";
+
+constexpr const char* kFragmentShader = R"(#version 330 core
+in vec3 v_color;
+in float v_depth;
+flat in uint v_semantic;
+flat in uint v_instance;
+layout(location = 0) out vec4 o_rgb;
+layout(location = 1) out float o_depth;
+layout(location = 2) out uint o_semantic;
+layout(location = 3) out uint o_instance;
+void main() {
+  o_rgb = vec4(v_color, 1.0);
+  o_depth = v_depth;
+  o_semantic = v_semantic;
+  o_instance = v_instance;
+})";
+
+GLuint CompileShader(GLenum type, const char* src) {
+  GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &src, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    std::array<char, 1024> log{};
+    glGetShaderInfoLog(s, log.size(), nullptr, log.data());
+    throw std::runtime_error(std::string("renderer: shader compile failed: ") + log.data());
+  }
+  return s;
+}
+
+// Column-major 4x4 for GL.
+using Mat4 = std::array<float, 16>;
+
+// Clip from OpenCV camera coordinates for intrinsics K on a width x height image whose rows are
+// read back top first: pixel (u, v) centres land exactly where core's ProjectEgoPoint puts them.
+Mat4 Projection(const CameraIntrinsics& K, int width, int height, double near_m, double far_m) {
+  Mat4 m{};
+  m[0] = static_cast<float>(2.0 * K.fx_px / width);
+  m[8] = static_cast<float>(2.0 * (K.cx_px + 0.5) / width - 1.0);
+  m[5] = static_cast<float>(-2.0 * K.fy_px / height);
+  m[9] = static_cast<float>(1.0 - 2.0 * (K.cy_px + 0.5) / height);
+  m[10] = static_cast<float>((far_m + near_m) / (far_m - near_m));
+  m[14] = static_cast<float>(-2.0 * far_m * near_m / (far_m - near_m));
+  m[11] = 1.0f;
+  return m;
+}
+
+Mat4 ViewMatrix(const Rigid3& X_CW) {
+  Mat4 m{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m[c * 4 + r] = static_cast<float>(X_CW.R(r, c));
+  }
+  m[12] = static_cast<float>(X_CW.t.x);
+  m[13] = static_cast<float>(X_CW.t.y);
+  m[14] = static_cast<float>(X_CW.t.z);
+  m[15] = 1.0f;
+  return m;
+}
+
+class GlRenderer final : public Renderer {
+ public:
+  explicit GlRenderer(const RendererParams& params)
+      : context_(CreateGlContext(params.backend, 16, 16)) {
+    GLuint vs = CompileShader(GL_VERTEX_SHADER, kVertexShader);
+    GLuint fs = CompileShader(GL_FRAGMENT_SHADER, kFragmentShader);
+    program_ = glCreateProgram();
+    glAttachShader(program_, vs);
+    glAttachShader(program_, fs);
+    glLinkProgram(program_);
+    GLint ok = 0;
+    glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+    if (!ok) throw std::runtime_error("renderer: program link failed");
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    for (int i = 0; i < 2; ++i) {
+      glGenVertexArrays(1, &vao_[i]);
+      glGenBuffers(1, &vbo_[i]);
+      glBindVertexArray(vao_[i]);
+      glBindBuffer(GL_ARRAY_BUFFER, vbo_[i]);
+      const GLsizei stride = sizeof(Vertex);
+      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                            reinterpret_cast<void*>(offsetof(Vertex, x)));
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                            reinterpret_cast<void*>(offsetof(Vertex, nx)));
+      glVertexAttribPointer(2, 3, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                            reinterpret_cast<void*>(offsetof(Vertex, r)));
+      glVertexAttribIPointer(3, 1, GL_UNSIGNED_BYTE, stride,
+                             reinterpret_cast<void*>(offsetof(Vertex, semantic)));
+      glVertexAttribIPointer(4, 1, GL_UNSIGNED_INT, stride,
+                             reinterpret_cast<void*>(offsetof(Vertex, instance)));
+      for (int a = 0; a < 5; ++a) glEnableVertexAttribArray(a);
+    }
+    u_proj_ = glGetUniformLocation(program_, "u_proj");
+    u_view_ = glGetUniformLocation(program_, "u_view");
+    u_sun_ = glGetUniformLocation(program_, "u_sun");
+    u_ambient_ = glGetUniformLocation(program_, "u_ambient");
+    u_diffuse_ = glGetUniformLocation(program_, "u_diffuse");
+  }
+
+  ~GlRenderer() override {
+    context_->MakeCurrent();
+    ReleaseTargets();
+    glDeleteBuffers(2, vbo_);
+    glDeleteVertexArrays(2, vao_);
+    glDeleteProgram(program_);
+  }
+
+  void SetStaticScene(const Mesh& mesh) override {
+    context_->MakeCurrent();
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_[0]);
+    glBufferData(GL_ARRAY_BUFFER, mesh.vertices.size() * sizeof(Vertex), mesh.vertices.data(),
+                 GL_STATIC_DRAW);
+    static_count_ = static_cast<GLsizei>(mesh.vertices.size());
+  }
+
+  Frames Render(const Mesh& dynamic_mesh, const Pose2& X_W_ego, const RigSpec& rig,
+                const RenderOptions& options) override {
+    context_->MakeCurrent();
+    const int total_w = rig.StitchedWidth();
+    const int body_h = rig.StitchedHeight() - rig.pad_top_px - rig.pad_bottom_px;
+    EnsureTargets(total_w, body_h);
+
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_[1]);
+    glBufferData(GL_ARRAY_BUFFER, dynamic_mesh.vertices.size() * sizeof(Vertex),
+                 dynamic_mesh.vertices.data(), GL_STREAM_DRAW);
+    const GLsizei dynamic_count = static_cast<GLsizei>(dynamic_mesh.vertices.size());
+
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                               GL_COLOR_ATTACHMENT3};
+    const bool extra = options.depth || options.semantic;
+    glDrawBuffers(extra ? 4 : 1, buffers);
+    const Lighting& L = options.lighting;
+    const float sky[4] = {L.sky_rgb[0] / 255.0f, L.sky_rgb[1] / 255.0f, L.sky_rgb[2] / 255.0f,
+                          1.0f};
+    glViewport(0, 0, total_w, body_h);
+    glClearBufferfv(GL_COLOR, 0, sky);
+    if (extra) {
+      const float inf[4] = {std::numeric_limits<float>::infinity(), 0, 0, 0};
+      const GLuint sky_class[4] = {static_cast<GLuint>(SemanticClass::kSky), 0, 0, 0};
+      const GLuint zero[4] = {0, 0, 0, 0};
+      glClearBufferfv(GL_COLOR, 1, inf);
+      glClearBufferuiv(GL_COLOR, 2, sky_class);
+      glClearBufferuiv(GL_COLOR, 3, zero);
+    }
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);  // boxes and polygons are not consistently wound
+    glUseProgram(program_);
+    const float sun[3] = {
+        static_cast<float>(std::cos(L.sun_elevation_rad) * std::cos(L.sun_azimuth_rad)),
+        static_cast<float>(std::cos(L.sun_elevation_rad) * std::sin(L.sun_azimuth_rad)),
+        static_cast<float>(std::sin(L.sun_elevation_rad))};
+    glUniform3fv(u_sun_, 1, sun);
+    glUniform1f(u_ambient_, static_cast<float>(L.ambient));
+    glUniform1f(u_diffuse_, static_cast<float>(L.diffuse));
+
+    // World pose of the ego at ground level, as a 3D rigid transform.
+    Rigid3 X_WE;
+    X_WE.R = RotationZ(X_W_ego.yaw_rad);
+    X_WE.t = {X_W_ego.x, X_W_ego.y, 0.0};
+    int x0 = 0;
+    for (const Camera& cam : rig.rig.cameras) {
+      // GL's window origin is bottom-left; rows are flipped on read-back, so a camera whose image
+      // is shorter than the buffer sits at the top: rows [body_h - h, body_h).
+      glViewport(x0, body_h - cam.height_px, cam.width_px, cam.height_px);
+      const Mat4 proj = Projection(cam.K, cam.width_px, cam.height_px, 0.1, 2000.0);
+      const Mat4 view = ViewMatrix((X_WE * cam.X_EC).Inverse());
+      glUniformMatrix4fv(u_proj_, 1, GL_FALSE, proj.data());
+      glUniformMatrix4fv(u_view_, 1, GL_FALSE, view.data());
+      if (static_count_ > 0) {
+        glBindVertexArray(vao_[0]);
+        glDrawArrays(GL_TRIANGLES, 0, static_count_);
+      }
+      if (dynamic_count > 0) {
+        glBindVertexArray(vao_[1]);
+        glDrawArrays(GL_TRIANGLES, 0, dynamic_count);
+      }
+      x0 += cam.width_px;
+    }
+    glFinish();
+
+    // Read back the whole strip once per attachment, top row first.
+    std::vector<uint8_t> rgba(static_cast<size_t>(total_w) * body_h * 4);
+    std::vector<float> depth;
+    std::vector<uint8_t> semantic;
+    std::vector<uint32_t> instance;
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, total_w, body_h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    if (options.depth) {
+      depth.resize(static_cast<size_t>(total_w) * body_h);
+      glReadBuffer(GL_COLOR_ATTACHMENT1);
+      glReadPixels(0, 0, total_w, body_h, GL_RED, GL_FLOAT, depth.data());
+    }
+    if (options.semantic) {
+      semantic.resize(static_cast<size_t>(total_w) * body_h);
+      instance.resize(static_cast<size_t>(total_w) * body_h);
+      glReadBuffer(GL_COLOR_ATTACHMENT2);
+      glReadPixels(0, 0, total_w, body_h, GL_RED_INTEGER, GL_UNSIGNED_BYTE, semantic.data());
+      glReadBuffer(GL_COLOR_ATTACHMENT3);
+      glReadPixels(0, 0, total_w, body_h, GL_RED_INTEGER, GL_UNSIGNED_INT, instance.data());
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+    Frames frames;
+    const int pad_t = rig.pad_top_px, pad_b = rig.pad_bottom_px;
+    auto extract = [&](const std::string& name, int col0, int width, int height) {
+      CameraFrame f;
+      f.name = name;
+      f.width = width;
+      f.height = height + pad_t + pad_b;
+      const size_t n = static_cast<size_t>(f.width) * f.height;
+      f.rgb.assign(n * 3, 0);
+      if (options.depth) f.depth_m.assign(n, std::numeric_limits<float>::infinity());
+      if (options.semantic) {
+        f.semantic.assign(n, static_cast<uint8_t>(SemanticClass::kSky));
+        f.instance.assign(n, 0);
+      }
+      for (int v = 0; v < height; ++v) {
+        const int src_row = body_h - 1 - v;  // GL rows are bottom-up
+        for (int u = 0; u < width; ++u) {
+          const size_t src = static_cast<size_t>(src_row) * total_w + col0 + u;
+          const size_t dst = static_cast<size_t>(v + pad_t) * f.width + u;
+          std::memcpy(&f.rgb[dst * 3], &rgba[src * 4], 3);
+          if (options.depth) f.depth_m[dst] = depth[src];
+          if (options.semantic) {
+            f.semantic[dst] = semantic[src];
+            f.instance[dst] = instance[src];
+          }
+        }
+      }
+      return f;
+    };
+    int col = 0;
+    for (const Camera& cam : rig.rig.cameras) {
+      frames.cameras.push_back(extract(cam.name, col, cam.width_px, cam.height_px));
+      col += cam.width_px;
+    }
+    if (rig.stitched) frames.stitched = extract(rig.rig.name, 0, total_w, body_h);
+    return frames;
+  }
+
+  std::string Description() const override {
+    return context_->RendererString() + ", GL " + context_->VersionString();
+  }
+
+ private:
+  void ReleaseTargets() {
+    if (fbo_) glDeleteFramebuffers(1, &fbo_);
+    if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
+    if (tex_[0]) glDeleteTextures(4, tex_);
+    fbo_ = depth_rb_ = 0;
+    std::memset(tex_, 0, sizeof(tex_));
+  }
+
+  void EnsureTargets(int width, int height) {
+    if (width == width_ && height == height_ && fbo_) return;
+    ReleaseTargets();
+    width_ = width;
+    height_ = height;
+    glGenFramebuffers(1, &fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glGenTextures(4, tex_);
+    const GLenum internal[4] = {GL_RGBA8, GL_R32F, GL_R8UI, GL_R32UI};
+    const GLenum format[4] = {GL_RGBA, GL_RED, GL_RED_INTEGER, GL_RED_INTEGER};
+    const GLenum type[4] = {GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT};
+    for (int i = 0; i < 4; ++i) {
+      glBindTexture(GL_TEXTURE_2D, tex_[i]);
+      glTexImage2D(GL_TEXTURE_2D, 0, internal[i], width, height, 0, format[i], type[i], nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D, tex_[i], 0);
+    }
+    glGenRenderbuffers(1, &depth_rb_);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("renderer: framebuffer incomplete at " + std::to_string(width) +
+                               "x" + std::to_string(height));
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+
+  std::unique_ptr<GlContext> context_;
+  GLuint program_ = 0;
+  GLuint vao_[2] = {0, 0}, vbo_[2] = {0, 0};
+  GLsizei static_count_ = 0;
+  GLuint fbo_ = 0, depth_rb_ = 0, tex_[4] = {0, 0, 0, 0};
+  int width_ = 0, height_ = 0;
+  GLint u_proj_ = -1, u_view_ = -1, u_sun_ = -1, u_ambient_ = -1, u_diffuse_ = -1;
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> MakeRenderer(const RendererParams& params) {
+  return std::make_unique<GlRenderer>(params);
+}
+
+}  // namespace wrft::render

@@ -1,0 +1,48 @@
+// What the renderer draws, with no GL in sight (MuJoCo's mjvScene idea): triangle meshes in the
+// world frame (x east, y north, z up, m), each vertex with a colour, a semantic class and an
+// instance id. The static part comes from the map and a seed and is built once per map; the
+// dynamic part (agents, traffic lights) per frame.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/agent_box.h"
+#include "core/map.h"
+#include "render/semantic.h"
+
+namespace wrft::render {
+
+struct Vertex {
+  float x, y, z;      // world, m
+  float nx, ny, nz;   // unit normal
+  uint8_t r, g, b;    // base colour
+  uint8_t semantic;   // SemanticClass
+  uint32_t instance;  // 0 for stuff (road, terrain, ...), else a per-object id
+};
+
+struct Mesh {
+  std::vector<Vertex> vertices;  // triangles: every 3 vertices one face
+};
+
+struct TrafficLightState {
+  std::string connector_lane_id;  // lights stand at the start of this junction lane
+  char state = 'G';               // SUMO letter: r/R red, y/Y yellow, g/G green, o off
+};
+
+struct StaticSceneParams {
+  uint64_t seed = 0;  // placement of buildings, trees and poles
+  bool roadside_objects = true;
+  double terrain_margin_m = 200.0;  // ground plane extends this far beyond the map
+};
+
+// Roads, junctions, sidewalks, markings, stop lines, terrain and roadside objects of `map`.
+Mesh BuildStaticMesh(const Map& map, const StaticSceneParams& params);
+
+// Agents (body, cabin, wheels by class; a colour per id) and traffic lights at their stop lines.
+// instance ids: 1 + index into `agents`; traffic lights 100000 + index.
+Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
+                      const std::vector<TrafficLightState>& lights, const Map& map);
+
+}  // namespace wrft::render

@@ -1,0 +1,225 @@
+// The renderer against core's camera model on scenes built here: projection agreement, sky and
+// road, lane markings, determinism, robustness, rig errors.
+#include "render/renderer.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "core/camera_rig.h"
+#include "render/render_scene.h"
+#include "render/rig.h"
+
+namespace wrft::render {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A straight two-lane road along +x (y in [-3.5, 3.5]), one road segment.
+Map StraightRoad() {
+  Map map;
+  for (int i = 0; i < 2; ++i) {
+    Lane lane;
+    lane.id = "road_" + std::to_string(i);
+    lane.road_segment_id = "road";
+    const double y0 = -3.5 + 3.5 * i, y1 = y0 + 3.5;
+    lane.centerline = {{-100.0, 0.5 * (y0 + y1)}, {300.0, 0.5 * (y0 + y1)}};
+    lane.width_m = 3.5;
+    lane.polygon.ring = {{-100, y0}, {300, y0}, {300, y1}, {-100, y1}};
+    map.lanes.push_back(lane);
+  }
+  map.road_segments.push_back({"road", {"road_0", "road_1"}, {}});
+  map.IndexLanes();
+  return map;
+}
+
+// Three pinhole cameras at 1.5 m: front, left (+90 deg) and right (-90 deg), 320 x 240.
+RigSpec TestRig() {
+  RigSpec spec;
+  spec.rig.name = "test";
+  const std::pair<const char*, double> cams[] = {
+      {"left", kPi / 2}, {"front", 0.0}, {"right", -kPi / 2}};
+  for (const auto& [name, yaw] : cams) {
+    Camera c;
+    c.name = name;
+    c.K = {200.0, 200.0, 159.5, 119.5};
+    c.width_px = 320;
+    c.height_px = 240;
+    c.X_EC = MakeCameraPose({1.0, 0.0, 1.5}, yaw, 0.0);
+    spec.rig.cameras.push_back(c);
+  }
+  return spec;
+}
+
+class RendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { renderer_ = MakeRenderer().release(); }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    renderer_ = nullptr;
+  }
+  static Renderer* renderer_;
+};
+Renderer* RendererTest::renderer_ = nullptr;
+
+AgentBox CarAt(const Point2& p_W) {
+  AgentBox a;
+  a.id = "car";
+  a.X_W_center = {p_W.x, p_W.y, 0.0};
+  a.length_m = 4.5;
+  a.width_m = 1.8;
+  a.height_m = 1.5;
+  return a;
+}
+
+TEST_F(RendererTest, VehicleLandsWhereCameraRigProjectsItInEveryCamera) {
+  const Map map = StraightRoad();
+  StaticSceneParams params;
+  params.roadside_objects = false;
+  renderer_->SetStaticScene(BuildStaticMesh(map, params));
+  const RigSpec rig = TestRig();
+  // 20 m from each camera along its axis: ahead, to the left, to the right of the ego.
+  const Point2 places[] = {{21.0, 0.0}, {1.0, 20.0}, {1.0, -20.0}};
+  const int camera_of[] = {1, 0, 2};
+  for (int k = 0; k < 3; ++k) {
+    const AgentBox car = CarAt(places[k]);
+    const Frames frames = renderer_->Render(BuildDynamicMesh({car}, {}, map), Pose2{}, rig, {});
+    const Camera& cam = rig.rig.cameras[camera_of[k]];
+    const CameraFrame& f = frames.cameras[camera_of[k]];
+    // The centre of the box's side facing the camera, 0.9 m above the ground (body height).
+    const double face = k == 0 ? 0.5 * car.length_m : 0.5 * car.width_m;
+    const Point2 toward{places[k].x - 1.0, places[k].y};
+    const double dist = std::hypot(toward.x, toward.y);
+    const Vec3 p_E{places[k].x - face * toward.x / dist, places[k].y - face * toward.y / dist, 0.9};
+    const auto proj = ProjectEgoPoint(cam, p_E);
+    ASSERT_TRUE(proj.has_value());
+    ASSERT_TRUE(proj->in_image);
+    const int u = static_cast<int>(std::lround(proj->u_px)),
+              v = static_cast<int>(std::lround(proj->v_px));
+    const size_t i = static_cast<size_t>(v) * f.width + u;
+    EXPECT_EQ(f.semantic[i], static_cast<uint8_t>(SemanticClass::kVehicle)) << cam.name;
+    EXPECT_EQ(f.instance[i], 1u) << cam.name;
+    EXPECT_NEAR(f.depth_m[i], proj->depth_m, 0.01 * proj->depth_m) << cam.name;
+    // Its projected centre column is the image centre (the car is on the optical axis).
+    EXPECT_NEAR(proj->u_px, cam.K.cx_px, 1e-6);
+  }
+}
+
+TEST_F(RendererTest, SkyAboveHorizonRoadBelowOnAnEmptyRoad) {
+  const Map map = StraightRoad();
+  StaticSceneParams params;
+  params.roadside_objects = false;
+  renderer_->SetStaticScene(BuildStaticMesh(map, params));
+  const Frames frames = renderer_->Render({}, Pose2{}, TestRig(), {});
+  const CameraFrame& f = frames.cameras[1];
+  // Horizon at v = cy; sky well above, road well below in the middle column.
+  EXPECT_EQ(f.semantic[30 * f.width + 160], static_cast<uint8_t>(SemanticClass::kSky));
+  EXPECT_TRUE(std::isinf(f.depth_m[30 * f.width + 160]));
+  EXPECT_EQ(f.semantic[230 * f.width + 100], static_cast<uint8_t>(SemanticClass::kRoad));
+  // The ground 1.5 m below a camera looking level: depth = f * h / (v - cy).
+  const int v = 230;
+  EXPECT_NEAR(f.depth_m[v * f.width + 100], 200.0 * 1.5 / (v - 119.5), 0.02);
+}
+
+TEST_F(RendererTest, DashedMarkingAndTheGapBetweenDashes) {
+  const Map map = StraightRoad();
+  StaticSceneParams params;
+  params.roadside_objects = false;
+  renderer_->SetStaticScene(BuildStaticMesh(map, params));
+  // A camera straight above the lane divider (y = 0), looking down, 0.02 m per pixel.
+  RigSpec rig;
+  Camera c;
+  c.name = "down";
+  c.K = {500.0, 500.0, 99.5, 99.5};
+  c.width_px = 200;
+  c.height_px = 200;
+  c.X_EC = MakeCameraPose({0.0, 0.0, 10.0}, 0.0, kPi / 2);
+  rig.rig.cameras.push_back(c);
+  // Dashes run 3 m painted, 6 m gap from x = -100 (the lane start): painted at x in [-1, 2],
+  // gap at x in [2, 8]. Look at x = 0.5 (painted) and x = 5 (gap).
+  for (const auto& [x, expected] :
+       {std::pair<double, SemanticClass>{0.5, SemanticClass::kLaneMarking},
+        std::pair<double, SemanticClass>{5.0, SemanticClass::kRoad}}) {
+    const Frames frames = renderer_->Render({}, Pose2{x, 0.0, 0.0}, rig, {});
+    const CameraFrame& f = frames.cameras[0];
+    EXPECT_EQ(f.semantic[100 * f.width + 100], static_cast<uint8_t>(expected)) << "x = " << x;
+  }
+}
+
+TEST_F(RendererTest, TwoRendersAreByteIdentical) {
+  const Map map = StraightRoad();
+  renderer_->SetStaticScene(BuildStaticMesh(map, StaticSceneParams{7, true, 200.0}));
+  const Mesh dynamic = BuildDynamicMesh({CarAt({15.0, 1.75})}, {}, map);
+  const Frames a = renderer_->Render(dynamic, Pose2{}, TestRig(), {});
+  const Frames b = renderer_->Render(dynamic, Pose2{}, TestRig(), {});
+  for (size_t i = 0; i < a.cameras.size(); ++i) {
+    EXPECT_EQ(a.cameras[i].rgb, b.cameras[i].rgb);
+    EXPECT_EQ(a.cameras[i].semantic, b.cameras[i].semantic);
+    EXPECT_EQ(std::memcmp(a.cameras[i].depth_m.data(), b.cameras[i].depth_m.data(),
+                          a.cameras[i].depth_m.size() * sizeof(float)),
+              0);
+  }
+  // The same seed places the same roadside objects; another seed others.
+  EXPECT_EQ(BuildStaticMesh(map, {7, true, 200.0}).vertices.size(),
+            BuildStaticMesh(map, {7, true, 200.0}).vertices.size());
+}
+
+TEST_F(RendererTest, EmptySceneManyVehiclesAndCameraInsideAVehicle) {
+  renderer_->SetStaticScene(Mesh{});
+  EXPECT_NO_THROW(renderer_->Render({}, Pose2{}, TestRig(), {}));
+  const Map map = StraightRoad();
+  renderer_->SetStaticScene(BuildStaticMesh(map, {}));
+  std::vector<AgentBox> many;
+  for (int i = 0; i < 300; ++i) {
+    AgentBox a = CarAt({-50.0 + 1.2 * i, (i % 2) ? 1.75 : -1.75});
+    a.id = "v" + std::to_string(i);
+    a.cls = static_cast<AgentClass>(i % 6);
+    many.push_back(a);
+  }
+  const Frames f = renderer_->Render(BuildDynamicMesh(many, {}, map), Pose2{}, TestRig(), {});
+  EXPECT_EQ(f.cameras.size(), 3u);
+  // A car around the cameras themselves.
+  const Frames inside =
+      renderer_->Render(BuildDynamicMesh({CarAt({1.0, 0.0})}, {}, map), Pose2{}, TestRig(), {});
+  EXPECT_EQ(inside.cameras[1].width, 320);
+}
+
+TEST(Rig, ShippedRigsHaveTheirSizes) {
+  const RigSpec navsim = LoadRig("navsim");
+  EXPECT_TRUE(navsim.stitched);
+  EXPECT_EQ(navsim.StitchedWidth(), 1024);
+  EXPECT_EQ(navsim.StitchedHeight(), 256);
+  const RigSpec tiny = LoadRig("navsim", 1.0 / 16.0);
+  EXPECT_EQ(tiny.StitchedWidth(), 256);
+  EXPECT_EQ(tiny.StitchedHeight(), 64);
+  const RigSpec nus = LoadRig("nuscenes");
+  EXPECT_EQ(nus.rig.cameras.size(), 6u);
+  EXPECT_EQ(nus.rig.cameras[0].width_px, 640);
+  EXPECT_EQ(nus.rig.cameras[0].height_px + nus.pad_top_px + nus.pad_bottom_px, 384);
+}
+
+TEST(Rig, BadFieldGivesAClearError) {
+  const std::string path = (std::filesystem::temp_directory_path() / "wrft_bad_rig.yaml").string();
+  std::ofstream(path) << "name: bad\ncameras:\n  - {name: c, image: [640, 480], intrinsics: [500, "
+                         "500, 320], position_m: [0, 0, 1.5]}\n";
+  try {
+    LoadRig(path);
+    FAIL();
+  } catch (const RigError& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("wrft_bad_rig.yaml:3: cameras[0].intrinsics: expected a list of 4"));
+  }
+  try {
+    LoadRig("no_such_rig");
+    FAIL();
+  } catch (const RigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("unknown rig 'no_such_rig'"));
+  }
+}
+
+}  // namespace
+}  // namespace wrft::render
