@@ -5,10 +5,12 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <random>
 #include <stdexcept>
 
@@ -32,6 +34,10 @@ Lighting RandomLighting(uint64_t seed) {
 }
 
 namespace {
+
+// Static geometry further than this is not drawn (a 4 m object there is under 5 px in the
+// 256 x 1024 view and under 1.5 px in the tiny one).
+constexpr double kDrawDistanceM = 250.0;
 
 constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
@@ -165,12 +171,43 @@ class GlRenderer final : public Renderer {
     glDeleteProgram(program_);
   }
 
+  // Triangles are bucketed by centroid into 40 m cells (vertices reordered cell by cell) so each
+  // camera draws only the cells that can be in its field of view.
   void SetStaticScene(const Mesh& mesh) override {
     context_->MakeCurrent();
+    constexpr double kCellM = 40.0;
+    std::map<std::pair<long, long>, std::vector<size_t>> cells;  // cell -> first vertex of tris
+    for (size_t t = 0; t + 2 < mesh.vertices.size(); t += 3) {
+      const Vertex* v = &mesh.vertices[t];
+      const double cx = (v[0].x + v[1].x + v[2].x) / 3.0, cy = (v[0].y + v[1].y + v[2].y) / 3.0;
+      cells[{std::lround(std::floor(cx / kCellM)), std::lround(std::floor(cy / kCellM))}].push_back(
+          t);
+    }
+    std::vector<Vertex> ordered;
+    ordered.reserve(mesh.vertices.size());
+    chunks_.clear();
+    for (const auto& [key, tris] : cells) {
+      Chunk c;
+      c.first = static_cast<GLint>(ordered.size());
+      double lo[3] = {1e30, 1e30, 1e30}, hi[3] = {-1e30, -1e30, -1e30};
+      for (size_t t : tris) {
+        for (int k = 0; k < 3; ++k) {
+          const Vertex& v = mesh.vertices[t + k];
+          ordered.push_back(v);
+          const double p[3] = {v.x, v.y, v.z};
+          for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+        }
+      }
+      c.count = static_cast<GLsizei>(ordered.size()) - c.first;
+      c.center = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
+      c.radius =
+          0.5 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                          (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      chunks_.push_back(c);
+    }
     glBindBuffer(GL_ARRAY_BUFFER, vbo_[0]);
-    glBufferData(GL_ARRAY_BUFFER, mesh.vertices.size() * sizeof(Vertex), mesh.vertices.data(),
-                 GL_STATIC_DRAW);
-    static_count_ = static_cast<GLsizei>(mesh.vertices.size());
+    glBufferData(GL_ARRAY_BUFFER, ordered.size() * sizeof(Vertex), ordered.data(), GL_STATIC_DRAW);
+    static_count_ = static_cast<GLsizei>(ordered.size());
   }
 
   Frames Render(const Mesh& dynamic_mesh, const Pose2& X_W_ego, const RigSpec& rig,
@@ -184,6 +221,11 @@ class GlRenderer final : public Renderer {
     glBufferData(GL_ARRAY_BUFFER, dynamic_mesh.vertices.size() * sizeof(Vertex),
                  dynamic_mesh.vertices.data(), GL_STREAM_DRAW);
     const GLsizei dynamic_count = static_cast<GLsizei>(dynamic_mesh.vertices.size());
+    dynamic_chunks_.clear();
+    for (const MeshPart& p : dynamic_mesh.parts) {
+      dynamic_chunks_.push_back({static_cast<GLint>(p.first), static_cast<GLsizei>(p.count),
+                                 Vec3{p.center[0], p.center[1], p.center[2]}, p.radius_m});
+    }
 
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
@@ -229,13 +271,18 @@ class GlRenderer final : public Renderer {
       const Mat4 view = ViewMatrix((X_WE * cam.X_EC).Inverse());
       glUniformMatrix4fv(u_proj_, 1, GL_FALSE, proj.data());
       glUniformMatrix4fv(u_view_, 1, GL_FALSE, view.data());
+      const Rigid3 X_WC = X_WE * cam.X_EC;
       if (static_count_ > 0) {
         glBindVertexArray(vao_[0]);
-        glDrawArrays(GL_TRIANGLES, 0, static_count_);
+        DrawVisible(chunks_, X_WC, cam);
       }
       if (dynamic_count > 0) {
         glBindVertexArray(vao_[1]);
-        glDrawArrays(GL_TRIANGLES, 0, dynamic_count);
+        if (dynamic_chunks_.empty()) {
+          glDrawArrays(GL_TRIANGLES, 0, dynamic_count);
+        } else {
+          DrawVisible(dynamic_chunks_, X_WC, cam);
+        }
       }
       x0 += cam.width_px;
     }
@@ -307,6 +354,38 @@ class GlRenderer final : public Renderer {
   }
 
  private:
+  struct Chunk {
+    GLint first = 0;
+    GLsizei count = 0;
+    Vec3 center;
+    double radius = 0.0;
+  };
+  // Draws the chunks that can be in the camera's view: not wholly behind it, not outside its
+  // horizontal field of view, not beyond the draw distance.
+  void DrawVisible(const std::vector<Chunk>& chunks, const Rigid3& X_WC, const Camera& cam) {
+    const Vec3 forward{X_WC.R(0, 2), X_WC.R(1, 2), X_WC.R(2, 2)};
+    const double half_fov = std::atan(0.5 * cam.width_px / cam.K.fx_px);
+    firsts_.clear();
+    counts_.clear();
+    for (const Chunk& c : chunks) {
+      const double dx = c.center.x - X_WC.t.x, dy = c.center.y - X_WC.t.y,
+                   dz = c.center.z - X_WC.t.z;
+      const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (dist - c.radius > kDrawDistanceM) continue;
+      if (dist > c.radius) {
+        const double along = (dx * forward.x + dy * forward.y + dz * forward.z) / dist;
+        const double margin = std::asin(std::min(1.0, c.radius / dist));
+        if (std::acos(std::clamp(along, -1.0, 1.0)) > half_fov + margin + 0.35) continue;
+      }
+      firsts_.push_back(c.first);
+      counts_.push_back(c.count);
+    }
+    if (!firsts_.empty()) {
+      glMultiDrawArrays(GL_TRIANGLES, firsts_.data(), counts_.data(),
+                        static_cast<GLsizei>(firsts_.size()));
+    }
+  }
+
   void ReleaseTargets() {
     if (fbo_) glDeleteFramebuffers(1, &fbo_);
     if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
@@ -345,6 +424,10 @@ class GlRenderer final : public Renderer {
   }
 
   std::unique_ptr<GlContext> context_;
+  std::vector<Chunk> chunks_;
+  std::vector<Chunk> dynamic_chunks_;
+  std::vector<GLint> firsts_;
+  std::vector<GLsizei> counts_;
   GLuint program_ = 0;
   GLuint vao_[2] = {0, 0}, vbo_[2] = {0, 0};
   GLsizei static_count_ = 0;

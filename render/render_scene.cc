@@ -269,6 +269,7 @@ Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
   Mesh mesh;
   for (size_t i = 0; i < agents.size(); ++i) {
     const AgentBox& a = agents[i];
+    const uint32_t part_first = static_cast<uint32_t>(mesh.vertices.size());
     const uint32_t inst = static_cast<uint32_t>(i + 1);
     const uint32_t h = HashId(a.id);
     const Rgb paint{static_cast<uint8_t>(40 + h % 200), static_cast<uint8_t>(40 + (h >> 8) % 200),
@@ -305,6 +306,14 @@ Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
         }
       }
     }
+    MeshPart part;
+    part.first = part_first;
+    part.count = static_cast<uint32_t>(mesh.vertices.size()) - part_first;
+    part.center[0] = static_cast<float>(X.x);
+    part.center[1] = static_cast<float>(X.y);
+    part.center[2] = static_cast<float>(0.5 * H);
+    part.radius_m = static_cast<float>(0.5 * std::sqrt(L * L + W * W + H * H) + 0.5);
+    mesh.parts.push_back(part);
   }
   // One light per stop position (several junction lanes start at the same place).
   std::set<std::pair<long, long>> seen;
@@ -316,6 +325,7 @@ Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
     const Pose2 X = Pose2{a.x, a.y, h} * Pose2{-0.5, -0.5 * lane->width_m - 0.6, 0.0};
     if (!seen.insert({std::lround(X.x), std::lround(X.y)}).second) continue;
     const uint32_t inst = static_cast<uint32_t>(100000 + i);
+    const uint32_t part_first = static_cast<uint32_t>(mesh.vertices.size());
     const char s = lights[i].state;
     const Rgb lamp = (s == 'r' || s == 'R' || s == 'u') ? Rgb{255, 30, 30}
                      : (s == 'y' || s == 'Y')           ? Rgb{255, 200, 20}

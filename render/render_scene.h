@@ -22,8 +22,17 @@ struct Vertex {
   uint32_t instance;  // 0 for stuff (road, terrain, ...), else a per-object id
 };
 
+// A run of vertices forming one object, with its bounding sphere, for view culling.
+struct MeshPart {
+  uint32_t first = 0;
+  uint32_t count = 0;
+  float center[3] = {0, 0, 0};  // world, m
+  float radius_m = 0.0f;
+};
+
 struct Mesh {
   std::vector<Vertex> vertices;  // triangles: every 3 vertices one face
+  std::vector<MeshPart> parts;   // optional: objects; empty means one part, never culled
 };
 
 struct TrafficLightState {
