@@ -62,3 +62,7 @@ set_tests_properties(wrft_scenarios_check PROPERTIES PASS_REGULAR_EXPRESSION "0 
 wrft_add_test(render_test
   SOURCES render/renderer_test.cc
   LIBS wrft_render)
+
+wrft_add_test(model_test
+  SOURCES model/model_test.cc
+  LIBS wrft_model wrft_render)

@@ -1,0 +1,109 @@
+#include "model/checkpoint.h"
+
+#include <filesystem>
+#include <sstream>
+
+namespace wrft::model {
+
+namespace {
+
+torch::Tensor StringTensor(const std::string& s) {
+  return torch::from_blob(const_cast<char*>(s.data()), {static_cast<int64_t>(s.size())},
+                          torch::kUInt8)
+      .clone();
+}
+
+std::string TensorString(const torch::Tensor& t) {
+  const torch::Tensor c = t.contiguous();
+  return std::string(reinterpret_cast<const char*>(c.data_ptr<uint8_t>()), c.numel());
+}
+
+torch::serialize::InputArchive OpenArchive(const std::string& path) {
+  if (!std::filesystem::exists(path))
+    throw CheckpointError(path + ": checkpoint file does not exist");
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path);
+  } catch (const c10::Error& e) {
+    throw CheckpointError(path + ": not a readable wrft checkpoint (truncated or corrupt?): " +
+                          e.what_without_backtrace());
+  }
+  torch::Tensor version;
+  if (!archive.try_read("wrft_format_version", version)) {
+    throw CheckpointError(path + ": not a wrft checkpoint (no format version)");
+  }
+  if (version.item<int64_t>() != kCheckpointFormatVersion) {
+    throw CheckpointError(path + ": checkpoint format " + std::to_string(version.item<int64_t>()) +
+                          ", this wrft reads format " + std::to_string(kCheckpointFormatVersion));
+  }
+  return archive;
+}
+
+// The lines of two config YAMLs that differ, "field: a vs b".
+std::string ConfigDiff(const std::string& a, const std::string& b) {
+  std::istringstream sa(a), sb(b);
+  std::string la, lb, diff;
+  while (std::getline(sa, la) && std::getline(sb, lb)) {
+    if (la != lb)
+      diff += (diff.empty() ? "" : "; ") + la + " (checkpoint) vs " + lb.substr(lb.find(':') + 2);
+  }
+  return diff;
+}
+
+}  // namespace
+
+void SaveCheckpoint(const std::string& path, WorldRft& model) {
+  torch::serialize::OutputArchive archive;
+  archive.write("wrft_format_version", torch::tensor(kCheckpointFormatVersion));
+  archive.write("config_yaml", StringTensor(ConfigToYaml(model->config)));
+  for (const auto& p : model->named_parameters())
+    archive.write("param." + p.key(), p.value().detach());
+  for (const auto& b : model->named_buffers()) archive.write("buffer." + b.key(), b.value());
+  const std::string tmp = path + ".tmp";
+  archive.save_to(tmp);
+  std::filesystem::rename(tmp, path);  // never leave a half-written checkpoint under `path`
+}
+
+WorldRftConfig ReadCheckpointConfig(const std::string& path) {
+  torch::serialize::InputArchive archive = OpenArchive(path);
+  torch::Tensor yaml;
+  if (!archive.try_read("config_yaml", yaml)) throw CheckpointError(path + ": no config stored");
+  return ParseConfigYaml(TensorString(yaml), path + " (embedded config)");
+}
+
+void LoadCheckpointInto(const std::string& path, WorldRft& model) {
+  torch::serialize::InputArchive archive = OpenArchive(path);
+  torch::Tensor yaml;
+  if (!archive.try_read("config_yaml", yaml)) throw CheckpointError(path + ": no config stored");
+  const std::string stored = TensorString(yaml), mine = ConfigToYaml(model->config);
+  if (stored != mine) {
+    throw CheckpointError(
+        path + ": checkpoint was saved with another config: " + ConfigDiff(stored, mine));
+  }
+  torch::NoGradGuard no_grad;
+  for (auto& p : model->named_parameters()) {
+    torch::Tensor t;
+    if (!archive.try_read("param." + p.key(), t))
+      throw CheckpointError(path + ": missing parameter " + p.key());
+    if (!t.sizes().equals(p.value().sizes())) {
+      throw CheckpointError(path + ": parameter " + p.key() + " has the wrong shape");
+    }
+    p.value().copy_(t);
+  }
+  for (auto& b : model->named_buffers()) {
+    torch::Tensor t;
+    if (!archive.try_read("buffer." + b.key(), t))
+      throw CheckpointError(path + ": missing buffer " + b.key());
+    b.value().copy_(t);
+  }
+}
+
+WorldRft LoadCheckpoint(const std::string& path, const CameraLayout& layout) {
+  WorldRft model(ReadCheckpointConfig(path), layout);
+  LoadCheckpointInto(path, model);
+  model->FreezeGeometry();
+  model->eval();
+  return model;
+}
+
+}  // namespace wrft::model

@@ -1,0 +1,28 @@
+// WorldRFT checkpoints: parameters and buffers by name, the config YAML and a format version in
+// one LibTorch archive. Loading into a different config, or a truncated / corrupt file, is a
+// clear error naming the file.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "model/networks.h"
+
+namespace wrft::model {
+
+inline constexpr int64_t kCheckpointFormatVersion = 1;
+
+class CheckpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void SaveCheckpoint(const std::string& path, WorldRft& model);
+// The config stored in a checkpoint.
+WorldRftConfig ReadCheckpointConfig(const std::string& path);
+// Loads into `model`, whose config must equal the checkpoint's (fields that differ are listed).
+void LoadCheckpointInto(const std::string& path, WorldRft& model);
+// Builds the model from the checkpoint's own config and loads it.
+WorldRft LoadCheckpoint(const std::string& path, const CameraLayout& layout);
+
+}  // namespace wrft::model

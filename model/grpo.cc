@@ -1,0 +1,64 @@
+#include "model/grpo.h"
+
+#include <cmath>
+
+namespace wrft::model {
+
+namespace {
+constexpr double kLog2Pi = 1.8378770664093453;  // log(2 pi)
+}
+
+torch::Tensor GaussianLogProb(const torch::Tensor& x, const torch::Tensor& mu,
+                              const torch::Tensor& log_std) {
+  const torch::Tensor z = (x - mu) * torch::exp(-log_std);
+  return (-0.5 * z * z - log_std - 0.5 * kLog2Pi).sum(-1);
+}
+
+torch::Tensor GaussianEntropy(const torch::Tensor& log_std) {
+  return (log_std + 0.5 * (1.0 + kLog2Pi)).sum(-1);
+}
+
+torch::Tensor GroupRelativeRewards(const torch::Tensor& rewards) {
+  const torch::Tensor mean = rewards.mean(0, /*keepdim=*/true);
+  const torch::Tensor std = (rewards - mean).pow(2).mean(0, true).sqrt();
+  return torch::where(std > 0, (rewards - mean) / std.clamp_min(1e-12), torch::zeros_like(rewards));
+}
+
+torch::Tensor ReverseCumulativeAdvantage(const torch::Tensor& relative) {
+  return relative.flip({1}).cumsum(1).flip({1});
+}
+
+torch::Tensor ClippedObjective(const torch::Tensor& ratio, const torch::Tensor& advantage,
+                               double eps) {
+  return torch::min(ratio * advantage, ratio.clamp(1.0 - eps, 1.0 + eps) * advantage);
+}
+
+torch::Tensor GaussianKlToReference(const torch::Tensor& mu_ref, const torch::Tensor& mu,
+                                    const torch::Tensor& log_std) {
+  const torch::Tensor log_det = 2.0 * log_std.sum(-1);
+  const torch::Tensor maha = ((mu_ref - mu) * torch::exp(-log_std)).pow(2).sum(-1);
+  return 0.5 * (log_det + maha + 2.0 * kLog2Pi);
+}
+
+torch::Tensor ReferenceL2(const torch::Tensor& mu, const torch::Tensor& mu_ref) {
+  return (mu - mu_ref).pow(2).sum(-1).mean();
+}
+
+GrpoTerms GrpoLoss(const torch::Tensor& samples, const torch::Tensor& mu,
+                   const torch::Tensor& log_std, const torch::Tensor& mu_ref,
+                   const torch::Tensor& old_log_prob, const torch::Tensor& rewards,
+                   const GrpoCoefficients& c) {
+  const torch::Tensor advantage =
+      ReverseCumulativeAdvantage(GroupRelativeRewards(rewards)).detach();
+  const torch::Tensor ratio =
+      torch::exp(GaussianLogProb(samples, mu, log_std) - old_log_prob.detach());
+  GrpoTerms t;
+  t.objective = ClippedObjective(ratio, advantage, c.clip_eps).mean();
+  t.kl = GaussianKlToReference(mu_ref.detach(), mu, log_std).mean();
+  t.reference = ReferenceL2(mu, mu_ref.detach());
+  t.entropy = GaussianEntropy(log_std).mean();
+  t.loss = -t.objective + c.kl * t.kl + c.reference * t.reference - c.entropy * t.entropy;
+  return t;
+}
+
+}  // namespace wrft::model

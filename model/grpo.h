@@ -1,0 +1,51 @@
+// The GRPO math of WorldRFT's reinforcement fine-tuning as plain functions on tensors
+// (shared/spec/worldrft.md, "Reinforcement fine-tuning"). Shapes: G samples of a group, T points,
+// 2 coordinates (x, y) per point.
+#pragma once
+
+#include <torch/torch.h>
+
+namespace wrft::model {
+
+// Diagonal Gaussian log density of x under N(mu, exp(log_std)^2), summed over the last dim.
+// [..., 2] -> [...].
+torch::Tensor GaussianLogProb(const torch::Tensor& x, const torch::Tensor& mu,
+                              const torch::Tensor& log_std);
+// Entropy of that Gaussian, summed over the last dim. [..., 2] -> [...].
+torch::Tensor GaussianEntropy(const torch::Tensor& log_std);
+// Per point: (r - mean over the group) / std over the group (population std); 0 where the std is
+// 0. [G, T] -> [G, T].
+torch::Tensor GroupRelativeRewards(const torch::Tensor& rewards);
+// Advantage of point j = sum of relative rewards of points j .. T-1. [G, T] -> [G, T].
+torch::Tensor ReverseCumulativeAdvantage(const torch::Tensor& relative);
+// min(ratio * adv, clip(ratio, 1 - eps, 1 + eps) * adv), elementwise.
+torch::Tensor ClippedObjective(const torch::Tensor& ratio, const torch::Tensor& advantage,
+                               double eps);
+// 0.5 (log det Sigma + (mu_ref - mu)^T Sigma^-1 (mu_ref - mu) + 2 log 2 pi) per point, the NLL of
+// the reference mean under the current Gaussian. [..., 2] -> [...].
+torch::Tensor GaussianKlToReference(const torch::Tensor& mu_ref, const torch::Tensor& mu,
+                                    const torch::Tensor& log_std);
+// Mean squared L2 distance between current and reference means. [..., 2] -> scalar.
+torch::Tensor ReferenceL2(const torch::Tensor& mu, const torch::Tensor& mu_ref);
+
+struct GrpoCoefficients {
+  double clip_eps = 0.2;
+  double kl = 0.1;
+  double reference = 0.12;
+  double entropy = 0.1;
+};
+
+struct GrpoTerms {
+  torch::Tensor loss;       // -J + kl * KL + reference * L2 - entropy * H
+  torch::Tensor objective;  // J, mean clipped objective
+  torch::Tensor kl, reference, entropy;
+};
+
+// samples, mu, mu_ref [G, T, 2]; log_std [G, T, 2]; old_log_prob [G, T] (detached, of the
+// sampling policy); rewards [G, T] (e.g. -1 per point in collision).
+GrpoTerms GrpoLoss(const torch::Tensor& samples, const torch::Tensor& mu,
+                   const torch::Tensor& log_std, const torch::Tensor& mu_ref,
+                   const torch::Tensor& old_log_prob, const torch::Tensor& rewards,
+                   const GrpoCoefficients& c);
+
+}  // namespace wrft::model

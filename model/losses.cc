@@ -1,0 +1,60 @@
+#include "model/losses.h"
+
+namespace wrft::model {
+
+namespace F = torch::nn::functional;
+
+torch::Tensor LaplaceNll(const torch::Tensor& mu, const torch::Tensor& b, const torch::Tensor& y) {
+  return (torch::log(2.0 * b) + (y - mu).abs() / b).sum(-1).mean();
+}
+
+torch::Tensor MaskedL1(const torch::Tensor& pred, const torch::Tensor& target,
+                       const torch::Tensor& mask) {
+  const torch::Tensor m = mask.unsqueeze(-1).expand_as(pred).to(pred.dtype());
+  return ((pred - target).abs() * m).sum() / m.sum().clamp_min(1.0);
+}
+
+std::map<std::string, torch::Tensor> Losses(const PlanOutputs& out, const PlanTargets& tg,
+                                            const WorldRftConfig& cfg) {
+  std::map<std::string, torch::Tensor> l;
+  const torch::Tensor zero = torch::zeros({}, out.traj.options());
+  // Which iterations are supervised: all of them (deep supervision) or the last.
+  auto supervised = [&](const std::vector<torch::Tensor>& its) {
+    return cfg.deep_supervision ? its : std::vector<torch::Tensor>{its.back()};
+  };
+  torch::Tensor traj_loss = zero, path_loss = zero, target_loss = zero;
+  const torch::Tensor ones_t = torch::ones({tg.traj.size(0), tg.traj.size(1)}, out.traj.options());
+  const auto traj_its = supervised(out.traj_iterations);
+  for (const torch::Tensor& t : traj_its) traj_loss = traj_loss + MaskedL1(t, tg.traj, ones_t);
+  traj_loss = traj_loss / static_cast<double>(traj_its.size());
+  if (cfg.use_path) {
+    const auto its = supervised(out.path_iterations);
+    for (const torch::Tensor& p : its) path_loss = path_loss + MaskedL1(p, tg.path, tg.path_mask);
+    path_loss = path_loss / static_cast<double>(its.size());
+  }
+  if (cfg.use_target) {
+    const torch::Tensor y = tg.traj.select(1, tg.traj.size(1) - 1).narrow(-1, 0, 2);  // last point
+    const auto its = supervised(out.target_iterations);
+    for (const torch::Tensor& mu : its) target_loss = target_loss + LaplaceNll(mu, out.target_b, y);
+    target_loss = target_loss / static_cast<double>(its.size());
+  }
+  torch::Tensor semantic = zero;
+  if (tg.semantic.defined()) {
+    semantic = F::cross_entropy(out.semantic_logits, tg.semantic,
+                                F::CrossEntropyFuncOptions().ignore_index(255));
+  }
+  torch::Tensor reconstruction = zero;
+  if (cfg.use_world_model && tg.next_latent.defined() && out.next_latent.defined()) {
+    reconstruction = F::mse_loss(out.next_latent, tg.next_latent.detach());
+  }
+  l["trajectory"] = traj_loss;
+  l["path"] = path_loss;
+  l["target"] = target_loss;
+  l["semantic"] = semantic;
+  l["reconstruction"] = reconstruction;
+  l["total"] = cfg.weight_semantic * semantic + cfg.weight_reconstruction * reconstruction +
+               cfg.weight_target * target_loss + cfg.weight_trajectory * (traj_loss + path_loss);
+  return l;
+}
+
+}  // namespace wrft::model

@@ -1,0 +1,30 @@
+// WorldRFT's training losses (shared/spec/worldrft.md), each returned by name.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "model/networks.h"
+
+namespace wrft::model {
+
+struct PlanTargets {
+  torch::Tensor traj;         // [B, T, 3] ground-truth poses, ego frame
+  torch::Tensor path;         // [B, N, 2] ground-truth path at path_spacing_m
+  torch::Tensor path_mask;    // [B, N] 1 where the path exists
+  torch::Tensor semantic;     // [B * V, H, W] int64 class ids, 255 = ignore; undefined: no L_sem
+  torch::Tensor next_latent;  // [B, L, D] encoder latent of the next frame (detached); optional
+};
+
+// Laplace NLL per dimension log(2 b) + |y - mu| / b, summed over the 2 dims, mean over batch.
+torch::Tensor LaplaceNll(const torch::Tensor& mu, const torch::Tensor& b, const torch::Tensor& y);
+// Mean absolute error over the entries where mask (broadcast over the last dim) is 1.
+torch::Tensor MaskedL1(const torch::Tensor& pred, const torch::Tensor& target,
+                       const torch::Tensor& mask);
+
+// Keys: semantic, reconstruction, target, path, trajectory, total (weights from the config;
+// with deep supervision the path / trajectory / target terms average over all iterations).
+std::map<std::string, torch::Tensor> Losses(const PlanOutputs& outputs, const PlanTargets& targets,
+                                            const WorldRftConfig& config);
+
+}  // namespace wrft::model

@@ -1,0 +1,457 @@
+// WorldRFT modules. Shapes are commented as [B, ...]; ego frame is x forward, y left, m.
+#include "model/networks.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace wrft::model {
+
+namespace F = torch::nn::functional;
+using torch::indexing::Slice;
+
+namespace {
+
+int Ceil2(int x, int times) {
+  for (int i = 0; i < times; ++i) x = (x + 1) / 2;
+  return x;
+}
+
+torch::nn::Sequential Mlp(int in, int hidden, int out) {
+  return torch::nn::Sequential(torch::nn::Linear(in, hidden), torch::nn::ReLU(),
+                               torch::nn::Linear(hidden, out));
+}
+
+// A ResNet block: basic (two 3x3) or bottleneck (1x1, 3x3, 1x1 with expansion 4).
+struct ResidualBlockImpl : torch::nn::Module {
+  ResidualBlockImpl(int in, int planes, int stride, bool bottleneck) : bottleneck_(bottleneck) {
+    const int out = bottleneck ? 4 * planes : planes;
+    if (bottleneck) {
+      conv1 = register_module(
+          "conv1", torch::nn::Conv2d(torch::nn::Conv2dOptions(in, planes, 1).bias(false)));
+      conv2 = register_module(
+          "conv2",
+          torch::nn::Conv2d(
+              torch::nn::Conv2dOptions(planes, planes, 3).stride(stride).padding(1).bias(false)));
+      conv3 = register_module(
+          "conv3", torch::nn::Conv2d(torch::nn::Conv2dOptions(planes, out, 1).bias(false)));
+      bn3 = register_module("bn3", torch::nn::BatchNorm2d(out));
+    } else {
+      conv1 = register_module(
+          "conv1",
+          torch::nn::Conv2d(
+              torch::nn::Conv2dOptions(in, planes, 3).stride(stride).padding(1).bias(false)));
+      conv2 = register_module(
+          "conv2",
+          torch::nn::Conv2d(torch::nn::Conv2dOptions(planes, planes, 3).padding(1).bias(false)));
+    }
+    bn1 = register_module("bn1", torch::nn::BatchNorm2d(planes));
+    bn2 = register_module("bn2", torch::nn::BatchNorm2d(planes));
+    if (stride != 1 || in != out) {
+      downsample = register_module(
+          "downsample",
+          torch::nn::Sequential(
+              torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, 1).stride(stride).bias(false)),
+              torch::nn::BatchNorm2d(out)));
+    }
+    out_channels = out;
+  }
+  torch::Tensor forward(torch::Tensor x) {
+    torch::Tensor y = torch::relu(bn1(conv1(x)));
+    y = bn2(conv2(y));
+    if (bottleneck_) y = bn3(conv3(torch::relu(y)));
+    return torch::relu(y + (downsample ? downsample->forward(x) : x));
+  }
+  bool bottleneck_;
+  int out_channels = 0;
+  torch::nn::Conv2d conv1{nullptr}, conv2{nullptr}, conv3{nullptr};
+  torch::nn::BatchNorm2d bn1{nullptr}, bn2{nullptr}, bn3{nullptr};
+  torch::nn::Sequential downsample{nullptr};
+};
+TORCH_MODULE(ResidualBlock);
+
+}  // namespace
+
+ResNetImpl::ResNetImpl(int depth, double width_multiplier) {
+  const std::vector<int> blocks =
+      depth == 18 ? std::vector<int>{2, 2, 2, 2} : std::vector<int>{3, 4, 6, 3};
+  const bool bottleneck = depth == 50;
+  auto width = [&](int c) {
+    return std::max(8, static_cast<int>(std::lround(c * width_multiplier)));
+  };
+  const int stem_channels = width(64);
+  stem = register_module(
+      "stem",
+      torch::nn::Sequential(
+          torch::nn::Conv2d(
+              torch::nn::Conv2dOptions(3, stem_channels, 7).stride(2).padding(3).bias(false)),
+          torch::nn::BatchNorm2d(stem_channels), torch::nn::ReLU(),
+          torch::nn::MaxPool2d(torch::nn::MaxPool2dOptions(3).stride(2).padding(1))));
+  stages = torch::nn::Sequential();
+  int in = stem_channels;
+  const int planes[4] = {64, 128, 256, 512};
+  for (int s = 0; s < 4; ++s) {
+    for (int b = 0; b < blocks[s]; ++b) {
+      ResidualBlock block(in, width(planes[s]), (b == 0 && s > 0) ? 2 : 1, bottleneck);
+      in = block->out_channels;
+      stages->push_back(block);
+    }
+  }
+  register_module("stages", stages);
+  out_channels = in;
+}
+
+torch::Tensor ResNetImpl::forward(torch::Tensor images) {
+  return stages->forward(stem->forward(images));
+}
+
+GeometryEncoderImpl::GeometryEncoderImpl(int dim) {
+  auto block = [](int in, int out) {
+    return torch::nn::Sequential(
+        torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, 3).stride(2).padding(1)),
+        torch::nn::ReLU());
+  };
+  body = register_module("body", torch::nn::ModuleList(block(3, 16), block(16, 32), block(32, 64),
+                                                       block(64, dim), block(dim, dim)));
+  depth_head = register_module(
+      "depth_head", torch::nn::Sequential(
+                        torch::nn::Conv2d(torch::nn::Conv2dOptions(32, 16, 3).padding(1)),
+                        torch::nn::ReLU(), torch::nn::Conv2d(torch::nn::Conv2dOptions(16, 1, 1))));
+}
+
+torch::Tensor GeometryEncoderImpl::Features(torch::Tensor images) {
+  torch::Tensor x = images;
+  for (const auto& stage : *body) x = stage->as<torch::nn::Sequential>()->forward(x);
+  return x;
+}
+
+torch::Tensor GeometryEncoderImpl::forward(torch::Tensor images) {
+  return Features(images).flatten(2).transpose(1, 2);  // [B, h * w, dim]
+}
+
+torch::Tensor GeometryEncoderImpl::PredictDepth(torch::Tensor images) {
+  torch::Tensor x = images;
+  for (int i = 0; i < 2; ++i) x = body[i]->as<torch::nn::Sequential>()->forward(x);  // stride 4
+  return depth_head->forward(x);
+}
+
+torch::Tensor LaplaceScale(const torch::Tensor& x) { return F::elu(x) + 1.0 + 1e-3; }
+
+int64_t CountParameters(torch::nn::Module& module, bool trainable_only) {
+  int64_t n = 0;
+  for (const auto& p : module.parameters()) {
+    if (!trainable_only || p.requires_grad()) n += p.numel();
+  }
+  return n;
+}
+
+Projection ProjectToCameras(const CameraLayout& layout, const torch::Tensor& points_ego) {
+  const int C = static_cast<int>(layout.rig.cameras.size());
+  std::vector<torch::Tensor> grids, valids, uvs;
+  for (int c = 0; c < C; ++c) {
+    const Camera& cam = layout.rig.cameras[c];
+    // p_C = R^T (p_E - t): the rows of R^T are the columns of R (core's X_EC).
+    const Rigid3 X_CE = cam.X_EC.Inverse();
+    auto R = torch::tensor({X_CE.R(0, 0), X_CE.R(0, 1), X_CE.R(0, 2), X_CE.R(1, 0), X_CE.R(1, 1),
+                            X_CE.R(1, 2), X_CE.R(2, 0), X_CE.R(2, 1), X_CE.R(2, 2)},
+                           points_ego.options())
+                 .view({3, 3});
+    auto t = torch::tensor({X_CE.t.x, X_CE.t.y, X_CE.t.z}, points_ego.options());
+    torch::Tensor p_C = torch::matmul(points_ego, R.t()) + t;  // [B, P, 3]
+    torch::Tensor z = p_C.index({"...", 2});
+    torch::Tensor z_safe = torch::where(z > 1e-3, z, torch::ones_like(z));
+    torch::Tensor u = cam.K.fx_px * p_C.index({"...", 0}) / z_safe + cam.K.cx_px;
+    torch::Tensor v = cam.K.fy_px * p_C.index({"...", 1}) / z_safe + cam.K.cy_px;
+    torch::Tensor valid =
+        (z > 1e-3) & (u >= 0) & (u < cam.width_px) & (v >= 0) & (v < cam.height_px);
+    // Pixel centre at integer u in the view -> grid_sample's normalised coordinate.
+    torch::Tensor gx = 2.0 * (u + layout.x0_px[c] + 0.5) / layout.view_width_px - 1.0;
+    torch::Tensor gy = 2.0 * (v + layout.y0_px[c] + 0.5) / layout.view_height_px - 1.0;
+    grids.push_back(torch::stack({gx, gy}, -1));
+    valids.push_back(valid);
+    uvs.push_back(torch::stack({u, v}, -1));
+  }
+  return {torch::stack(grids, 2), torch::stack(valids, 2), torch::stack(uvs, 2)};
+}
+
+WorldRftImpl::WorldRftImpl(const WorldRftConfig& cfg, const CameraLayout& lay)
+    : config(cfg), layout(lay) {
+  config.ValidateOrThrow();
+  const int D = config.dim;
+  const int C = static_cast<int>(layout.rig.cameras.size());
+  feature_h = Ceil2(layout.view_height_px, 5);
+  feature_w = Ceil2(layout.view_width_px, 5);
+  const int tokens = layout.num_views * feature_h * feature_w;
+
+  backbone = register_module("backbone", ResNet(config.resnet_depth, config.width_multiplier));
+  neck = register_module("neck",
+                         torch::nn::Conv2d(torch::nn::Conv2dOptions(backbone->out_channels, D, 1)));
+  position_embedding =
+      register_parameter("position_embedding", 0.02 * torch::randn({1, tokens, D}));
+
+  if (config.geometry_encoder == "builtin") {
+    geometry = register_module("geometry", GeometryEncoder(config.geometry_dim));
+  }
+  if (config.geometry_encoder != "none") {
+    geometry_projection =
+        register_module("geometry_projection", torch::nn::Linear(config.geometry_dim, D));
+    fusion = register_module("fusion", torch::nn::MultiheadAttention(
+                                           torch::nn::MultiheadAttentionOptions(D, config.heads)));
+    fusion_norm =
+        register_module("fusion_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({D})));
+  }
+  if (config.geometry_encoder != "builtin" && config.geometry_encoder != "none") {
+    LoadTorchScriptGeometry(config.geometry_encoder);
+  }
+  if (config.latent_mode == "view_queries") {
+    view_queries =
+        register_parameter("view_queries", 0.02 * torch::randn({C * config.queries_per_view, D}));
+    latent_attention = register_module(
+        "latent_attention",
+        torch::nn::MultiheadAttention(torch::nn::MultiheadAttentionOptions(D, config.heads)));
+  }
+  semantic_head = register_module(
+      "semantic_head",
+      torch::nn::Sequential(
+          torch::nn::Conv2d(torch::nn::Conv2dOptions(D, D, 3).padding(1)), torch::nn::ReLU(),
+          torch::nn::Conv2d(torch::nn::Conv2dOptions(D, config.num_semantic_classes, 1))));
+
+  ego_embedding = register_module("ego_embedding", torch::nn::Linear(5, D));
+  task_queries = register_parameter("task_queries", 0.02 * torch::randn({3, D}));
+  task_cross = register_module(
+      "task_cross",
+      torch::nn::MultiheadAttention(torch::nn::MultiheadAttentionOptions(D, config.heads)));
+  task_self = register_module(
+      "task_self",
+      torch::nn::MultiheadAttention(torch::nn::MultiheadAttentionOptions(D, config.heads)));
+  task_norm1 =
+      register_module("task_norm1", torch::nn::LayerNorm(torch::nn::LayerNormOptions({D})));
+  task_norm2 =
+      register_module("task_norm2", torch::nn::LayerNorm(torch::nn::LayerNormOptions({D})));
+  const int N = config.path_points, T = config.traj_points;
+  target_head = register_module("target_head", Mlp(D, D, 4));
+  path_head = register_module("path_head", Mlp(D, D, N * 2));
+  traj_head = register_module("traj_head", Mlp(D, D, T * 3));
+  variance_head = register_module("variance_head", Mlp(D, D, T * 2));
+
+  state_mlp = register_module("state_mlp", torch::nn::ModuleList());
+  offset_mlp = register_module("offset_mlp", torch::nn::ModuleList());
+  uncertainty_mlp = register_module("uncertainty_mlp", torch::nn::ModuleList());
+  fusion_mlp = register_module("fusion_mlp", torch::nn::ModuleList());
+  delta_mlp = register_module("delta_mlp", torch::nn::ModuleList());
+  const int state_in = 2 + 2 + N * 2 + T * 3;
+  const int out_size[3] = {2, N * 2, T * 3};
+  for (int t = 0; t < 3; ++t) {
+    state_mlp->push_back(Mlp(state_in, D, D));
+    offset_mlp->push_back(Mlp(2 * D, D, config.sampling_offsets * 2));
+    uncertainty_mlp->push_back(Mlp(2, D, D));
+    fusion_mlp->push_back(Mlp(4 * D, D, D));
+    delta_mlp->push_back(Mlp(D, D, out_size[t]));
+  }
+  if (config.use_world_model) {
+    world_input = register_module("world_input", Mlp(D + T * 3, D, D));
+    world_decoder = register_module(
+        "world_decoder", torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(
+                             torch::nn::TransformerEncoderLayerOptions(D, config.heads)
+                                 .dim_feedforward(2 * D)
+                                 .dropout(0.0),
+                             config.world_decoder_layers)));
+  }
+}
+
+void WorldRftImpl::FreezeGeometry() {
+  if (!geometry) return;
+  for (auto& p : geometry->parameters()) p.set_requires_grad(false);
+  geometry->eval();
+}
+
+void WorldRftImpl::LoadTorchScriptGeometry(const std::string& path) {
+  try {
+    geometry_script = torch::jit::load(path);
+  } catch (const c10::Error& e) {
+    throw std::runtime_error("geometry encoder '" + path +
+                             "': cannot load TorchScript: " + e.what_without_backtrace());
+  }
+  geometry_script.eval();
+  for (auto p : geometry_script.parameters()) p.set_requires_grad(false);
+  has_geometry_script = true;
+}
+
+torch::Tensor WorldRftImpl::Encode(torch::Tensor images, torch::Tensor* feature_maps,
+                                   torch::Tensor* semantic_logits) {
+  const int64_t B = images.size(0), V = images.size(1);
+  torch::Tensor flat = images.flatten(0, 1);                    // [B * V, 3, H, W]
+  torch::Tensor fmap = neck->forward(backbone->forward(flat));  // [B * V, D, h, w]
+  const int64_t D = fmap.size(1), h = fmap.size(2), w = fmap.size(3);
+  if (h != feature_h || w != feature_w) {
+    throw std::invalid_argument("WorldRft: images of " + std::to_string(images.size(3)) + " x " +
+                                std::to_string(images.size(4)) + " do not match the layout's " +
+                                std::to_string(layout.view_height_px) + " x " +
+                                std::to_string(layout.view_width_px));
+  }
+  if (feature_maps) *feature_maps = fmap.view({B, V, D, h, w});
+  if (semantic_logits) {
+    *semantic_logits =
+        F::interpolate(semantic_head->forward(fmap),
+                       F::InterpolateFuncOptions()
+                           .size(std::vector<int64_t>{images.size(3), images.size(4)})
+                           .mode(torch::kBilinear)
+                           .align_corners(false));
+  }
+  torch::Tensor tokens =
+      fmap.flatten(2).transpose(1, 2).reshape({B, V * h * w, D}) + position_embedding;
+  if (config.geometry_encoder != "none") {
+    torch::Tensor geo;
+    if (has_geometry_script) {
+      torch::NoGradGuard no_grad;
+      geo = geometry_script.forward({flat}).toTensor();  // [B * V, N3, geometry_dim]
+    } else {
+      geo = geometry->forward(flat);  // frozen: no gradient reaches it
+    }
+    geo = geometry_projection->forward(geo.reshape({B, -1, geo.size(-1)}));  // [B, N3, D]
+    auto [attn, weights] =
+        fusion->forward(tokens.transpose(0, 1), geo.transpose(0, 1), geo.transpose(0, 1));
+    tokens = fusion_norm->forward(tokens + attn.transpose(0, 1));
+  }
+  if (config.latent_mode == "all_tokens") return tokens;
+  // LAW-style: each camera's queries attend only to that camera's tokens.
+  const int C = static_cast<int>(layout.rig.cameras.size()), q = config.queries_per_view;
+  torch::Tensor mask = torch::full({C * q, V * h * w}, -1e9, tokens.options());
+  for (int c = 0; c < C; ++c) {
+    const int v = layout.view_of_camera[c];
+    const double scale = static_cast<double>(w) / layout.view_width_px;
+    const int col0 = static_cast<int>(std::floor(layout.x0_px[c] * scale));
+    const int col1 = std::max(
+        col0 + 1,
+        static_cast<int>(std::ceil((layout.x0_px[c] + layout.rig.cameras[c].width_px) * scale)));
+    for (int r = 0; r < h; ++r) {
+      mask.index_put_({Slice(c * q, (c + 1) * q),
+                       Slice(v * h * w + r * w + col0, v * h * w + r * w + std::min<int>(col1, w))},
+                      0.0);
+    }
+  }
+  torch::Tensor queries = view_queries.unsqueeze(1).expand({C * q, B, D});
+  auto [latent, weights] = latent_attention->forward(queries, tokens.transpose(0, 1),
+                                                     tokens.transpose(0, 1), {}, false, mask);
+  return latent.transpose(0, 1);  // [B, C * q, D]
+}
+
+torch::Tensor WorldRftImpl::EncodeLatent(torch::Tensor images) {
+  return Encode(images, nullptr, nullptr);
+}
+
+torch::Tensor WorldRftImpl::SampleLocal(int task, torch::Tensor points_ego, torch::Tensor query,
+                                        torch::Tensor state, const torch::Tensor& feature_maps) {
+  const int64_t B = points_ego.size(0), P = points_ego.size(1), S = config.sampling_offsets;
+  const int C = static_cast<int>(layout.rig.cameras.size());
+  // Learned offsets in feature-map pixels, shared by the task's points.
+  torch::Tensor offsets = offset_mlp[task]
+                              ->as<torch::nn::Sequential>()
+                              ->forward(torch::cat({query, state}, -1))
+                              .view({B, 1, S, 2});
+  torch::Tensor scale = torch::tensor({2.0 / feature_w, 2.0 / feature_h}, points_ego.options());
+  const Projection proj = ProjectToCameras(layout, points_ego);
+  torch::Tensor sum = torch::zeros({B, P, config.dim}, points_ego.options());
+  torch::Tensor count = torch::zeros({B, P, 1}, points_ego.options());
+  for (int c = 0; c < C; ++c) {
+    torch::Tensor fmap = feature_maps.select(1, layout.view_of_camera[c]);       // [B, D, h, w]
+    torch::Tensor grid = proj.grid.select(2, c).unsqueeze(2) + offsets * scale;  // [B, P, S, 2]
+    torch::Tensor sampled = F::grid_sample(fmap, grid,
+                                           F::GridSampleFuncOptions()
+                                               .mode(torch::kBilinear)
+                                               .padding_mode(torch::kZeros)
+                                               .align_corners(false));
+    torch::Tensor per_point = sampled.mean(-1).transpose(1, 2);  // [B, P, D]
+    torch::Tensor valid = proj.valid.select(2, c).unsqueeze(-1).to(points_ego.dtype());
+    sum = sum + per_point * valid;
+    count = count + valid;
+  }
+  return (sum / count.clamp_min(1.0)).mean(1);  // [B, D]; a point seen by no camera adds zeros
+}
+
+PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
+  PlanOutputs out;
+  torch::Tensor feature_maps;
+  out.latent = Encode(in.images, &feature_maps, &out.semantic_logits);
+  const int64_t B = in.images.size(0);
+  const int N = config.path_points, T = config.traj_points, D = config.dim;
+
+  torch::Tensor q = task_queries.unsqueeze(0).expand({B, 3, D}) +
+                    ego_embedding->forward(in.ego_status).unsqueeze(1);
+  auto [cross, w1] = task_cross->forward(q.transpose(0, 1), out.latent.transpose(0, 1),
+                                         out.latent.transpose(0, 1));
+  q = task_norm1->forward(q + cross.transpose(0, 1));
+  auto [self, w2] = task_self->forward(q.transpose(0, 1), q.transpose(0, 1), q.transpose(0, 1));
+  q = task_norm2->forward(q + self.transpose(0, 1));  // [B, 3, D]: target, path, trajectory
+
+  // The heads predict residuals over a kinematic prior: constant speed straight ahead for the
+  // trajectory and target, a straight path at path_spacing_m. It puts the first projections in
+  // front of the cameras, so local features (and their gradients) exist from the first step.
+  const torch::Tensor speed = in.ego_status.select(1, 3).unsqueeze(1);  // [B, 1] m/s
+  const torch::Tensor times =
+      torch::arange(1, T + 1, in.ego_status.options()) * config.traj_interval_s;
+  torch::Tensor traj_prior = torch::zeros({B, T, 3}, in.ego_status.options());
+  traj_prior.select(2, 0).copy_(speed * times.unsqueeze(0));
+  torch::Tensor path_prior = torch::zeros({B, N, 2}, in.ego_status.options());
+  path_prior.select(2, 0).copy_((torch::arange(N, in.ego_status.options()) * config.path_spacing_m)
+                                    .unsqueeze(0)
+                                    .expand({B, N}));
+  torch::Tensor target_prior = traj_prior.select(1, T - 1).narrow(-1, 0, 2);
+
+  torch::Tensor target_raw = target_head->forward(q.select(1, 0));
+  torch::Tensor mu = target_prior + target_raw.index({Slice(), Slice(0, 2)});
+  torch::Tensor b = LaplaceScale(target_raw.index({Slice(), Slice(2, 4)}));
+  if (!config.use_target) {
+    mu = torch::zeros_like(mu);
+    b = torch::ones_like(b);
+  }
+  torch::Tensor path = path_prior + path_head->forward(q.select(1, 1)).view({B, N, 2});
+  if (!config.use_path) path = torch::zeros_like(path);
+  torch::Tensor traj = traj_prior + traj_head->forward(q.select(1, 2)).view({B, T, 3});
+  out.target_iterations.push_back(mu);
+  out.path_iterations.push_back(path);
+  out.traj_iterations.push_back(traj);
+
+  const double alpha = config.refinement_alpha;
+  for (int k = 0; k < config.refinement_iterations; ++k) {
+    torch::Tensor state_in = torch::cat({mu, b, path.flatten(1), traj.flatten(1)}, -1);
+    torch::Tensor new_mu = mu, new_path = path, new_traj = traj;
+    for (int task = 0; task < 3; ++task) {
+      if ((task == 0 && !config.use_target) || (task == 1 && !config.use_path)) continue;
+      torch::Tensor state = state_mlp[task]->as<torch::nn::Sequential>()->forward(state_in);
+      torch::Tensor xy = task == 0   ? mu.unsqueeze(1)
+                         : task == 1 ? path
+                                     : traj.index({"...", Slice(0, 2)});
+      torch::Tensor points =
+          torch::cat({xy, torch::zeros_like(xy.index({"...", Slice(0, 1)}))}, -1);
+      torch::Tensor local = SampleLocal(task, points, q.select(1, task), state, feature_maps);
+      torch::Tensor f_b = uncertainty_mlp[task]->as<torch::nn::Sequential>()->forward(b);
+      torch::Tensor fused = fusion_mlp[task]->as<torch::nn::Sequential>()->forward(
+          torch::cat({local, q.select(1, task), state, f_b}, -1));
+      torch::Tensor delta = delta_mlp[task]->as<torch::nn::Sequential>()->forward(fused);
+      if (task == 0) new_mu = mu + alpha * delta;
+      if (task == 1) new_path = path + alpha * delta.view({B, N, 2});
+      if (task == 2) new_traj = traj + alpha * delta.view({B, T, 3});
+    }
+    mu = new_mu;
+    path = new_path;
+    traj = new_traj;
+    out.target_iterations.push_back(mu);
+    out.path_iterations.push_back(path);
+    out.traj_iterations.push_back(traj);
+  }
+  out.target_mu = mu;
+  out.target_b = b;
+  out.path = path;
+  out.traj = traj;
+  out.traj_log_std = config.log_std_min +
+                     (config.log_std_max - config.log_std_min) *
+                         torch::sigmoid(variance_head->forward(q.select(1, 2)).view({B, T, 2}));
+  if (config.use_world_model) {
+    torch::Tensor plan = traj.flatten(1).unsqueeze(1).expand({B, out.latent.size(1), T * 3});
+    torch::Tensor x = world_input->forward(torch::cat({out.latent, plan}, -1));
+    out.next_latent = world_decoder->forward(x.transpose(0, 1)).transpose(0, 1);
+  }
+  return out;
+}
+
+}  // namespace wrft::model

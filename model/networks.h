@@ -1,0 +1,127 @@
+// WorldRFT in LibTorch (shared/spec/worldrft.md): backbone, spatial-aware world encoder with the
+// geometry slot, hierarchical planner with local-aware iterative refinement, latent world
+// decoder. Internal to model/ and the training sources in harness/ (it includes torch).
+#pragma once
+
+#include <torch/script.h>
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+#include "model/camera_layout.h"
+#include "model/config.h"
+
+namespace wrft::model {
+
+// ---- Backbone ---------------------------------------------------------------------------
+struct ResNetImpl : torch::nn::Module {
+  ResNetImpl(int depth, double width_multiplier);
+  torch::Tensor forward(torch::Tensor images);  // [B, 3, H, W] -> [B, C, H / 32, W / 32]
+  int out_channels = 0;
+  torch::nn::Sequential stem{nullptr}, stages{nullptr};
+};
+TORCH_MODULE(ResNet);
+
+// ---- Geometry slot ----------------------------------------------------------------------
+// wrft's own geometry encoder: a small CNN to stride 32 with a depth head for pretraining on
+// rendered depth; frozen (requires_grad false, eval) while the planner trains.
+struct GeometryEncoderImpl : torch::nn::Module {
+  explicit GeometryEncoderImpl(int dim);
+  torch::Tensor forward(torch::Tensor images);       // -> tokens [B, h * w, dim]
+  torch::Tensor PredictDepth(torch::Tensor images);  // -> log depth [B, 1, H / 4, W / 4]
+  torch::Tensor Features(torch::Tensor images);      // [B, dim, H / 32, W / 32]
+  torch::nn::ModuleList body{nullptr};               // 5 stride-2 conv + ReLU stages
+  torch::nn::Sequential depth_head{nullptr};
+};
+TORCH_MODULE(GeometryEncoder);
+
+// ---- Outputs and inputs -------------------------------------------------------------------
+struct PlanOutputs {
+  torch::Tensor target_mu;        // [B, 2] ego frame, m
+  torch::Tensor target_b;         // [B, 2] Laplace scale, m, > 0
+  torch::Tensor path;             // [B, N, 2] ego frame, m
+  torch::Tensor traj;             // [B, T, 3] (x, y, yaw) ego frame
+  torch::Tensor traj_log_std;     // [B, T, 2] per-point log std of x, y (RFT)
+  torch::Tensor latent;           // [B, L, D]
+  torch::Tensor next_latent;      // [B, L, D] world decoder's prediction (undefined if off)
+  torch::Tensor semantic_logits;  // [B * V, classes, H, W]
+  // Per refinement iteration (index 0 = before refinement) for deep supervision.
+  std::vector<torch::Tensor> traj_iterations, path_iterations, target_iterations;
+};
+
+struct PlanInputs {
+  torch::Tensor images;      // [B, V, 3, H, W] float in [0, 1]
+  torch::Tensor ego_status;  // [B, 5]: command one-hot (left, straight, right), speed m/s, accel
+};
+
+// ---- The model ----------------------------------------------------------------------------
+struct WorldRftImpl : torch::nn::Module {
+  WorldRftImpl(const WorldRftConfig& config, const CameraLayout& layout);
+
+  PlanOutputs forward(const PlanInputs& inputs);
+  // The encoder's latent alone (targets for L_rec come from the next frame, without gradient).
+  torch::Tensor EncodeLatent(torch::Tensor images);
+
+  // Loads a frozen TorchScript geometry encoder (config.geometry_encoder is a path).
+  void LoadTorchScriptGeometry(const std::string& path);
+  // Freezes the builtin geometry encoder (after its depth pretraining).
+  void FreezeGeometry();
+
+  WorldRftConfig config;
+  CameraLayout layout;
+
+  ResNet backbone{nullptr};
+  torch::nn::Conv2d neck{nullptr};
+  torch::Tensor position_embedding;  // [1, V * h * w, D]
+  GeometryEncoder geometry{nullptr};
+  torch::jit::Module geometry_script;
+  bool has_geometry_script = false;
+  torch::nn::Linear geometry_projection{nullptr};
+  torch::nn::MultiheadAttention fusion{nullptr};
+  torch::nn::LayerNorm fusion_norm{nullptr};
+  torch::Tensor view_queries;  // [cameras * q, D]
+  torch::nn::MultiheadAttention latent_attention{nullptr};
+  torch::nn::Sequential semantic_head{nullptr};
+
+  torch::nn::Linear ego_embedding{nullptr};
+  torch::Tensor task_queries;  // [3, D]: target, path, trajectory
+  torch::nn::MultiheadAttention task_cross{nullptr};
+  torch::nn::MultiheadAttention task_self{nullptr};
+  torch::nn::LayerNorm task_norm1{nullptr}, task_norm2{nullptr};
+  torch::nn::Sequential target_head{nullptr}, path_head{nullptr}, traj_head{nullptr};
+  torch::nn::Sequential variance_head{nullptr};
+
+  // Refinement, one set of modules per task (0 target, 1 path, 2 trajectory), shared by the K
+  // iterations.
+  torch::nn::ModuleList state_mlp{nullptr}, offset_mlp{nullptr}, uncertainty_mlp{nullptr},
+      fusion_mlp{nullptr}, delta_mlp{nullptr};
+
+  torch::nn::Sequential world_input{nullptr};
+  torch::nn::TransformerEncoder world_decoder{nullptr};
+
+  int feature_h = 0, feature_w = 0;
+
+ private:
+  torch::Tensor Encode(torch::Tensor images, torch::Tensor* feature_maps,
+                       torch::Tensor* semantic_logits);
+  torch::Tensor SampleLocal(int task, torch::Tensor points_ego, torch::Tensor query,
+                            torch::Tensor state, const torch::Tensor& feature_maps);
+};
+TORCH_MODULE(WorldRft);
+
+// ---- Camera projection in torch -------------------------------------------------------------
+struct Projection {
+  torch::Tensor grid;   // [B, P, C, 2] normalised view coordinates for grid_sample
+  torch::Tensor valid;  // [B, P, C] inside camera c's image and in front of it
+  torch::Tensor uv;     // [B, P, C, 2] pixel coordinates in the camera's own image
+};
+// Points in the ego frame [B, P, 3] -> each camera of the layout (core's pinhole model).
+Projection ProjectToCameras(const CameraLayout& layout, const torch::Tensor& points_ego);
+
+// Laplace scale activation: ELU(x) + 1 + 1e-3 (HiVT), positive and away from 0.
+torch::Tensor LaplaceScale(const torch::Tensor& x);
+
+int64_t CountParameters(torch::nn::Module& module, bool trainable_only);
+
+}  // namespace wrft::model

@@ -1,0 +1,343 @@
+// WorldRFT in LibTorch: shapes, gradients and the frozen geometry slot, losses and GRPO math by
+// hand, camera projection against core, refinement step size, a real overfitting run, and
+// checkpoints.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/camera_rig.h"
+#include "model/checkpoint.h"
+#include "model/grpo.h"
+#include "model/losses.h"
+#include "model/networks.h"
+#include "render/rig.h"
+
+namespace wrft::model {
+namespace {
+
+using ::testing::HasSubstr;
+using torch::indexing::Slice;
+
+CameraLayout NavsimLayout(double scale) {
+  return StitchedLayout(render::LoadRig("navsim", scale).rig);
+}
+
+PlanInputs RandomInputs(const CameraLayout& layout, int batch) {
+  PlanInputs in;
+  in.images =
+      torch::rand({batch, layout.num_views, 3, layout.view_height_px, layout.view_width_px});
+  in.ego_status = torch::zeros({batch, 5});
+  in.ego_status.index_put_({Slice(), 1}, 1.0);  // straight
+  in.ego_status.index_put_({Slice(), 3}, 8.0);  // 8 m/s
+  return in;
+}
+
+TEST(WorldRft, OutputShapesTinyAndPaper) {
+  torch::manual_seed(0);
+  for (const char* name : {"tiny", "paper"}) {
+    const WorldRftConfig cfg = LoadConfig(name);
+    const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+    WorldRft model(cfg, layout);
+    model->eval();
+    torch::NoGradGuard no_grad;
+    for (int B : {1, 4}) {
+      if (std::string(name) == "paper" && B == 4) continue;  // paper at batch 4 is slow on 2 cores
+      const PlanOutputs out = model->forward(RandomInputs(layout, B));
+      EXPECT_EQ(out.target_mu.sizes(), (std::vector<int64_t>{B, 2})) << name;
+      EXPECT_EQ(out.path.sizes(), (std::vector<int64_t>{B, cfg.path_points, 2}));
+      EXPECT_EQ(out.traj.sizes(), (std::vector<int64_t>{B, cfg.traj_points, 3}));
+      EXPECT_EQ(out.traj_log_std.sizes(), (std::vector<int64_t>{B, cfg.traj_points, 2}));
+      EXPECT_EQ(out.latent.sizes(), (std::vector<int64_t>{B, 3 * cfg.queries_per_view, cfg.dim}));
+      EXPECT_EQ(out.next_latent.sizes(), out.latent.sizes());
+      EXPECT_EQ(out.semantic_logits.sizes(),
+                (std::vector<int64_t>{B, cfg.num_semantic_classes, layout.view_height_px,
+                                      layout.view_width_px}));
+      EXPECT_EQ(out.traj_iterations.size(), static_cast<size_t>(cfg.refinement_iterations + 1));
+      EXPECT_TRUE((out.target_b > 0).all().item<bool>());
+    }
+    if (std::string(name) == "paper") {
+      EXPECT_EQ(model->feature_h, 8);
+      EXPECT_EQ(model->feature_w, 32);
+    }
+  }
+}
+
+PlanTargets TargetsFor(WorldRft& model, const PlanInputs& in, int B) {
+  const WorldRftConfig& cfg = model->config;
+  PlanTargets t;
+  t.traj = torch::zeros({B, cfg.traj_points, 3});
+  for (int i = 0; i < cfg.traj_points; ++i) t.traj.index_put_({Slice(), i, 0}, 4.0 * (i + 1));
+  t.path = torch::zeros({B, cfg.path_points, 2});
+  for (int i = 0; i < cfg.path_points; ++i) t.path.index_put_({Slice(), i, 0}, 2.0 * i);
+  t.path_mask = torch::ones({B, cfg.path_points});
+  t.semantic = torch::randint(0, cfg.num_semantic_classes,
+                              {B, in.images.size(3), in.images.size(4)}, torch::kLong);
+  {
+    torch::NoGradGuard no_grad;
+    t.next_latent = model->EncodeLatent(torch::rand_like(in.images));
+  }
+  return t;
+}
+
+TEST(WorldRft, GradientsReachEveryTrainableParameterNotTheFrozenGeometry) {
+  torch::manual_seed(1);
+  const WorldRftConfig cfg = LoadConfig("tiny");
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  WorldRft model(cfg, layout);
+  model->FreezeGeometry();
+  const PlanInputs in = RandomInputs(layout, 2);
+  const PlanTargets tg = TargetsFor(model, in, 2);
+  const PlanOutputs out = model->forward(in);
+  torch::Tensor loss = Losses(out, tg, cfg).at("total");
+  // The variance head is trained by RFT only: add a GRPO term so it is exercised too.
+  const torch::Tensor mu = out.traj.narrow(-1, 0, 2);
+  const torch::Tensor samples = (mu + torch::randn_like(mu)).detach();
+  loss = loss + GrpoLoss(samples, mu, out.traj_log_std, mu.detach(),
+                         GaussianLogProb(samples, mu, out.traj_log_std).detach(),
+                         -torch::randint(0, 2, {2, cfg.traj_points}).to(torch::kFloat), {})
+                    .loss;
+  loss.backward();
+  int checked = 0;
+  for (const auto& p : model->named_parameters()) {
+    if (p.key().rfind("geometry.", 0) == 0) {
+      EXPECT_FALSE(p.value().requires_grad()) << p.key();
+      EXPECT_FALSE(p.value().grad().defined()) << p.key() << " (frozen) received a gradient";
+      continue;
+    }
+    ASSERT_TRUE(p.value().grad().defined()) << p.key();
+    EXPECT_GT(p.value().grad().abs().sum().item<double>(), 0.0) << p.key();
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(Losses, LaplaceNllAndL1ByHand) {
+  // mu = (1, 2), b = (0.5, 2), y = (2, 0): log(1) + 1 / 0.5 + log(4) + 2 / 2 = 3 + log 4.
+  const auto nll = LaplaceNll(torch::tensor({{1.0, 2.0}}), torch::tensor({{0.5, 2.0}}),
+                              torch::tensor({{2.0, 0.0}}));
+  EXPECT_NEAR(nll.item<double>(), 3.0 + std::log(4.0), 1e-6);
+  // Masked L1: only the first point counts: (|1 - 0| + |2 - 1|) / 2 = 1.
+  const auto l1 = MaskedL1(torch::tensor({{{1.0, 2.0}, {9.0, 9.0}}}),
+                           torch::tensor({{{0.0, 1.0}, {0.0, 0.0}}}), torch::tensor({{1.0, 0.0}}));
+  EXPECT_NEAR(l1.item<double>(), 1.0, 1e-6);
+}
+
+TEST(Grpo, RelativeRewardsAdvantagesObjectiveKlByHand) {
+  // A group of 3 samples of 4 points; sample 0 collides at points 2 and 3, sample 1 at point 3.
+  const auto r = torch::tensor(
+      {{0.0, 0.0, -1.0, -1.0}, {0.0, 0.0, 0.0, -1.0}, {0.0, 0.0, 0.0, 0.0}}, torch::kDouble);
+  const auto rel = GroupRelativeRewards(r);
+  // Points 0, 1: std 0 -> 0. Point 2: mean -1/3, std sqrt(2)/3: (-2/3) / (sqrt 2 / 3) = -sqrt 2,
+  // and (1/3) / (sqrt 2 / 3) = 1 / sqrt 2 for the others. Point 3: mean -2/3, std sqrt(2)/3.
+  const double s2 = std::sqrt(2.0);
+  const double expected[3][4] = {{0, 0, -s2, -1 / s2}, {0, 0, 1 / s2, -1 / s2}, {0, 0, 1 / s2, s2}};
+  for (int g = 0; g < 3; ++g) {
+    for (int j = 0; j < 4; ++j)
+      EXPECT_NEAR(rel[g][j].item<double>(), expected[g][j], 1e-12) << g << j;
+  }
+  const auto adv = ReverseCumulativeAdvantage(rel);
+  EXPECT_NEAR(adv[0][0].item<double>(), -s2 - 1 / s2, 1e-12);
+  EXPECT_NEAR(adv[0][3].item<double>(), -1 / s2, 1e-12);
+  EXPECT_NEAR(adv[2][2].item<double>(), 1 / s2 + s2, 1e-12);
+  // Clipped objective: inside the range it is ratio * adv; outside it clips in the pessimistic
+  // direction.
+  const auto ratio = torch::tensor({1.1, 1.5, 0.5, 1.5}, torch::kDouble);
+  const auto a = torch::tensor({2.0, 2.0, -2.0, -2.0}, torch::kDouble);
+  const auto obj = ClippedObjective(ratio, a, 0.2);
+  EXPECT_NEAR(obj[0].item<double>(), 2.2, 1e-12);   // inside
+  EXPECT_NEAR(obj[1].item<double>(), 2.4, 1e-12);   // clipped to 1.2
+  EXPECT_NEAR(obj[2].item<double>(), -1.6, 1e-12);  // clipped to 0.8 (min picks -1.6 over -1.0)
+  EXPECT_NEAR(obj[3].item<double>(), -3.0, 1e-12);  // unclipped is smaller
+  // KL to the reference: sigma = (1, 2), mu_ref - mu = (1, 2):
+  // 0.5 (log 4 + 1 + 1 + 2 log 2 pi).
+  const auto kl = GaussianKlToReference(torch::tensor({1.0, 2.0}, torch::kDouble),
+                                        torch::tensor({0.0, 0.0}, torch::kDouble),
+                                        torch::tensor({0.0, std::log(2.0)}, torch::kDouble));
+  EXPECT_NEAR(kl.item<double>(), 0.5 * (std::log(4.0) + 2.0 + 2.0 * std::log(2.0 * M_PI)), 1e-12);
+  EXPECT_NEAR(GaussianEntropy(torch::zeros({2}, torch::kDouble)).item<double>(),
+              1.0 + std::log(2.0 * M_PI), 1e-12);
+  EXPECT_NEAR(ReferenceL2(torch::tensor({{3.0, 4.0}}), torch::tensor({{0.0, 0.0}})).item<double>(),
+              25.0, 1e-6);
+}
+
+TEST(Projection, PointAheadHitsTheFrontColumnCoreProjectsAndBehindIsMasked) {
+  const CameraLayout layout = NavsimLayout(0.25);
+  const int front = 1;
+  const Camera& cam = layout.rig.cameras[front];
+  const auto points = torch::tensor({{{10.0, 0.0, 0.0}, {-10.0, 0.0, 0.0}}}, torch::kDouble);
+  const Projection p = ProjectToCameras(layout, points);
+  const auto core = ProjectEgoPoint(cam, {10.0, 0.0, 0.0});
+  ASSERT_TRUE(core.has_value() && core->in_image);
+  EXPECT_NEAR(p.uv[0][0][front][0].item<double>(), core->u_px, 1e-9);
+  EXPECT_NEAR(p.uv[0][0][front][1].item<double>(), core->v_px, 1e-9);
+  EXPECT_TRUE(p.valid[0][0][front].item<bool>());
+  // The feature column at stride 32 of the stitched view.
+  const double gx = p.grid[0][0][front][0].item<double>();
+  const double column = ((gx + 1.0) * layout.view_width_px / 2.0 - 0.5 + 0.5) / 32.0 - 0.5;
+  EXPECT_NEAR(column, (layout.x0_px[front] + core->u_px + 0.5) / 32.0 - 0.5, 1e-9);
+  for (int c = 0; c < 3; ++c) EXPECT_FALSE(p.valid[0][1][c].item<bool>()) << "behind, camera " << c;
+}
+
+TEST(WorldRft, RefinementMovesOutputsByAlphaTimesDelta) {
+  WorldRftConfig cfg = LoadConfig("tiny");
+  cfg.refinement_iterations = 1;
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  torch::manual_seed(5);
+  const PlanInputs in = RandomInputs(layout, 1);
+  auto step = [&](double alpha) {
+    cfg.refinement_alpha = alpha;
+    torch::manual_seed(6);  // identical weights
+    WorldRft model(cfg, layout);
+    model->eval();
+    torch::NoGradGuard no_grad;
+    const PlanOutputs out = model->forward(in);
+    return (out.traj_iterations[1] - out.traj_iterations[0]).to(torch::kDouble);
+  };
+  const torch::Tensor d1 = step(0.1), d2 = step(0.2);
+  EXPECT_GT(d1.abs().max().item<double>(), 0.0);
+  // delta is computed from the pre-update state, so the step is alpha * delta: doubling alpha
+  // doubles it (float rounding aside).
+  EXPECT_LT((d2 - 2.0 * d1).abs().max().item<double>(), 1e-6);
+}
+
+TEST(WorldRft, OverfitsEightFixedSamples) {
+  torch::manual_seed(7);
+  torch::set_num_threads(2);
+  const WorldRftConfig cfg = LoadConfig("tiny");
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  WorldRft model(cfg, layout);
+  model->FreezeGeometry();
+  PlanInputs in = RandomInputs(layout, 8);
+  PlanTargets tg = TargetsFor(model, in, 8);
+  // Different targets per sample, tied to its speed input.
+  for (int b = 0; b < 8; ++b) {
+    in.ego_status.index_put_({b, 3}, 2.0 + b);
+    tg.traj.index_put_({b}, tg.traj[b] * (0.25 + 0.1 * b));
+  }
+  tg.next_latent = torch::Tensor();  // the world model target moves with training; keep it out
+  torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(1e-3));
+  double first = 0.0, last = 0.0;
+  for (int it = 0; it < 300; ++it) {
+    opt.zero_grad();
+    torch::Tensor loss = Losses(model->forward(in), tg, cfg).at("total");
+    loss.backward();
+    opt.step();
+    if (it == 0) first = loss.item<double>();
+    last = loss.item<double>();
+  }
+  EXPECT_LT(last, 0.1 * first) << "first " << first << " last " << last;
+}
+
+TEST(Checkpoint, RoundTripBitForBitAndClearErrors) {
+  torch::manual_seed(8);
+  const WorldRftConfig cfg = LoadConfig("tiny");
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  WorldRft model(cfg, layout);
+  model->eval();
+  const std::string path = (std::filesystem::temp_directory_path() / "wrft_test.ckpt").string();
+  SaveCheckpoint(path, model);
+  WorldRft loaded = LoadCheckpoint(path, layout);
+  const PlanInputs in = RandomInputs(layout, 2);
+  torch::NoGradGuard no_grad;
+  model->FreezeGeometry();
+  EXPECT_TRUE(torch::equal(model->forward(in).traj, loaded->forward(in).traj));
+  WorldRftConfig other = cfg;
+  other.dim = 32;
+  WorldRft different(other, layout);
+  try {
+    LoadCheckpointInto(path, different);
+    FAIL();
+  } catch (const CheckpointError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("another config: dim: 64 (checkpoint) vs 32"));
+  }
+  const std::string corrupt = path + ".corrupt";
+  {
+    std::ifstream src(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(src)), {});
+    std::ofstream(corrupt, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
+  try {
+    LoadCheckpoint(corrupt, layout);
+    FAIL();
+  } catch (const CheckpointError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("truncated or corrupt"));
+  }
+  EXPECT_THROW(LoadCheckpoint("/nonexistent.ckpt", layout), CheckpointError);
+}
+
+TEST(Config, BadFieldsAreNamed) {
+  try {
+    ParseConfigYaml("resnet_depth: 20\n", "cfg.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cfg.yaml: WorldRftConfig.resnet_depth must be 18, 34 or 50"));
+  }
+  EXPECT_THROW(ParseConfigYaml("dimm: 3\n", "cfg.yaml"), ConfigError);
+  EXPECT_EQ(ConfigToYaml(ParseConfigYaml(ConfigToYaml(WorldRftConfig()), "x")),
+            ConfigToYaml(WorldRftConfig()));
+}
+
+}  // namespace
+}  // namespace wrft::model
+
+namespace wrft::model {
+namespace {
+
+TEST(WorldRft, TorchScriptGeometryEncoderPlugsInFrozen) {
+  // A TorchScript module written here (no Python): average-pooled colour tokens times a weight.
+  torch::jit::Module script("ToyGeometry");
+  script.register_parameter("w", torch::randn({3, 32}), false);
+  script.define(R"(
+def forward(self, x):
+    b = x.size(0)
+    h = x.size(2) // 32
+    w = x.size(3) // 32
+    t = x.reshape([b, 3, h, 32, w, 32]).mean([3, 5]).flatten(2).transpose(1, 2)
+    return torch.matmul(t, self.w)
+)");
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "wrft_toy_geometry.pt").string();
+  script.save(path);
+  WorldRftConfig cfg = LoadConfig("tiny");
+  cfg.geometry_encoder = path;
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  WorldRft model(cfg, layout);
+  const PlanInputs in = RandomInputs(layout, 2);
+  const PlanOutputs out = model->forward(in);
+  EXPECT_EQ(out.traj.sizes(), (std::vector<int64_t>{2, cfg.traj_points, 3}));
+  out.traj.sum().backward();
+  EXPECT_TRUE(model->geometry_projection->weight.grad().defined());
+  for (const auto& p : model->geometry_script.parameters()) EXPECT_FALSE(p.grad().defined());
+  cfg.geometry_encoder = "/nonexistent/geometry.pt";
+  try {
+    WorldRft broken(cfg, layout);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("geometry encoder '/nonexistent/geometry.pt': cannot load"));
+  }
+}
+
+TEST(WorldRft, AblationSwitchesRun) {
+  for (int variant = 0; variant < 4; ++variant) {
+    WorldRftConfig cfg = LoadConfig("tiny");
+    if (variant == 0) cfg.geometry_encoder = "none";
+    if (variant == 1) cfg.use_target = cfg.use_path = false;
+    if (variant == 2) cfg.refinement_iterations = 0;
+    if (variant == 3) cfg.use_world_model = false, cfg.latent_mode = "all_tokens";
+    const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+    WorldRft model(cfg, layout);
+    const PlanInputs in = RandomInputs(layout, 1);
+    const PlanOutputs out = model->forward(in);
+    EXPECT_EQ(out.traj.size(1), cfg.traj_points) << variant;
+    const auto losses = Losses(out, TargetsFor(model, in, 1), cfg);
+    EXPECT_TRUE(std::isfinite(losses.at("total").item<double>())) << variant;
+    EXPECT_EQ(out.next_latent.defined(), cfg.use_world_model);
+  }
+}
+
+}  // namespace
+}  // namespace wrft::model
