@@ -16,3 +16,8 @@ add_executable(render_bench render_bench.cc)
 target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(render_bench PRIVATE wrft_harness wrft_render wrft_scenarios
                       benchmark::benchmark benchmark::benchmark_main)
+
+add_executable(model_bench model_bench.cc)
+target_include_directories(model_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(model_bench PRIVATE wrft_model wrft_render benchmark::benchmark
+                      benchmark::benchmark_main)

@@ -14,6 +14,20 @@ torch::Tensor MaskedL1(const torch::Tensor& pred, const torch::Tensor& target,
   return ((pred - target).abs() * m).sum() / m.sum().clamp_min(1.0);
 }
 
+torch::Tensor DepthLoss(const torch::Tensor& predicted_log_depth, const torch::Tensor& depth_m) {
+  const torch::Tensor finite = torch::isfinite(depth_m) & (depth_m > 0);
+  const torch::Tensor log_depth =
+      torch::where(finite, torch::log(depth_m.clamp_min(1e-3)), torch::zeros_like(depth_m));
+  const int64_t h = predicted_log_depth.size(2), w = predicted_log_depth.size(3);
+  const auto pool = F::AdaptiveAvgPool2dFuncOptions(std::vector<int64_t>{h, w});
+  const torch::Tensor weight =
+      F::adaptive_avg_pool2d(finite.to(log_depth.dtype()).unsqueeze(1), pool);
+  const torch::Tensor target =
+      F::adaptive_avg_pool2d((log_depth * finite).unsqueeze(1), pool) / weight.clamp_min(1e-6);
+  const torch::Tensor mask = (weight > 0.5).to(log_depth.dtype());
+  return ((predicted_log_depth - target).abs() * mask).sum() / mask.sum().clamp_min(1.0);
+}
+
 std::map<std::string, torch::Tensor> Losses(const PlanOutputs& out, const PlanTargets& tg,
                                             const WorldRftConfig& cfg) {
   std::map<std::string, torch::Tensor> l;

@@ -22,6 +22,11 @@ torch::Tensor LaplaceNll(const torch::Tensor& mu, const torch::Tensor& b, const 
 torch::Tensor MaskedL1(const torch::Tensor& pred, const torch::Tensor& target,
                        const torch::Tensor& mask);
 
+// Geometry-encoder pretraining: L1 between predicted log depth [B, 1, h, w] and the log of the
+// rendered depth [B, H, W] (m; +inf or <= 0 where there is no surface, masked), the latter
+// average-pooled to the prediction's resolution over finite pixels.
+torch::Tensor DepthLoss(const torch::Tensor& predicted_log_depth, const torch::Tensor& depth_m);
+
 // Keys: semantic, reconstruction, target, path, trajectory, total (weights from the config;
 // with deep supervision the path / trajectory / target terms average over all iterations).
 std::map<std::string, torch::Tensor> Losses(const PlanOutputs& outputs, const PlanTargets& targets,

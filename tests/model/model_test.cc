@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "core/camera_rig.h"
 #include "model/checkpoint.h"
@@ -45,7 +46,6 @@ TEST(WorldRft, OutputShapesTinyAndPaper) {
     model->eval();
     torch::NoGradGuard no_grad;
     for (int B : {1, 4}) {
-      if (std::string(name) == "paper" && B == 4) continue;  // paper at batch 4 is slow on 2 cores
       const PlanOutputs out = model->forward(RandomInputs(layout, B));
       EXPECT_EQ(out.target_mu.sizes(), (std::vector<int64_t>{B, 2})) << name;
       EXPECT_EQ(out.path.sizes(), (std::vector<int64_t>{B, cfg.path_points, 2}));
@@ -337,6 +337,55 @@ TEST(WorldRft, AblationSwitchesRun) {
     EXPECT_TRUE(std::isfinite(losses.at("total").item<double>())) << variant;
     EXPECT_EQ(out.next_latent.defined(), cfg.use_world_model);
   }
+}
+
+}  // namespace
+}  // namespace wrft::model
+
+#include "model/worldrft_policy.h"
+
+namespace wrft::model {
+namespace {
+
+TEST(WorldRftPolicy, PlansEightPosesFromImagesAndStatus) {
+  torch::manual_seed(9);
+  const WorldRftConfig cfg = LoadConfig("tiny");
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  WorldRft model(cfg, layout);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "wrft_policy_test.ckpt").string();
+  SaveCheckpoint(path, model);
+  auto policy = WorldRftPolicy::Load(path, layout, 1);
+  std::vector<uint8_t> image(static_cast<size_t>(layout.view_height_px) * layout.view_width_px * 3,
+                             128);
+  const WorldRftPlan plan = policy->Plan({image.data()}, {DrivingCommand::kLeft, 6.0, 0.0});
+  EXPECT_EQ(plan.traj_ego.size(), 8u);
+  EXPECT_EQ(plan.traj_ego.Validate(), "");
+  EXPECT_DOUBLE_EQ(plan.traj_ego[7].t_s, 4.0);
+  EXPECT_EQ(plan.path_ego.size(), 50u);
+  EXPECT_GT(plan.target_b_m.x, 0.0);
+  // Deterministic: the same inputs give the same plan.
+  const WorldRftPlan again = policy->Plan({image.data()}, {DrivingCommand::kLeft, 6.0, 0.0});
+  EXPECT_EQ(again.traj_ego[3].x_m, plan.traj_ego[3].x_m);
+  EXPECT_THROW(policy->Plan({}, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace wrft::model
+
+namespace wrft::model {
+namespace {
+
+TEST(Losses, DepthLossMasksSkyAndComparesLogDepth) {
+  // 4 x 4 depth: the top half is sky (inf), the bottom half 10 m; prediction 2 x 2 of log(5).
+  torch::Tensor depth = torch::full({1, 4, 4}, 10.0);
+  depth.index_put_({0, Slice(0, 2)}, std::numeric_limits<double>::infinity());
+  const torch::Tensor pred = torch::full({1, 1, 2, 2}, std::log(5.0));
+  // Only the bottom row of the prediction is supervised: |log 5 - log 10| = log 2.
+  EXPECT_NEAR(DepthLoss(pred, depth).item<double>(), std::log(2.0), 1e-6);
+  WorldRft model(LoadConfig("tiny"), NavsimLayout(0.0625));
+  const torch::Tensor d = model->geometry->PredictDepth(torch::rand({2, 3, 64, 256}));
+  EXPECT_EQ(d.sizes(), (std::vector<int64_t>{2, 1, 16, 64}));
 }
 
 }  // namespace
