@@ -219,6 +219,9 @@ TEST(WorldRft, OverfitsEightFixedSamples) {
     tg.traj.index_put_({b}, tg.traj[b] * (0.25 + 0.1 * b));
   }
   tg.next_latent = torch::Tensor();  // the world model target moves with training; keep it out
+  // Learnable labels: sky above the horizon row, road below (random labels would be noise).
+  tg.semantic = torch::zeros_like(tg.semantic);
+  tg.semantic.index_put_({Slice(), Slice(0, tg.semantic.size(1) / 2)}, 11);
   torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(1e-3));
   double first = 0.0, last = 0.0;
   for (int it = 0; it < 300; ++it) {
