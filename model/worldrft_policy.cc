@@ -12,6 +12,8 @@ struct WorldRftPolicy::Impl {
   CameraLayout layout;
 };
 
+WorldRftConfig CheckpointConfig(const std::string& path) { return ReadCheckpointConfig(path); }
+
 WorldRftPolicy::WorldRftPolicy(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 WorldRftPolicy::~WorldRftPolicy() = default;
 

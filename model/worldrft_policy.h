@@ -29,6 +29,9 @@ struct WorldRftPlan {
   std::vector<Point2> path_ego;  // path_points at path_spacing_m
 };
 
+// The config stored in a checkpoint (throws model::CheckpointError-derived std::runtime_error).
+WorldRftConfig CheckpointConfig(const std::string& checkpoint_path);
+
 class WorldRftPolicy {
  public:
   // Loads a checkpoint (model/checkpoint.h); num_threads > 0 sets torch's intra-op threads.

@@ -33,6 +33,23 @@ bool SegmentIntersectsQuad(const Point2& a, const Point2& b, const std::array<Po
   return PointStrictlyInside(ring, a);
 }
 
+bool QuadsOverlap(const std::array<Point2, 4>& a, const std::array<Point2, 4>& b) {
+  for (const auto* poly : {&a, &b}) {
+    for (int i = 0; i < 4; ++i) {
+      const Point2& p = (*poly)[i];
+      const Point2& q = (*poly)[(i + 1) % 4];
+      const double nx = -(q.y - p.y), ny = q.x - p.x;  // an edge normal
+      double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+      for (const Point2& c : a)
+        amin = std::min(amin, nx * c.x + ny * c.y), amax = std::max(amax, nx * c.x + ny * c.y);
+      for (const Point2& c : b)
+        bmin = std::min(bmin, nx * c.x + ny * c.y), bmax = std::max(bmax, nx * c.x + ny * c.y);
+      if (amax < bmin || bmax < amin) return false;
+    }
+  }
+  return true;
+}
+
 std::array<Point2, 4> BoxCorners(const Pose2& X_W_center, double hl, double hw) {
   return {X_W_center * Point2{hl, hw}, X_W_center * Point2{-hl, hw}, X_W_center * Point2{-hl, -hw},
           X_W_center * Point2{hl, -hw}};

@@ -18,6 +18,8 @@ using ::wrft::PointStrictlyInside;
 bool SegmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 // Segment a-b and the convex quadrilateral `quad` (either winding) share a point.
 bool SegmentIntersectsQuad(const Point2& a, const Point2& b, const std::array<Point2, 4>& quad);
+// Two convex quadrilaterals (corners in order) overlap, touching included (separating axes).
+bool QuadsOverlap(const std::array<Point2, 4>& a, const std::array<Point2, 4>& b);
 // Corners of a box centered at X_W_center, order FL, RL, RR, FR.
 std::array<Point2, 4> BoxCorners(const Pose2& X_W_center, double half_length_m,
                                  double half_width_m);

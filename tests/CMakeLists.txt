@@ -66,3 +66,16 @@ wrft_add_test(render_test
 wrft_add_test(model_test
   SOURCES model/model_test.cc
   LIBS wrft_model wrft_render)
+
+wrft_add_test(harness_run_test
+  SOURCES harness/run_test.cc
+  LIBS wrft_harness wrft_scenarios wrft_model wrft_render nlohmann_json::nlohmann_json)
+target_include_directories(harness_run_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The regression benchmark of CI: smoke with the two committed baselines.
+foreach(policy pdm-closed constant-velocity)
+  add_test(NAME regress_smoke_${policy}
+           COMMAND ${CMAKE_COMMAND} -E env bash -c
+             "rm -rf ${CMAKE_BINARY_DIR}/regress-${policy} && $<TARGET_FILE:wrft> run --suite smoke --policy ${policy} --out ${CMAKE_BINARY_DIR}/regress-${policy} && $<TARGET_FILE:wrft> regress --baseline ${PROJECT_SOURCE_DIR}/results/baselines/smoke-${policy}.json --run ${CMAKE_BINARY_DIR}/regress-${policy}")
+  set_tests_properties(regress_smoke_${policy} PROPERTIES TIMEOUT 300)
+endforeach()

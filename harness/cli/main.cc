@@ -1,10 +1,13 @@
 // The `wrft` command line: one subcommand per job (see DESIGN.md, "CLI").
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
 
 #include "harness/doctor.h"
 #include "harness/render_command.h"
+#include "harness/run_command.h"
 #include "harness/scenarios_command.h"
 #include "harness/score_command.h"
 
@@ -65,6 +68,38 @@ int main(int argc, char** argv) {
   render->add_flag("--randomize-lighting", render_options.randomize_lighting,
                    "Sun, sky and colours drawn from the scenario seed");
 
+  wrft::harness::RunOptions run_options;
+  CLI::App* run =
+      app.add_subcommand("run", "Run a scenario suite in closed loop and score it (PDMS)");
+  run->add_option("--suite", run_options.suite,
+                  "smoke, navmini, hard or a suite file (default navmini)");
+  run->add_option("--policy", run_options.policy,
+                  "constant-velocity, pdm-closed, worldrft[:checkpoint] (default pdm-closed)");
+  run->add_option("--out", run_options.out_dir, "Results folder (e.g. results/navmini-pdm)")
+      ->required();
+  run->add_option("--jobs", run_options.jobs, "Worker processes (libsumo and GL are per process)");
+  run->add_option("--shard", run_options.shard,
+                  "i/n: run every n-th scenario from i (merge with wrft merge)");
+  run->add_flag("--resume", run_options.resume, "Continue an interrupted run in --out");
+  run->add_option("--mode", run_options.mode,
+                  "Override: closed-loop-nonreactive or closed-loop-reactive");
+  run->add_option("--limit", run_options.limit, "Only the first N scenarios");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge = app.add_subcommand("merge", "Join shard runs into one run");
+  merge->add_option("dirs", merge_dirs, "Shard run folders")->required();
+  merge->add_option("--out", merge_out, "Merged run folder")->required();
+
+  wrft::harness::RegressOptions regress_options;
+  CLI::App* regress =
+      app.add_subcommand("regress", "Compare a run with a baseline; non-zero exit on regression");
+  regress->add_option("--baseline", regress_options.baseline,
+                      "results/baselines/<suite>-<policy>.json");
+  regress->add_option("--run", regress_options.run_dir, "Run folder")->required();
+  regress->add_option("--write-baseline", regress_options.write_baseline,
+                      "Write a baseline from the run instead");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -72,6 +107,15 @@ int main(int argc, char** argv) {
   }
   try {
     if (*score) return wrft::harness::RunScoreCommand(score_options, std::cout);
+    if (*run) {
+      run_options.self_exe = "/proc/self/exe";
+      char buf[4096];
+      const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+      if (n > 0) run_options.self_exe.assign(buf, n);
+      return wrft::harness::RunSuiteCommand(run_options, std::cout);
+    }
+    if (*merge) return wrft::harness::MergeCommand(merge_dirs, merge_out, std::cout);
+    if (*regress) return wrft::harness::RegressCommand(regress_options, std::cout);
     if (*render) return wrft::harness::RunRenderCommand(render_options, std::cout);
     if (*scen_list) return wrft::harness::RunScenariosList(scen_suite, std::cout);
     if (*scen_check) {

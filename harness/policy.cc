@@ -1,0 +1,93 @@
+// The built-in policies.
+#include "harness/policy.h"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "model/worldrft_policy.h"
+#include "scoring/pdm_closed.h"
+
+namespace wrft::harness {
+
+namespace {
+
+// NAVSIM's constant-velocity agent: straight ahead at the current speed.
+class ConstantVelocityPolicy final : public Policy {
+ public:
+  std::string Name() const override { return "constant-velocity"; }
+  PolicyPlan Plan(const Observation& o) override {
+    std::vector<TrajectoryPoint> pts;
+    const double v = o.ego.velocity_body_mps.x;
+    for (int i = 1; i <= 8; ++i) pts.push_back({0.5 * i, v * 0.5 * i, 0.0, 0.0});
+    return {Trajectory(std::move(pts)), std::nullopt, std::nullopt, {}};
+  }
+};
+
+// PDM-Closed on the privileged scene (its 5 s plan; scoring uses the first 4 s).
+class PdmClosedPolicy final : public Policy {
+ public:
+  std::string Name() const override { return "pdm-closed"; }
+  bool Privileged() const override { return true; }
+  PolicyPlan Plan(const Observation& o) override {
+    const scoring::PdmScorer scorer(*o.scene);
+    return {scoring::PlanPdmClosed(scorer).traj_ego, std::nullopt, std::nullopt, {}};
+  }
+};
+
+class WorldRftPolicyAdapter final : public Policy {
+ public:
+  explicit WorldRftPolicyAdapter(const std::string& checkpoint) {
+    const model::WorldRftConfig cfg = model::CheckpointConfig(checkpoint);
+    rig_ = render::LoadRig(cfg.rig, cfg.rig_scale);
+    layout_ = rig_.stitched ? model::StitchedLayout(rig_.rig)
+                            : model::SeparateLayout(rig_.rig, rig_.pad_top_px, rig_.pad_bottom_px);
+    policy_ = model::WorldRftPolicy::Load(checkpoint, layout_, 2);
+    name_ = "worldrft:" + std::filesystem::path(checkpoint).filename().string();
+  }
+  std::string Name() const override { return name_; }
+  bool NeedsImages() const override { return true; }
+  const render::RigSpec* Rig() const override { return &rig_; }
+  PolicyPlan Plan(const Observation& o) override {
+    std::vector<const uint8_t*> views;
+    if (rig_.stitched) {
+      views.push_back(o.frames->stitched.rgb.data());
+    } else {
+      for (const render::CameraFrame& f : o.frames->cameras) views.push_back(f.rgb.data());
+    }
+    const model::WorldRftPlan p = policy_->Plan(
+        views, {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x});
+    return {p.traj_ego, p.target_mu_m, p.target_b_m, p.path_ego};
+  }
+
+ private:
+  std::string name_;
+  render::RigSpec rig_;
+  model::CameraLayout layout_;
+  std::unique_ptr<model::WorldRftPolicy> policy_;
+};
+
+}  // namespace
+
+std::string ShippedWorldRftCheckpoint() {
+  const std::string path = std::string(WRFT_MODEL_WEIGHTS_DIR) + "/worldrft_tiny.ckpt";
+  return std::filesystem::exists(path) ? path : "";
+}
+
+std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
+  if (spec == "constant-velocity") return std::make_unique<ConstantVelocityPolicy>();
+  if (spec == "pdm-closed") return std::make_unique<PdmClosedPolicy>();
+  if (spec == "worldrft" || spec.rfind("worldrft:", 0) == 0) {
+    std::string ckpt = spec == "worldrft" ? ShippedWorldRftCheckpoint() : spec.substr(9);
+    if (ckpt.empty()) {
+      throw std::invalid_argument(
+          "policy 'worldrft': no trained checkpoint is shipped yet (model/weights/ is empty); "
+          "give one as worldrft:<checkpoint>");
+    }
+    return std::make_unique<WorldRftPolicyAdapter>(ckpt);
+  }
+  throw std::invalid_argument("unknown policy '" + spec +
+                              "'; expected constant-velocity, pdm-closed, worldrft or "
+                              "worldrft:<checkpoint>");
+}
+
+}  // namespace wrft::harness

@@ -1,0 +1,50 @@
+// Driving policies in the closed loop. A policy declares what it needs (camera images, the
+// privileged scene); its Observation carries only that (NAVSIM's agent / sensor-config idea).
+// Plans are in the ego frame at planning time, 8 x 0.5 s by default.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/ego_state.h"
+#include "core/route.h"
+#include "core/trajectory.h"
+#include "render/renderer.h"
+#include "scoring/scene.h"
+
+namespace wrft::harness {
+
+struct Observation {
+  double time_s = 0.0;
+  EgoState ego;
+  DrivingCommand command = DrivingCommand::kStraight;
+  const render::Frames* frames = nullptr;        // when the policy needs images
+  const scoring::ScoringScene* scene = nullptr;  // when the policy is privileged
+};
+
+struct PolicyPlan {
+  Trajectory traj_ego;
+  std::optional<Point2> target_mu_m, target_b_m;  // WorldRFT's target region
+  std::vector<Point2> path_ego;                   // WorldRFT's spatial path
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  virtual std::string Name() const = 0;
+  virtual bool NeedsImages() const { return false; }
+  virtual bool Privileged() const { return false; }
+  // The rig the policy's images are rendered with (when NeedsImages()).
+  virtual const render::RigSpec* Rig() const { return nullptr; }
+  virtual PolicyPlan Plan(const Observation& observation) = 0;
+};
+
+// "constant-velocity", "pdm-closed", "worldrft" (the shipped checkpoint) or
+// "worldrft:<checkpoint>". Throws std::invalid_argument listing the choices.
+std::unique_ptr<Policy> MakePolicy(const std::string& spec);
+// The shipped WorldRFT checkpoint, or "" when none has been trained and committed yet.
+std::string ShippedWorldRftCheckpoint();
+
+}  // namespace wrft::harness

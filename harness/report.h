@@ -1,0 +1,22 @@
+// Human-readable run reports: report.md (tables) and report.html (self-contained: summary,
+// per-tag bars, per scenario a BEV plot of its worst window and, for camera policies, the camera
+// mosaic there). Also the BEV plot itself.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/map.h"
+#include "harness/episode.h"
+
+namespace wrft::harness {
+
+// Lanes, agents at the worst window, that window's plan, the executed path, and for WorldRFT the
+// target-region ellipse (1 b) and the spatial path; 600 x 600 px around the worst window's ego.
+std::vector<uint8_t> BevPng(const Map& map, const EpisodeResult& episode);
+
+void WriteReports(const std::string& out_dir, const nlohmann::json& summary,
+                  const std::vector<nlohmann::json>& episodes);
+
+}  // namespace wrft::harness

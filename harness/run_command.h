@@ -1,0 +1,37 @@
+// `wrft run` (a suite in closed loop, per-window PDMS, reports), `wrft merge` (shards into one
+// run) and `wrft regress` (a run against a committed baseline).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace wrft::harness {
+
+struct RunOptions {
+  std::string suite = "navmini";
+  std::string policy = "pdm-closed";
+  std::string out_dir;
+  int jobs = 1;
+  std::string shard;  // "i/n": this process runs scenarios with index % n == i
+  bool resume = false;
+  std::string mode;               // overrides every scenario's mode when set
+  int limit = 0;                  // run only the first `limit` scenarios (0: all)
+  std::string self_exe;           // the wrft binary, for worker processes
+  std::vector<std::string> argv;  // the original command line, for worker processes
+};
+
+int RunSuiteCommand(const RunOptions& options, std::ostream& out);
+int MergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                 std::ostream& out);
+
+struct RegressOptions {
+  std::string baseline;
+  std::string run_dir;
+  std::string write_baseline;  // write a baseline from run_dir to this path instead
+  double mean_tolerance = 0.02;
+  double scenario_tolerance = 0.05;
+};
+int RegressCommand(const RegressOptions& options, std::ostream& out);
+
+}  // namespace wrft::harness

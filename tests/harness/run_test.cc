@@ -1,0 +1,126 @@
+// The suite runner: determinism, resume after an interruption, shards merged equal one run, a
+// failing scenario recorded while the suite goes on, the WorldRFT policy in the loop.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "harness/run_command.h"
+#include "model/checkpoint.h"
+#include "model/networks.h"
+#include "render/rig.h"
+#include "scenarios/scenario_loader.h"
+
+namespace wrft::harness {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path Fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("wrft_run_test_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+int RunSuiteIn(const std::string& suite, const std::string& policy, const fs::path& out,
+               const std::string& shard = "", bool resume = false, int limit = 0) {
+  RunOptions o;
+  o.suite = suite;
+  o.policy = policy;
+  o.out_dir = out.string();
+  o.shard = shard;
+  o.resume = resume;
+  o.limit = limit;
+  std::ostringstream log;
+  return RunSuiteCommand(o, log);
+}
+
+TEST(RunSuite, SameSeedSameScoresBitForBit) {
+  const fs::path a = Fresh("det_a"), b = Fresh("det_b");
+  ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", a), 0);
+  ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", b), 0);
+  EXPECT_EQ(Slurp(a / "scores.csv"), Slurp(b / "scores.csv"));
+  EXPECT_GT(Slurp(a / "scores.csv").size(), 1000u);
+  for (const char* f : {"episodes.csv", "summary.json", "report.md", "report.html"}) {
+    EXPECT_TRUE(fs::exists(a / f)) << f;
+  }
+}
+
+TEST(RunSuite, ShardsMergedEqualOneRun) {
+  const fs::path all = Fresh("all"), s0 = Fresh("s0"), s1 = Fresh("s1"), merged = Fresh("merged");
+  ASSERT_EQ(RunSuiteIn("smoke", "pdm-closed", all), 0);
+  ASSERT_EQ(RunSuiteIn("smoke", "pdm-closed", s0, "0/2"), 0);
+  ASSERT_EQ(RunSuiteIn("smoke", "pdm-closed", s1, "1/2"), 0);
+  std::ostringstream log;
+  ASSERT_EQ(MergeCommand({s0.string(), s1.string()}, merged.string(), log), 0);
+  EXPECT_EQ(Slurp(all / "scores.csv"), Slurp(merged / "scores.csv"));
+  const auto sa = nlohmann::json::parse(Slurp(all / "summary.json"));
+  const auto sm = nlohmann::json::parse(Slurp(merged / "summary.json"));
+  EXPECT_EQ(sa["mean"], sm["mean"]);
+  EXPECT_EQ(sa["per_scenario_mean_pdms"], sm["per_scenario_mean_pdms"]);
+}
+
+TEST(RunSuite, InterruptedRunResumes) {
+  const fs::path full = Fresh("full"), part = Fresh("part");
+  ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", full), 0);
+  ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", part, "", false, 2),
+            0);  // "interrupted" after 2
+  // Without --resume an existing run is not overwritten.
+  EXPECT_THROW(RunSuiteIn("smoke", "constant-velocity", part), std::invalid_argument);
+  ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", part, "", true), 0);
+  EXPECT_EQ(Slurp(full / "scores.csv"), Slurp(part / "scores.csv"));
+}
+
+TEST(RunSuite, FailingScenarioIsRecordedAndTheSuiteGoesOn) {
+  const fs::path dir = Fresh("failing_suite");
+  fs::create_directories(dir);
+  const std::string fam = scenarios::ScenariosDir() + "/families/red_light.yaml";
+  std::ofstream(dir / "bad.yaml")
+      << "name: bad_edge\nnetwork: " << scenarios::ScenariosDir()
+      << "/nets/tjunction/tjunction.net.xml\nego:\n  route: [w_in, nowhere]\n";
+  std::ofstream(dir / "suite.yaml")
+      << "name: failing\nscenarios: [bad.yaml]\nfamilies:\n  - {file: " << fam << ", count: 1}\n";
+  const fs::path out = Fresh("failing_out");
+  ASSERT_EQ(RunSuiteIn((dir / "suite.yaml").string(), "pdm-closed", out), 0);
+  const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
+  ASSERT_EQ(summary["failures"].size(), 1u);
+  EXPECT_EQ(summary["failures"][0]["scenario"], "bad_edge");
+  EXPECT_THAT(summary["failures"][0]["error"].get<std::string>(),
+              HasSubstr("ego.route[1]: unknown edge 'nowhere'"));
+  EXPECT_EQ(summary["scenarios_finished"], 2);
+  EXPECT_GT(summary["mean"]["windows"].get<int>(), 10);
+}
+
+TEST(RunSuite, WorldRftPolicyRunsInTheLoopWithRenderedCameras) {
+  // An untrained network (not a result: this checks the camera path end to end).
+  const model::WorldRftConfig cfg = model::LoadConfig("tiny");
+  const model::CameraLayout layout =
+      model::StitchedLayout(render::LoadRig(cfg.rig, cfg.rig_scale).rig);
+  model::WorldRft net(cfg, layout);
+  const fs::path ckpt = Fresh("ckpt");
+  fs::create_directories(ckpt);
+  model::SaveCheckpoint((ckpt / "untrained.ckpt").string(), net);
+  const fs::path out = Fresh("worldrft_out");
+  ASSERT_EQ(
+      RunSuiteIn("smoke", "worldrft:" + (ckpt / "untrained.ckpt").string(), out, "", false, 1), 0);
+  const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
+  EXPECT_EQ(summary["failures"].size(), 0u);
+  EXPECT_GT(summary["mean"]["windows"].get<int>(), 10);
+  EXPECT_THAT(Slurp(out / "report.html"), HasSubstr("data:image/png;base64,"));
+  EXPECT_THROW(RunSuiteIn("smoke", "worldrft:/nonexistent.ckpt", Fresh("bad_ckpt")),
+               std::exception);
+}
+
+}  // namespace
+}  // namespace wrft::harness
