@@ -82,6 +82,99 @@ Trajectory BrakingPlan(double speed_mps) {
 
 }  // namespace
 
+namespace {
+
+// sumo-expert: SUMO drives the ego through the whole episode (traffic reacts to it, as other
+// drivers react to the human in a log); each window's plan is then the recorded next 4 s.
+void RunExpertEpisode(const scenarios::ScenarioSpec& s, EpisodeResult* r) {
+  WorldOptions wopt;
+  wopt.ego_in_sumo = true;
+  wopt.ego_driven_by_sumo = true;
+  std::unique_ptr<World> world = World::Open(s, s.seed, wopt);
+  const scoring::VehicleParams vehicle;
+  const scoring::MapIndex index = scoring::BuildMapIndex(world->map(), world->route());
+  const int steps = static_cast<int>(std::lround(s.duration_s / 0.1));
+  TrafficRecording rec;
+  std::vector<EgoState> ego;
+  std::vector<std::vector<TrafficLightLink>> lights;
+  for (int k = 0; k <= steps + 50; ++k) {
+    if (k > 0) world->Step();
+    WorldSnapshot snap = world->Snapshot();
+    ego.push_back(snap.ego);
+    rec.steps.push_back(std::move(snap.agents));
+    lights.push_back(std::move(snap.traffic_lights));
+  }
+  const Pose2 start = ego.front().X_W_rear_axle;
+  const scoring::Path route_path =
+      scoring::FindCenterline(world->map(), world->route(), start, index, vehicle, 1000).path;
+  scoring::ScoringScene scene;
+  scene.token = s.name;
+  scene.map = world->map();
+  scene.map.IndexLanes();
+  scene.route = world->route();
+  double worst = 2.0, ttc_min = 3.0;
+  for (int k = 0; k < steps; k += 5) {
+    scene.ego = ego[k];
+    scene.agents = FuturesFromRecording(rec, k, 50);
+    scene.red_light_lane_ids.clear();
+    for (const TrafficLightLink& l : lights[k]) {
+      if (l.state == 'r' || l.state == 'R') scene.red_light_lane_ids.push_back(l.connector_lane_id);
+    }
+    std::vector<TrajectoryPoint> pts;
+    for (int i = 1; i <= 8; ++i) {
+      const Pose2 X_E = WorldToEgo(ego[k].X_W_rear_axle,
+                                   ego[std::min<size_t>(k + 5 * i, ego.size() - 1)].X_W_rear_axle);
+      pts.push_back({0.5 * i, X_E.x, X_E.y, X_E.yaw_rad});
+    }
+    const scoring::PdmScorer scorer(scene);
+    const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
+    WindowResult w;
+    w.window = static_cast<int>(r->windows.size());
+    w.time_s = 0.1 * k;
+    w.plan_ego = Trajectory(pts);
+    w.score = scorer.ScorePlans(reference.reference, {w.plan_ego}).at(0);
+    w.score.states.clear();
+    w.X_W_ego = ego[k].X_W_rear_axle;
+    if (w.score.nc < 1.0) ++r->at_fault_collisions;
+    if (w.score.valid && w.score.comfort == 0.0) ++r->comfort_violations;
+    if (w.score.pdms < worst) {
+      worst = w.score.pdms;
+      r->worst_window = w.window;
+      r->worst_agents = rec.steps[k];
+      r->worst_plan = {w.plan_ego, std::nullopt, std::nullopt, {}};
+    }
+    r->windows.push_back(std::move(w));
+  }
+  for (int k = 0; k <= steps; ++k) {
+    r->executed_world.push_back(ego[k].X_W_rear_axle);
+    const auto corners = EgoCorners(ego[k].X_W_rear_axle, vehicle);
+    bool off = false;
+    for (const Point2& c : corners) off = off || !index.drivable.AnyContains(c);
+    if (off && k > 0) r->off_road_s += 0.1;
+    for (const AgentBox& a : rec.steps[k]) {
+      if (k > 0 && scoring::QuadsOverlap(corners, a.CornersWorld())) {
+        ++r->executed_collisions;
+        break;
+      }
+    }
+    ttc_min = std::min(ttc_min, TimeToCollision(ego[k], rec.steps[k], vehicle, ttc_min));
+  }
+  const double s0 = route_path.Project({start.x, start.y});
+  const Pose2& end = ego[steps].X_W_rear_axle;
+  r->route_completion =
+      route_path.LengthM() - s0 > 1e-6
+          ? std::clamp((route_path.Project({end.x, end.y}) - s0) / (route_path.LengthM() - s0), 0.0,
+                       1.0)
+          : 1.0;
+  r->min_ttc_s = ttc_min;
+  r->teleports = world->counters().teleports;
+  double sum = 0.0;
+  for (const WindowResult& w : r->windows) sum += w.score.pdms;
+  r->mean_pdms = r->windows.empty() ? 0.0 : sum / r->windows.size();
+}
+
+}  // namespace
+
 EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
                          const EpisodeOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -92,6 +185,12 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
   r.mode = scenarios::EvalModeName(s.mode);
   r.policy = policy.Name();
   try {
+    if (policy.DrivenBySumo()) {
+      RunExpertEpisode(s, &r);
+      r.mode = "sumo-drives-ego";
+      r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      return r;
+    }
     if (s.mode == scenarios::EvalMode::kOpenLoop) {
       throw std::runtime_error(
           "mode open-loop is not implemented yet; use closed-loop-nonreactive "

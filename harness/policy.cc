@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "model/torchscript_policy.h"
 #include "model/worldrft_policy.h"
 #include "scoring/pdm_closed.h"
 
@@ -32,6 +33,51 @@ class PdmClosedPolicy final : public Policy {
     const scoring::PdmScorer scorer(*o.scene);
     return {scoring::PlanPdmClosed(scorer).traj_ego, std::nullopt, std::nullopt, {}};
   }
+};
+
+// The ego as SUMO drives it; its plans are read from the recorded drive by the episode loop.
+class SumoExpertPolicy final : public Policy {
+ public:
+  std::string Name() const override { return "sumo-expert"; }
+  bool DrivenBySumo() const override { return true; }
+  PolicyPlan Plan(const Observation&) override {
+    throw std::logic_error("sumo-expert plans come from the recorded drive");
+  }
+};
+
+// A user's TorchScript model (docs/torchscript-policy.md for the tensor contract).
+class TorchScriptPolicyAdapter final : public Policy {
+ public:
+  TorchScriptPolicyAdapter(const std::string& file, const std::string& rig, double scale)
+      : rig_(render::LoadRig(rig, scale)),
+        policy_(model::TorchScriptPolicy::Load(file, 2)),
+        name_("torchscript:" + std::filesystem::path(file).filename().string()) {}
+  std::string Name() const override { return name_; }
+  bool NeedsImages() const override { return true; }
+  const render::RigSpec* Rig() const override { return &rig_; }
+  PolicyPlan Plan(const Observation& o) override {
+    std::vector<const uint8_t*> views;
+    int h = 0, w = 0;
+    if (rig_.stitched) {
+      views.push_back(o.frames->stitched.rgb.data());
+      h = o.frames->stitched.height;
+      w = o.frames->stitched.width;
+    } else {
+      for (const render::CameraFrame& f : o.frames->cameras) views.push_back(f.rgb.data());
+      h = o.frames->cameras[0].height;
+      w = o.frames->cameras[0].width;
+    }
+    return {policy_->Plan(views, h, w,
+                          {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x}),
+            std::nullopt,
+            std::nullopt,
+            {}};
+  }
+
+ private:
+  render::RigSpec rig_;
+  std::unique_ptr<model::TorchScriptPolicy> policy_;
+  std::string name_;
 };
 
 class WorldRftPolicyAdapter final : public Policy {
@@ -76,6 +122,23 @@ std::string ShippedWorldRftCheckpoint() {
 std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
   if (spec == "constant-velocity") return std::make_unique<ConstantVelocityPolicy>();
   if (spec == "pdm-closed") return std::make_unique<PdmClosedPolicy>();
+  if (spec == "sumo-expert") return std::make_unique<SumoExpertPolicy>();
+  if (spec.rfind("torchscript:", 0) == 0) {
+    // torchscript:<file>[@rig[:scale]], default the tiny NAVSIM view.
+    std::string rest = spec.substr(12), rig = "navsim";
+    double scale = 0.0625;
+    const size_t at = rest.rfind('@');
+    if (at != std::string::npos) {
+      rig = rest.substr(at + 1);
+      rest = rest.substr(0, at);
+      const size_t colon = rig.rfind(':');
+      if (colon != std::string::npos) {
+        scale = std::stod(rig.substr(colon + 1));
+        rig = rig.substr(0, colon);
+      }
+    }
+    return std::make_unique<TorchScriptPolicyAdapter>(rest, rig, scale);
+  }
   if (spec == "worldrft" || spec.rfind("worldrft:", 0) == 0) {
     std::string ckpt = spec == "worldrft" ? ShippedWorldRftCheckpoint() : spec.substr(9);
     if (ckpt.empty()) {
@@ -86,8 +149,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     return std::make_unique<WorldRftPolicyAdapter>(ckpt);
   }
   throw std::invalid_argument("unknown policy '" + spec +
-                              "'; expected constant-velocity, pdm-closed, worldrft or "
-                              "worldrft:<checkpoint>");
+                              "'; expected constant-velocity, pdm-closed, sumo-expert, worldrft, "
+                              "worldrft:<checkpoint> or torchscript:<file>[@rig[:scale]]");
 }
 
 }  // namespace wrft::harness

@@ -39,10 +39,14 @@ class Policy {
   // The rig the policy's images are rendered with (when NeedsImages()).
   virtual const render::RigSpec* Rig() const { return nullptr; }
   virtual PolicyPlan Plan(const Observation& observation) = 0;
+  // SUMO drives the ego (sumo-expert): the episode records the drive, then scores each window's
+  // next 4 s as the plan.
+  virtual bool DrivenBySumo() const { return false; }
 };
 
-// "constant-velocity", "pdm-closed", "worldrft" (the shipped checkpoint) or
-// "worldrft:<checkpoint>". Throws std::invalid_argument listing the choices.
+// "constant-velocity", "pdm-closed", "sumo-expert", "worldrft" (the shipped checkpoint),
+// "worldrft:<checkpoint>" or "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md).
+// Throws std::invalid_argument listing the choices.
 std::unique_ptr<Policy> MakePolicy(const std::string& spec);
 // The shipped WorldRFT checkpoint, or "" when none has been trained and committed yet.
 std::string ShippedWorldRftCheckpoint();

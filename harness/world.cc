@@ -340,7 +340,7 @@ void World::Impl::DetectEgoInsertion() {
   if (!options.ego_in_sumo || ego_inserted) return;
   const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
   ego_inserted = std::find(ids.begin(), ids.end(), kEgoId) != ids.end();
-  if (!ego_inserted) return;
+  if (!ego_inserted || options.ego_driven_by_sumo) return;
   libsumo::Vehicle::setSpeedMode(kEgoId, 0);       // no safety checks: wrft drives
   libsumo::Vehicle::setLaneChangeMode(kEgoId, 0);  // no own lane changes
 }
@@ -349,7 +349,7 @@ void World::Impl::DetectEgoInsertion() {
 // by moveToXY until the next step, and does not clear it on close, so a moveToXY not followed by
 // a step would crash the next simulation that has an "ego".
 void World::Impl::SyncEgoToSumo() {
-  if (!options.ego_in_sumo || !ego_inserted) return;
+  if (!options.ego_in_sumo || !ego_inserted || options.ego_driven_by_sumo) return;
   const scoring::VehicleParams vehicle;
   const Pose2& X = ego.X_W_rear_axle;
   const Point2 front = X * Point2{vehicle.front_length_m, 0.0};
@@ -435,6 +435,7 @@ void World::Step() {
 double World::TimeS() const { return libsumo::Simulation::getTime() - impl_->t0_s; }
 
 void World::ApplyEgo(const Pose2& X_W_rear_axle, double speed_mps, double accel_mps2) {
+  if (impl_->options.ego_driven_by_sumo) return;
   impl_->ego.X_W_rear_axle = X_W_rear_axle;
   impl_->ego.velocity_body_mps = {speed_mps, 0.0};
   impl_->ego.acceleration_body_mps2 = {accel_mps2, 0.0};
@@ -443,6 +444,16 @@ void World::ApplyEgo(const Pose2& X_W_rear_axle, double speed_mps, double accel_
 WorldSnapshot World::Snapshot() const {
   WorldSnapshot snap;
   snap.time_s = TimeS();
+  if (impl_->options.ego_driven_by_sumo && impl_->ego_inserted) {
+    // SUMO's ego: its position is the front bumper; the rear axle is front_length behind it.
+    const double yaw = SumoAngleDegToYawRad(libsumo::Vehicle::getAngle(kEgoId));
+    const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition(kEgoId);
+    const double back = scoring::VehicleParams().front_length_m;
+    impl_->ego.X_W_rear_axle = {front.x - back * std::cos(yaw), front.y - back * std::sin(yaw),
+                                yaw};
+    impl_->ego.velocity_body_mps = {libsumo::Vehicle::getSpeed(kEgoId), 0.0};
+    impl_->ego.acceleration_body_mps2 = {libsumo::Vehicle::getAcceleration(kEgoId), 0.0};
+  }
   snap.ego = impl_->ego;
   snap.ego.time_s = snap.time_s;
   for (const std::string& id : libsumo::Vehicle::getIDList()) {

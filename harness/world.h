@@ -22,6 +22,9 @@ struct WorldOptions {
   // false: the ego is not inserted into SUMO, so traffic cannot react to it (recordings for the
   // non-reactive mode). wrft still tracks the ego's state.
   bool ego_in_sumo = true;
+  // true: SUMO drives the ego (its own car-following and lane changes, the "human" reference
+  // row); ApplyEgo is ignored and snapshots report SUMO's ego.
+  bool ego_driven_by_sumo = false;
 };
 
 struct TrafficLightLink {

@@ -124,3 +124,38 @@ TEST(RunSuite, WorldRftPolicyRunsInTheLoopWithRenderedCameras) {
 
 }  // namespace
 }  // namespace wrft::harness
+
+#include <torch/script.h>
+
+namespace wrft::harness {
+namespace {
+
+TEST(RunSuite, TorchScriptPolicyAndSumoExpert) {
+  // A user's model as TorchScript (written here without Python): constant velocity.
+  torch::jit::Module m("ConstantVelocity");
+  m.define(R"(
+def forward(self, images, status):
+    t = torch.arange(1, 9).float() * 0.5
+    x = t * status[0, 3]
+    z = torch.zeros(8)
+    return torch.stack([x, z, z], 1).unsqueeze(0)
+)");
+  const fs::path dir = Fresh("ts");
+  fs::create_directories(dir);
+  m.save((dir / "cv.pt").string());
+  const fs::path ts = Fresh("ts_out"), cv = Fresh("cv_out");
+  ASSERT_EQ(RunSuiteIn("smoke", "torchscript:" + (dir / "cv.pt").string(), ts, "", false, 2), 0);
+  ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", cv, "", false, 2), 0);
+  // Same plans as the built-in constant-velocity policy, so the same scores (up to float32).
+  const auto a = nlohmann::json::parse(Slurp(ts / "summary.json"));
+  const auto b = nlohmann::json::parse(Slurp(cv / "summary.json"));
+  EXPECT_NEAR(a["mean"]["score"].get<double>(), b["mean"]["score"].get<double>(), 1e-3);
+  const fs::path expert = Fresh("expert_out");
+  ASSERT_EQ(RunSuiteIn("smoke", "sumo-expert", expert, "", false, 2), 0);
+  const auto e = nlohmann::json::parse(Slurp(expert / "summary.json"));
+  EXPECT_EQ(e["failures"].size(), 0u);
+  EXPECT_GT(e["mean"]["score"].get<double>(), 0.5);
+}
+
+}  // namespace
+}  // namespace wrft::harness
