@@ -5,12 +5,17 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <sstream>
 
 #include "harness/agent_futures.h"
 #include "harness/frame_images.h"
+#include "harness/report.h"
 #include "harness/world.h"
 #include "scoring/centerline.h"
 #include "scoring/geometry2.h"
@@ -220,6 +225,7 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
     const int steps = static_cast<int>(std::lround(s.duration_s / 0.1));
     const int plan_every = std::max(1, static_cast<int>(std::lround(opt.planning_period_s / 0.1)));
     std::vector<scoring::SimState> executed;
+    cv::VideoWriter video;
     scoring::SimState carried = scoring::InitialSimState(world->Snapshot().ego);
     double worst_pdms = 2.0, ttc_min = 3.0;
     r.executed_world.push_back(start);
@@ -317,6 +323,32 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
             for (const auto& f : frames.cameras) views.push_back(&f);
             cv::imencode(".png", Mosaic(views), r.worst_mosaic_png);
           }
+        }
+        if (!opt.video_path.empty()) {
+          BevInputs bev;
+          bev.X_W_ego = w.X_W_ego;
+          bev.agents = snap.agents;
+          bev.plan_ego = &w.plan_ego;
+          bev.policy_plan = &plan;
+          bev.executed_world = &r.executed_world;
+          std::ostringstream label;
+          label << s.name << "  t " << std::fixed << std::setprecision(1) << snap.time_s
+                << " s  PDMS " << std::setprecision(3) << w.score.pdms;
+          bev.label = label.str();
+          cv::Mat frame = BevImage(world->map(), bev);
+          if (obs.frames) {
+            cv::Mat cams =
+                RgbImage(frames.stitched.width > 0 ? frames.stitched : frames.cameras.front());
+            cv::resize(cams, cams,
+                       cv::Size(frame.cols, std::max(1, cams.rows * frame.cols / cams.cols)));
+            cv::vconcat(frame, cams, frame);
+          }
+          if (!video.isOpened()) {
+            video.open(opt.video_path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                       1.0 / opt.planning_period_s, frame.size());
+            if (!video.isOpened()) throw std::runtime_error("cannot write video " + opt.video_path);
+          }
+          video.write(frame);
         }
         r.windows.push_back(std::move(w));
       }

@@ -51,6 +51,7 @@ struct EpisodeResult {
 struct EpisodeOptions {
   double planning_period_s = 0.5;
   bool keep_mosaic = true;
+  std::string video_path;  // when set: an MP4 of the episode (BEV and cameras at every window)
 };
 
 // Never throws for a bad scenario: the error is recorded in the result.

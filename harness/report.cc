@@ -14,17 +14,11 @@ namespace wrft::harness {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::vector<uint8_t> BevPng(const Map& map, const EpisodeResult& e) {
+cv::Mat BevImage(const Map& map, const BevInputs& in) {
   constexpr int kSize = 600;
   constexpr double kPxPerM = 5.0;  // 120 m across
   cv::Mat img(kSize, kSize, CV_8UC3, cv::Scalar(235, 240, 235));
-  if (e.windows.empty() || e.worst_window < 0) {
-    std::vector<uint8_t> png;
-    cv::imencode(".png", img, png);
-    return png;
-  }
-  const WindowResult& w = e.windows[e.worst_window];
-  const Pose2 X_WE = w.X_W_ego;  // the plot is in the ego frame, forward up
+  const Pose2 X_WE = in.X_W_ego;
   auto px = [&](const Point2& p_W) {
     const Point2 p = WorldToEgo(X_WE, p_W);
     return cv::Point(static_cast<int>(std::lround(kSize / 2 - p.y * kPxPerM)),
@@ -37,50 +31,68 @@ std::vector<uint8_t> BevPng(const Map& map, const EpisodeResult& e) {
     cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(200, 200, 200));
     cv::polylines(img, poly, true, cv::Scalar(160, 160, 160), 1, cv::LINE_AA);
   }
-  for (const AgentBox& a : e.worst_agents) {
+  for (const AgentBox& a : in.agents) {
     std::vector<cv::Point> poly;
     for (const Point2& c : a.CornersWorld()) poly.push_back(px(c));
     cv::fillPoly(
         img, std::vector<std::vector<cv::Point>>{poly},
         a.cls == AgentClass::kPedestrian ? cv::Scalar(60, 20, 220) : cv::Scalar(170, 90, 30));
   }
-  // Executed path (black), the plan (red), the ego box (green).
-  for (size_t i = 1; i < e.executed_world.size(); ++i) {
-    cv::line(img, px({e.executed_world[i - 1].x, e.executed_world[i - 1].y}),
-             px({e.executed_world[i].x, e.executed_world[i].y}), cv::Scalar(30, 30, 30), 2,
-             cv::LINE_AA);
+  if (in.executed_world) {
+    const auto& path = *in.executed_world;
+    for (size_t i = 1; i < path.size(); ++i) {
+      cv::line(img, px({path[i - 1].x, path[i - 1].y}), px({path[i].x, path[i].y}),
+               cv::Scalar(30, 30, 30), 2, cv::LINE_AA);
+    }
   }
-  cv::Point prev = px_ego({0, 0});
-  for (const TrajectoryPoint& p : w.plan_ego.points()) {
-    if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m)) break;
-    const cv::Point q = px_ego({p.x_m, p.y_m});
-    cv::line(img, prev, q, cv::Scalar(40, 40, 230), 2, cv::LINE_AA);
-    cv::circle(img, q, 3, cv::Scalar(40, 40, 230), -1, cv::LINE_AA);
-    prev = q;
+  if (in.plan_ego) {
+    cv::Point prev = px_ego({0, 0});
+    for (const TrajectoryPoint& p : in.plan_ego->points()) {
+      if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m)) break;
+      const cv::Point q = px_ego({p.x_m, p.y_m});
+      cv::line(img, prev, q, cv::Scalar(40, 40, 230), 2, cv::LINE_AA);
+      cv::circle(img, q, 3, cv::Scalar(40, 40, 230), -1, cv::LINE_AA);
+      prev = q;
+    }
   }
   const std::vector<Point2> ego_box = {
       {4.049, 1.1485}, {-1.127, 1.1485}, {-1.127, -1.1485}, {4.049, -1.1485}};
   std::vector<cv::Point> ego_poly;
   for (const Point2& c : ego_box) ego_poly.push_back(px_ego(c));
   cv::fillPoly(img, std::vector<std::vector<cv::Point>>{ego_poly}, cv::Scalar(60, 170, 60));
-  // WorldRFT: spatial path (purple dots) and the Laplace target region (1 b ellipse).
-  for (const Point2& p : e.worst_plan.path_ego)
-    cv::circle(img, px_ego(p), 2, cv::Scalar(180, 40, 160), -1);
-  if (e.worst_plan.target_mu_m && e.worst_plan.target_b_m) {
-    const Point2 mu = *e.worst_plan.target_mu_m, b = *e.worst_plan.target_b_m;
-    cv::ellipse(img, px_ego(mu),
-                cv::Size(std::max(1, int(b.y * kPxPerM)), std::max(1, int(b.x * kPxPerM))), 0, 0,
-                360, cv::Scalar(0, 140, 255), 2, cv::LINE_AA);
+  if (in.policy_plan) {
+    for (const Point2& p : in.policy_plan->path_ego)
+      cv::circle(img, px_ego(p), 2, cv::Scalar(180, 40, 160), -1);
+    if (in.policy_plan->target_mu_m && in.policy_plan->target_b_m) {
+      const Point2 mu = *in.policy_plan->target_mu_m, b = *in.policy_plan->target_b_m;
+      cv::ellipse(img, px_ego(mu),
+                  cv::Size(std::max(1, int(b.y * kPxPerM)), std::max(1, int(b.x * kPxPerM))), 0, 0,
+                  360, cv::Scalar(0, 140, 255), 2, cv::LINE_AA);
+    }
   }
-  std::ostringstream label;
-  label << e.scenario << "  window " << w.window << " (t " << std::fixed << std::setprecision(1)
-        << w.time_s << " s)  PDMS " << std::setprecision(3) << w.score.pdms;
-  cv::putText(img, label.str(), {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+  cv::putText(img, in.label, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
               cv::LINE_AA);
   cv::putText(img, "red: plan  black: executed  green: ego  blue: agents", {8, kSize - 10},
               cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  return img;
+}
+
+std::vector<uint8_t> BevPng(const Map& map, const EpisodeResult& e) {
+  BevInputs in;
+  if (!e.windows.empty() && e.worst_window >= 0) {
+    const WindowResult& w = e.windows[e.worst_window];
+    in.X_W_ego = w.X_W_ego;
+    in.agents = e.worst_agents;
+    in.plan_ego = &w.plan_ego;
+    in.policy_plan = &e.worst_plan;
+    in.executed_world = &e.executed_world;
+    std::ostringstream label;
+    label << e.scenario << "  window " << w.window << " (t " << std::fixed << std::setprecision(1)
+          << w.time_s << " s)  PDMS " << std::setprecision(3) << w.score.pdms;
+    in.label = label.str();
+  }
   std::vector<uint8_t> png;
-  cv::imencode(".png", img, png);
+  cv::imencode(".png", BevImage(map, in), png);
   return png;
 }
 

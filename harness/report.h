@@ -4,6 +4,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,18 @@
 #include "harness/episode.h"
 
 namespace wrft::harness {
+
+struct BevInputs {
+  Pose2 X_W_ego;  // the plot is centred on it, forward up
+  std::vector<AgentBox> agents;
+  const Trajectory* plan_ego = nullptr;
+  const PolicyPlan* policy_plan = nullptr;  // target region and path (WorldRFT)
+  const std::vector<Pose2>* executed_world = nullptr;
+  std::string label;
+};
+// 600 x 600 px, 5 px per m: lanes, agents, executed path (black), plan (red), ego (green),
+// WorldRFT's spatial path (purple) and target region (orange, 1 b ellipse).
+cv::Mat BevImage(const Map& map, const BevInputs& in);
 
 // Lanes, agents at the worst window, that window's plan, the executed path, and for WorldRFT the
 // target-region ellipse (1 b) and the spatial path; 600 x 600 px around the worst window's ego.

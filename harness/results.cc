@@ -45,8 +45,6 @@ void WriteAtomically(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 std::vector<json> LoadEpisodes(const std::string& out_dir) {
   std::vector<std::pair<int, json>> items;
   const fs::path dir = fs::path(out_dir) / "episodes";

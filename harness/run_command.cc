@@ -65,6 +65,7 @@ int RunWorkers(const RunOptions& o, std::ostream& out) {
     if (o.resume) args.push_back("--resume");
     if (!o.mode.empty()) args.insert(args.end(), {"--mode", o.mode});
     if (o.limit > 0) args.insert(args.end(), {"--limit", std::to_string(o.limit)});
+    if (o.video) args.push_back("--video");
     const pid_t pid = fork();
     if (pid == 0) {
       std::vector<char*> cargs;
@@ -133,6 +134,10 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
     if (done.count(s.name)) continue;
     EpisodeOptions eo;
     eo.planning_period_s = s.planning_period_s;
+    if (o.video) {
+      fs::create_directories(fs::path(o.out_dir) / "videos");
+      eo.video_path = (fs::path(o.out_dir) / "videos" / (s.name + ".mp4")).string();
+    }
     const EpisodeResult e = RunEpisode(s, *policy, eo);
     std::vector<uint8_t> bev;
     if (e.ok) bev = BevPng(ExtractSumoMap(s.network_path), e);

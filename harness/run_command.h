@@ -17,6 +17,7 @@ struct RunOptions {
   bool resume = false;
   std::string mode;               // overrides every scenario's mode when set
   int limit = 0;                  // run only the first `limit` scenarios (0: all)
+  bool video = false;             // an MP4 per episode under <out>/videos/
   std::string self_exe;           // the wrft binary, for worker processes
   std::vector<std::string> argv;  // the original command line, for worker processes
 };

@@ -69,7 +69,7 @@ wrft_add_test(model_test
 
 wrft_add_test(harness_run_test
   SOURCES harness/run_test.cc
-  LIBS wrft_harness wrft_scenarios wrft_model wrft_render nlohmann_json::nlohmann_json)
+  LIBS wrft_harness wrft_scenarios wrft_model wrft_render nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_include_directories(harness_run_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The regression benchmark of CI: smoke with the two committed baselines.

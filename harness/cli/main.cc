@@ -84,6 +84,8 @@ int main(int argc, char** argv) {
   run->add_option("--mode", run_options.mode,
                   "Override: closed-loop-nonreactive or closed-loop-reactive");
   run->add_option("--limit", run_options.limit, "Only the first N scenarios");
+  run->add_flag("--video", run_options.video,
+                "An MP4 per episode (BEV and cameras) in <out>/videos");
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;

@@ -159,3 +159,31 @@ def forward(self, images, status):
 
 }  // namespace
 }  // namespace wrft::harness
+
+#include <opencv2/videoio.hpp>
+
+namespace wrft::harness {
+namespace {
+
+TEST(RunSuite, VideoHasOneFramePerWindow) {
+  const fs::path out = Fresh("video_out");
+  RunOptions o;
+  o.suite = "smoke";
+  o.policy = "pdm-closed";
+  o.out_dir = out.string();
+  o.limit = 1;
+  o.video = true;
+  std::ostringstream log;
+  ASSERT_EQ(RunSuiteCommand(o, log), 0);
+  cv::VideoCapture cap((out / "videos" / "lane_follow_dense_000.mp4").string());
+  ASSERT_TRUE(cap.isOpened());
+  int frames = 0;
+  cv::Mat f;
+  while (cap.read(f)) ++frames;
+  const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
+  EXPECT_EQ(frames, summary["mean"]["windows"].get<int>());
+  EXPECT_EQ(f.empty() ? 600 : f.cols, 600);
+}
+
+}  // namespace
+}  // namespace wrft::harness
