@@ -173,11 +173,27 @@ void RunExpertEpisode(const scenarios::ScenarioSpec& s, EpisodeResult* r) {
           : 1.0;
   r->min_ttc_s = ttc_min;
   r->teleports = world->counters().teleports;
+  r->simulated_s = 0.1 * steps;
   double sum = 0.0;
   for (const WindowResult& w : r->windows) sum += w.score.pdms;
   r->mean_pdms = r->windows.empty() ? 0.0 : sum / r->windows.size();
 }
 
+}  // namespace
+
+namespace {
+// Adds the seconds spent in its scope to *total.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double* total) : total_(total), t0_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() {
+    *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+
+ private:
+  double* total_;
+  std::chrono::steady_clock::time_point t0_;
+};
 }  // namespace
 
 EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
@@ -250,6 +266,7 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
           std::vector<render::TrafficLightState> lights;
           for (const TrafficLightLink& l : snap.traffic_lights)
             lights.push_back({l.connector_lane_id, l.state});
+          ScopedTimer timer(&r.render_s);
           render::Renderer& renderer = ProcessRenderer(world->map(), s.network_path, s.seed);
           frames = renderer.Render(render::BuildDynamicMesh(snap.agents, lights, world->map()),
                                    snap.ego.X_W_rear_axle, *policy.Rig(), render::RenderOptions{});
@@ -266,7 +283,11 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
           }
         }
         if (policy.Privileged()) obs.scene = &scene;
-        PolicyPlan plan = policy.Plan(obs);
+        PolicyPlan plan;
+        {
+          ScopedTimer timer(&r.policy_s);
+          plan = policy.Plan(obs);
+        }
         // The executed motion: the plan through the LQR tracker and bicycle model (an invalid plan
         // is recorded as such and the ego brakes).
         const std::string why = plan.traj_ego.Validate(2);
@@ -290,6 +311,7 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
               },
               50);
         }
+        const auto scoring_t0 = std::chrono::steady_clock::now();
         const scoring::PdmScorer scorer(scene);
         const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
         if (const char* dump = std::getenv("WRFT_DUMP_SCENES")) {
@@ -306,6 +328,8 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
         w.window = static_cast<int>(r.windows.size());
         w.time_s = snap.time_s;
         w.score = scorer.ScorePlans(reference.reference, {plan.traj_ego}).at(0);
+        r.scoring_s +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - scoring_t0).count();
         w.score.states.clear();
         w.plan_ego = plan.traj_ego;
         w.X_W_ego = snap.ego.X_W_rear_axle;
@@ -355,8 +379,12 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
       const scoring::SimState& next = executed[(k % plan_every) + 1];
       carried = next;
       world->ApplyEgo(Pose2{next.x_m, next.y_m, next.heading_rad}, next.vx_mps, next.ax_mps2);
-      world->Step();
-      const WorldSnapshot after = world->Snapshot();
+      WorldSnapshot after;
+      {
+        ScopedTimer timer(&r.sumo_s);
+        world->Step();
+        after = world->Snapshot();
+      }
       r.executed_world.push_back(after.ego.X_W_rear_axle);
       const auto corners = EgoCorners(after.ego.X_W_rear_axle, vehicle);
       bool off = false;
@@ -378,6 +406,7 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
                              : 1.0;
     r.min_ttc_s = ttc_min;
     r.teleports = world->counters().teleports;
+    r.simulated_s = 0.1 * steps;
     double sum = 0.0;
     for (const WindowResult& w : r.windows) sum += w.score.pdms;
     r.mean_pdms = r.windows.empty() ? 0.0 : sum / r.windows.size();

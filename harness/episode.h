@@ -41,6 +41,10 @@ struct EpisodeResult {
   double mean_pdms = 0.0;
   int teleports = 0;
   double wall_s = 0.0;
+  // Where the wall time went (s): SUMO stepping and snapshots, rendering, the policy, scoring
+  // (PDM-Closed reference + PDMS), the rest (recording, set-up, metrics).
+  double sumo_s = 0.0, render_s = 0.0, policy_s = 0.0, scoring_s = 0.0;
+  double simulated_s = 0.0;
   // For the report: the worst window's scene picture inputs.
   int worst_window = -1;
   std::vector<AgentBox> worst_agents;

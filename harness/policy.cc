@@ -80,6 +80,29 @@ class TorchScriptPolicyAdapter final : public Policy {
   std::string name_;
 };
 
+// A testing aid: another policy's plans shifted sideways by offset_m x (t / 4 s), so a run can
+// be made worse on purpose (regression checks must catch it).
+class PerturbedPolicy final : public Policy {
+ public:
+  PerturbedPolicy(std::unique_ptr<Policy> base, double offset_m)
+      : base_(std::move(base)), offset_m_(offset_m) {}
+  std::string Name() const override { return "perturbed:" + base_->Name(); }
+  bool NeedsImages() const override { return base_->NeedsImages(); }
+  bool Privileged() const override { return base_->Privileged(); }
+  const render::RigSpec* Rig() const override { return base_->Rig(); }
+  PolicyPlan Plan(const Observation& o) override {
+    PolicyPlan p = base_->Plan(o);
+    std::vector<TrajectoryPoint> pts = p.traj_ego.points();
+    for (TrajectoryPoint& q : pts) q.y_m += offset_m_ * q.t_s / 4.0;
+    p.traj_ego = Trajectory(std::move(pts));
+    return p;
+  }
+
+ private:
+  std::unique_ptr<Policy> base_;
+  double offset_m_;
+};
+
 class WorldRftPolicyAdapter final : public Policy {
  public:
   explicit WorldRftPolicyAdapter(const std::string& checkpoint) {
@@ -123,6 +146,14 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
   if (spec == "constant-velocity") return std::make_unique<ConstantVelocityPolicy>();
   if (spec == "pdm-closed") return std::make_unique<PdmClosedPolicy>();
   if (spec == "sumo-expert") return std::make_unique<SumoExpertPolicy>();
+  if (spec.rfind("perturbed:", 0) == 0) {  // perturbed:<offset_m>:<policy>
+    const std::string rest = spec.substr(10);
+    const size_t colon = rest.find(':');
+    if (colon == std::string::npos)
+      throw std::invalid_argument("policy '" + spec + "': expected perturbed:<offset_m>:<policy>");
+    return std::make_unique<PerturbedPolicy>(MakePolicy(rest.substr(colon + 1)),
+                                             std::stod(rest.substr(0, colon)));
+  }
   if (spec.rfind("torchscript:", 0) == 0) {
     // torchscript:<file>[@rig[:scale]], default the tiny NAVSIM view.
     std::string rest = spec.substr(12), rig = "navsim";

@@ -178,7 +178,12 @@ void WriteReports(const std::string& out_dir, const json& summary,
        "td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}th{background:#f0f0f0}"
        "td:first-child{text-align:left}.bar{background:#4a7;height:12px;display:inline-block}"
        ".scen{display:inline-block;vertical-align:top;margin:8px;border:1px solid #ddd;padding:6px}"
-       "img{max-width:600px}</style></head><body>";
+       "img{max-width:600px}</style>"
+       // Self-check for headless browsers: the title says whether every picture decoded.
+       "<script>window.addEventListener('load',()=>{const i=[...document.images];"
+       "const bad=i.filter(x=>!x.complete||x.naturalWidth===0).length;"
+       "document.title=(bad?'images-missing ':'images-ok ')+i.length+(bad?' '+bad:'');});</script>"
+       "</head><body>";
   h << "<h1>wrft: " << Escape(summary.value("suite", "")) << " with "
     << Escape(summary.value("policy", "")) << "</h1><p>Mode <b>"
     << Escape(summary.value("mode", "")) << "</b>, git "

@@ -84,6 +84,11 @@ void WriteEpisode(const std::string& out_dir, int index, const EpisodeResult& e,
   j["mean_pdms"] = e.mean_pdms;
   j["teleports"] = e.teleports;
   j["wall_s"] = e.wall_s;
+  j["timing_s"] = {{"sumo", e.sumo_s},
+                   {"render", e.render_s},
+                   {"policy", e.policy_s},
+                   {"scoring", e.scoring_s},
+                   {"simulated", e.simulated_s}};
   json windows = json::array();
   for (const WindowResult& w : e.windows) {
     const scoring::ProposalScore& s = w.score;
@@ -178,6 +183,7 @@ double Finalize(const std::string& out_dir) {
   std::map<std::string, Acc> per_tag, per_family;
   json failures = json::array();
   json per_scenario = json::object();
+  double wall = 0, sumo = 0, render = 0, policy_s = 0, scoring_s = 0, simulated = 0;
   for (const json& e : episodes) {
     const std::string name = e["scenario"];
     std::string tags;
@@ -197,6 +203,15 @@ double Finalize(const std::string& out_dir) {
       continue;
     }
     per_scenario[name] = e["mean_pdms"];
+    wall += e["wall_s"].get<double>();
+    if (e.contains("timing_s")) {
+      const json& t = e["timing_s"];
+      sumo += t["sumo"].get<double>();
+      render += t["render"].get<double>();
+      policy_s += t["policy"].get<double>();
+      scoring_s += t["scoring"].get<double>();
+      simulated += t["simulated"].get<double>();
+    }
     for (const json& w : e["windows"]) {
       scores << name << "_" << w["window"].get<int>() << ","
              << (w["valid"].get<bool>() ? "True" : "False") << ","
@@ -231,6 +246,14 @@ double Finalize(const std::string& out_dir) {
   summary["per_family"] = fams;
   summary["per_scenario_mean_pdms"] = per_scenario;
   summary["failures"] = failures;
+  summary["timing_s"] = {{"episodes_wall", wall},
+                         {"sumo", sumo},
+                         {"render", render},
+                         {"policy", policy_s},
+                         {"scoring", scoring_s},
+                         {"simulated", simulated},
+                         {"other", wall - sumo - render - policy_s - scoring_s},
+                         {"real_time_factor_per_process", wall > 0 ? simulated / wall : 0.0}};
   summary["note"] =
       "Means are unweighted over valid windows (NAVSIM); sub-score means do not "
       "recombine into the mean PDMS.";

@@ -71,6 +71,15 @@ wrft_add_test(harness_run_test
   SOURCES harness/run_test.cc
   LIBS wrft_harness wrft_scenarios wrft_model wrft_render nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_include_directories(harness_run_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(harness_run_test PRIVATE WRFT_EXE="$<TARGET_FILE:wrft>"
+                           WRFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(harness_run_test wrft)
+
+# The HTML report opens in headless Chromium with every picture decoded (skipped, exit 77, where
+# Chromium is not installed).
+add_test(NAME report_html_in_chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_in_chromium.sh $<TARGET_FILE:wrft> ${CMAKE_BINARY_DIR}/report-check)
+set_tests_properties(report_html_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The regression benchmark of CI: smoke with the two committed baselines.
 foreach(policy pdm-closed constant-velocity)

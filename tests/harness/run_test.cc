@@ -187,3 +187,107 @@ TEST(RunSuite, VideoHasOneFramePerWindow) {
 
 }  // namespace
 }  // namespace wrft::harness
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace wrft::harness {
+namespace {
+
+TEST(RunSuite, PdmClosedBeatsConstantVelocityOnSmoke) {
+  const fs::path pdm = Fresh("cmp_pdm"), cv = Fresh("cmp_cv");
+  ASSERT_EQ(RunSuiteIn("smoke", "pdm-closed", pdm), 0);
+  ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", cv), 0);
+  const double a =
+      nlohmann::json::parse(Slurp(pdm / "summary.json"))["mean"]["score"].get<double>();
+  const double b = nlohmann::json::parse(Slurp(cv / "summary.json"))["mean"]["score"].get<double>();
+  EXPECT_GT(a, b + 0.1) << "pdm-closed " << a << " constant-velocity " << b;
+}
+
+TEST(RunSuite, JobsTwoEqualsJobsOne) {
+  const fs::path one = Fresh("jobs1"), two = Fresh("jobs2");
+  ASSERT_EQ(RunSuiteIn("smoke", "pdm-closed", one), 0);
+  RunOptions o;
+  o.suite = "smoke";
+  o.policy = "pdm-closed";
+  o.out_dir = two.string();
+  o.jobs = 2;
+  o.self_exe = WRFT_EXE;
+  std::ostringstream log;
+  ASSERT_EQ(RunSuiteCommand(o, log), 0) << log.str();
+  EXPECT_EQ(Slurp(one / "scores.csv"), Slurp(two / "scores.csv"));
+}
+
+TEST(RunSuite, ConstantVelocityLeavesTheCurvyRoad) {
+  const fs::path dir = Fresh("curvy_suite");
+  fs::create_directories(dir);
+  std::ofstream(dir / "suite.yaml")
+      << "name: curvy\nfamilies:\n  - {file: " << scenarios::ScenariosDir()
+      << "/families/rural_curves.yaml, count: 1}\n";
+  const fs::path out = Fresh("curvy_out");
+  ASSERT_EQ(RunSuiteIn((dir / "suite.yaml").string(), "constant-velocity", out), 0);
+  const std::string scores = Slurp(out / "scores.csv");
+  int off_road = 0, windows = 0;
+  std::istringstream lines(scores);
+  std::string line;
+  std::getline(lines, line);  // header
+  while (std::getline(lines, line)) {
+    ++windows;
+    std::vector<std::string> cols;
+    std::stringstream cs(line);
+    for (std::string c; std::getline(cs, c, ',');) cols.push_back(c);
+    if (std::stod(cols[3]) == 0.0) {  // drivable_area_compliance
+      ++off_road;
+      EXPECT_EQ(std::stod(cols[7]), 0.0);  // PDMS is 0 there
+    }
+  }
+  EXPECT_GT(off_road, 0) << "of " << windows << " windows";
+}
+
+TEST(RunSuite, KilledRunResumesToTheSameResult) {
+  const fs::path killed = Fresh("killed"), whole = Fresh("whole");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string out = killed.string();
+    execl(WRFT_EXE, WRFT_EXE, "run", "--suite", "navmini", "--policy", "pdm-closed", "--limit",
+          "24", "--out", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill it once a few scenarios are written.
+  for (int i = 0; i < 600; ++i) {
+    usleep(50000);
+    if (fs::exists(killed / "episodes") &&
+        std::distance(fs::directory_iterator(killed / "episodes"), fs::directory_iterator{}) >= 5) {
+      break;
+    }
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  const size_t partial =
+      std::distance(fs::directory_iterator(killed / "episodes"), fs::directory_iterator{});
+  EXPECT_LT(partial, 24u);
+  ASSERT_EQ(RunSuiteIn("navmini", "pdm-closed", killed, "", true, 24), 0);
+  ASSERT_EQ(RunSuiteIn("navmini", "pdm-closed", whole, "", false, 24), 0);
+  EXPECT_EQ(Slurp(killed / "scores.csv"), Slurp(whole / "scores.csv"));
+}
+
+TEST(Regress, PassesOnItsBaselineFailsOnAWorseRun) {
+  const fs::path good = Fresh("reg_good"), bad = Fresh("reg_bad");
+  ASSERT_EQ(RunSuiteIn("smoke", "pdm-closed", good), 0);
+  ASSERT_EQ(RunSuiteIn("smoke", "perturbed:2.5:pdm-closed", bad), 0);
+  RegressOptions o;
+  o.baseline = std::string(WRFT_SOURCE_DIR) + "/results/baselines/smoke-pdm-closed.json";
+  std::ostringstream log;
+  o.run_dir = good.string();
+  EXPECT_EQ(RegressCommand(o, log), 0) << log.str();
+  o.run_dir = bad.string();
+  std::ostringstream log2;
+  EXPECT_EQ(RegressCommand(o, log2), 1) << log2.str();
+  EXPECT_THAT(log2.str(), HasSubstr("REGRESSED"));
+}
+
+}  // namespace
+}  // namespace wrft::harness
