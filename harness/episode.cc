@@ -89,9 +89,12 @@ Trajectory BrakingPlan(double speed_mps) {
 
 namespace {
 
-// sumo-expert: SUMO drives the ego through the whole episode (traffic reacts to it, as other
-// drivers react to the human in a log); each window's plan is then the recorded next 4 s.
-void RunExpertEpisode(const scenarios::ScenarioSpec& s, EpisodeResult* r) {
+// A logged episode: SUMO drives the ego through the whole scenario (traffic reacts to it, as
+// other drivers react to the human in a log). Then every window is scored from the logged state:
+// with policy == nullptr (sumo-expert) the plan is the logged next 4 s; otherwise (open-loop,
+// NAVSIM's own protocol) the policy plans once from the logged state, and windows are
+// independent: the ego never follows the policy.
+void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, EpisodeResult* r) {
   WorldOptions wopt;
   wopt.ego_in_sumo = true;
   wopt.ego_driven_by_sumo = true;
@@ -102,10 +105,12 @@ void RunExpertEpisode(const scenarios::ScenarioSpec& s, EpisodeResult* r) {
   TrafficRecording rec;
   std::vector<EgoState> ego;
   std::vector<std::vector<TrafficLightLink>> lights;
+  std::vector<DrivingCommand> commands;
   for (int k = 0; k <= steps + 50; ++k) {
     if (k > 0) world->Step();
     WorldSnapshot snap = world->Snapshot();
     ego.push_back(snap.ego);
+    commands.push_back(snap.command);
     rec.steps.push_back(std::move(snap.agents));
     lights.push_back(std::move(snap.traffic_lights));
   }
@@ -131,12 +136,30 @@ void RunExpertEpisode(const scenarios::ScenarioSpec& s, EpisodeResult* r) {
                                    ego[std::min<size_t>(k + 5 * i, ego.size() - 1)].X_W_rear_axle);
       pts.push_back({0.5 * i, X_E.x, X_E.y, X_E.yaw_rad});
     }
+    PolicyPlan policy_plan{Trajectory(pts), std::nullopt, std::nullopt, {}};
+    if (policy) {
+      Observation obs;
+      obs.time_s = 0.1 * k;
+      obs.ego = ego[k];
+      obs.command = commands[k];
+      render::Frames frames;
+      if (policy->NeedsImages()) {
+        std::vector<render::TrafficLightState> ls;
+        for (const TrafficLightLink& l : lights[k]) ls.push_back({l.connector_lane_id, l.state});
+        render::Renderer& renderer = ProcessRenderer(world->map(), s.network_path, s.seed);
+        frames = renderer.Render(render::BuildDynamicMesh(rec.steps[k], ls, world->map()),
+                                 ego[k].X_W_rear_axle, *policy->Rig(), render::RenderOptions{});
+        obs.frames = &frames;
+      }
+      if (policy->Privileged()) obs.scene = &scene;
+      policy_plan = policy->Plan(obs);
+    }
     const scoring::PdmScorer scorer(scene);
     const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
     WindowResult w;
     w.window = static_cast<int>(r->windows.size());
     w.time_s = 0.1 * k;
-    w.plan_ego = Trajectory(pts);
+    w.plan_ego = policy_plan.traj_ego;
     w.score = scorer.ScorePlans(reference.reference, {w.plan_ego}).at(0);
     w.score.states.clear();
     w.X_W_ego = ego[k].X_W_rear_axle;
@@ -146,7 +169,7 @@ void RunExpertEpisode(const scenarios::ScenarioSpec& s, EpisodeResult* r) {
       worst = w.score.pdms;
       r->worst_window = w.window;
       r->worst_agents = rec.steps[k];
-      r->worst_plan = {w.plan_ego, std::nullopt, std::nullopt, {}};
+      r->worst_plan = policy_plan;
     }
     r->windows.push_back(std::move(w));
   }
@@ -206,16 +229,11 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
   r.mode = scenarios::EvalModeName(s.mode);
   r.policy = policy.Name();
   try {
-    if (policy.DrivenBySumo()) {
-      RunExpertEpisode(s, &r);
-      r.mode = "sumo-drives-ego";
+    if (policy.DrivenBySumo() || s.mode == scenarios::EvalMode::kOpenLoop) {
+      RunLoggedEpisode(s, policy.DrivenBySumo() ? nullptr : &policy, &r);
+      if (policy.DrivenBySumo()) r.mode = "sumo-drives-ego";
       r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       return r;
-    }
-    if (s.mode == scenarios::EvalMode::kOpenLoop) {
-      throw std::runtime_error(
-          "mode open-loop is not implemented yet; use closed-loop-nonreactive "
-          "or closed-loop-reactive");
     }
     const bool reactive = s.mode == scenarios::EvalMode::kClosedLoopReactive;
     // Non-reactive: the ego is not in SUMO, so traffic runs exactly as in the recording, which

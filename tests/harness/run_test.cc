@@ -291,3 +291,30 @@ TEST(Regress, PassesOnItsBaselineFailsOnAWorseRun) {
 
 }  // namespace
 }  // namespace wrft::harness
+
+namespace wrft::harness {
+namespace {
+
+TEST(RunSuite, OpenLoopScoresEachWindowFromTheLog) {
+  const fs::path pdm = Fresh("ol_pdm"), cv = Fresh("ol_cv");
+  RunOptions o;
+  o.suite = "smoke";
+  o.mode = "open-loop";
+  o.limit = 3;
+  std::ostringstream log;
+  o.policy = "pdm-closed";
+  o.out_dir = pdm.string();
+  ASSERT_EQ(RunSuiteCommand(o, log), 0);
+  o.policy = "constant-velocity";
+  o.out_dir = cv.string();
+  ASSERT_EQ(RunSuiteCommand(o, log), 0);
+  const auto a = nlohmann::json::parse(Slurp(pdm / "summary.json"));
+  const auto b = nlohmann::json::parse(Slurp(cv / "summary.json"));
+  EXPECT_EQ(a["mode"], "open-loop");
+  // Same log, so the same windows for both policies; the better planner scores higher.
+  EXPECT_EQ(a["mean"]["windows"], b["mean"]["windows"]);
+  EXPECT_GT(a["mean"]["score"].get<double>(), b["mean"]["score"].get<double>());
+}
+
+}  // namespace
+}  // namespace wrft::harness
