@@ -49,8 +49,10 @@ struct Map {
   std::vector<RoadSegment> road_segments;
   std::vector<Intersection> intersections;
   std::vector<CarPark> car_parks;
-  // Not drivable, not scored; for the renderer: sidewalks and pedestrian crossings.
+  // Not drivable, not scored; for the renderer: sidewalks and walking areas (raised by a curb)
+  // and pedestrian crossings (at road level).
   std::vector<Polygon2> walkways;
+  std::vector<Polygon2> crossings;
 
   // Rebuilds the id -> index table; call after filling lanes.
   void IndexLanes();

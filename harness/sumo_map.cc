@@ -41,7 +41,10 @@ Map Extract(const std::string& network_path) {
       tmp.lanes.push_back(walk);
       tmp.lanes[0].id = lane_id;
       scoring::CompleteMapPolygons(tmp, network_path);
-      map.walkways.push_back(tmp.lanes[0].polygon);
+      // SUMO names crossing lanes ":<junction>_c<k>_0", walking areas ":<junction>_w<k>_0".
+      const bool crossing = IsInternal(lane_id) && lane_id.find("_c") != std::string::npos &&
+                            lane_id.find("_w") == std::string::npos;
+      (crossing ? map.crossings : map.walkways).push_back(tmp.lanes[0].polygon);
       continue;
     }
     Lane lane;

@@ -167,8 +167,21 @@ Mesh BuildStaticMesh(const Map& map, const StaticSceneParams& params) {
           {96, 128, 72}, SemanticClass::kTerrain, 0);
 
   const Rgb asphalt{82, 82, 86}, junction{78, 78, 82}, sidewalk{170, 168, 160};
-  for (const Polygon2& w : map.walkways)
-    AddPolygon(&mesh, w.ring, 0.012, sidewalk, SemanticClass::kSidewalk);
+  // Sidewalks and walking areas raised by a 12 cm curb; crossings at road level with stripes.
+  const Rgb curb{150, 148, 140};
+  for (const Polygon2& w : map.walkways) {
+    constexpr double kCurbM = 0.12;
+    AddPolygon(&mesh, w.ring, kCurbM, sidewalk, SemanticClass::kSidewalk);
+    for (size_t i = 0; i < w.ring.size(); ++i) {
+      const Point2& a = w.ring[i];
+      const Point2& b = w.ring[(i + 1) % w.ring.size()];
+      AddQuad(&mesh, {a.x, a.y, 0.0}, {b.x, b.y, 0.0}, {b.x, b.y, kCurbM}, {a.x, a.y, kCurbM}, curb,
+              SemanticClass::kSidewalk, 0);
+    }
+  }
+  for (const Polygon2& c : map.crossings) {
+    AddPolygon(&mesh, c.ring, 0.015, {225, 225, 225}, SemanticClass::kLaneMarking);
+  }
   for (const Intersection& i : map.intersections) {
     AddPolygon(&mesh, i.polygon.ring, 0.004, junction, SemanticClass::kRoad);
   }
@@ -216,6 +229,7 @@ Mesh BuildStaticMesh(const Map& map, const StaticSceneParams& params) {
     placed.keep_out.push_back({BoundsOf(i.polygon.ring), &i.polygon.ring});
   }
   for (const Polygon2& w : map.walkways) placed.keep_out.push_back({BoundsOf(w.ring), &w.ring});
+  for (const Polygon2& c : map.crossings) placed.keep_out.push_back({BoundsOf(c.ring), &c.ring});
   std::mt19937_64 rng(params.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   uint32_t instance = 200000;
