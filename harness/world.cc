@@ -161,12 +161,14 @@ void WriteTraffic(const scenarios::ScenarioSpec& s, uint64_t seed,
 
 }  // namespace
 
+// A saved state is the number of steps taken and wrft's ego: Restore rebuilds SUMO's state by
+// reloading the scenario and replaying the recorded ego inputs, which is exact because the run
+// is deterministic (libsumo 1.15's own saveState/loadState is not: it drops transient vehicle
+// state and shifts insertions; measured drift up to 100 m within 5 s).
 struct World::SavedState {
-  std::string sumo_state_path;
+  size_t steps = 0;
   EgoState ego;
-  std::vector<char> events_done;
-  DrivingCommand last_command;
-  bool ego_inserted;
+  WorldCounters counters;
 };
 
 struct World::Impl {
@@ -182,8 +184,16 @@ struct World::Impl {
   std::vector<std::string> frozen_vehicles;  // stopped_vehicle events: held at speed 0
   DrivingCommand last_command = DrivingCommand::kStraight;
   WorldCounters counters;
-  int saves = 0;
+  // What it takes to rebuild the simulation from scratch (Restore).
+  std::vector<std::string> load_args;
+  int warmup_steps = 0;
+  std::string ego_depart_lane, ego_depart_pos, ego_depart_speed;
+  EgoState start_ego;
+  std::vector<EgoState> inputs;  // wrft's ego at every Step since the start
 
+  // Warm-up, ego insertion and the first step; loads SUMO first unless `loaded`.
+  void StartSimulation(bool loaded);
+  void StepOnce();
   void RunEvents();
   void DetectEgoInsertion();
   void SyncEgoToSumo();
@@ -240,35 +250,30 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
     WriteTraffic(s, seed, edges, options.step_s, traffic_file);
     std::string routes = traffic_file.string();
     for (const std::string& r : s.route_files) routes += "," + r;
+    impl->load_args = {"-n",
+                       s.network_path,
+                       "-r",
+                       routes,
+                       "--step-length",
+                       Num(options.step_s),
+                       "--seed",
+                       std::to_string(seed % 2147483647),
+                       "--no-step-log",
+                       "true",
+                       "--no-warnings",
+                       "true",
+                       "--duration-log.disable",
+                       "true",
+                       "--collision.action",
+                       "warn",
+                       "--xml-validation",
+                       "never",
+                       "--device.rerouting.probability",
+                       "0",
+                       "--begin",
+                       "0"};
     try {
-      libsumo::Simulation::load({"-n",
-                                 s.network_path,
-                                 "-r",
-                                 routes,
-                                 "--step-length",
-                                 Num(options.step_s),
-                                 "--seed",
-                                 std::to_string(seed % 2147483647),
-                                 "--no-step-log",
-                                 "true",
-                                 "--no-warnings",
-                                 "true",
-                                 "--duration-log.disable",
-                                 "true",
-                                 "--collision.action",
-                                 "warn",
-                                 "--save-state.rng",
-                                 "true",
-                                 "--save-state.precision",
-                                 "17",
-                                 "--save-state.transportables",
-                                 "true",
-                                 "--xml-validation",
-                                 "never",
-                                 "--device.rerouting.probability",
-                                 "0",
-                                 "--begin",
-                                 "0"});
+      libsumo::Simulation::load(impl->load_args);
     } catch (const std::exception& e) {
       throw std::runtime_error(s.source + ": SUMO 1.15 could not load network '" + s.network_path +
                                "' with its traffic: " + e.what() +
@@ -304,25 +309,16 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
                                Num(lane_length) + " m long; the rear axle can be at most " +
                                Num(lane_length - vehicle.front_length_m) + " m)");
     }
-    const int warmup_steps = static_cast<int>(std::lround(s.warmup_s / options.step_s));
-    for (int i = 0; i < warmup_steps; ++i) libsumo::Simulation::step();
-
-    libsumo::Route::add(kEgoRouteId, s.ego.route_edges);
-    if (options.ego_in_sumo) {
-      libsumo::Vehicle::add(
-          kEgoId, kEgoRouteId, "ego", "now", std::to_string(s.ego.start_lane_index),
-          Num(s.ego.start_position_m + vehicle.front_length_m), Num(s.ego.start_speed_mps));
-    }
+    impl->warmup_steps = static_cast<int>(std::lround(s.warmup_s / options.step_s));
+    impl->ego_depart_lane = std::to_string(s.ego.start_lane_index);
+    impl->ego_depart_pos = Num(s.ego.start_position_m + vehicle.front_length_m);
+    impl->ego_depart_speed = Num(s.ego.start_speed_mps);
     // Where the start is, from the lane's own centerline.
     const Lane* lane = impl->map->FindLane(lane_id);
     const scoring::Path path(lane->centerline);
-    impl->ego.X_W_rear_axle = path.PoseAt(s.ego.start_position_m);
-    impl->ego.velocity_body_mps = {s.ego.start_speed_mps, 0.0};
-    libsumo::Simulation::step();
-    impl->t0_s = libsumo::Simulation::getTime();
-    impl->ego.time_s = 0.0;
-    impl->DetectEgoInsertion();
-    impl->RunEvents();
+    impl->start_ego.X_W_rear_axle = path.PoseAt(s.ego.start_position_m);
+    impl->start_ego.velocity_body_mps = {s.ego.start_speed_mps, 0.0};
+    impl->StartSimulation(/*loaded=*/true);
   } catch (...) {
     try {
       libsumo::Simulation::close();
@@ -422,14 +418,40 @@ void World::Impl::RunEvents() {
   }
 }
 
-void World::Step() {
-  impl_->SyncEgoToSumo();
+void World::Impl::StartSimulation(bool loaded) {
+  if (!loaded) libsumo::Simulation::load(load_args);
+  for (int i = 0; i < warmup_steps; ++i) libsumo::Simulation::step();
+  libsumo::Route::add(kEgoRouteId, scenario.ego.route_edges);
+  if (options.ego_in_sumo) {
+    libsumo::Vehicle::add(kEgoId, kEgoRouteId, "ego", "now", ego_depart_lane, ego_depart_pos,
+                          ego_depart_speed);
+  }
+  ego = start_ego;
+  ego_inserted = false;
+  events_done.assign(scenario.events.size(), 0);
+  frozen_vehicles.clear();
+  last_command = DrivingCommand::kStraight;
+  counters = WorldCounters();
   libsumo::Simulation::step();
-  impl_->counters.teleports += libsumo::Simulation::getStartingTeleportNumber();
-  impl_->counters.sumo_collisions += libsumo::Simulation::getCollidingVehiclesNumber();
-  impl_->ego.time_s = TimeS();
-  impl_->DetectEgoInsertion();
-  impl_->RunEvents();
+  t0_s = libsumo::Simulation::getTime();
+  ego.time_s = 0.0;
+  DetectEgoInsertion();
+  RunEvents();
+}
+
+void World::Impl::StepOnce() {
+  SyncEgoToSumo();
+  libsumo::Simulation::step();
+  counters.teleports += libsumo::Simulation::getStartingTeleportNumber();
+  counters.sumo_collisions += libsumo::Simulation::getCollidingVehiclesNumber();
+  ego.time_s = libsumo::Simulation::getTime() - t0_s;
+  DetectEgoInsertion();
+  RunEvents();
+}
+
+void World::Step() {
+  impl_->inputs.push_back(impl_->ego);
+  impl_->StepOnce();
 }
 
 double World::TimeS() const { return libsumo::Simulation::getTime() - impl_->t0_s; }
@@ -506,22 +528,24 @@ WorldSnapshot World::Snapshot() const {
 
 std::shared_ptr<const World::SavedState> World::Save() {
   auto s = std::make_shared<SavedState>();
-  s->sumo_state_path =
-      (impl_->work_dir / ("state" + std::to_string(impl_->saves++) + ".xml")).string();
-  libsumo::Simulation::saveState(s->sumo_state_path);
+  s->steps = impl_->inputs.size();
   s->ego = impl_->ego;
-  s->events_done = impl_->events_done;
-  s->last_command = impl_->last_command;
-  s->ego_inserted = impl_->ego_inserted;
+  s->counters = impl_->counters;
   return s;
 }
 
 void World::Restore(const std::shared_ptr<const SavedState>& s) {
-  libsumo::Simulation::loadState(s->sumo_state_path);
+  if (s->steps > impl_->inputs.size())
+    throw std::logic_error("World::Restore: state from another run");
+  libsumo::Simulation::close();
+  impl_->StartSimulation(/*loaded=*/false);
+  for (size_t i = 0; i < s->steps; ++i) {
+    impl_->ego = impl_->inputs[i];
+    impl_->StepOnce();
+  }
+  impl_->inputs.resize(s->steps);
   impl_->ego = s->ego;
-  impl_->events_done = s->events_done;
-  impl_->last_command = s->last_command;
-  impl_->ego_inserted = s->ego_inserted;
+  impl_->counters = s->counters;
 }
 
 std::optional<Pose2> World::SumoEgoFront() const {

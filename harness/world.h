@@ -65,7 +65,8 @@ class World {
   void ApplyEgo(const Pose2& X_W_rear_axle, double speed_mps, double accel_mps2 = 0.0);
 
   struct SavedState;
-  // The full SUMO state (saveState, RNG included) plus wrft's ego; Restore brings both back.
+  // Save is cheap (a step count); Restore rebuilds the exact state by reloading the scenario and
+  // replaying wrft's recorded ego inputs (cost: the steps since the start, warm-up included).
   std::shared_ptr<const SavedState> Save();
   void Restore(const std::shared_ptr<const SavedState>& state);
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "harness/agent_futures.h"
 #include "harness/route_follower.h"
@@ -189,21 +190,26 @@ std::vector<double> Flatten(const WorldSnapshot& snap) {
   return row;
 }
 
-// Restore brings back exactly the saved state. (What libsumo 1.15 does not give: the 50 steps
-// after a restore equal the 50 steps after the save only approximately, because loadState does
-// not restore every transient vehicle state; see the issue note. Not asserted here.)
-TEST(World, RestoreBringsBackTheSavedState) {
-  const scenarios::ScenarioSpec s = scenarios::LoadSuite("smoke").scenarios.front();
-  std::unique_ptr<World> world = World::Open(s, s.seed);
-  for (int i = 0; i < 20; ++i) world->Step();
-  const std::vector<double> at_save = Flatten(world->Snapshot());
-  const auto saved = world->Save();
-  const auto after_save = AgentStates(*world, 50);
-  EXPECT_NE(Flatten(world->Snapshot()), at_save);
-  world->Restore(saved);
-  EXPECT_EQ(Flatten(world->Snapshot()), at_save);
-  const auto after_restore = AgentStates(*world, 50);
-  EXPECT_EQ(after_restore.size(), after_save.size());
+// save(), 50 steps, restore(), 50 steps: identical agent states both times, bit for bit.
+TEST(World, SaveRestoreReplaysIdentically) {
+  for (const scenarios::ScenarioSpec& s : scenarios::LoadSuite("smoke").scenarios) {
+    SCOPED_TRACE(s.name);
+    std::unique_ptr<World> world = World::Open(s, s.seed);
+    RouteFollower follower(*world, std::max(3.0, s.ego.start_speed_mps));
+    for (int i = 0; i < 20; ++i) {
+      follower.Advance(*world, 0.1);
+      world->Step();
+    }
+    const std::vector<double> at_save = Flatten(world->Snapshot());
+    const auto saved = world->Save();
+    const auto after_save = AgentStates(*world, 50);
+    EXPECT_NE(Flatten(world->Snapshot()), at_save);
+    world->Restore(saved);
+    EXPECT_EQ(Flatten(world->Snapshot()), at_save);
+    const auto after_restore = AgentStates(*world, 50);
+    ASSERT_FALSE(after_save.back().empty());
+    EXPECT_EQ(after_restore, after_save);
+  }
 }
 
 TEST(World, SameSeedSameTrafficOtherSeedDifferent) {
@@ -401,6 +407,38 @@ TEST(ScenarioEvents, ShippedScenariosHaveTraffic) {
     Drive(*world, 1.0);
     EXPECT_GE(world->Snapshot().agents.size(), 3u) << s.name;
   }
+}
+
+}  // namespace
+}  // namespace wrft::harness
+
+namespace wrft::harness {
+namespace {
+
+TEST(AgentFutures, ReactiveFutureEqualsWhatThenHappens) {
+  const scenarios::ScenarioSpec s = scenarios::LoadSuite("smoke").scenarios.front();
+  std::unique_ptr<World> world = World::Open(s, s.seed);
+  for (int i = 0; i < 15; ++i) world->Step();
+  const Pose2 X = world->Snapshot().ego.X_W_rear_axle;
+  const double v = world->Snapshot().ego.velocity_body_mps.x;
+  auto pose_at = [&](double t) { return X * Pose2{v * t, 0.0, 0.0}; };
+  const std::vector<scoring::AgentTrack> futures = ReactiveFutures(
+      *world, pose_at, [&](double) { return v; }, 30);
+  // Now drive the same plan for real: every agent is where the fork said it would be.
+  std::map<std::string, AgentBox> last;
+  for (int k = 1; k <= 30; ++k) {
+    world->ApplyEgo(pose_at(0.1 * k), v);
+    world->Step();
+  }
+  for (const AgentBox& a : world->Snapshot().agents) last[a.id] = a;
+  int compared = 0;
+  for (const scoring::AgentTrack& t : futures) {
+    if (!t.steps[30] || !last.count(t.id)) continue;
+    EXPECT_EQ(t.steps[30]->X_W_center.x, last[t.id].X_W_center.x) << t.id;
+    EXPECT_EQ(t.steps[30]->X_W_center.y, last[t.id].X_W_center.y) << t.id;
+    ++compared;
+  }
+  EXPECT_GT(compared, 5);
 }
 
 }  // namespace
