@@ -262,7 +262,7 @@ double Finalize(const std::string& out_dir) {
   return all.n ? all.pdms / all.n : 0.0;
 }
 
-void MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+double MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
   fs::create_directories(fs::path(out_dir) / "episodes");
   RunInfo info;
   int planned = 0;
@@ -280,7 +280,7 @@ void MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& ou
   }
   info.scenarios = planned;
   WriteRunInfo(out_dir, info);
-  Finalize(out_dir);
+  return Finalize(out_dir);
 }
 
 }  // namespace wrft::harness

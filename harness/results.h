@@ -34,7 +34,7 @@ RunInfo ReadRunInfo(const std::string& out_dir);
 // Rebuilds scores.csv, episodes.csv, summary.json, report.md and report.html. Returns the
 // summary's mean PDMS.
 double Finalize(const std::string& out_dir);
-// Copies every shard's episode files into out_dir and finalizes it.
-void MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
+// Copies every shard's episode files into out_dir and finalizes it; returns the mean PDMS.
+double MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
 
 }  // namespace wrft::harness

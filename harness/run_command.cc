@@ -83,7 +83,11 @@ int RunWorkers(const RunOptions& o, std::ostream& out) {
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
   }
   if (failed) out << failed << " worker process(es) exited with an error; merging what finished\n";
-  MergeRuns(dirs, o.out_dir);
+  const double mean = MergeRuns(dirs, o.out_dir);
+  const RunInfo info = ReadRunInfo(o.out_dir);
+  out << "merged " << o.jobs << " workers: mean PDMS " << std::fixed << std::setprecision(4) << mean
+      << " over " << info.suite << " (" << info.mode << ", " << info.policy << "); results in "
+      << o.out_dir << "\n";
   return failed ? 1 : 0;
 }
 

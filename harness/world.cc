@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <random>
 #include <regex>
@@ -442,8 +443,22 @@ void World::Impl::StartSimulation(bool loaded) {
 void World::Impl::StepOnce() {
   SyncEgoToSumo();
   libsumo::Simulation::step();
-  counters.teleports += libsumo::Simulation::getStartingTeleportNumber();
-  counters.sumo_collisions += libsumo::Simulation::getCollidingVehiclesNumber();
+  // SUMO's own incidents are logged and counted, never fatal.
+  const int teleports = libsumo::Simulation::getStartingTeleportNumber();
+  const int collisions = libsumo::Simulation::getCollidingVehiclesNumber();
+  if (teleports + collisions > 0 && options.log_sumo_incidents) {
+    const double t = libsumo::Simulation::getTime() - t0_s;
+    for (const std::string& id : libsumo::Simulation::getStartingTeleportIDList()) {
+      std::cerr << "wrft: " << scenario.name << " t=" << t << " s: SUMO teleported vehicle " << id
+                << "\n";
+    }
+    for (const std::string& id : libsumo::Simulation::getCollidingVehiclesIDList()) {
+      std::cerr << "wrft: " << scenario.name << " t=" << t << " s: SUMO reports a collision of "
+                << id << "\n";
+    }
+  }
+  counters.teleports += teleports;
+  counters.sumo_collisions += collisions;
   ego.time_s = libsumo::Simulation::getTime() - t0_s;
   DetectEgoInsertion();
   RunEvents();

@@ -25,6 +25,8 @@ struct WorldOptions {
   // true: SUMO drives the ego (its own car-following and lane changes, the "human" reference
   // row); ApplyEgo is ignored and snapshots report SUMO's ego.
   bool ego_driven_by_sumo = false;
+  // One stderr line per SUMO teleport or collision (they are counted either way).
+  bool log_sumo_incidents = true;
 };
 
 struct TrafficLightLink {
