@@ -366,7 +366,6 @@ void World::Impl::RunEvents() {
     const scenarios::EventSpec& e = scenario.events[i];
     if (events_done[i] == 2 || e.time_s > t + 1e-9) continue;
     const std::string id = "event" + std::to_string(i);
-    const std::string where = scenario.source + ": events[" + std::to_string(i) + "]";
     if (e.type == "stopped_vehicle" && events_done[i] == 0) {
       const std::string edge = libsumo::Lane::getEdgeID(e.lane);
       const int index = std::stoi(e.lane.substr(e.lane.rfind('_') + 1));
@@ -378,7 +377,6 @@ void World::Impl::RunEvents() {
     } else if (e.type == "cut_in" && events_done[i] == 0) {
       events_done[i] = 2;
       if (!ego_inserted) continue;
-      const std::string ego_lane = libsumo::Vehicle::getLaneID(kEgoId);
       const std::string ego_edge = libsumo::Vehicle::getRoadID(kEgoId);
       const int ego_index = libsumo::Vehicle::getLaneIndex(kEgoId);
       const double ego_pos = libsumo::Vehicle::getLanePosition(kEgoId);
@@ -394,7 +392,6 @@ void World::Impl::RunEvents() {
         libsumo::Vehicle::setLaneChangeMode(best, 0);
         libsumo::Vehicle::changeLane(best, ego_index, 5.0);
       }
-      (void)ego_lane;
     } else if (e.type == "red_light") {
       if (events_done[i] == 0) {
         const std::string state = libsumo::TrafficLight::getRedYellowGreenState(e.tls);
@@ -409,7 +406,6 @@ void World::Impl::RunEvents() {
       libsumo::Person::appendWalkingStage(id, {e.from_edge, e.to_edge}, -1);
       events_done[i] = 2;
     }
-    (void)where;
   }
   const std::vector<std::string> present = libsumo::Vehicle::getIDList();
   for (const std::string& v : frozen_vehicles) {
