@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "harness/report.h"
+#include "harness/score_json.h"
 
 namespace wrft::harness {
 
@@ -92,17 +93,11 @@ void WriteEpisode(const std::string& out_dir, int index, const EpisodeResult& e,
   json windows = json::array();
   for (const WindowResult& w : e.windows) {
     const scoring::ProposalScore& s = w.score;
-    windows.push_back({{"window", w.window},
-                       {"time_s", w.time_s},
-                       {"valid", s.valid},
-                       {"invalid_reason", s.invalid_reason},
-                       {"no_at_fault_collisions", s.nc},
-                       {"drivable_area_compliance", s.dac},
-                       {"driving_direction_compliance", s.ddc},
-                       {"time_to_collision_within_bound", s.ttc},
-                       {"comfort", s.comfort},
-                       {"ego_progress", s.ep},
-                       {"score", s.pdms}});
+    json row = SubScoresJson(s);
+    row["window"] = w.window;
+    row["time_s"] = w.time_s;
+    row["invalid_reason"] = s.invalid_reason;
+    windows.push_back(std::move(row));
   }
   j["windows"] = windows;
   j["bev_png_base64"] = Base64(bev_png);

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "harness/score_json.h"
 #include "scoring/pdm_closed.h"
 #include "scoring/pdm_scorer.h"
 #include "scoring/scene_json.h"
@@ -25,19 +26,12 @@ std::string ReadFile(const std::string& path, const char* what) {
 }
 
 nlohmann::json ScoreJson(const scoring::ProposalScore& s) {
-  nlohmann::json j = {{"valid", s.valid},
-                      {"no_at_fault_collisions", s.nc},
-                      {"drivable_area_compliance", s.dac},
-                      {"driving_direction_compliance", s.ddc},
-                      {"time_to_collision_within_bound", s.ttc},
-                      {"comfort", s.comfort},
-                      {"ego_progress", s.ep},
-                      {"score", s.pdms},
-                      {"progress_m", s.progress_m},
-                      {"collision_step", s.collision_step},
-                      {"collision_agent", s.collision_agent_id},
-                      {"ttc_violation_step", s.ttc_violation_step},
-                      {"off_road_step", s.off_road_step}};
+  nlohmann::json j = SubScoresJson(s);
+  j["progress_m"] = s.progress_m;
+  j["collision_step"] = s.collision_step;
+  j["collision_agent"] = s.collision_agent_id;
+  j["ttc_violation_step"] = s.ttc_violation_step;
+  j["off_road_step"] = s.off_road_step;
   if (!s.valid) j["invalid_reason"] = s.invalid_reason;
   nlohmann::json comfort = nlohmann::json::array();
   for (const scoring::ComfortCheck& c : s.comfort_detail.checks) {
