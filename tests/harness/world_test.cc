@@ -443,3 +443,30 @@ TEST(AgentFutures, ReactiveFutureEqualsWhatThenHappens) {
 
 }  // namespace
 }  // namespace wrft::harness
+
+namespace wrft::harness {
+namespace {
+
+// Non-reactive mode relies on this: with the ego absent from SUMO, a run reproduces the
+// recording exactly, whatever the ego does.
+TEST(AgentFutures, EgoFreeRunReproducesTheRecording) {
+  const scenarios::ScenarioSpec s = scenarios::LoadSuite("smoke").scenarios.front();
+  const TrafficRecording rec = RecordTraffic(s, s.seed, 5.0);
+  WorldOptions options;
+  options.ego_in_sumo = false;
+  std::unique_ptr<World> world = World::Open(s, s.seed, options);
+  const Pose2 X = world->Snapshot().ego.X_W_rear_axle;
+  for (int k = 1; k <= 60; ++k) {
+    world->ApplyEgo(X * Pose2{0.0, 0.3 * k, 0.2}, 0.0);  // the ego wanders: it must not matter
+    world->Step();
+    WorldSnapshot snap = world->Snapshot();
+    WorldSnapshot logged;
+    logged.agents = rec.steps[k];
+    snap.time_s = 0.0;
+    snap.ego = EgoState();
+    EXPECT_EQ(Flatten(snap), Flatten(logged)) << "step " << k;
+  }
+}
+
+}  // namespace
+}  // namespace wrft::harness
