@@ -85,6 +85,50 @@ Trajectory BrakingPlan(double speed_mps) {
   return Trajectory(std::move(pts));
 }
 
+// Adds a scored window: the episode's window counters, and whether it is now the worst window
+// (the caller then keeps that window's picture inputs).
+bool AddWindow(WindowResult&& w, EpisodeResult* r) {
+  if (w.score.nc < 1.0) ++r->at_fault_collisions;
+  if (w.score.valid && w.score.comfort == 0.0) ++r->comfort_violations;
+  const bool worst = r->worst_window < 0 || w.score.pdms < r->windows[r->worst_window].score.pdms;
+  if (worst) r->worst_window = w.window;
+  r->windows.push_back(std::move(w));
+  return worst;
+}
+
+// One executed 0.1 s step of the ego: off-road time, box overlaps, time to collision.
+void AddExecutedStep(const EgoState& ego, const std::vector<AgentBox>& agents,
+                     const scoring::MapIndex& index, const scoring::VehicleParams& vehicle,
+                     double* ttc_min, EpisodeResult* r) {
+  const auto corners = EgoCorners(ego.X_W_rear_axle, vehicle);
+  bool off = false;
+  for (const Point2& c : corners) off = off || !index.drivable.AnyContains(c);
+  if (off) r->off_road_s += 0.1;
+  for (const AgentBox& a : agents) {
+    if (scoring::QuadsOverlap(corners, a.CornersWorld())) {
+      ++r->executed_collisions;
+      break;
+    }
+  }
+  *ttc_min = std::min(*ttc_min, TimeToCollision(ego, agents, vehicle, *ttc_min));
+}
+
+// Route completion, minimum TTC, counters and the mean window PDMS once the episode is over.
+void FinishEpisode(const scoring::Path& route_path, double s_start, const Pose2& end,
+                   double ttc_min, int steps, const World& world, EpisodeResult* r) {
+  r->route_completion = route_path.LengthM() - s_start > 1e-6
+                            ? std::clamp((route_path.Project({end.x, end.y}) - s_start) /
+                                             (route_path.LengthM() - s_start),
+                                         0.0, 1.0)
+                            : 1.0;
+  r->min_ttc_s = ttc_min;
+  r->teleports = world.counters().teleports;
+  r->simulated_s = 0.1 * steps;
+  double sum = 0.0;
+  for (const WindowResult& w : r->windows) sum += w.score.pdms;
+  r->mean_pdms = r->windows.empty() ? 0.0 : sum / r->windows.size();
+}
+
 }  // namespace
 
 namespace {
@@ -122,7 +166,7 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, EpisodeR
   scene.map = world->map();
   scene.map.IndexLanes();
   scene.route = world->route();
-  double worst = 2.0, ttc_min = 3.0;
+  double ttc_min = 3.0;
   for (int k = 0; k < steps; k += 5) {
     scene.ego = ego[k];
     scene.agents = FuturesFromRecording(rec, k, 50);
@@ -163,43 +207,21 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, EpisodeR
     w.score = scorer.ScorePlans(reference.reference, {w.plan_ego}).at(0);
     w.score.states.clear();
     w.X_W_ego = ego[k].X_W_rear_axle;
-    if (w.score.nc < 1.0) ++r->at_fault_collisions;
-    if (w.score.valid && w.score.comfort == 0.0) ++r->comfort_violations;
-    if (w.score.pdms < worst) {
-      worst = w.score.pdms;
-      r->worst_window = w.window;
+    if (AddWindow(std::move(w), r)) {
       r->worst_agents = rec.steps[k];
       r->worst_plan = policy_plan;
     }
-    r->windows.push_back(std::move(w));
   }
   for (int k = 0; k <= steps; ++k) {
     r->executed_world.push_back(ego[k].X_W_rear_axle);
-    const auto corners = EgoCorners(ego[k].X_W_rear_axle, vehicle);
-    bool off = false;
-    for (const Point2& c : corners) off = off || !index.drivable.AnyContains(c);
-    if (off && k > 0) r->off_road_s += 0.1;
-    for (const AgentBox& a : rec.steps[k]) {
-      if (k > 0 && scoring::QuadsOverlap(corners, a.CornersWorld())) {
-        ++r->executed_collisions;
-        break;
-      }
+    if (k > 0) {
+      AddExecutedStep(ego[k], rec.steps[k], index, vehicle, &ttc_min, r);
+    } else {
+      ttc_min = std::min(ttc_min, TimeToCollision(ego[k], rec.steps[k], vehicle, ttc_min));
     }
-    ttc_min = std::min(ttc_min, TimeToCollision(ego[k], rec.steps[k], vehicle, ttc_min));
   }
-  const double s0 = route_path.Project({start.x, start.y});
-  const Pose2& end = ego[steps].X_W_rear_axle;
-  r->route_completion =
-      route_path.LengthM() - s0 > 1e-6
-          ? std::clamp((route_path.Project({end.x, end.y}) - s0) / (route_path.LengthM() - s0), 0.0,
-                       1.0)
-          : 1.0;
-  r->min_ttc_s = ttc_min;
-  r->teleports = world->counters().teleports;
-  r->simulated_s = 0.1 * steps;
-  double sum = 0.0;
-  for (const WindowResult& w : r->windows) sum += w.score.pdms;
-  r->mean_pdms = r->windows.empty() ? 0.0 : sum / r->windows.size();
+  FinishEpisode(route_path, route_path.Project({start.x, start.y}), ego[steps].X_W_rear_axle,
+                ttc_min, steps, *world, r);
 }
 
 }  // namespace
@@ -261,7 +283,7 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
     std::vector<scoring::SimState> executed;
     cv::VideoWriter video;
     scoring::SimState carried = scoring::InitialSimState(world->Snapshot().ego);
-    double worst_pdms = 2.0, ttc_min = 3.0;
+    double ttc_min = 3.0;
     r.executed_world.push_back(start);
     for (int k = 0; k < steps; ++k) {
       if (k % plan_every == 0) {
@@ -352,20 +374,6 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
         w.plan_ego = plan.traj_ego;
         w.X_W_ego = snap.ego.X_W_rear_axle;
         w.command = snap.command;
-        if (w.score.nc < 1.0) ++r.at_fault_collisions;
-        if (w.score.valid && w.score.comfort == 0.0) ++r.comfort_violations;
-        if (w.score.pdms < worst_pdms) {
-          worst_pdms = w.score.pdms;
-          r.worst_window = w.window;
-          r.worst_agents = snap.agents;
-          r.worst_plan = plan;
-          r.worst_mosaic_png.clear();
-          if (opt.keep_mosaic && obs.frames) {
-            std::vector<const render::CameraFrame*> views;
-            for (const auto& f : frames.cameras) views.push_back(&f);
-            cv::imencode(".png", Mosaic(views), r.worst_mosaic_png);
-          }
-        }
         if (!opt.video_path.empty()) {
           BevInputs bev;
           bev.X_W_ego = w.X_W_ego;
@@ -392,7 +400,16 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
           }
           video.write(frame);
         }
-        r.windows.push_back(std::move(w));
+        if (AddWindow(std::move(w), &r)) {
+          r.worst_agents = snap.agents;
+          r.worst_plan = plan;
+          r.worst_mosaic_png.clear();
+          if (opt.keep_mosaic && obs.frames) {
+            std::vector<const render::CameraFrame*> views;
+            for (const auto& f : frames.cameras) views.push_back(&f);
+            cv::imencode(".png", Mosaic(views), r.worst_mosaic_png);
+          }
+        }
       }
       const scoring::SimState& next = executed[(k % plan_every) + 1];
       carried = next;
@@ -404,30 +421,9 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
         after = world->Snapshot();
       }
       r.executed_world.push_back(after.ego.X_W_rear_axle);
-      const auto corners = EgoCorners(after.ego.X_W_rear_axle, vehicle);
-      bool off = false;
-      for (const Point2& c : corners) off = off || !index.drivable.AnyContains(c);
-      if (off) r.off_road_s += 0.1;
-      for (const AgentBox& a : after.agents) {
-        if (scoring::QuadsOverlap(corners, a.CornersWorld())) {
-          ++r.executed_collisions;
-          break;
-        }
-      }
-      ttc_min = std::min(ttc_min, TimeToCollision(after.ego, after.agents, vehicle, ttc_min));
+      AddExecutedStep(after.ego, after.agents, index, vehicle, &ttc_min, &r);
     }
-    const Pose2& end = r.executed_world.back();
-    r.route_completion = route_path.LengthM() - s_start > 1e-6
-                             ? std::clamp((route_path.Project({end.x, end.y}) - s_start) /
-                                              (route_path.LengthM() - s_start),
-                                          0.0, 1.0)
-                             : 1.0;
-    r.min_ttc_s = ttc_min;
-    r.teleports = world->counters().teleports;
-    r.simulated_s = 0.1 * steps;
-    double sum = 0.0;
-    for (const WindowResult& w : r.windows) sum += w.score.pdms;
-    r.mean_pdms = r.windows.empty() ? 0.0 : sum / r.windows.size();
+    FinishEpisode(route_path, s_start, r.executed_world.back(), ttc_min, steps, *world, &r);
   } catch (const std::exception& e) {
     r.ok = false;
     r.error = e.what();
