@@ -41,6 +41,14 @@ endif()
 add_library(wrft::sumo UNKNOWN IMPORTED)
 set_target_properties(wrft::sumo PROPERTIES IMPORTED_LOCATION ${SUMO_LIBRARY}
                       INTERFACE_INCLUDE_DIRECTORIES ${SUMO_INCLUDE_DIR})
+# libtraci (the same API driving a sumo / sumo-gui process over TraCI; `--sumo-gui`), same package.
+find_library(TRACI_LIBRARY tracicpp)
+if(NOT TRACI_LIBRARY OR NOT EXISTS ${SUMO_INCLUDE_DIR}/libsumo/libtraci.h)
+  message(FATAL_ERROR "wrft: libtraci (libtracicpp.so, libsumo/libtraci.h) not found (Debian package sumo); ${WRFT_INSTALL_HINT}")
+endif()
+add_library(wrft::traci UNKNOWN IMPORTED)
+set_target_properties(wrft::traci PROPERTIES IMPORTED_LOCATION ${TRACI_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${SUMO_INCLUDE_DIR})
 find_path(WRFT_SUMO_HOME data/xsd/net_file.xsd PATHS /usr/share/sumo NO_DEFAULT_PATH)
 if(NOT WRFT_SUMO_HOME)
   message(FATAL_ERROR "wrft: SUMO data folder (/usr/share/sumo) not found (Debian package sumo); ${WRFT_INSTALL_HINT}")

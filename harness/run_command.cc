@@ -144,7 +144,8 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
     }
     const EpisodeResult e = RunEpisode(s, *policy, eo);
     std::vector<uint8_t> bev;
-    if (e.ok) bev = BevPng(ExtractSumoMap(s.network_path), e);
+    const Map* map = e.ok ? CachedSumoMap(s.network_path) : nullptr;
+    if (map) bev = BevPng(*map, e);
     WriteEpisode(o.out_dir, static_cast<int>(i), e, bev);
     ++ran;
     const double elapsed =

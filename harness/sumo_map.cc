@@ -1,13 +1,12 @@
-// libsumo queries -> Map; route lanes by following lane links.
+// SUMO's network queries -> Map; route lanes by following lane links.
 #include "harness/sumo_map.h"
-
-#include <libsumo/libsumo.h>
 
 #include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
 
+#include "harness/sumo_client.h"
 #include "scoring/map_polygons.h"
 
 namespace wrft::harness {
@@ -16,24 +15,18 @@ namespace {
 
 bool IsInternal(const std::string& id) { return !id.empty() && id[0] == ':'; }
 
-bool AllowsCars(const std::string& lane_id) {
-  const std::vector<std::string> allowed = libsumo::Lane::getAllowed(lane_id);
+bool AllowsCars(SumoClient& sumo, const std::string& lane_id) {
+  const std::vector<std::string> allowed = sumo.LaneAllowed(lane_id);
   return allowed.empty() || std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end();
 }
 
-std::vector<Point2> Shape(const libsumo::TraCIPositionVector& v) {
-  std::vector<Point2> out;
-  for (const libsumo::TraCIPosition& p : v.value) out.push_back({p.x, p.y});
-  return out;
-}
-
-Map Extract(const std::string& network_path) {
+Map Extract(const std::string& network_path, SumoClient& sumo) {
   Map map;
   std::map<std::string, size_t> segment_of_edge;
-  for (const std::string& lane_id : libsumo::Lane::getIDList()) {
-    std::vector<Point2> centerline = Shape(libsumo::Lane::getShape(lane_id));
-    const double width = libsumo::Lane::getWidth(lane_id);
-    if (!AllowsCars(lane_id)) {
+  for (const std::string& lane_id : sumo.LaneIds()) {
+    std::vector<Point2> centerline = sumo.LaneShape(lane_id);
+    const double width = sumo.LaneWidth(lane_id);
+    if (!AllowsCars(sumo, lane_id)) {
       Lane walk;
       walk.centerline = centerline;
       walk.width_m = width;
@@ -49,15 +42,15 @@ Map Extract(const std::string& network_path) {
     }
     Lane lane;
     lane.id = lane_id;
-    lane.road_segment_id = libsumo::Lane::getEdgeID(lane_id);
+    lane.road_segment_id = sumo.LaneEdge(lane_id);
     lane.is_connector = IsInternal(lane_id);
     lane.centerline = std::move(centerline);
     lane.width_m = width;
-    lane.speed_limit_mps = libsumo::Lane::getMaxSpeed(lane_id);
-    for (const libsumo::TraCIConnection& link : libsumo::Lane::getLinks(lane_id)) {
+    lane.speed_limit_mps = sumo.LaneMaxSpeed(lane_id);
+    for (const SumoLaneLink& link : sumo.LaneLinks(lane_id)) {
       const std::string next =
-          link.approachedInternal.empty() ? link.approachedLane : link.approachedInternal;
-      if (AllowsCars(next)) lane.successor_ids.push_back(next);
+          link.approached_internal.empty() ? link.approached_lane : link.approached_internal;
+      if (AllowsCars(sumo, next)) lane.successor_ids.push_back(next);
     }
     if (!lane.is_connector) {
       auto it = segment_of_edge.find(lane.road_segment_id);
@@ -69,9 +62,9 @@ Map Extract(const std::string& network_path) {
     }
     map.lanes.push_back(std::move(lane));
   }
-  for (const std::string& junction_id : libsumo::Junction::getIDList()) {
+  for (const std::string& junction_id : sumo.JunctionIds()) {
     if (IsInternal(junction_id)) continue;
-    std::vector<Point2> ring = Shape(libsumo::Junction::getShape(junction_id));
+    std::vector<Point2> ring = sumo.JunctionShape(junction_id);
     if (ring.size() > 3 && ring.front().x == ring.back().x && ring.front().y == ring.back().y) {
       ring.pop_back();
     }
@@ -90,13 +83,24 @@ Map Extract(const std::string& network_path) {
   return map;
 }
 
+std::map<std::string, Map>& MapCache() {
+  static std::map<std::string, Map> cache;
+  return cache;
+}
+
 }  // namespace
 
-const Map& ExtractSumoMap(const std::string& network_path) {
-  static std::map<std::string, Map> cache;
-  auto it = cache.find(network_path);
-  if (it == cache.end()) it = cache.emplace(network_path, Extract(network_path)).first;
+const Map& ExtractSumoMap(const std::string& network_path, SumoClient& sumo) {
+  auto it = MapCache().find(network_path);
+  if (it == MapCache().end()) {
+    it = MapCache().emplace(network_path, Extract(network_path, sumo)).first;
+  }
   return it->second;
+}
+
+const Map* CachedSumoMap(const std::string& network_path) {
+  auto it = MapCache().find(network_path);
+  return it == MapCache().end() ? nullptr : &it->second;
 }
 
 Route BuildRoute(const Map& map, const std::vector<std::string>& edge_ids,
@@ -144,7 +148,8 @@ Route BuildRoute(const Map& map, const std::vector<std::string>& edge_ids,
   return route;
 }
 
-DrivingCommand CommandAtNextJunction(const Route& route, const std::string& current_edge) {
+DrivingCommand CommandAtNextJunction(const Route& route, const std::string& current_edge,
+                                     SumoClient& sumo) {
   auto it = std::find(route.edge_ids.begin(), route.edge_ids.end(), current_edge);
   if (it == route.edge_ids.end()) {
     // On an internal edge: the command of the turn being made, from the edge before it.
@@ -152,10 +157,10 @@ DrivingCommand CommandAtNextJunction(const Route& route, const std::string& curr
   }
   if (it + 1 == route.edge_ids.end()) return DrivingCommand::kStraight;
   const std::string& next = *(it + 1);
-  for (int lane = 0; lane < libsumo::Edge::getLaneNumber(current_edge); ++lane) {
+  for (int lane = 0; lane < sumo.EdgeLaneCount(current_edge); ++lane) {
     const std::string lane_id = current_edge + "_" + std::to_string(lane);
-    for (const libsumo::TraCIConnection& link : libsumo::Lane::getLinks(lane_id)) {
-      if (libsumo::Lane::getEdgeID(link.approachedLane) != next) continue;
+    for (const SumoLaneLink& link : sumo.LaneLinks(lane_id)) {
+      if (sumo.LaneEdge(link.approached_lane) != next) continue;
       const std::string& d = link.direction;
       if (d == "l" || d == "L" || d == "t") return DrivingCommand::kLeft;
       if (d == "r" || d == "R") return DrivingCommand::kRight;

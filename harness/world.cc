@@ -1,8 +1,8 @@
-// World on libsumo: load with generated vTypes/flows, ego insertion and moveToXY, snapshots,
-// scripted events, save/restore.
+// World on a SumoClient (embedded libsumo, or a sumo / sumo-gui process over libtraci): load
+// with generated vTypes/flows, ego insertion and moveToXY, snapshots, scripted events,
+// save/restore.
 #include "harness/world.h"
 
-#include <libsumo/libsumo.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "core/sumo_angle.h"
+#include "harness/sumo_client.h"
 #include "harness/sumo_home.h"
 #include "harness/sumo_map.h"
 #include "scoring/path.h"
@@ -29,7 +30,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::atomic<bool> g_world_open{false};
+// libsumo is a process-wide singleton, and libtraci has one default connection: one World of
+// each kind at a time.
+std::atomic<bool> g_embedded_world_open{false};
+std::atomic<bool> g_remote_world_open{false};
+
+std::atomic<bool>& OpenFlag(const WorldOptions& o) {
+  return o.sumo_binary.empty() ? g_embedded_world_open : g_remote_world_open;
+}
 const char* kEgoId = "ego";
 const char* kEgoRouteId = "wrft_ego_route";
 
@@ -173,6 +181,7 @@ struct World::SavedState {
 };
 
 struct World::Impl {
+  std::unique_ptr<SumoClient> sumo;
   scenarios::ScenarioSpec scenario;
   WorldOptions options;
   fs::path work_dir;
@@ -204,22 +213,28 @@ World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 World::~World() {
   try {
-    libsumo::Simulation::close();
+    impl_->sumo->Close();
   } catch (...) {
   }
   std::error_code ignored;
   fs::remove_all(impl_->work_dir, ignored);
-  g_world_open = false;
+  OpenFlag(impl_->options) = false;
 }
 
 std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t seed,
                                    const WorldOptions& options) {
-  if (g_world_open.exchange(true)) {
+  if (OpenFlag(options).exchange(true)) {
     throw std::runtime_error(
-        "World::Open: a World is already open in this process (libsumo allows one simulation "
-        "per process; close it first or use another process)");
+        options.sumo_binary.empty()
+            ? "World::Open: a World is already open in this process (libsumo allows one "
+              "simulation per process; close it first or use another process)"
+            : "World::Open: a World on a SUMO process is already open in this process (one "
+              "libtraci connection; close it first)");
   }
   auto impl = std::make_unique<Impl>();
+  impl->sumo = options.sumo_binary.empty()
+                   ? MakeEmbeddedSumoClient()
+                   : MakeRemoteSumoClient(options.sumo_binary, options.sumo_extra_args);
   impl->scenario = s;
   impl->options = options;
   impl->events_done.assign(s.events.size(), 0);
@@ -274,14 +289,19 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
                        "--begin",
                        "0"};
     try {
-      libsumo::Simulation::load(impl->load_args);
+      impl->sumo->Start(impl->load_args);
     } catch (const std::exception& e) {
+      if (!options.sumo_binary.empty()) {
+        throw std::runtime_error(s.source + ": could not start '" + options.sumo_binary +
+                                 "' and load network '" + s.network_path +
+                                 "' over TraCI: " + e.what());
+      }
       throw std::runtime_error(s.source + ": SUMO 1.15 could not load network '" + s.network_path +
                                "' with its traffic: " + e.what() +
                                " (a network written by a SUMO newer than 1.15 can fail to load; "
                                "rebuild it from its sources with this SUMO)");
     }
-    impl->map = &ExtractSumoMap(s.network_path);
+    impl->map = &ExtractSumoMap(s.network_path, *impl->sumo);
     try {
       impl->route = BuildRoute(*impl->map, s.ego.route_edges, s.source);
     } catch (const std::invalid_argument& e) {
@@ -289,7 +309,7 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
     }
     // Ego start: rear axle at start_position_m along the start lane.
     const std::string& first_edge = s.ego.route_edges.front();
-    const int lanes = libsumo::Edge::getLaneNumber(first_edge);
+    const int lanes = impl->sumo->EdgeLaneCount(first_edge);
     if (s.ego.start_lane_index >= lanes) {
       throw std::runtime_error(s.source + ": ego.start.lane: edge '" + first_edge + "' has " +
                                std::to_string(lanes) + " lanes (0.." + std::to_string(lanes - 1) +
@@ -302,7 +322,7 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
                                "index of edge '" +
                                first_edge + "'");
     }
-    const double lane_length = libsumo::Lane::getLength(lane_id);
+    const double lane_length = impl->sumo->LaneLength(lane_id);
     const scoring::VehicleParams vehicle;
     if (s.ego.start_position_m + vehicle.front_length_m > lane_length) {
       throw std::runtime_error(s.source + ": ego.start.position_m: " + Num(s.ego.start_position_m) +
@@ -322,12 +342,12 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
     impl->StartSimulation(/*loaded=*/true);
   } catch (...) {
     try {
-      libsumo::Simulation::close();
+      impl->sumo->Close();
     } catch (...) {
     }
     std::error_code ignored;
     fs::remove_all(impl->work_dir, ignored);
-    g_world_open = false;
+    OpenFlag(options) = false;
     throw;
   }
   return std::unique_ptr<World>(new World(std::move(impl)));
@@ -335,11 +355,11 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
 
 void World::Impl::DetectEgoInsertion() {
   if (!options.ego_in_sumo || ego_inserted) return;
-  const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
+  const std::vector<std::string> ids = sumo->VehicleIds();
   ego_inserted = std::find(ids.begin(), ids.end(), kEgoId) != ids.end();
   if (!ego_inserted || options.ego_driven_by_sumo) return;
-  libsumo::Vehicle::setSpeedMode(kEgoId, 0);       // no safety checks: wrft drives
-  libsumo::Vehicle::setLaneChangeMode(kEgoId, 0);  // no own lane changes
+  sumo->SetSpeedMode(kEgoId, 0);       // no safety checks: wrft drives
+  sumo->SetLaneChangeMode(kEgoId, 0);  // no own lane changes
 }
 
 // Called only right before a SUMO step: libsumo 1.15 keeps a raw pointer to every vehicle moved
@@ -354,74 +374,74 @@ void World::Impl::SyncEgoToSumo() {
   // keepRoute = 2: placed exactly where wrft says (keepRoute = 1 would snap the front bumper onto
   // the lane's centerline, cm to dm off on curves); SUMO still matches it to the nearest lane
   // within 5 m, preferring its route, so traffic sees and reacts to it; further off it is off-road.
-  libsumo::Vehicle::moveToXY(kEgoId, "", 0, front.x, front.y, angle_deg, 2, 5.0);
+  sumo->MoveToXY(kEgoId, front.x, front.y, angle_deg, 2, 5.0);
   const double speed = std::max(0.0, ego.velocity_body_mps.x);
-  libsumo::Vehicle::setSpeed(kEgoId, speed);
-  libsumo::Vehicle::setPreviousSpeed(kEgoId, speed, ego.acceleration_body_mps2.x);
+  sumo->SetSpeed(kEgoId, speed);
+  sumo->SetPreviousSpeed(kEgoId, speed, ego.acceleration_body_mps2.x);
 }
 
 void World::Impl::RunEvents() {
-  const double t = libsumo::Simulation::getTime() - t0_s;
+  const double t = sumo->TimeS() - t0_s;
   for (size_t i = 0; i < scenario.events.size(); ++i) {
     const scenarios::EventSpec& e = scenario.events[i];
     if (events_done[i] == 2 || e.time_s > t + 1e-9) continue;
     const std::string id = "event" + std::to_string(i);
     if (e.type == "stopped_vehicle" && events_done[i] == 0) {
-      const std::string edge = libsumo::Lane::getEdgeID(e.lane);
+      const std::string edge = sumo->LaneEdge(e.lane);
       const int index = std::stoi(e.lane.substr(e.lane.rfind('_') + 1));
-      libsumo::Route::add(id + "_route", {edge});
-      libsumo::Vehicle::add(id, id + "_route", "car", "now", std::to_string(index),
-                            Num(e.position_m), "0");
+      sumo->AddRoute(id + "_route", {edge});
+      sumo->AddVehicle(id, id + "_route", "car", "now", std::to_string(index), Num(e.position_m),
+                       "0");
       frozen_vehicles.push_back(id);
       events_done[i] = 2;
     } else if (e.type == "cut_in" && events_done[i] == 0) {
       events_done[i] = 2;
       if (!ego_inserted) continue;
-      const std::string ego_edge = libsumo::Vehicle::getRoadID(kEgoId);
-      const int ego_index = libsumo::Vehicle::getLaneIndex(kEgoId);
-      const double ego_pos = libsumo::Vehicle::getLanePosition(kEgoId);
+      const std::string ego_edge = sumo->VehicleRoad(kEgoId);
+      const int ego_index = sumo->VehicleLaneIndex(kEgoId);
+      const double ego_pos = sumo->VehicleLanePosition(kEgoId);
       std::string best;
       double best_gap = 30.0;
-      for (const std::string& v : libsumo::Vehicle::getIDList()) {
-        if (v == kEgoId || libsumo::Vehicle::getRoadID(v) != ego_edge) continue;
-        if (std::abs(libsumo::Vehicle::getLaneIndex(v) - ego_index) != 1) continue;
-        const double gap = libsumo::Vehicle::getLanePosition(v) - ego_pos;
+      for (const std::string& v : sumo->VehicleIds()) {
+        if (v == kEgoId || sumo->VehicleRoad(v) != ego_edge) continue;
+        if (std::abs(sumo->VehicleLaneIndex(v) - ego_index) != 1) continue;
+        const double gap = sumo->VehicleLanePosition(v) - ego_pos;
         if (gap > 0.0 && gap < best_gap) best_gap = gap, best = v;
       }
       if (!best.empty()) {
-        libsumo::Vehicle::setLaneChangeMode(best, 0);
-        libsumo::Vehicle::changeLane(best, ego_index, 5.0);
+        sumo->SetLaneChangeMode(best, 0);
+        sumo->ChangeLane(best, ego_index, 5.0);
       }
     } else if (e.type == "red_light") {
       if (events_done[i] == 0) {
-        const std::string state = libsumo::TrafficLight::getRedYellowGreenState(e.tls);
-        libsumo::TrafficLight::setRedYellowGreenState(e.tls, std::string(state.size(), 'r'));
+        const std::string state = sumo->TrafficLightState(e.tls);
+        sumo->SetTrafficLightState(e.tls, std::string(state.size(), 'r'));
         events_done[i] = 1;
       } else if (t >= e.time_s + e.duration_s) {
-        libsumo::TrafficLight::setProgram(e.tls, "0");
+        sumo->SetTrafficLightProgram(e.tls, "0");
         events_done[i] = 2;
       }
     } else if (e.type == "pedestrian_crossing" && events_done[i] == 0) {
-      libsumo::Person::add(id, e.from_edge, e.position_m, libsumo::DEPARTFLAG_NOW, "ped");
-      libsumo::Person::appendWalkingStage(id, {e.from_edge, e.to_edge}, -1);
+      sumo->AddPersonWalking(id, e.from_edge, e.position_m, e.to_edge, "ped");
       events_done[i] = 2;
     }
   }
-  const std::vector<std::string> present = libsumo::Vehicle::getIDList();
+  if (frozen_vehicles.empty()) return;
+  const std::vector<std::string> present = sumo->VehicleIds();
   for (const std::string& v : frozen_vehicles) {
     if (std::find(present.begin(), present.end(), v) == present.end()) continue;
-    libsumo::Vehicle::setSpeedMode(v, 0);
-    libsumo::Vehicle::setSpeed(v, 0.0);
+    sumo->SetSpeedMode(v, 0);
+    sumo->SetSpeed(v, 0.0);
   }
 }
 
 void World::Impl::StartSimulation(bool loaded) {
-  if (!loaded) libsumo::Simulation::load(load_args);
-  for (int i = 0; i < warmup_steps; ++i) libsumo::Simulation::step();
-  libsumo::Route::add(kEgoRouteId, scenario.ego.route_edges);
+  if (!loaded) sumo->Reload(load_args);
+  for (int i = 0; i < warmup_steps; ++i) sumo->Step();
+  sumo->AddRoute(kEgoRouteId, scenario.ego.route_edges);
   if (options.ego_in_sumo) {
-    libsumo::Vehicle::add(kEgoId, kEgoRouteId, "ego", "now", ego_depart_lane, ego_depart_pos,
-                          ego_depart_speed);
+    sumo->AddVehicle(kEgoId, kEgoRouteId, "ego", "now", ego_depart_lane, ego_depart_pos,
+                     ego_depart_speed);
   }
   ego = start_ego;
   ego_inserted = false;
@@ -429,8 +449,8 @@ void World::Impl::StartSimulation(bool loaded) {
   frozen_vehicles.clear();
   last_command = DrivingCommand::kStraight;
   counters = WorldCounters();
-  libsumo::Simulation::step();
-  t0_s = libsumo::Simulation::getTime();
+  sumo->Step();
+  t0_s = sumo->TimeS();
   ego.time_s = 0.0;
   DetectEgoInsertion();
   RunEvents();
@@ -438,24 +458,24 @@ void World::Impl::StartSimulation(bool loaded) {
 
 void World::Impl::StepOnce() {
   SyncEgoToSumo();
-  libsumo::Simulation::step();
+  sumo->Step();
+  const double t = sumo->TimeS() - t0_s;
   // SUMO's own incidents are logged and counted, never fatal.
-  const int teleports = libsumo::Simulation::getStartingTeleportNumber();
-  const int collisions = libsumo::Simulation::getCollidingVehiclesNumber();
-  if (teleports + collisions > 0 && options.log_sumo_incidents) {
-    const double t = libsumo::Simulation::getTime() - t0_s;
-    for (const std::string& id : libsumo::Simulation::getStartingTeleportIDList()) {
+  const std::vector<std::string> teleported = sumo->StartingTeleportIds();
+  const std::vector<std::string> colliding = sumo->CollidingVehicleIds();
+  if (options.log_sumo_incidents) {
+    for (const std::string& id : teleported) {
       std::cerr << "wrft: " << scenario.name << " t=" << t << " s: SUMO teleported vehicle " << id
                 << "\n";
     }
-    for (const std::string& id : libsumo::Simulation::getCollidingVehiclesIDList()) {
+    for (const std::string& id : colliding) {
       std::cerr << "wrft: " << scenario.name << " t=" << t << " s: SUMO reports a collision of "
                 << id << "\n";
     }
   }
-  counters.teleports += teleports;
-  counters.sumo_collisions += collisions;
-  ego.time_s = libsumo::Simulation::getTime() - t0_s;
+  counters.teleports += static_cast<int>(teleported.size());
+  counters.sumo_collisions += static_cast<int>(colliding.size());
+  ego.time_s = t;
   DetectEgoInsertion();
   RunEvents();
 }
@@ -465,7 +485,7 @@ void World::Step() {
   impl_->StepOnce();
 }
 
-double World::TimeS() const { return libsumo::Simulation::getTime() - impl_->t0_s; }
+double World::TimeS() const { return impl_->sumo->TimeS() - impl_->t0_s; }
 
 void World::ApplyEgo(const Pose2& X_W_rear_axle, double speed_mps, double accel_mps2) {
   if (impl_->options.ego_driven_by_sumo) return;
@@ -475,62 +495,53 @@ void World::ApplyEgo(const Pose2& X_W_rear_axle, double speed_mps, double accel_
 }
 
 WorldSnapshot World::Snapshot() const {
+  SumoClient& sumo = *impl_->sumo;
   WorldSnapshot snap;
   snap.time_s = TimeS();
   if (impl_->options.ego_driven_by_sumo && impl_->ego_inserted) {
     // SUMO's ego: its position is the front bumper; the rear axle is front_length behind it.
-    const double yaw = SumoAngleDegToYawRad(libsumo::Vehicle::getAngle(kEgoId));
-    const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition(kEgoId);
+    const SumoObjectState e = sumo.Vehicle(kEgoId);
+    const double yaw = SumoAngleDegToYawRad(e.angle_deg);
     const double back = scoring::VehicleParams().front_length_m;
-    impl_->ego.X_W_rear_axle = {front.x - back * std::cos(yaw), front.y - back * std::sin(yaw),
-                                yaw};
-    impl_->ego.velocity_body_mps = {libsumo::Vehicle::getSpeed(kEgoId), 0.0};
-    impl_->ego.acceleration_body_mps2 = {libsumo::Vehicle::getAcceleration(kEgoId), 0.0};
+    impl_->ego.X_W_rear_axle = {e.position.x - back * std::cos(yaw),
+                                e.position.y - back * std::sin(yaw), yaw};
+    impl_->ego.velocity_body_mps = {e.speed_mps, 0.0};
+    impl_->ego.acceleration_body_mps2 = {sumo.VehicleAcceleration(kEgoId), 0.0};
   }
   snap.ego = impl_->ego;
   snap.ego.time_s = snap.time_s;
-  for (const std::string& id : libsumo::Vehicle::getIDList()) {
+  auto add_agent = [&](const std::string& id, const SumoObjectState& o, double center_back_m) {
+    AgentBox a;
+    a.id = id;
+    a.cls = ClassOfVehicle(o.vehicle_class);
+    a.length_m = o.length_m;
+    a.width_m = o.width_m;
+    a.height_m = o.height_m;
+    const double yaw = SumoAngleDegToYawRad(o.angle_deg);
+    a.X_W_center = {o.position.x - center_back_m * std::cos(yaw),
+                    o.position.y - center_back_m * std::sin(yaw), yaw};
+    a.velocity_world_mps = {o.speed_mps * std::cos(yaw), o.speed_mps * std::sin(yaw)};
+    snap.agents.push_back(a);
+  };
+  // A vehicle's position is its front bumper, a person's its centre.
+  for (const std::string& id : sumo.VehicleIds()) {
     if (id == kEgoId) continue;
-    AgentBox a;
-    a.id = id;
-    a.cls = ClassOfVehicle(libsumo::Vehicle::getVehicleClass(id));
-    a.length_m = libsumo::Vehicle::getLength(id);
-    a.width_m = libsumo::Vehicle::getWidth(id);
-    a.height_m = libsumo::Vehicle::getHeight(id);
-    const double yaw = SumoAngleDegToYawRad(libsumo::Vehicle::getAngle(id));
-    const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition(id);
-    a.X_W_center = {front.x - 0.5 * a.length_m * std::cos(yaw),
-                    front.y - 0.5 * a.length_m * std::sin(yaw), yaw};
-    const double v = libsumo::Vehicle::getSpeed(id);
-    a.velocity_world_mps = {v * std::cos(yaw), v * std::sin(yaw)};
-    snap.agents.push_back(a);
+    const SumoObjectState o = sumo.Vehicle(id);
+    add_agent(id, o, 0.5 * o.length_m);
   }
-  for (const std::string& id : libsumo::Person::getIDList()) {
-    AgentBox a;
-    a.id = id;
-    a.cls = AgentClass::kPedestrian;
-    a.length_m = libsumo::Person::getLength(id);
-    a.width_m = libsumo::Person::getWidth(id);
-    a.height_m = libsumo::Person::getHeight(id);
-    const double yaw = SumoAngleDegToYawRad(libsumo::Person::getAngle(id));
-    const libsumo::TraCIPosition p = libsumo::Person::getPosition(id);
-    a.X_W_center = {p.x, p.y, yaw};
-    const double v = libsumo::Person::getSpeed(id);
-    a.velocity_world_mps = {v * std::cos(yaw), v * std::sin(yaw)};
-    snap.agents.push_back(a);
-  }
-  for (const std::string& tls : libsumo::TrafficLight::getIDList()) {
-    const std::string state = libsumo::TrafficLight::getRedYellowGreenState(tls);
-    const auto links = libsumo::TrafficLight::getControlledLinks(tls);
-    for (size_t i = 0; i < links.size() && i < state.size(); ++i) {
-      for (const libsumo::TraCILink& l : links[i]) {
-        if (!l.viaLane.empty()) snap.traffic_lights.push_back({l.viaLane, state[i]});
+  for (const std::string& id : sumo.PersonIds()) add_agent(id, sumo.Person(id), 0.0);
+  for (const std::string& tls : sumo.TrafficLightIds()) {
+    const std::string state = sumo.TrafficLightState(tls);
+    const std::vector<std::vector<std::string>> via = sumo.TrafficLightViaLanes(tls);
+    for (size_t i = 0; i < via.size() && i < state.size(); ++i) {
+      for (const std::string& lane : via[i]) {
+        if (!lane.empty()) snap.traffic_lights.push_back({lane, state[i]});
       }
     }
   }
   if (impl_->options.ego_in_sumo && impl_->ego_inserted) {
-    snap.ego_edge_id = libsumo::Vehicle::getRoadID(kEgoId);
-    const DrivingCommand c = CommandAtNextJunction(impl_->route, snap.ego_edge_id);
+    snap.ego_edge_id = sumo.VehicleRoad(kEgoId);
+    const DrivingCommand c = CommandAtNextJunction(impl_->route, snap.ego_edge_id, sumo);
     if (c != DrivingCommand::kUnknown) impl_->last_command = c;
   }
   snap.command = impl_->last_command;
@@ -548,7 +559,6 @@ std::shared_ptr<const World::SavedState> World::Save() {
 void World::Restore(const std::shared_ptr<const SavedState>& s) {
   if (s->steps > impl_->inputs.size())
     throw std::logic_error("World::Restore: state from another run");
-  libsumo::Simulation::close();
   impl_->StartSimulation(/*loaded=*/false);
   for (size_t i = 0; i < s->steps; ++i) {
     impl_->ego = impl_->inputs[i];
@@ -561,11 +571,13 @@ void World::Restore(const std::shared_ptr<const SavedState>& s) {
 
 std::optional<Pose2> World::SumoEgoFront() const {
   if (!impl_->options.ego_in_sumo || !impl_->ego_inserted) return std::nullopt;
-  const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition(kEgoId);
-  return Pose2{front.x, front.y, SumoAngleDegToYawRad(libsumo::Vehicle::getAngle(kEgoId))};
+  const SumoObjectState front = impl_->sumo->Vehicle(kEgoId);
+  return Pose2{front.position.x, front.position.y, SumoAngleDegToYawRad(front.angle_deg)};
 }
 
 const Map& World::map() const { return *impl_->map; }
+SumoClient& World::sumo() const { return *impl_->sumo; }
+const std::vector<EgoState>& World::ego_inputs() const { return impl_->inputs; }
 const Route& World::route() const { return impl_->route; }
 const scenarios::ScenarioSpec& World::scenario() const { return impl_->scenario; }
 WorldCounters World::counters() const { return impl_->counters; }

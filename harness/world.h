@@ -1,7 +1,9 @@
 // The simulated world: SUMO (embedded through libsumo) drives the traffic; wrft drives the ego,
 // a SUMO vehicle of vType "ego" that other traffic reacts to, whose pose wrft sets every step.
-// libsumo is a process-wide singleton, so there is at most one World per process (opening a
-// second one is an error); parallel work uses processes.
+// libsumo is a process-wide singleton, so there is at most one embedded World per process
+// (opening a second one is an error); parallel work uses processes. The same World can instead
+// drive a `sumo` or `sumo-gui` process over TraCI (libtraci; WorldOptions::sumo_binary), which is
+// how `--sumo-gui` shows a run; at most one such World is open at a time too.
 #pragma once
 
 #include <memory>
@@ -17,6 +19,8 @@
 
 namespace wrft::harness {
 
+class SumoClient;
+
 struct WorldOptions {
   double step_s = 0.1;
   // false: the ego is not inserted into SUMO, so traffic cannot react to it (recordings for the
@@ -27,6 +31,11 @@ struct WorldOptions {
   bool ego_driven_by_sumo = false;
   // One stderr line per SUMO teleport or collision (they are counted either way).
   bool log_sumo_incidents = true;
+  // "": SUMO embedded through libsumo (the default). Otherwise the SUMO program ("sumo",
+  // "sumo-gui" or a path) that Open starts and drives through libtraci, with sumo_extra_args added
+  // to its command line. The simulation is the same either way (tested bit for bit).
+  std::string sumo_binary;
+  std::vector<std::string> sumo_extra_args;
 };
 
 struct TrafficLightLink {
@@ -76,6 +85,11 @@ class World {
   // inserted or when not in SUMO. SUMO's heading on a lane is the chord from its back to its
   // front, so on a curve it differs from wrft's rear-axle yaw; the front is placed exactly.
   std::optional<Pose2> SumoEgoFront() const;
+
+  // wrft's ego at every Step() since the start (what Restore replays).
+  const std::vector<EgoState>& ego_inputs() const;
+  // The SUMO this World drives (for drawing in sumo-gui, and tests).
+  SumoClient& sumo() const;
 
   const Map& map() const;
   const Route& route() const;
