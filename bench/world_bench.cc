@@ -7,6 +7,7 @@
 #include <string>
 
 #include "harness/agent_futures.h"
+#include "harness/sumo_gui_viewer.h"
 #include "harness/world.h"
 #include "scenarios/scenario_loader.h"
 
@@ -70,6 +71,44 @@ void BM_WorldStepWithSnapshot(benchmark::State& state) {
   state.counters["vehicles"] = static_cast<double>(world->Snapshot().agents.size());
 }
 BENCHMARK(BM_WorldStepWithSnapshot)->Arg(35)->Arg(170)->Arg(520)->Unit(benchmark::kMicrosecond);
+
+// The same over libtraci (a `sumo` process, what --sumo-gui's viewer uses, without the window):
+// every query is a TraCI round trip, so the snapshot's per-vehicle queries dominate.
+void BM_RemoteWorldStepWithSnapshot(benchmark::State& state) {
+  wrft::harness::WorldOptions options;
+  options.sumo_binary = "sumo";
+  auto world =
+      wrft::harness::World::Open(GridScenario(static_cast<double>(state.range(0))), 1, options);
+  for (auto _ : state) {
+    world->Step();
+    benchmark::DoNotOptimize(world->Snapshot());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["vehicles"] = static_cast<double>(world->Snapshot().agents.size());
+}
+BENCHMARK(BM_RemoteWorldStepWithSnapshot)
+    ->Arg(35)
+    ->Arg(170)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();  // the time is spent in the sumo process
+
+// What the sumo-gui viewer costs per step (ego placed, stepped, drawn), over headless sumo.
+void BM_ViewerCatchUpStep(benchmark::State& state) {
+  wrft::harness::WorldOptions options;
+  options.ego_in_sumo = false;
+  const wrft::scenarios::ScenarioSpec s = GridScenario(static_cast<double>(state.range(0)));
+  auto world = wrft::harness::World::Open(s, 1, options);
+  wrft::harness::SumoGuiOptions gui;
+  gui.binary = "sumo";
+  auto viewer = wrft::harness::SumoGuiViewer::Open(s, 1, options, gui);
+  for (auto _ : state) {
+    world->Step();
+    viewer->CatchUp(*world);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["vehicles"] = static_cast<double>(world->Snapshot().agents.size());
+}
+BENCHMARK(BM_ViewerCatchUpStep)->Arg(35)->Arg(170)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_Fork50Steps(benchmark::State& state) {
   auto world = wrft::harness::World::Open(GridScenario(static_cast<double>(state.range(0))), 1);

@@ -1,7 +1,7 @@
 # harness/: orchestration (SUMO world, episode loop, suite runner, reports, CLI). Only module that
 # touches libsumo.
 add_library(wrft_harness agent_futures.cc doctor.cc episode.cc policy.cc report.cc results.cc run_command.cc route_follower.cc render_command.cc frame_images.cc image_probe.cc scenarios_command.cc score_command.cc sumo_home.cc
-            sumo_map.cc sumo_client_embedded.cc sumo_client_remote.cc
+            sumo_map.cc sumo_gui_viewer.cc sumo_client_embedded.cc sumo_client_remote.cc
             sumo_probe.cc version.cc world.cc
             ${WRFT_GIT_REVISION_CC})
 add_dependencies(wrft_harness wrft_git_revision)

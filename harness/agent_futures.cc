@@ -69,6 +69,8 @@ std::vector<scoring::AgentTrack> ReactiveFutures(World& world,
                                                  const std::function<double(double)>& ego_speed_at,
                                                  int horizon_steps) {
   const auto saved = world.Save();
+  const bool log = world.log_sumo_incidents();
+  world.set_log_sumo_incidents(false);  // a what-if: its incidents are not the episode's
   const double step_s = 0.1;
   std::vector<std::vector<AgentBox>> snaps{world.Snapshot().agents};
   for (int k = 1; k <= horizon_steps; ++k) {
@@ -77,6 +79,7 @@ std::vector<scoring::AgentTrack> ReactiveFutures(World& world,
     snaps.push_back(world.Snapshot().agents);
   }
   world.Restore(saved);
+  world.set_log_sumo_incidents(log);
   std::vector<const std::vector<AgentBox>*> steps;
   for (const auto& s : snaps) steps.push_back(&s);
   return TracksOf(steps);

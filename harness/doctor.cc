@@ -23,6 +23,7 @@ std::vector<ProbeResult> RunDoctorProbes() {
   fs::create_directories(work_dir);
   std::vector<ProbeResult> results;
   results.push_back(ProbeSumo(work_dir.string()));
+  results.push_back(ProbeSumoOverTraci(work_dir.string()));
   results.push_back(render::ProbeOsmesa());
   results.push_back(model::ProbeTorch());
   results.push_back(scoring::ProbeFcl());

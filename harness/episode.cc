@@ -43,11 +43,6 @@ render::Renderer& ProcessRenderer(const Map& map, const std::string& network, ui
   return *renderer;
 }
 
-std::array<Point2, 4> EgoCorners(const Pose2& X_W_rear_axle, const scoring::VehicleParams& v) {
-  return scoring::BoxCorners(X_W_rear_axle * Pose2{v.RearAxleToCenterM(), 0.0, 0.0},
-                             v.HalfLengthM(), v.HalfWidthM());
-}
-
 // Smallest time (s, at 0.1 s, up to `horizon_s`) at which the ego and an agent, both holding
 // their current velocity, would overlap; horizon_s when none would.
 double TimeToCollision(const EgoState& ego, const std::vector<AgentBox>& agents,
@@ -63,7 +58,7 @@ double TimeToCollision(const EgoState& ego, const std::vector<AgentBox>& agents,
       AgentBox moved = a;
       moved.X_W_center.x += a.velocity_world_mps.x * t;
       moved.X_W_center.y += a.velocity_world_mps.y * t;
-      if (scoring::QuadsOverlap(EgoCorners(X_ego, v), moved.CornersWorld())) {
+      if (scoring::QuadsOverlap(scoring::EgoCorners(X_ego, v), moved.CornersWorld())) {
         best = t;
         break;
       }
@@ -100,7 +95,7 @@ bool AddWindow(WindowResult&& w, EpisodeResult* r) {
 void AddExecutedStep(const EgoState& ego, const std::vector<AgentBox>& agents,
                      const scoring::MapIndex& index, const scoring::VehicleParams& vehicle,
                      double* ttc_min, EpisodeResult* r) {
-  const auto corners = EgoCorners(ego.X_W_rear_axle, vehicle);
+  const auto corners = scoring::EgoCorners(ego.X_W_rear_axle, vehicle);
   bool off = false;
   for (const Point2& c : corners) off = off || !index.drivable.AnyContains(c);
   if (off) r->off_road_s += 0.1;
@@ -138,11 +133,14 @@ namespace {
 // with policy == nullptr (sumo-expert) the plan is the logged next 4 s; otherwise (open-loop,
 // NAVSIM's own protocol) the policy plans once from the logged state, and windows are
 // independent: the ego never follows the policy.
-void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, EpisodeResult* r) {
+void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const EpisodeOptions& opt,
+                      EpisodeResult* r) {
   WorldOptions wopt;
   wopt.ego_in_sumo = true;
   wopt.ego_driven_by_sumo = true;
   std::unique_ptr<World> world = World::Open(s, s.seed, wopt);
+  std::unique_ptr<SumoGuiViewer> viewer =
+      opt.sumo_gui ? SumoGuiViewer::Open(s, s.seed, wopt, *opt.sumo_gui) : nullptr;
   const scoring::VehicleParams vehicle;
   const scoring::MapIndex index = scoring::BuildMapIndex(world->map(), world->route());
   const int steps = static_cast<int>(std::lround(s.duration_s / 0.1));
@@ -152,6 +150,7 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, EpisodeR
   std::vector<DrivingCommand> commands;
   for (int k = 0; k <= steps + 50; ++k) {
     if (k > 0) world->Step();
+    if (viewer) viewer->CatchUp(*world);
     WorldSnapshot snap = world->Snapshot();
     ego.push_back(snap.ego);
     commands.push_back(snap.command);
@@ -252,7 +251,7 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
   r.policy = policy.Name();
   try {
     if (policy.DrivenBySumo() || s.mode == scenarios::EvalMode::kOpenLoop) {
-      RunLoggedEpisode(s, policy.DrivenBySumo() ? nullptr : &policy, &r);
+      RunLoggedEpisode(s, policy.DrivenBySumo() ? nullptr : &policy, opt, &r);
       if (policy.DrivenBySumo()) r.mode = "sumo-drives-ego";
       r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       return r;
@@ -265,6 +264,8 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
     WorldOptions wopt;
     wopt.ego_in_sumo = reactive;
     std::unique_ptr<World> world = World::Open(s, s.seed, wopt);
+    std::unique_ptr<SumoGuiViewer> viewer =
+        opt.sumo_gui ? SumoGuiViewer::Open(s, s.seed, wopt, *opt.sumo_gui) : nullptr;
     const scoring::VehicleParams vehicle;
     const scoring::MapIndex index = scoring::BuildMapIndex(world->map(), world->route());
     const Pose2 start = world->Snapshot().ego.X_W_rear_axle;
@@ -364,6 +365,7 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
             pj["points"].push_back({p.t_s, p.x_m, p.y_m, p.yaw_rad});
           std::ofstream(stem + ".plan.json") << pj.dump();
         }
+        if (viewer) viewer->ShowPlan(snap.ego.X_W_rear_axle, plan.traj_ego);
         WindowResult w;
         w.window = static_cast<int>(r.windows.size());
         w.time_s = snap.time_s;
@@ -420,6 +422,7 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
         world->Step();
         after = world->Snapshot();
       }
+      if (viewer) viewer->CatchUp(*world);
       r.executed_world.push_back(after.ego.X_W_rear_axle);
       AddExecutedStep(after.ego, after.agents, index, vehicle, &ttc_min, &r);
     }

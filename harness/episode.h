@@ -3,10 +3,12 @@
 // futures of the suite's mode; the LQR tracker and bicycle model execute it until the next plan.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "harness/policy.h"
+#include "harness/sumo_gui_viewer.h"
 #include "scenarios/scenario.h"
 #include "scoring/pdm_scorer.h"
 
@@ -56,6 +58,8 @@ struct EpisodeOptions {
   double planning_period_s = 0.5;
   bool keep_mosaic = true;
   std::string video_path;  // when set: an MP4 of the episode (BEV and cameras at every window)
+  // When set: the episode is shown in sumo-gui as it runs (SumoGuiViewer); scores are unchanged.
+  std::optional<SumoGuiOptions> sumo_gui;
 };
 
 // Never throws for a bad scenario: the error is recorded in the result.

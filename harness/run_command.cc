@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 
@@ -17,6 +18,7 @@
 #include "harness/policy.h"
 #include "harness/report.h"
 #include "harness/results.h"
+#include "harness/sumo_gui_viewer.h"
 #include "harness/sumo_map.h"
 #include "harness/version.h"
 #include "scenarios/scenario_loader.h"
@@ -108,6 +110,15 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
         "wrft run: '" + o.out_dir +
         "' already holds results; add --resume to continue it, or choose another --out");
   }
+  std::optional<SumoGuiOptions> gui;
+  if (o.sumo_gui) {
+    gui.emplace();
+    gui->delay_ms = o.sumo_gui_delay_ms;
+    gui->screenshot_dir = o.sumo_gui_screenshots;
+    SumoGuiViewer::CheckCanRun(*gui);  // once, before any scenario
+  } else if (!o.sumo_gui_screenshots.empty()) {
+    throw std::invalid_argument("wrft run: --sumo-gui-screenshots needs --sumo-gui");
+  }
   // Check the policy before any work (a bad checkpoint fails here, once).
   std::unique_ptr<Policy> policy = MakePolicy(o.policy);
   RunInfo info;
@@ -122,7 +133,11 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
     mine += static_cast<int>(i % shard_n) == shard_i;
   info.scenarios = mine;
   WriteRunInfo(o.out_dir, info);
-  if (o.jobs > 1 && o.shard.empty()) {
+  if (o.sumo_gui && o.jobs > 1) {
+    out << "wrft run: --sumo-gui shows one episode at a time; running in this process only (--jobs "
+        << o.jobs << " ignored)\n";
+  }
+  if (o.jobs > 1 && o.shard.empty() && !o.sumo_gui) {
     policy.reset();
     return RunWorkers(o, out);
   }
@@ -138,6 +153,7 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
     if (done.count(s.name)) continue;
     EpisodeOptions eo;
     eo.planning_period_s = s.planning_period_s;
+    eo.sumo_gui = gui;
     if (o.video) {
       fs::create_directories(fs::path(o.out_dir) / "videos");
       eo.video_path = (fs::path(o.out_dir) / "videos" / (s.name + ".mp4")).string();

@@ -103,9 +103,13 @@ class SumoClient {
   virtual bool HasGui() = 0;
   virtual void DrawPolygon(const std::string& id, const std::vector<Point2>& shape_world,
                            const SumoRgba& color, bool filled, double line_width_m) = 0;
+  virtual void SetViewScheme(const std::string& scheme) = 0;  // e.g. "real world"
   virtual void CenterView(double x, double y, double zoom_percent) = 0;
   virtual void Screenshot(const std::string& png_path, int width_px, int height_px) = 0;
 };
+
+// The program as the shell would find it (a name on PATH, or a path), "" when it cannot be run.
+std::string FindProgram(const std::string& name);
 
 // SUMO inside this process (libsumo allows one simulation per process).
 std::unique_ptr<SumoClient> MakeEmbeddedSumoClient();

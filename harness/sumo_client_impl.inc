@@ -5,6 +5,8 @@
 // The includer defines WRFT_SUMO_CLIENT_REMOTE to 0 (embedded) or 1 (remote).
 
 #include <algorithm>
+#include <filesystem>
+#include <iostream>
 #include <set>
 #include <stdexcept>
 
@@ -14,6 +16,7 @@ namespace wrft::harness {
 namespace {
 
 namespace api = LIBSUMO_NAMESPACE;
+namespace fs = std::filesystem;
 
 std::vector<Point2> ToPoints(const libsumo::TraCIPositionVector& v) {
   std::vector<Point2> out;
@@ -47,14 +50,29 @@ class Client final : public SumoClient {
     std::vector<std::string> all = args;
     all.insert(all.end(), extra_args_.begin(), extra_args_.end());
 #if WRFT_SUMO_CLIENT_REMOTE
+    if (FindProgram(binary_).empty()) {
+      throw std::runtime_error("'" + binary_ + "' not found (on PATH, or not executable)");
+    }
     all.insert(all.begin(), binary_);
     // 20 tries, 1 s apart: sumo-gui needs a moment to open its window before it listens.
-    api::Simulation::start(all, /*port=*/-1, /*numRetries=*/20);
+    // libtraci prints every failed try on stdout, where wrft prints its progress: silenced (a
+    // final failure still throws, with SUMO's message).
+    std::streambuf* const stdout_buffer = std::cout.rdbuf(nullptr);
+    try {
+      api::Simulation::start(all, /*port=*/-1, /*numRetries=*/20);
+    } catch (...) {
+      std::cout.rdbuf(stdout_buffer);
+      throw;
+    }
+    std::cout.rdbuf(stdout_buffer);
+    connected_ = true;
 #else
     api::Simulation::load(all);
 #endif
     polygons_.clear();
-    has_gui_ = WRFT_SUMO_CLIENT_REMOTE && api::Simulation::hasGUI();
+    // From the program's name: libtraci's hasGUI() asks by sending a GUI command, which a
+    // command-line sumo answers with an error on stderr.
+    has_gui_ = WRFT_SUMO_CLIENT_REMOTE && fs::path(binary_).filename().string() != "sumo";
   }
 
   void Reload(const std::vector<std::string>& args) override {
@@ -69,7 +87,14 @@ class Client final : public SumoClient {
 #endif
   }
 
-  void Close() override { api::Simulation::close(); }
+  void Close() override {
+#if WRFT_SUMO_CLIENT_REMOTE
+    // libtraci's close without a connection dereferences a null socket.
+    if (!connected_) return;
+    connected_ = false;
+#endif
+    api::Simulation::close();
+  }
   void Step() override { api::Simulation::step(); }
   double TimeS() override { return api::Simulation::getTime(); }
   std::vector<std::string> StartingTeleportIds() override {
@@ -205,6 +230,9 @@ class Client final : public SumoClient {
   }
   // libsumo's GUI class only exists in SUMO builds with an in-process GUI; views are remote-only.
 #if WRFT_SUMO_CLIENT_REMOTE
+  void SetViewScheme(const std::string& scheme) override {
+    if (HasGui()) api::GUI::setSchema(DEFAULT_VIEW, scheme);
+  }
   void CenterView(double x, double y, double zoom_percent) override {
     if (!HasGui()) return;
     api::GUI::setOffset(DEFAULT_VIEW, x, y);
@@ -214,6 +242,7 @@ class Client final : public SumoClient {
     if (HasGui()) api::GUI::screenshot(DEFAULT_VIEW, png_path, width_px, height_px);
   }
 #else
+  void SetViewScheme(const std::string&) override {}
   void CenterView(double, double, double) override {}
   void Screenshot(const std::string&, int, int) override {}
 #endif
@@ -223,6 +252,7 @@ class Client final : public SumoClient {
   std::vector<std::string> extra_args_;
   std::set<std::string> polygons_;  // ids drawn in this simulation
   bool has_gui_ = false;
+  bool connected_ = false;  // remote: a SUMO process is connected
 };
 
 }  // namespace

@@ -1,11 +1,10 @@
-// libsumo doctor check on a network it writes itself.
+// SUMO doctor checks (libsumo, and libtraci with a sumo process) on a network they write.
 #include "harness/sumo_probe.h"
-
-#include <libsumo/libsumo.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "harness/sumo_client.h"
 #include "harness/sumo_home.h"
 
 namespace wrft::harness {
@@ -24,43 +23,51 @@ constexpr const char* kTinyNet = R"(<?xml version="1.0" encoding="UTF-8"?>
 </net>
 )";
 
-}  // namespace
-
-ProbeResult ProbeSumo(const std::string& work_dir) {
-  ProbeResult r{"sumo", false, ""};
+ProbeResult Probe(const std::string& name, SumoClient& sumo, const std::string& work_dir) {
+  ProbeResult r{name, false, ""};
   EnsureSumoHome();
   const std::string net_path = (std::filesystem::path(work_dir) / "tiny.net.xml").string();
   {
     std::ofstream out(net_path);
     out << kTinyNet;
-    if (!out) return {"sumo", false, "cannot write " + net_path};
+    if (!out) return {name, false, "cannot write " + net_path};
   }
   try {
-    libsumo::Simulation::load({"-n", net_path, "--step-length", "0.1", "--no-step-log", "true",
-                               "--no-warnings", "true", "--duration-log.disable", "true"});
-    libsumo::Route::add("doctor_route", {"ab"});
-    libsumo::Vehicle::add("doctor_car", "doctor_route", "DEFAULT_VEHTYPE", "0", "first", "0", "10");
-    for (int i = 0; i < 30; ++i) libsumo::Simulation::step();
-    const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition("doctor_car");
-    const double t = libsumo::Simulation::getTime();
-    libsumo::Simulation::close();
+    sumo.Start({"-n", net_path, "--step-length", "0.1", "--no-step-log", "true", "--no-warnings",
+                "true", "--duration-log.disable", "true"});
+    sumo.AddRoute("doctor_route", {"ab"});
+    sumo.AddVehicle("doctor_car", "doctor_route", "DEFAULT_VEHTYPE", "0", "first", "0", "10");
+    for (int i = 0; i < 30; ++i) sumo.Step();
+    const Point2 p = sumo.Vehicle("doctor_car").position;
+    const double t = sumo.TimeS();
+    sumo.Close();
     r.ok = p.x > 20.0;
-    r.detail = "libsumo stepped " + std::to_string(t) +
+    r.detail = sumo.Name() + " stepped " + std::to_string(t) +
                " s, vehicle at x = " + std::to_string(p.x) + " m" +
                (r.ok ? "" : " (expected > 20 m)");
   } catch (const std::exception& e) {
-    r.detail = std::string("libsumo error: ") + e.what();
+    r.detail = sumo.Name() + " error: " + e.what();
     try {
-      libsumo::Simulation::close();
+      sumo.Close();
     } catch (...) {
     }
   }
   return r;
 }
 
+}  // namespace
+
+ProbeResult ProbeSumo(const std::string& work_dir) {
+  return Probe("sumo", *MakeEmbeddedSumoClient(), work_dir);
+}
+
+ProbeResult ProbeSumoOverTraci(const std::string& work_dir) {
+  return Probe("sumo over TraCI", *MakeRemoteSumoClient("sumo", {}), work_dir);
+}
+
 std::string SumoVersion() {
   try {
-    return libsumo::Simulation::getVersion().second;
+    return MakeEmbeddedSumoClient()->Version();
   } catch (const std::exception& e) {
     return std::string("unknown (") + e.what() + ")";
   }

@@ -200,6 +200,7 @@ struct World::Impl {
   std::string ego_depart_lane, ego_depart_pos, ego_depart_speed;
   EgoState start_ego;
   std::vector<EgoState> inputs;  // wrft's ego at every Step since the start
+  bool replaying = false;        // Restore re-runs steps whose incidents were logged already
 
   // Warm-up, ego insertion and the first step; loads SUMO first unless `loaded`.
   void StartSimulation(bool loaded);
@@ -463,7 +464,7 @@ void World::Impl::StepOnce() {
   // SUMO's own incidents are logged and counted, never fatal.
   const std::vector<std::string> teleported = sumo->StartingTeleportIds();
   const std::vector<std::string> colliding = sumo->CollidingVehicleIds();
-  if (options.log_sumo_incidents) {
+  if (options.log_sumo_incidents && !replaying) {
     for (const std::string& id : teleported) {
       std::cerr << "wrft: " << scenario.name << " t=" << t << " s: SUMO teleported vehicle " << id
                 << "\n";
@@ -494,22 +495,27 @@ void World::ApplyEgo(const Pose2& X_W_rear_axle, double speed_mps, double accel_
   impl_->ego.acceleration_body_mps2 = {accel_mps2, 0.0};
 }
 
-WorldSnapshot World::Snapshot() const {
-  SumoClient& sumo = *impl_->sumo;
-  WorldSnapshot snap;
-  snap.time_s = TimeS();
+EgoState World::Ego() const {
   if (impl_->options.ego_driven_by_sumo && impl_->ego_inserted) {
     // SUMO's ego: its position is the front bumper; the rear axle is front_length behind it.
-    const SumoObjectState e = sumo.Vehicle(kEgoId);
+    const SumoObjectState e = impl_->sumo->Vehicle(kEgoId);
     const double yaw = SumoAngleDegToYawRad(e.angle_deg);
     const double back = scoring::VehicleParams().front_length_m;
     impl_->ego.X_W_rear_axle = {e.position.x - back * std::cos(yaw),
                                 e.position.y - back * std::sin(yaw), yaw};
     impl_->ego.velocity_body_mps = {e.speed_mps, 0.0};
-    impl_->ego.acceleration_body_mps2 = {sumo.VehicleAcceleration(kEgoId), 0.0};
+    impl_->ego.acceleration_body_mps2 = {impl_->sumo->VehicleAcceleration(kEgoId), 0.0};
   }
-  snap.ego = impl_->ego;
-  snap.ego.time_s = snap.time_s;
+  EgoState ego = impl_->ego;
+  ego.time_s = TimeS();
+  return ego;
+}
+
+WorldSnapshot World::Snapshot() const {
+  SumoClient& sumo = *impl_->sumo;
+  WorldSnapshot snap;
+  snap.time_s = TimeS();
+  snap.ego = Ego();
   auto add_agent = [&](const std::string& id, const SumoObjectState& o, double center_back_m) {
     AgentBox a;
     a.id = id;
@@ -560,10 +566,12 @@ void World::Restore(const std::shared_ptr<const SavedState>& s) {
   if (s->steps > impl_->inputs.size())
     throw std::logic_error("World::Restore: state from another run");
   impl_->StartSimulation(/*loaded=*/false);
+  impl_->replaying = true;
   for (size_t i = 0; i < s->steps; ++i) {
     impl_->ego = impl_->inputs[i];
     impl_->StepOnce();
   }
+  impl_->replaying = false;
   impl_->inputs.resize(s->steps);
   impl_->ego = s->ego;
   impl_->counters = s->counters;
@@ -581,5 +589,7 @@ const std::vector<EgoState>& World::ego_inputs() const { return impl_->inputs; }
 const Route& World::route() const { return impl_->route; }
 const scenarios::ScenarioSpec& World::scenario() const { return impl_->scenario; }
 WorldCounters World::counters() const { return impl_->counters; }
+void World::set_log_sumo_incidents(bool log) { impl_->options.log_sumo_incidents = log; }
+bool World::log_sumo_incidents() const { return impl_->options.log_sumo_incidents; }
 
 }  // namespace wrft::harness

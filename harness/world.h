@@ -72,6 +72,8 @@ class World {
   void Step();
   double TimeS() const;
   WorldSnapshot Snapshot() const;
+  // The snapshot's ego alone (cheap: no traffic queries).
+  EgoState Ego() const;
   // Puts the ego (rear-axle pose in world, speed along its heading) where wrft says it is.
   void ApplyEgo(const Pose2& X_W_rear_axle, double speed_mps, double accel_mps2 = 0.0);
 
@@ -95,6 +97,10 @@ class World {
   const Route& route() const;
   const scenarios::ScenarioSpec& scenario() const;
   WorldCounters counters() const;
+  // Whether Step() prints SUMO's incidents (WorldOptions::log_sumo_incidents); forks turn it off
+  // for their what-if steps. Restore's replay never prints them again.
+  void set_log_sumo_incidents(bool log);
+  bool log_sumo_incidents() const;
 
  private:
   struct Impl;

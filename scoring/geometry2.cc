@@ -55,4 +55,9 @@ std::array<Point2, 4> BoxCorners(const Pose2& X_W_center, double hl, double hw) 
           X_W_center * Point2{hl, -hw}};
 }
 
+std::array<Point2, 4> EgoCorners(const Pose2& X_W_rear_axle, const VehicleParams& vehicle) {
+  return BoxCorners(X_W_rear_axle * Pose2{vehicle.RearAxleToCenterM(), 0.0, 0.0},
+                    vehicle.HalfLengthM(), vehicle.HalfWidthM());
+}
+
 }  // namespace wrft::scoring

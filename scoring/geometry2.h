@@ -7,6 +7,7 @@
 
 #include "core/polygon2.h"
 #include "core/pose2.h"
+#include "scoring/vehicle_params.h"
 
 namespace wrft::scoring {
 
@@ -23,5 +24,7 @@ bool QuadsOverlap(const std::array<Point2, 4>& a, const std::array<Point2, 4>& b
 // Corners of a box centered at X_W_center, order FL, RL, RR, FR.
 std::array<Point2, 4> BoxCorners(const Pose2& X_W_center, double half_length_m,
                                  double half_width_m);
+// Corners of the ego's box for its rear-axle pose, order FL, RL, RR, FR.
+std::array<Point2, 4> EgoCorners(const Pose2& X_W_rear_axle, const VehicleParams& vehicle);
 
 }  // namespace wrft::scoring

@@ -51,6 +51,24 @@ wrft_add_test(harness_world_test
   LIBS wrft_harness wrft_scenarios wrft_scoring wrft::sumo)
 target_include_directories(harness_world_test PRIVATE ${PROJECT_SOURCE_DIR})
 
+# The same World over libtraci (a headless sumo process) and the sumo-gui viewer built on it.
+wrft_add_test(harness_world_remote_test
+  SOURCES harness/world_remote_test.cc
+  LIBS wrft_harness wrft_scenarios wrft_scoring ${OpenCV_LIBS})
+target_include_directories(harness_world_remote_test PRIVATE ${PROJECT_SOURCE_DIR})
+# sumo-gui for real, in a virtual X server (xvfb, installed by scripts/install-deps.sh): the window
+# test above, and `wrft run --sumo-gui` scoring exactly as a headless run.
+add_test(NAME sumo_gui_window_in_xvfb
+         COMMAND xvfb-run -a $<TARGET_FILE:harness_world_remote_test>
+                 --gtest_filter=SumoGuiWindow.*)
+set_tests_properties(sumo_gui_window_in_xvfb PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "\\[       OK \\] SumoGuiWindow.ShowsTheEgoAndItsPlan"
+  FAIL_REGULAR_EXPRESSION "SKIPPED|FAILED")
+add_test(NAME sumo_gui_run_in_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sumo_gui_run_in_xvfb.sh $<TARGET_FILE:wrft>
+                 ${CMAKE_BINARY_DIR}/sumo-gui-check)
+set_tests_properties(sumo_gui_run_in_xvfb PROPERTIES TIMEOUT 300)
+
 wrft_add_test(scenarios_test
   SOURCES scenarios/scenario_loader_test.cc
   LIBS wrft_scenarios)

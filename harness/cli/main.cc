@@ -86,6 +86,13 @@ int main(int argc, char** argv) {
   run->add_option("--limit", run_options.limit, "Only the first N scenarios");
   run->add_flag("--video", run_options.video,
                 "An MP4 per episode (BEV and cameras) in <out>/videos");
+  run->add_flag("--sumo-gui", run_options.sumo_gui,
+                "Watch each episode in sumo-gui as it runs (needs a display; scores unchanged)");
+  run->add_option("--sumo-gui-delay", run_options.sumo_gui_delay_ms,
+                  "sumo-gui's pause per 0.1 s step in ms (default 100: real time)")
+      ->check(CLI::Range(0, 10000));
+  run->add_option("--sumo-gui-screenshots", run_options.sumo_gui_screenshots,
+                  "With --sumo-gui: save the view at every plan as PNG in this folder");
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;

@@ -1,0 +1,119 @@
+// The sumo-gui viewer: a World over libtraci that replays the episode's ego inputs.
+#include "harness/sumo_gui_viewer.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include "harness/sumo_client.h"
+#include "scoring/geometry2.h"
+
+namespace wrft::harness {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool Windowed(const SumoGuiOptions& gui) { return fs::path(gui.binary).filename() != "sumo"; }
+
+}  // namespace
+
+SumoGuiViewer::SumoGuiViewer(std::unique_ptr<World> world, SumoGuiOptions gui)
+    : world_(std::move(world)), gui_(std::move(gui)) {}
+
+void SumoGuiViewer::CheckCanRun(const SumoGuiOptions& gui) {
+  if (FindProgram(gui.binary).empty()) {
+    throw std::runtime_error("--sumo-gui: cannot run '" + gui.binary +
+                             "' (not found on PATH; it comes with Debian's sumo package)");
+  }
+  if (Windowed(gui) && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+    throw std::runtime_error(
+        "--sumo-gui: no display (DISPLAY is not set); run on a desktop or over ssh -X, or under "
+        "xvfb-run with --sumo-gui-screenshots DIR to keep pictures of the view");
+  }
+}
+
+std::unique_ptr<SumoGuiViewer> SumoGuiViewer::Open(const scenarios::ScenarioSpec& s, uint64_t seed,
+                                                   const WorldOptions& world_options,
+                                                   const SumoGuiOptions& gui) {
+  CheckCanRun(gui);
+  if (!gui.screenshot_dir.empty()) fs::create_directories(gui.screenshot_dir);
+  WorldOptions options = world_options;
+  options.log_sumo_incidents = false;  // the episode's World logs them
+  options.sumo_binary = gui.binary;
+  options.sumo_extra_args.clear();
+  if (Windowed(gui)) {
+    options.sumo_extra_args = {"--start",       "true",    "--quit-on-end",
+                               "true",          "--delay", std::to_string(gui.delay_ms),
+                               "--window-size", "1280,800"};
+  }
+  auto viewer =
+      std::unique_ptr<SumoGuiViewer>(new SumoGuiViewer(World::Open(s, seed, options), gui));
+  viewer->world_->sumo().SetViewScheme("real world");  // vehicles drawn as vehicles
+  viewer->DrawEgo();
+  return viewer;
+}
+
+void SumoGuiViewer::CatchUp(const World& episode) {
+  if (lost_) return;
+  const std::vector<EgoState>& inputs = episode.ego_inputs();
+  const size_t done = world_->ego_inputs().size();
+  if (done > inputs.size()) {
+    throw std::logic_error("SumoGuiViewer::CatchUp: the episode's World went back in time");
+  }
+  try {
+    for (size_t i = done; i < inputs.size(); ++i) {
+      const EgoState& e = inputs[i];
+      world_->ApplyEgo(e.X_W_rear_axle, e.velocity_body_mps.x, e.acceleration_body_mps2.x);
+      world_->Step();
+    }
+    if (done < inputs.size()) DrawEgo();
+  } catch (const std::exception& e) {
+    Lose(e);
+  }
+}
+
+void SumoGuiViewer::Lose(const std::exception& e) {
+  lost_ = true;
+  std::cerr << "wrft: " << world_->scenario().name << ": lost sumo-gui (" << e.what()
+            << "); the episode goes on without it\n";
+}
+
+void SumoGuiViewer::DrawEgo() {
+  SumoClient& sumo = world_->sumo();
+  if (!sumo.HasGui()) return;
+  const Pose2 X = world_->Ego().X_W_rear_axle;
+  if (!world_->SumoEgoFront()) {
+    const auto corners = scoring::EgoCorners(X, scoring::VehicleParams());
+    sumo.DrawPolygon("wrft_ego", {corners.begin(), corners.end()}, {230, 30, 30, 255},
+                     /*filled=*/true, 0.1);
+  }
+  sumo.CenterView(X.x, X.y, gui_.zoom_percent);
+}
+
+void SumoGuiViewer::ShowPlan(const Pose2& X_W_ego, const Trajectory& plan_ego) {
+  SumoClient& sumo = world_->sumo();
+  const int window = plans_shown_++;
+  if (lost_ || !sumo.HasGui()) return;
+  std::vector<Point2> line = {{X_W_ego.x, X_W_ego.y}};
+  for (const TrajectoryPoint& p : plan_ego.points()) {
+    const Point2 q = EgoToWorld(X_W_ego, Point2{p.x_m, p.y_m});
+    if (std::isfinite(q.x) && std::isfinite(q.y)) line.push_back(q);
+  }
+  try {
+    if (line.size() >= 2) {
+      sumo.DrawPolygon("wrft_plan", line, {20, 200, 255, 255}, /*filled=*/false, 0.4);
+    }
+    if (!gui_.screenshot_dir.empty()) {
+      // sumo-gui writes the picture after the next simulation step.
+      const std::string name = world_->scenario().name + "_" + std::to_string(window) + ".png";
+      sumo.Screenshot((fs::path(gui_.screenshot_dir) / name).string(), 1280, 800);
+    }
+  } catch (const std::exception& e) {
+    Lose(e);
+  }
+}
+
+}  // namespace wrft::harness

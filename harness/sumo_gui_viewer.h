@@ -1,0 +1,60 @@
+// `--sumo-gui`: shows an episode in sumo-gui while it runs. The viewer is a second World on the
+// same scenario, seed and options, driven through libtraci against a sumo-gui it starts, that
+// replays the episode World's ego inputs step for step. The episode itself stays on embedded
+// libsumo, so watching changes no score, and forks (reactive futures: save, simulate, restore)
+// happen only there: the GUI shows what really happens, never a fork's what-if. The simulation is
+// deterministic, so the GUI shows exactly the episode's traffic (tests: a World over libtraci
+// equals the embedded one bit for bit).
+// Drawn on top: the ego's box where it is not a SUMO vehicle (non-reactive mode: it must not
+// influence traffic), and the current plan as a line. The view follows the ego.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/pose2.h"
+#include "core/trajectory.h"
+#include "harness/world.h"
+
+namespace wrft::harness {
+
+struct SumoGuiOptions {
+  std::string binary = "sumo-gui";  // "sumo" runs the same viewer without a window (tests)
+  int delay_ms = 100;               // sumo-gui's pause per 0.1 s step: 100 = real time
+  double zoom_percent = 800.0;      // the view, centred on the ego
+  std::string screenshot_dir;       // when set: <dir>/<scenario>_<window>.png at every plan
+};
+
+class SumoGuiViewer {
+ public:
+  // Starts the GUI on the scenario, with the same seed and options as the episode's World. Throws
+  // std::runtime_error when there is no display (DISPLAY unset) or no such program.
+  static std::unique_ptr<SumoGuiViewer> Open(const scenarios::ScenarioSpec& scenario, uint64_t seed,
+                                             const WorldOptions& world_options,
+                                             const SumoGuiOptions& gui);
+  // The checks Open makes before starting anything: the program runs and, for sumo-gui, there is
+  // a display. Throws std::runtime_error saying what to do.
+  static void CheckCanRun(const SumoGuiOptions& gui);
+
+  // Steps the GUI's simulation through the ego inputs `episode` took since the last call.
+  void CatchUp(const World& episode);
+  // Draws the plan (ego frame at X_W_ego) and, with a screenshot_dir, saves the view.
+  void ShowPlan(const Pose2& X_W_ego, const Trajectory& plan_ego);
+  // Once the GUI is gone (its window closed, the process ended), CatchUp and ShowPlan print one
+  // line and then do nothing: the episode goes on without it.
+  bool lost() const { return lost_; }
+
+  const World& world() const { return *world_; }
+
+ private:
+  SumoGuiViewer(std::unique_ptr<World> world, SumoGuiOptions gui);
+  void DrawEgo();
+  void Lose(const std::exception& e);
+
+  std::unique_ptr<World> world_;
+  SumoGuiOptions gui_;
+  int plans_shown_ = 0;
+  bool lost_ = false;
+};
+
+}  // namespace wrft::harness
