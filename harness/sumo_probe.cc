@@ -62,7 +62,7 @@ ProbeResult ProbeSumo(const std::string& work_dir) {
 }
 
 ProbeResult ProbeSumoOverTraci(const std::string& work_dir) {
-  return Probe("sumo over TraCI", *MakeRemoteSumoClient("sumo", {}), work_dir);
+  return Probe("traci", *MakeRemoteSumoClient("sumo", {}), work_dir);
 }
 
 std::string SumoVersion() {

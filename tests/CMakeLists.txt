@@ -15,7 +15,7 @@ wrft_add_test(core_test
 
 # The doctor proves every real dependency (libsumo, OSMesa, LibTorch, FCL, GEOS, OpenCV) works.
 add_test(NAME wrft_doctor COMMAND wrft doctor)
-set_tests_properties(wrft_doctor PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "all 6 checks passed")
+set_tests_properties(wrft_doctor PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "all 7 checks passed")
 
 wrft_add_test(scoring_test
   SOURCES scoring/scene_builder.cc scoring/pdm_scorer_test.cc scoring/lqr_tracker_test.cc
