@@ -110,6 +110,8 @@ class SumoClient {
 
 // The program as the shell would find it (a name on PATH, or a path), "" when it cannot be run.
 std::string FindProgram(const std::string& name);
+// Whether a SUMO program opens a window: anything but the command-line `sumo` (sumo-gui).
+bool IsGuiProgram(const std::string& binary);
 
 // SUMO inside this process (libsumo allows one simulation per process).
 std::unique_ptr<SumoClient> MakeEmbeddedSumoClient();

@@ -5,7 +5,6 @@
 // The includer defines WRFT_SUMO_CLIENT_REMOTE to 0 (embedded) or 1 (remote).
 
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
 #include <set>
 #include <stdexcept>
@@ -16,7 +15,6 @@ namespace wrft::harness {
 namespace {
 
 namespace api = LIBSUMO_NAMESPACE;
-namespace fs = std::filesystem;
 
 std::vector<Point2> ToPoints(const libsumo::TraCIPositionVector& v) {
   std::vector<Point2> out;
@@ -72,7 +70,7 @@ class Client final : public SumoClient {
     polygons_.clear();
     // From the program's name: libtraci's hasGUI() asks by sending a GUI command, which a
     // command-line sumo answers with an error on stderr.
-    has_gui_ = WRFT_SUMO_CLIENT_REMOTE && fs::path(binary_).filename().string() != "sumo";
+    has_gui_ = WRFT_SUMO_CLIENT_REMOTE && IsGuiProgram(binary_);
   }
 
   void Reload(const std::vector<std::string>& args) override {

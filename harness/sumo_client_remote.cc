@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 
 #define WRFT_SUMO_CLIENT_REMOTE 1
 #include "harness/sumo_client_impl.inc"
@@ -21,6 +22,10 @@ std::string FindProgram(const std::string& name) {
     start = end + 1;
   }
   return "";
+}
+
+bool IsGuiProgram(const std::string& binary) {
+  return std::filesystem::path(binary).filename() != "sumo";
 }
 
 std::unique_ptr<SumoClient> MakeRemoteSumoClient(const std::string& binary,

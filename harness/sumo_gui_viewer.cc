@@ -14,12 +14,6 @@ namespace wrft::harness {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-bool Windowed(const SumoGuiOptions& gui) { return fs::path(gui.binary).filename() != "sumo"; }
-
-}  // namespace
-
 SumoGuiViewer::SumoGuiViewer(std::unique_ptr<World> world, SumoGuiOptions gui)
     : world_(std::move(world)), gui_(std::move(gui)) {}
 
@@ -28,7 +22,7 @@ void SumoGuiViewer::CheckCanRun(const SumoGuiOptions& gui) {
     throw std::runtime_error("--sumo-gui: cannot run '" + gui.binary +
                              "' (not found on PATH; it comes with Debian's sumo package)");
   }
-  if (Windowed(gui) && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+  if (IsGuiProgram(gui.binary) && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
     throw std::runtime_error(
         "--sumo-gui: no display (DISPLAY is not set); run on a desktop or over ssh -X, or under "
         "xvfb-run with --sumo-gui-screenshots DIR to keep pictures of the view");
@@ -44,7 +38,7 @@ std::unique_ptr<SumoGuiViewer> SumoGuiViewer::Open(const scenarios::ScenarioSpec
   options.log_sumo_incidents = false;  // the episode's World logs them
   options.sumo_binary = gui.binary;
   options.sumo_extra_args.clear();
-  if (Windowed(gui)) {
+  if (IsGuiProgram(gui.binary)) {
     options.sumo_extra_args = {"--start",       "true",    "--quit-on-end",
                                "true",          "--delay", std::to_string(gui.delay_ms),
                                "--window-size", "1280,800"};
