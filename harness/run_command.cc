@@ -18,6 +18,7 @@
 #include "harness/policy.h"
 #include "harness/report.h"
 #include "harness/results.h"
+#include "harness/sumo_client.h"
 #include "harness/sumo_gui_viewer.h"
 #include "harness/sumo_map.h"
 #include "harness/version.h"
@@ -175,6 +176,7 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
     if (!e.ok) line << "  (" << e.error << ")";
     out << (tty ? "\r" : "") << line.str() << "\n" << std::flush;
   }
+  if (gui) CloseParkedRemoteSumoClient();  // the suite's sumo-gui window
   const double mean = Finalize(o.out_dir);
   out << "mean PDMS " << std::fixed << std::setprecision(4) << mean << " over " << suite.name
       << " (" << info.mode << ", " << info.policy << "); results in " << o.out_dir << "\n";

@@ -19,7 +19,7 @@ struct RunOptions {
   int limit = 0;                     // run only the first `limit` scenarios (0: all)
   bool video = false;                // an MP4 per episode under <out>/videos/
   bool sumo_gui = false;             // show each episode in sumo-gui (one at a time)
-  int sumo_gui_delay_ms = 100;       // sumo-gui's pause per 0.1 s step (100: real time)
+  int sumo_gui_delay_ms = 100;       // wall ms per shown 0.1 s step, at least (100: real time)
   std::string sumo_gui_screenshots;  // with sumo_gui: a PNG of the view at every plan here
   std::string self_exe;              // the wrft binary, for worker processes
   std::vector<std::string> argv;     // the original command line, for worker processes

@@ -113,6 +113,19 @@ std::string FindProgram(const std::string& name);
 // Whether a SUMO program opens a window: anything but the command-line `sumo` (sumo-gui).
 bool IsGuiProgram(const std::string& binary);
 
+// A remote client whose SUMO process is kept running between Worlds (one sumo-gui window across a
+// suite): Park hands it over, Take returns it to the next remote World started with the same
+// program and extra arguments (which then reloads it); otherwise Take ends the parked process
+// (libtraci drives one connection at a time) and returns nullptr. CloseParked ends it; so does
+// exit.
+void ParkRemoteSumoClient(std::unique_ptr<SumoClient> client, const std::string& binary,
+                          const std::vector<std::string>& extra_args);
+std::unique_ptr<SumoClient> TakeParkedRemoteSumoClient(const std::string& binary,
+                                                       const std::vector<std::string>& extra_args);
+void CloseParkedRemoteSumoClient();
+// How many SUMO processes remote clients have started in this process.
+int RemoteSumoStarts();
+
 // SUMO inside this process (libsumo allows one simulation per process).
 std::unique_ptr<SumoClient> MakeEmbeddedSumoClient();
 

@@ -5,6 +5,7 @@
 // The includer defines WRFT_SUMO_CLIENT_REMOTE to 0 (embedded) or 1 (remote).
 
 #include <algorithm>
+#include <csignal>
 #include <iostream>
 #include <set>
 #include <stdexcept>
@@ -37,6 +38,10 @@ libsumo::TraCIPositionVector FromPoints(const std::vector<Point2>& points) {
 
 // SUMO reports its errors as libsumo::TraCIException (a std::runtime_error) or, for socket
 // failures, tcpip::SocketException; both derive from std::exception and pass through as they are.
+#if WRFT_SUMO_CLIENT_REMOTE
+int g_remote_starts = 0;  // SUMO processes started
+#endif
+
 class Client final : public SumoClient {
  public:
   Client(std::string binary, std::vector<std::string> extra_args)
@@ -52,6 +57,9 @@ class Client final : public SumoClient {
       throw std::runtime_error("'" + binary_ + "' not found (on PATH, or not executable)");
     }
     all.insert(all.begin(), binary_);
+    // A SUMO process that goes away (its window closed) must surface as an error on the next
+    // TraCI call, not as SIGPIPE ending wrft.
+    std::signal(SIGPIPE, SIG_IGN);
     // 20 tries, 1 s apart: sumo-gui needs a moment to open its window before it listens.
     // libtraci prints every failed try on stdout, where wrft prints its progress: silenced (a
     // final failure still throws, with SUMO's message).
@@ -64,6 +72,7 @@ class Client final : public SumoClient {
     }
     std::cout.rdbuf(stdout_buffer);
     connected_ = true;
+    ++g_remote_starts;
 #else
     api::Simulation::load(all);
 #endif

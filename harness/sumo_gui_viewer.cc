@@ -1,11 +1,14 @@
 // The sumo-gui viewer: a World over libtraci that replays the episode's ego inputs.
 #include "harness/sumo_gui_viewer.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <thread>
 
 #include "harness/sumo_client.h"
 #include "scoring/geometry2.h"
@@ -37,11 +40,13 @@ std::unique_ptr<SumoGuiViewer> SumoGuiViewer::Open(const scenarios::ScenarioSpec
   WorldOptions options = world_options;
   options.log_sumo_incidents = false;  // the episode's World logs them
   options.sumo_binary = gui.binary;
+  options.keep_sumo_process = true;  // one window for the whole suite
   options.sumo_extra_args.clear();
   if (IsGuiProgram(gui.binary)) {
-    options.sumo_extra_args = {"--start",       "true",    "--quit-on-end",
-                               "true",          "--delay", std::to_string(gui.delay_ms),
-                               "--window-size", "1280,800"};
+    // sumo-gui's own --delay does not pace a simulation that TraCI steps (measured: a 15 s episode
+    // with --delay 100 ran in under 3 s), so CatchUp paces the steps itself.
+    options.sumo_extra_args = {"--start", "true",          "--quit-on-end",
+                               "true",    "--window-size", "1280,800"};
   }
   auto viewer =
       std::unique_ptr<SumoGuiViewer>(new SumoGuiViewer(World::Open(s, seed, options), gui));
@@ -61,6 +66,10 @@ void SumoGuiViewer::CatchUp(const World& episode) {
     for (size_t i = done; i < inputs.size(); ++i) {
       const EgoState& e = inputs[i];
       world_->ApplyEgo(e.X_W_rear_axle, e.velocity_body_mps.x, e.acceleration_body_mps2.x);
+      // At most one shown step per delay_ms of wall time (the episode's warm-up is not paced).
+      const auto now = std::chrono::steady_clock::now();
+      if (next_step_ > now) std::this_thread::sleep_until(next_step_);
+      next_step_ = std::max(now, next_step_) + std::chrono::milliseconds(gui_.delay_ms);
       world_->Step();
     }
     if (done < inputs.size()) DrawEgo();
@@ -69,10 +78,14 @@ void SumoGuiViewer::CatchUp(const World& episode) {
   }
 }
 
+bool SumoGuiViewer::any_lost_ = false;
+
 void SumoGuiViewer::Lose(const std::exception& e) {
   lost_ = true;
+  any_lost_ = true;
+  world_->set_keep_sumo_process(false);
   std::cerr << "wrft: " << world_->scenario().name << ": lost sumo-gui (" << e.what()
-            << "); the episode goes on without it\n";
+            << "); the run goes on without it\n";
 }
 
 void SumoGuiViewer::DrawEgo() {

@@ -5,10 +5,13 @@
 // happen only there: the GUI shows what really happens, never a fork's what-if. The simulation is
 // deterministic, so the GUI shows exactly the episode's traffic (tests: a World over libtraci
 // equals the embedded one bit for bit).
+// One sumo-gui window serves a whole suite: each episode's viewer reloads it with its scenario
+// (WorldOptions::keep_sumo_process).
 // Drawn on top: the ego's box where it is not a SUMO vehicle (non-reactive mode: it must not
 // influence traffic), and the current plan as a line. The view follows the ego.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -20,7 +23,7 @@ namespace wrft::harness {
 
 struct SumoGuiOptions {
   std::string binary = "sumo-gui";  // "sumo" runs the same viewer without a window (tests)
-  int delay_ms = 100;               // sumo-gui's pause per 0.1 s step: 100 = real time
+  int delay_ms = 100;               // wall time per shown 0.1 s step at least: 100 = real time
   double zoom_percent = 800.0;      // the view, centred on the ego
   std::string screenshot_dir;       // when set: <dir>/<scenario>_<window>.png at every plan
 };
@@ -41,8 +44,10 @@ class SumoGuiViewer {
   // Draws the plan (ego frame at X_W_ego) and, with a screenshot_dir, saves the view.
   void ShowPlan(const Pose2& X_W_ego, const Trajectory& plan_ego);
   // Once the GUI is gone (its window closed, the process ended), CatchUp and ShowPlan print one
-  // line and then do nothing: the episode goes on without it.
+  // line and then do nothing: the episode goes on without it, and so does the rest of the run
+  // (a closed window means the person stopped watching; AnyLost() tells the episode loop).
   bool lost() const { return lost_; }
+  static bool AnyLost() { return any_lost_; }
 
   const World& world() const { return *world_; }
 
@@ -54,7 +59,9 @@ class SumoGuiViewer {
   std::unique_ptr<World> world_;
   SumoGuiOptions gui_;
   int plans_shown_ = 0;
+  std::chrono::steady_clock::time_point next_step_;  // earliest wall time of the next shown step
   bool lost_ = false;
+  static bool any_lost_;
 };
 
 }  // namespace wrft::harness

@@ -213,9 +213,14 @@ struct World::Impl {
 World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 World::~World() {
-  try {
-    impl_->sumo->Close();
-  } catch (...) {
+  if (impl_->options.keep_sumo_process && !impl_->options.sumo_binary.empty()) {
+    ParkRemoteSumoClient(std::move(impl_->sumo), impl_->options.sumo_binary,
+                         impl_->options.sumo_extra_args);
+  } else {
+    try {
+      impl_->sumo->Close();
+    } catch (...) {
+    }
   }
   std::error_code ignored;
   fs::remove_all(impl_->work_dir, ignored);
@@ -233,9 +238,10 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
               "libtraci connection; close it first)");
   }
   auto impl = std::make_unique<Impl>();
-  impl->sumo = options.sumo_binary.empty()
-                   ? MakeEmbeddedSumoClient()
-                   : MakeRemoteSumoClient(options.sumo_binary, options.sumo_extra_args);
+  std::unique_ptr<SumoClient> kept;
+  if (!options.sumo_binary.empty()) {
+    kept = TakeParkedRemoteSumoClient(options.sumo_binary, options.sumo_extra_args);
+  }
   impl->scenario = s;
   impl->options = options;
   impl->events_done.assign(s.events.size(), 0);
@@ -289,8 +295,24 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
                        "0",
                        "--begin",
                        "0"};
+    if (kept) {
+      try {
+        kept->Reload(impl->load_args);  // the kept SUMO process loads this scenario
+        impl->sumo = std::move(kept);
+      } catch (const std::exception&) {
+        try {
+          kept->Close();  // gone (a closed window): start a new one below
+        } catch (...) {
+        }
+      }
+    }
     try {
-      impl->sumo->Start(impl->load_args);
+      if (!impl->sumo) {
+        impl->sumo = options.sumo_binary.empty()
+                         ? MakeEmbeddedSumoClient()
+                         : MakeRemoteSumoClient(options.sumo_binary, options.sumo_extra_args);
+        impl->sumo->Start(impl->load_args);
+      }
     } catch (const std::exception& e) {
       if (!options.sumo_binary.empty()) {
         throw std::runtime_error(s.source + ": could not start '" + options.sumo_binary +
@@ -343,7 +365,7 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
     impl->StartSimulation(/*loaded=*/true);
   } catch (...) {
     try {
-      impl->sumo->Close();
+      if (impl->sumo) impl->sumo->Close();
     } catch (...) {
     }
     std::error_code ignored;
@@ -591,5 +613,6 @@ const scenarios::ScenarioSpec& World::scenario() const { return impl_->scenario;
 WorldCounters World::counters() const { return impl_->counters; }
 void World::set_log_sumo_incidents(bool log) { impl_->options.log_sumo_incidents = log; }
 bool World::log_sumo_incidents() const { return impl_->options.log_sumo_incidents; }
+void World::set_keep_sumo_process(bool keep) { impl_->options.keep_sumo_process = keep; }
 
 }  // namespace wrft::harness

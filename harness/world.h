@@ -36,6 +36,10 @@ struct WorldOptions {
   // to its command line. The simulation is the same either way (tested bit for bit).
   std::string sumo_binary;
   std::vector<std::string> sumo_extra_args;
+  // Remote only: when this World closes, its SUMO process keeps running and the next remote World
+  // with the same program and arguments reloads it (one sumo-gui window across a suite) instead of
+  // starting another. CloseParkedRemoteSumoClient() (sumo_client.h) ends it; so does exit.
+  bool keep_sumo_process = false;
 };
 
 struct TrafficLightLink {
@@ -101,6 +105,8 @@ class World {
   // for their what-if steps. Restore's replay never prints them again.
   void set_log_sumo_incidents(bool log);
   bool log_sumo_incidents() const;
+  // WorldOptions::keep_sumo_process, e.g. off once the SUMO process is known to be gone.
+  void set_keep_sumo_process(bool keep);
 
  private:
   struct Impl;

@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
   run->add_flag("--sumo-gui", run_options.sumo_gui,
                 "Watch each episode in sumo-gui as it runs (needs a display; scores unchanged)");
   run->add_option("--sumo-gui-delay", run_options.sumo_gui_delay_ms,
-                  "sumo-gui's pause per 0.1 s step in ms (default 100: real time)")
+                  "With --sumo-gui: ms of wall time per shown 0.1 s step (default 100: real time)")
       ->check(CLI::Range(0, 10000));
   run->add_option("--sumo-gui-screenshots", run_options.sumo_gui_screenshots,
                   "With --sumo-gui: save the view at every plan as PNG in this folder");

@@ -119,6 +119,34 @@ TEST(RemoteWorld, OneOfEachKindAtATime) {
   EXPECT_EQ(Exact(remote->Snapshot()), Exact(embedded->Snapshot()));
 }
 
+// A kept SUMO process is reloaded by the next World instead of starting another, and the reloaded
+// simulation is the same as a fresh one, bit for bit.
+TEST(RemoteWorld, KeptProcessIsReusedAndReloadsExactly) {
+  const std::vector<scenarios::ScenarioSpec> smoke = scenarios::LoadSuite("smoke").scenarios;
+  WorldOptions keep = Remote();
+  keep.keep_sumo_process = true;
+  const int starts = RemoteSumoStarts();
+  {
+    std::unique_ptr<World> first = World::Open(smoke[0], smoke[0].seed, keep);
+    for (int i = 0; i < 10; ++i) first->Step();
+  }
+  EXPECT_EQ(RemoteSumoStarts(), starts + 1);
+  const auto reused = Drive(smoke[1], keep);
+  EXPECT_EQ(RemoteSumoStarts(), starts + 1) << "the kept process was not reused";
+  const auto embedded = Drive(smoke[1], {});
+  ASSERT_EQ(reused.size(), embedded.size());
+  for (size_t k = 0; k < embedded.size(); ++k) ASSERT_EQ(reused[k], embedded[k]) << "step " << k;
+  // Other arguments: not the same program, so a new process.
+  WorldOptions other = keep;
+  other.sumo_extra_args = {"--no-internal-links", "false"};
+  { std::unique_ptr<World> w = World::Open(smoke[1], smoke[1].seed, other); }
+  EXPECT_EQ(RemoteSumoStarts(), starts + 2);
+  CloseParkedRemoteSumoClient();
+  { std::unique_ptr<World> w = World::Open(smoke[1], smoke[1].seed, other); }
+  EXPECT_EQ(RemoteSumoStarts(), starts + 3);
+  CloseParkedRemoteSumoClient();
+}
+
 TEST(RemoteWorld, MissingProgramIsOneClearError) {
   const scenarios::ScenarioSpec s = scenarios::LoadSuite("smoke").scenarios.front();
   WorldOptions o;
