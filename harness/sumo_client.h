@@ -100,11 +100,10 @@ class SumoClient {
 
   // Drawing in sumo-gui (remote clients of a sumo-gui only; see HasGui). A polygon is added the
   // first time its id is drawn and reshaped after that; it does not take part in the traffic.
+  // The view itself is set by a --gui-settings-file (see SumoGuiViewer), not through TraCI.
   virtual bool HasGui() = 0;
   virtual void DrawPolygon(const std::string& id, const std::vector<Point2>& shape_world,
                            const SumoRgba& color, bool filled, double line_width_m) = 0;
-  virtual void SetViewScheme(const std::string& scheme) = 0;  // e.g. "real world"
-  virtual void CenterView(double x, double y, double zoom_percent) = 0;
   virtual void Screenshot(const std::string& png_path, int width_px, int height_px) = 0;
 };
 

@@ -236,21 +236,14 @@ class Client final : public SumoClient {
     }
   }
   // libsumo's GUI class only exists in SUMO builds with an in-process GUI; views are remote-only.
+  // No call that moves the view (setOffset, setZoom): sumo-gui 1.15 runs them on its simulation
+  // thread, racing its GUI thread inside FOX's repaint list (seen: both threads spinning forever
+  // in FXApp::addRepaint). A screenshot is only queued for the GUI thread.
 #if WRFT_SUMO_CLIENT_REMOTE
-  void SetViewScheme(const std::string& scheme) override {
-    if (HasGui()) api::GUI::setSchema(DEFAULT_VIEW, scheme);
-  }
-  void CenterView(double x, double y, double zoom_percent) override {
-    if (!HasGui()) return;
-    api::GUI::setOffset(DEFAULT_VIEW, x, y);
-    api::GUI::setZoom(DEFAULT_VIEW, zoom_percent);
-  }
   void Screenshot(const std::string& png_path, int width_px, int height_px) override {
     if (HasGui()) api::GUI::screenshot(DEFAULT_VIEW, png_path, width_px, height_px);
   }
 #else
-  void SetViewScheme(const std::string&) override {}
-  void CenterView(double, double, double) override {}
   void Screenshot(const std::string&, int, int) override {}
 #endif
 

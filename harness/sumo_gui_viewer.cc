@@ -1,17 +1,24 @@
 // The sumo-gui viewer: a World over libtraci that replays the episode's ego inputs.
 #include "harness/sumo_gui_viewer.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <optional>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
 #include "harness/sumo_client.h"
+#include "harness/sumo_map.h"
 #include "scoring/geometry2.h"
+#include "scoring/path.h"
 
 namespace wrft::harness {
 
@@ -32,6 +39,71 @@ void SumoGuiViewer::CheckCanRun(const SumoGuiOptions& gui) {
   }
 }
 
+namespace {
+
+// The view of an episode: the ego's start and its route ahead, as far as it can drive in the
+// episode at the start lane's speed limit (60 to 250 m), in a 1280 x 800 window. sumo-gui's zoom
+// is relative to the whole network (100: the network's boundary fits the window).
+struct Viewport {
+  double x = 0.0, y = 0.0, zoom_percent = 100.0;
+};
+
+Box2 Grow(const Box2& b, double x, double y) {
+  return {std::min(b.min_x, x), std::min(b.min_y, y), std::max(b.max_x, x), std::max(b.max_y, y)};
+}
+
+std::optional<Viewport> RouteAhead(const scenarios::ScenarioSpec& s) {
+  const Map* map = CachedSumoMap(s.network_path);
+  if (!map || s.ego.route_edges.empty()) return std::nullopt;
+  const Lane* start_lane =
+      map->FindLane(s.ego.route_edges.front() + "_" + std::to_string(s.ego.start_lane_index));
+  if (!start_lane) return std::nullopt;
+  const Pose2 start = scoring::Path(start_lane->centerline).PoseAt(s.ego.start_position_m);
+  const double horizon_m =
+      std::clamp(0.8 * s.duration_s * start_lane->speed_limit_mps, 60.0, 250.0);
+  Box2 view{start.x - 20.0, start.y - 20.0, start.x + 20.0, start.y + 20.0};
+  Box2 net = view;
+  const std::set<std::string> route(s.ego.route_edges.begin(), s.ego.route_edges.end());
+  for (const Lane& lane : map->lanes) {
+    const scoring::Path path(lane.centerline);
+    const bool on_route = route.count(lane.road_segment_id) > 0;
+    for (double d = 0.0; d <= path.LengthM(); d += 5.0) {
+      const Pose2 p = path.PoseAt(d);
+      net = Grow(net, p.x, p.y);
+      if (on_route && std::hypot(p.x - start.x, p.y - start.y) <= horizon_m) {
+        view = Grow(view, p.x, p.y);
+      }
+    }
+  }
+  const double aspect = 1280.0 / 800.0;
+  auto extent = [&](const Box2& b) {
+    return std::max(b.max_x - b.min_x, (b.max_y - b.min_y) * aspect);
+  };
+  Viewport v;
+  v.x = 0.5 * (view.min_x + view.max_x);
+  v.y = 0.5 * (view.min_y + view.max_y);
+  v.zoom_percent = std::max(100.0, 100.0 * extent(net) / (1.2 * extent(view)));
+  return v;
+}
+
+// sumo-gui reads its settings file at every load, so the kept window takes each episode's view.
+void WriteGuiSettings(const fs::path& file, const std::optional<Viewport>& v) {
+  std::ofstream out(file);
+  out << "<viewsettings>\n  <scheme name=\"real world\"/>\n";
+  if (v) {
+    out << "  <viewport zoom=\"" << v->zoom_percent << "\" x=\"" << v->x << "\" y=\"" << v->y
+        << "\"/>\n";
+  }
+  out << "</viewsettings>\n";
+  if (!out) throw std::runtime_error("--sumo-gui: cannot write " + file.string());
+}
+
+fs::path GuiSettingsFile() {
+  return fs::temp_directory_path() / ("wrft-sumo-gui-" + std::to_string(::getpid()) + ".xml");
+}
+
+}  // namespace
+
 std::unique_ptr<SumoGuiViewer> SumoGuiViewer::Open(const scenarios::ScenarioSpec& s, uint64_t seed,
                                                    const WorldOptions& world_options,
                                                    const SumoGuiOptions& gui) {
@@ -43,16 +115,24 @@ std::unique_ptr<SumoGuiViewer> SumoGuiViewer::Open(const scenarios::ScenarioSpec
   options.keep_sumo_process = true;  // one window for the whole suite
   options.sumo_extra_args.clear();
   if (IsGuiProgram(gui.binary)) {
+    WriteGuiSettings(GuiSettingsFile(), RouteAhead(s));
     // sumo-gui's own --delay does not pace a simulation that TraCI steps (measured: a 15 s episode
     // with --delay 100 ran in under 3 s), so CatchUp paces the steps itself.
-    options.sumo_extra_args = {"--start", "true",          "--quit-on-end",
-                               "true",    "--window-size", "1280,800"};
+    options.sumo_extra_args = {
+        "--start",       "true",     "--quit-on-end",       "true",
+        "--window-size", "1280,800", "--gui-settings-file", GuiSettingsFile().string()};
   }
   auto viewer =
       std::unique_ptr<SumoGuiViewer>(new SumoGuiViewer(World::Open(s, seed, options), gui));
-  viewer->world_->sumo().SetViewScheme("real world");  // vehicles drawn as vehicles
   viewer->DrawEgo();
   return viewer;
+}
+
+SumoGuiViewer::~SumoGuiViewer() {
+  world_.reset();
+  // sumo-gui read the settings file when this episode loaded; the next viewer writes it anew.
+  std::error_code ignored;
+  fs::remove(GuiSettingsFile(), ignored);
 }
 
 void SumoGuiViewer::CatchUp(const World& episode) {
@@ -97,7 +177,6 @@ void SumoGuiViewer::DrawEgo() {
     sumo.DrawPolygon("wrft_ego", {corners.begin(), corners.end()}, {230, 30, 30, 255},
                      /*filled=*/true, 0.1);
   }
-  sumo.CenterView(X.x, X.y, gui_.zoom_percent);
 }
 
 void SumoGuiViewer::ShowPlan(const Pose2& X_W_ego, const Trajectory& plan_ego) {

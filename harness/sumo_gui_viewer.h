@@ -8,7 +8,9 @@
 // One sumo-gui window serves a whole suite: each episode's viewer reloads it with its scenario
 // (WorldOptions::keep_sumo_process).
 // Drawn on top: the ego's box where it is not a SUMO vehicle (non-reactive mode: it must not
-// influence traffic), and the current plan as a line. The view follows the ego.
+// influence traffic), and the current plan as a line. The view shows the ego's start and its route
+// ahead, set per episode through sumo-gui's settings file: no TraCI call moves the view, since
+// sumo-gui 1.15 runs those on its simulation thread, racing its GUI thread (a hang, seen here).
 #pragma once
 
 #include <chrono>
@@ -24,7 +26,6 @@ namespace wrft::harness {
 struct SumoGuiOptions {
   std::string binary = "sumo-gui";  // "sumo" runs the same viewer without a window (tests)
   int delay_ms = 100;               // wall time per shown 0.1 s step at least: 100 = real time
-  double zoom_percent = 800.0;      // the view, centred on the ego
   std::string screenshot_dir;       // when set: <dir>/<scenario>_<window>.png at every plan
 };
 
@@ -48,6 +49,9 @@ class SumoGuiViewer {
   // (a closed window means the person stopped watching; AnyLost() tells the episode loop).
   bool lost() const { return lost_; }
   static bool AnyLost() { return any_lost_; }
+
+  // Closes the viewer's World (its SUMO process is kept for the next episode's viewer).
+  ~SumoGuiViewer();
 
   const World& world() const { return *world_; }
 
