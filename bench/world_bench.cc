@@ -100,6 +100,7 @@ void BM_ViewerCatchUpStep(benchmark::State& state) {
   auto world = wrft::harness::World::Open(s, 1, options);
   wrft::harness::SumoGuiOptions gui;
   gui.binary = "sumo";
+  gui.delay_ms = 0;  // the cost, not the pacing
   auto viewer = wrft::harness::SumoGuiViewer::Open(s, 1, options, gui);
   for (auto _ : state) {
     world->Step();

@@ -139,9 +139,8 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
   wopt.ego_in_sumo = true;
   wopt.ego_driven_by_sumo = true;
   std::unique_ptr<World> world = World::Open(s, s.seed, wopt);
-  std::unique_ptr<SumoGuiViewer> viewer = opt.sumo_gui && !SumoGuiViewer::AnyLost()
-                                              ? SumoGuiViewer::Open(s, s.seed, wopt, *opt.sumo_gui)
-                                              : nullptr;
+  std::unique_ptr<SumoGuiViewer> viewer =
+      opt.sumo_gui ? SumoGuiViewer::OpenUnlessLost(s, s.seed, wopt, *opt.sumo_gui) : nullptr;
   const scoring::VehicleParams vehicle;
   const scoring::MapIndex index = scoring::BuildMapIndex(world->map(), world->route());
   const int steps = static_cast<int>(std::lround(s.duration_s / 0.1));
@@ -266,9 +265,7 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
     wopt.ego_in_sumo = reactive;
     std::unique_ptr<World> world = World::Open(s, s.seed, wopt);
     std::unique_ptr<SumoGuiViewer> viewer =
-        opt.sumo_gui && !SumoGuiViewer::AnyLost()
-            ? SumoGuiViewer::Open(s, s.seed, wopt, *opt.sumo_gui)
-            : nullptr;
+        opt.sumo_gui ? SumoGuiViewer::OpenUnlessLost(s, s.seed, wopt, *opt.sumo_gui) : nullptr;
     const scoring::VehicleParams vehicle;
     const scoring::MapIndex index = scoring::BuildMapIndex(world->map(), world->route());
     const Pose2 start = world->Snapshot().ego.X_W_rear_axle;

@@ -128,6 +128,21 @@ std::unique_ptr<SumoGuiViewer> SumoGuiViewer::Open(const scenarios::ScenarioSpec
   return viewer;
 }
 
+std::unique_ptr<SumoGuiViewer> SumoGuiViewer::OpenUnlessLost(const scenarios::ScenarioSpec& s,
+                                                             uint64_t seed,
+                                                             const WorldOptions& world_options,
+                                                             const SumoGuiOptions& gui) {
+  if (any_lost_) return nullptr;
+  try {
+    return Open(s, seed, world_options, gui);
+  } catch (const std::exception& e) {
+    any_lost_ = true;
+    std::cerr << "wrft: " << s.name << ": could not open sumo-gui (" << e.what()
+              << "); the run goes on without it\n";
+    return nullptr;
+  }
+}
+
 SumoGuiViewer::~SumoGuiViewer() {
   world_.reset();
   // sumo-gui read the settings file when this episode loaded; the next viewer writes it anew.

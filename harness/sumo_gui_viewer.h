@@ -36,6 +36,12 @@ class SumoGuiViewer {
   static std::unique_ptr<SumoGuiViewer> Open(const scenarios::ScenarioSpec& scenario, uint64_t seed,
                                              const WorldOptions& world_options,
                                              const SumoGuiOptions& gui);
+  // For the episode loop: nullptr once a viewer was lost in this process, or when this one cannot
+  // open (one line on stderr says why); the episode then runs without a GUI.
+  static std::unique_ptr<SumoGuiViewer> OpenUnlessLost(const scenarios::ScenarioSpec& scenario,
+                                                       uint64_t seed,
+                                                       const WorldOptions& world_options,
+                                                       const SumoGuiOptions& gui);
   // The checks Open makes before starting anything: the program runs and, for sumo-gui, there is
   // a display. Throws std::runtime_error saying what to do.
   static void CheckCanRun(const SumoGuiOptions& gui);
@@ -46,9 +52,8 @@ class SumoGuiViewer {
   void ShowPlan(const Pose2& X_W_ego, const Trajectory& plan_ego);
   // Once the GUI is gone (its window closed, the process ended), CatchUp and ShowPlan print one
   // line and then do nothing: the episode goes on without it, and so does the rest of the run
-  // (a closed window means the person stopped watching; AnyLost() tells the episode loop).
+  // (a closed window means the person stopped watching: OpenUnlessLost opens no other).
   bool lost() const { return lost_; }
-  static bool AnyLost() { return any_lost_; }
 
   // Closes the viewer's World (its SUMO process is kept for the next episode's viewer).
   ~SumoGuiViewer();
