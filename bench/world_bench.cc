@@ -116,11 +116,16 @@ void BM_Fork50Steps(benchmark::State& state) {
   const wrft::Pose2 X = world->Snapshot().ego.X_W_rear_axle;
   for (auto _ : state) {
     benchmark::DoNotOptimize(wrft::harness::ReactiveFutures(
-        *world, [&](double) { return X; }, [](double) { return 0.0; }, 50));
+        *world, [&](double) { return X; }, [](double) { return 0.0; }, 50,
+        state.range(1) ? wrft::harness::ForkMethod::kProcess : wrft::harness::ForkMethod::kReplay));
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["vehicles"] = static_cast<double>(world->Snapshot().agents.size());
 }
-BENCHMARK(BM_Fork50Steps)->Arg(35)->Arg(170)->Arg(520)->Unit(benchmark::kMillisecond);
+// Second arg: 0 = save / replay / restore, 1 = child process. Wall time (the child's steps count).
+BENCHMARK(BM_Fork50Steps)
+    ->ArgsProduct({{35, 170, 520}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

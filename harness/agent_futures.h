@@ -27,11 +27,20 @@ TrafficRecording RecordTraffic(const scenarios::ScenarioSpec& scenario, uint64_t
 std::vector<scoring::AgentTrack> FuturesFromRecording(const TrafficRecording& recording, int step,
                                                       int horizon_steps = 50);
 
-// Forks the World: Save(), horizon_steps steps with the ego at ego_pose_at(t) (t after now, s) and
-// speed ego_speed_at(t), recording the agents present now; Restore(). The World is left as it was.
+// How a fork simulates its what-if. kProcess: in a child process (fork(), an exact copy of the
+// embedded simulation; costs the horizon only); falls back to kReplay for a World over libtraci
+// or when the process cannot fork. kReplay: Save(), the steps, Restore() (reload and replay of
+// every step since the start). Both give the same futures, bit for bit (tested).
+enum class ForkMethod { kProcess, kReplay };
+
+// Forks the World: horizon_steps steps with the ego at ego_pose_at(t) (t after now, s) and speed
+// ego_speed_at(t), recording the agents present now. The World is left as it was. method_used, when
+// given, says which method ran.
 std::vector<scoring::AgentTrack> ReactiveFutures(World& world,
                                                  const std::function<Pose2(double)>& ego_pose_at,
                                                  const std::function<double(double)>& ego_speed_at,
-                                                 int horizon_steps = 50);
+                                                 int horizon_steps = 50,
+                                                 ForkMethod method = ForkMethod::kProcess,
+                                                 ForkMethod* method_used = nullptr);
 
 }  // namespace wrft::harness

@@ -91,12 +91,14 @@ TEST(RemoteWorld, ForksOverTraciRestoreExactly) {
   for (int i = 0; i < 10; ++i) world->Step();
   const auto before = Exact(world->Snapshot());
   const Pose2 X = world->Snapshot().ego.X_W_rear_axle;
+  ForkMethod used = ForkMethod::kProcess;
   const std::vector<scoring::AgentTrack> futures = ReactiveFutures(
       *world,
       [&](double t) {
         return X * Pose2{8.0 * t, 0.0, 0.0};
       },
-      [](double) { return 8.0; }, 20);
+      [](double) { return 8.0; }, 20, ForkMethod::kProcess, &used);
+  EXPECT_EQ(used, ForkMethod::kReplay);  // the simulation is another process: replayed
   EXPECT_FALSE(futures.empty());
   EXPECT_EQ(Exact(world->Snapshot()), before);
 }
@@ -171,6 +173,7 @@ TEST(SumoGuiViewer, MirrorsTheEpisodeAcrossForks) {
     std::unique_ptr<World> world = World::Open(s, s.seed, options);
     SumoGuiOptions gui;
     gui.binary = "sumo";
+    gui.delay_ms = 0;
     std::unique_ptr<SumoGuiViewer> viewer = SumoGuiViewer::Open(s, s.seed, options, gui);
     RouteFollower follower(*world, std::max(3.0, s.ego.start_speed_mps));
     for (int k = 0; k < 60; ++k) {

@@ -7,6 +7,7 @@
 #include <libsumo/libsumo.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -313,6 +314,47 @@ TEST(AgentFutures, RecordingMatchesAnEgoFreeRunAndSlicesIntoTracks) {
   last_again.agents = again.steps.back();
   last.agents = rec.steps.back();
   EXPECT_EQ(Flatten(last_again), Flatten(last));
+}
+
+// A fork in a child process and a fork by save / replay / restore give the same futures, bit for
+// bit, and both leave the World exactly as it was (every smoke scenario, forks 2 s and 6 s in).
+TEST(AgentFutures, ProcessForkEqualsReplayFork) {
+  for (const scenarios::ScenarioSpec& s : scenarios::LoadSuite("smoke").scenarios) {
+    SCOPED_TRACE(s.name);
+    std::unique_ptr<World> world = World::Open(s, s.seed);
+    RouteFollower follower(*world, std::max(3.0, s.ego.start_speed_mps));
+    size_t compared = 0;
+    for (int i = 1; i <= 60; ++i) {
+      follower.Advance(*world, 0.1);
+      world->Step();
+      if (i != 20 && i != 60) continue;
+      const Pose2 X = world->Snapshot().ego.X_W_rear_axle;
+      const double v = world->Snapshot().ego.velocity_body_mps.x;
+      auto pose = [&](double t) { return X * Pose2{v * t, 0.0, 0.0}; };
+      auto speed = [&](double) { return v; };
+      const std::vector<double> before = Flatten(world->Snapshot());
+      ForkMethod used = ForkMethod::kReplay;
+      const auto by_process = ReactiveFutures(*world, pose, speed, 50, ForkMethod::kProcess, &used);
+      EXPECT_EQ(used, ForkMethod::kProcess) << "fell back to replay";
+      EXPECT_EQ(Flatten(world->Snapshot()), before);
+      const auto by_replay = ReactiveFutures(*world, pose, speed, 50, ForkMethod::kReplay);
+      EXPECT_EQ(Flatten(world->Snapshot()), before);
+      ASSERT_EQ(by_process.size(), by_replay.size());
+      for (size_t a = 0; a < by_process.size(); ++a) {
+        ASSERT_EQ(by_process[a].id, by_replay[a].id);
+        ASSERT_EQ(by_process[a].steps.size(), 51u);
+        for (size_t k = 0; k < 51; ++k) {
+          const auto& p = by_process[a].steps[k];
+          const auto& r = by_replay[a].steps[k];
+          ASSERT_EQ(p.has_value(), r.has_value()) << by_process[a].id << " step " << k;
+          if (!p) continue;
+          EXPECT_EQ(std::memcmp(&*p, &*r, sizeof *p), 0) << by_process[a].id << " step " << k;
+          ++compared;
+        }
+      }
+    }
+    EXPECT_GT(compared, 50u);  // real traffic was compared
+  }
 }
 
 TEST(AgentFutures, ReactiveForkLeavesTheWorldAsItWas) {
