@@ -187,7 +187,7 @@ void SumoGuiViewer::DrawEgo() {
   SumoClient& sumo = world_->sumo();
   if (!sumo.HasGui()) return;
   const Pose2 X = world_->Ego().X_W_rear_axle;
-  if (!world_->SumoEgoFront()) {
+  if (!world_->EgoIsSumoVehicle()) {
     const auto corners = scoring::EgoCorners(X, scoring::VehicleParams());
     sumo.DrawPolygon("wrft_ego", {corners.begin(), corners.end()}, {230, 30, 30, 255},
                      /*filled=*/true, 0.1);

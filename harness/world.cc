@@ -599,8 +599,10 @@ void World::Restore(const std::shared_ptr<const SavedState>& s) {
   impl_->counters = s->counters;
 }
 
+bool World::EgoIsSumoVehicle() const { return impl_->options.ego_in_sumo && impl_->ego_inserted; }
+
 std::optional<Pose2> World::SumoEgoFront() const {
-  if (!impl_->options.ego_in_sumo || !impl_->ego_inserted) return std::nullopt;
+  if (!EgoIsSumoVehicle()) return std::nullopt;
   const SumoObjectState front = impl_->sumo->Vehicle(kEgoId);
   return Pose2{front.position.x, front.position.y, SumoAngleDegToYawRad(front.angle_deg)};
 }

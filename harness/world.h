@@ -91,6 +91,8 @@ class World {
   // inserted or when not in SUMO. SUMO's heading on a lane is the chord from its back to its
   // front, so on a curve it differs from wrft's rear-axle yaw; the front is placed exactly.
   std::optional<Pose2> SumoEgoFront() const;
+  // Whether the ego is a vehicle in SUMO now (inserted, and WorldOptions::ego_in_sumo).
+  bool EgoIsSumoVehicle() const;
 
   // wrft's ego at every Step() since the start (what Restore replays).
   const std::vector<EgoState>& ego_inputs() const;
