@@ -1,7 +1,7 @@
 // `--sumo-gui`: shows an episode in sumo-gui while it runs. The viewer is a second World on the
 // same scenario, seed and options, driven through libtraci against a sumo-gui it starts, that
 // replays the episode World's ego inputs step for step. The episode itself stays on embedded
-// libsumo, so watching changes no score, and forks (reactive futures: save, simulate, restore)
+// libsumo, so watching changes no score, and forks (the what-ifs of reactive futures)
 // happen only there: the GUI shows what really happens, never a fork's what-if. The simulation is
 // deterministic, so the GUI shows exactly the episode's traffic (tests: a World over libtraci
 // equals the embedded one bit for bit).
