@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/polygon2.h"
 #include "harness/sumo_client.h"
 #include "harness/sumo_map.h"
 #include "scoring/geometry2.h"
@@ -65,14 +66,15 @@ std::optional<Viewport> RouteAhead(const scenarios::ScenarioSpec& s) {
   Box2 net = view;
   const std::set<std::string> route(s.ego.route_edges.begin(), s.ego.route_edges.end());
   for (const Lane& lane : map->lanes) {
+    if (lane.centerline.empty()) continue;
+    const Box2 b = BoundsOf(lane.centerline);  // the network's extent: vertices suffice
+    net = Grow(Grow(net, b.min_x, b.min_y), b.max_x, b.max_y);
+    if (!route.count(lane.road_segment_id)) continue;
+    // The route within the horizon: sampled, since a straight edge has only its two ends.
     const scoring::Path path(lane.centerline);
-    const bool on_route = route.count(lane.road_segment_id) > 0;
     for (double d = 0.0; d <= path.LengthM(); d += 5.0) {
       const Pose2 p = path.PoseAt(d);
-      net = Grow(net, p.x, p.y);
-      if (on_route && std::hypot(p.x - start.x, p.y - start.y) <= horizon_m) {
-        view = Grow(view, p.x, p.y);
-      }
+      if (std::hypot(p.x - start.x, p.y - start.y) <= horizon_m) view = Grow(view, p.x, p.y);
     }
   }
   const double aspect = 1280.0 / 800.0;

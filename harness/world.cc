@@ -536,8 +536,8 @@ EgoState World::Ego() const {
 WorldSnapshot World::Snapshot() const {
   SumoClient& sumo = *impl_->sumo;
   WorldSnapshot snap;
-  snap.time_s = TimeS();
   snap.ego = Ego();
+  snap.time_s = snap.ego.time_s;  // one time query, not two (a TraCI round trip each remotely)
   auto add_agent = [&](const std::string& id, const SumoObjectState& o, double center_back_m) {
     AgentBox a;
     a.id = id;
