@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "harness/world.h"
+#include "harness/sim/world.h"
 #include "render/renderer.h"
 #include "scenarios/scenario_loader.h"
 

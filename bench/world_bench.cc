@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "harness/agent_futures.h"
-#include "harness/sumo_gui_viewer.h"
-#include "harness/world.h"
+#include "harness/sim/agent_futures.h"
+#include "harness/sim/sumo_gui_viewer.h"
+#include "harness/sim/world.h"
 #include "scenarios/scenario_loader.h"
 
 namespace {

@@ -44,6 +44,7 @@ std::string ConfigDiff(const std::string& a, const std::string& b) {
   std::istringstream sa(a), sb(b);
   std::string la, lb, diff;
   while (std::getline(sa, la) && std::getline(sb, lb)) {
+    if (IsTrainingOnlyField(la.substr(0, la.find(':')))) continue;
     if (la != lb)
       diff += (diff.empty() ? "" : "; ") + la + " (checkpoint) vs " + lb.substr(lb.find(':') + 2);
   }
@@ -52,8 +53,15 @@ std::string ConfigDiff(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-void SaveCheckpoint(const std::string& path, WorldRft& model) {
+void SaveCheckpoint(const std::string& path, WorldRft& model, torch::optim::Optimizer* optimizer,
+                    int64_t step) {
   torch::serialize::OutputArchive archive;
+  if (optimizer) {
+    torch::serialize::OutputArchive optim;
+    optimizer->save(optim);
+    archive.write("optimizer", optim);
+  }
+  archive.write("train_step", torch::tensor(step));
   archive.write("wrft_format_version", torch::tensor(kCheckpointFormatVersion));
   archive.write("config_yaml", StringTensor(ConfigToYaml(model->config)));
   for (const auto& p : model->named_parameters())
@@ -76,7 +84,7 @@ void LoadCheckpointInto(const std::string& path, WorldRft& model) {
   torch::Tensor yaml;
   if (!archive.try_read("config_yaml", yaml)) throw CheckpointError(path + ": no config stored");
   const std::string stored = TensorString(yaml), mine = ConfigToYaml(model->config);
-  if (stored != mine) {
+  if (!ConfigDiff(stored, mine).empty()) {
     throw CheckpointError(
         path + ": checkpoint was saved with another config: " + ConfigDiff(stored, mine));
   }
@@ -96,6 +104,21 @@ void LoadCheckpointInto(const std::string& path, WorldRft& model) {
       throw CheckpointError(path + ": missing buffer " + b.key());
     b.value().copy_(t);
   }
+}
+
+int64_t LoadOptimizerState(const std::string& path, torch::optim::Optimizer& optimizer) {
+  torch::serialize::InputArchive archive = OpenArchive(path);
+  torch::serialize::InputArchive optim;
+  if (!archive.try_read("optimizer", optim))
+    throw CheckpointError(path + ": holds no optimizer state (not a training checkpoint)");
+  try {
+    optimizer.load(optim);
+  } catch (const c10::Error& e) {
+    throw CheckpointError(path + ": optimizer state does not fit this optimizer: " +
+                          e.what_without_backtrace());
+  }
+  torch::Tensor step;
+  return archive.try_read("train_step", step) ? step.item<int64_t>() : 0;
 }
 
 WorldRft LoadCheckpoint(const std::string& path, const CameraLayout& layout) {

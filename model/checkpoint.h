@@ -17,10 +17,16 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-void SaveCheckpoint(const std::string& path, WorldRft& model);
+// Parameters, buffers and config; with an optimizer also its state and the training step, so a
+// training run resumes exactly. Written to path.tmp, then renamed.
+void SaveCheckpoint(const std::string& path, WorldRft& model,
+                    torch::optim::Optimizer* optimizer = nullptr, int64_t step = 0);
+// Restores an optimizer saved with SaveCheckpoint; returns the stored training step.
+int64_t LoadOptimizerState(const std::string& path, torch::optim::Optimizer& optimizer);
 // The config stored in a checkpoint.
 WorldRftConfig ReadCheckpointConfig(const std::string& path);
-// Loads into `model`, whose config must equal the checkpoint's (fields that differ are listed).
+// Loads into `model`, whose config must equal the checkpoint's except for training-only fields
+// (loss weights, GRPO coefficients); architecture fields that differ are listed.
 void LoadCheckpointInto(const std::string& path, WorldRft& model);
 // Builds the model from the checkpoint's own config and loads it.
 WorldRft LoadCheckpoint(const std::string& path, const CameraLayout& layout);

@@ -69,6 +69,17 @@ const std::vector<Field>& Fields() {
 
 }  // namespace
 
+bool IsTrainingOnlyField(const std::string& field) {
+  static const char* const kFields[] = {
+      "weight_semantic", "weight_reconstruction", "weight_target", "weight_trajectory",
+      "grpo_clip_eps",   "kl_coef",               "reference_coef", "entropy_coef",
+      "group_size",      "deep_supervision"};
+  for (const char* f : kFields) {
+    if (field == f) return true;
+  }
+  return false;
+}
+
 void WorldRftConfig::ValidateOrThrow() const {
   auto demand = [](bool ok, const std::string& what) {
     if (!ok) throw ConfigError("WorldRftConfig." + what);

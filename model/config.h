@@ -57,8 +57,11 @@ struct WorldRftConfig {
   double weight_trajectory = 1.0;
 
   // RFT (GRPO): per-point log std bounds, clip range, coefficients (paper: 0.1 / 0.12 / 0.1).
-  double log_std_min = -4.0;
-  double log_std_max = 1.0;
+  // The std is a sigmoid between the bounds: with KL and entropy both 0.1 their log-det and
+  // entropy gradients cancel and the Mahalanobis term alone pushes the std up without limit, so
+  // it is capped at 1 m (exploration about a third of a lane width) and floored at 5 cm.
+  double log_std_min = -3.0;
+  double log_std_max = 0.0;
   double grpo_clip_eps = 0.2;
   double kl_coef = 0.1;
   double reference_coef = 0.12;
@@ -68,6 +71,11 @@ struct WorldRftConfig {
   // Throws ConfigError naming the field and the valid range.
   void ValidateOrThrow() const;
 };
+
+// The fields that shape the network and its parameters. The others (loss weights, GRPO
+// coefficients, deep supervision) are training choices: a checkpoint loads into a config that
+// differs only in those.
+bool IsTrainingOnlyField(const std::string& field);
 
 // Reads a YAML file of overrides on top of the defaults; unknown keys are errors.
 WorldRftConfig LoadConfigFile(const std::string& path);

@@ -95,6 +95,8 @@ ResNetImpl::ResNetImpl(int depth, double width_multiplier) {
       in = block->out_channels;
       stages->push_back(block);
     }
+    stage_channels.push_back(in);
+    stage_ends.push_back(static_cast<int>(stages->size()));
   }
   register_module("stages", stages);
   out_channels = in;
@@ -102,6 +104,17 @@ ResNetImpl::ResNetImpl(int depth, double width_multiplier) {
 
 torch::Tensor ResNetImpl::forward(torch::Tensor images) {
   return stages->forward(stem->forward(images));
+}
+
+std::vector<torch::Tensor> ResNetImpl::ForwardStages(torch::Tensor images) {
+  std::vector<torch::Tensor> out;
+  torch::Tensor x = stem->forward(images);
+  size_t block = 0;
+  for (int end : stage_ends) {
+    for (; static_cast<int>(block) < end; ++block) x = stages->ptr(block)->as<ResidualBlockImpl>()->forward(x);
+    out.push_back(x);
+  }
+  return out;
 }
 
 GeometryEncoderImpl::GeometryEncoderImpl(int dim) {
@@ -112,9 +125,13 @@ GeometryEncoderImpl::GeometryEncoderImpl(int dim) {
   };
   body = register_module("body", torch::nn::ModuleList(block(3, 16), block(16, 32), block(32, 64),
                                                        block(64, dim), block(dim, dim)));
+  depth_laterals = register_module("depth_laterals", torch::nn::ModuleList());
+  for (int c : {32, 64, dim, dim}) {  // stages at strides 4, 8, 16, 32
+    depth_laterals->push_back(torch::nn::Conv2d(torch::nn::Conv2dOptions(c, 16, 1)));
+  }
   depth_head = register_module(
       "depth_head", torch::nn::Sequential(
-                        torch::nn::Conv2d(torch::nn::Conv2dOptions(32, 16, 3).padding(1)),
+                        torch::nn::Conv2d(torch::nn::Conv2dOptions(16, 16, 3).padding(1)),
                         torch::nn::ReLU(), torch::nn::Conv2d(torch::nn::Conv2dOptions(16, 1, 1))));
 }
 
@@ -129,9 +146,30 @@ torch::Tensor GeometryEncoderImpl::forward(torch::Tensor images) {
 }
 
 torch::Tensor GeometryEncoderImpl::PredictDepth(torch::Tensor images) {
-  torch::Tensor x = images;
-  for (int i = 0; i < 2; ++i) x = body[i]->as<torch::nn::Sequential>()->forward(x);  // stride 4
-  return depth_head->forward(x);
+  torch::Tensor x = images, sum;
+  std::vector<int64_t> size4;
+  for (int i = 0; i < 5; ++i) {
+    x = body[i]->as<torch::nn::Sequential>()->forward(x);
+    if (i == 0) continue;  // stride 2: below the prediction's resolution
+    torch::Tensor lateral = depth_laterals[i - 1]->as<torch::nn::Conv2d>()->forward(x);
+    if (i == 1) {
+      size4 = {lateral.size(2), lateral.size(3)};
+      sum = lateral;
+    } else {
+      sum = sum + F::interpolate(lateral, F::InterpolateFuncOptions()
+                                              .size(size4)
+                                              .mode(torch::kBilinear)
+                                              .align_corners(false));
+    }
+  }
+  return depth_head->forward(torch::relu(sum));
+}
+
+// [B, 5] raw (one-hot, m/s, m/s^2) -> the same with speed and acceleration scaled to about unit size.
+torch::Tensor ScaledEgoStatus(const torch::Tensor& ego_status) {
+  torch::Tensor scale = torch::tensor({1.0, 1.0, 1.0, 1.0 / kSpeedScaleMps, 1.0 / kAccelScaleMps2},
+                                      ego_status.options());
+  return ego_status * scale;
 }
 
 torch::Tensor LaplaceScale(const torch::Tensor& x) { return F::elu(x) + 1.0 + 1e-3; }
@@ -185,6 +223,10 @@ WorldRftImpl::WorldRftImpl(const WorldRftConfig& cfg, const CameraLayout& lay)
   backbone = register_module("backbone", ResNet(config.resnet_depth, config.width_multiplier));
   neck = register_module("neck",
                          torch::nn::Conv2d(torch::nn::Conv2dOptions(backbone->out_channels, D, 1)));
+  local_neck = register_module(
+      "local_neck", torch::nn::Conv2d(torch::nn::Conv2dOptions(backbone->stage_channels[1], D, 1)));
+  local_h = Ceil2(layout.view_height_px, 3);
+  local_w = Ceil2(layout.view_width_px, 3);
   position_embedding =
       register_parameter("position_embedding", 0.02 * torch::randn({1, tokens, D}));
 
@@ -242,7 +284,7 @@ WorldRftImpl::WorldRftImpl(const WorldRftConfig& cfg, const CameraLayout& lay)
   const int out_size[3] = {2, N * 2, T * 3};
   for (int t = 0; t < 3; ++t) {
     state_mlp->push_back(Mlp(state_in, D, D));
-    offset_mlp->push_back(Mlp(2 * D, D, config.sampling_offsets * 2));
+    offset_mlp->push_back(Mlp(2 * D + 2, D, config.sampling_offsets * 2));  // per point
     uncertainty_mlp->push_back(Mlp(2, D, D));
     fusion_mlp->push_back(Mlp(4 * D, D, D));
     delta_mlp->push_back(Mlp(D, D, out_size[t]));
@@ -276,11 +318,12 @@ void WorldRftImpl::LoadTorchScriptGeometry(const std::string& path) {
   has_geometry_script = true;
 }
 
-torch::Tensor WorldRftImpl::Encode(torch::Tensor images, torch::Tensor* feature_maps,
+torch::Tensor WorldRftImpl::Encode(torch::Tensor images, torch::Tensor* local_maps,
                                    torch::Tensor* semantic_logits) {
   const int64_t B = images.size(0), V = images.size(1);
-  torch::Tensor flat = images.flatten(0, 1);                    // [B * V, 3, H, W]
-  torch::Tensor fmap = neck->forward(backbone->forward(flat));  // [B * V, D, h, w]
+  torch::Tensor flat = images.flatten(0, 1);  // [B * V, 3, H, W]
+  const std::vector<torch::Tensor> stages = backbone->ForwardStages(flat);
+  torch::Tensor fmap = neck->forward(stages.back());  // [B * V, D, h, w]
   const int64_t D = fmap.size(1), h = fmap.size(2), w = fmap.size(3);
   if (h != feature_h || w != feature_w) {
     throw std::invalid_argument("WorldRft: images of " + std::to_string(images.size(3)) + " x " +
@@ -288,14 +331,9 @@ torch::Tensor WorldRftImpl::Encode(torch::Tensor images, torch::Tensor* feature_
                                 std::to_string(layout.view_height_px) + " x " +
                                 std::to_string(layout.view_width_px));
   }
-  if (feature_maps) *feature_maps = fmap.view({B, V, D, h, w});
-  if (semantic_logits) {
-    *semantic_logits =
-        F::interpolate(semantic_head->forward(fmap),
-                       F::InterpolateFuncOptions()
-                           .size(std::vector<int64_t>{images.size(3), images.size(4)})
-                           .mode(torch::kBilinear)
-                           .align_corners(false));
+  if (local_maps) {
+    torch::Tensor local = local_neck->forward(stages[1]);  // [B * V, D, H / 8, W / 8]
+    *local_maps = local.view({B, V, D, local.size(2), local.size(3)});
   }
   torch::Tensor tokens =
       fmap.flatten(2).transpose(1, 2).reshape({B, V * h * w, D}) + position_embedding;
@@ -311,6 +349,16 @@ torch::Tensor WorldRftImpl::Encode(torch::Tensor images, torch::Tensor* feature_
     auto [attn, weights] =
         fusion->forward(tokens.transpose(0, 1), geo.transpose(0, 1), geo.transpose(0, 1));
     tokens = fusion_norm->forward(tokens + attn.transpose(0, 1));
+  }
+  if (semantic_logits) {
+    // L_sem is decoded from the fused tokens (so it shapes the latent), at 1/4 resolution.
+    torch::Tensor grid = tokens.view({B, V, h, w, D}).permute({0, 1, 4, 2, 3}).reshape({B * V, D, h, w});
+    *semantic_logits = F::interpolate(
+        semantic_head->forward(grid),
+        F::InterpolateFuncOptions()
+            .size(std::vector<int64_t>{(images.size(3) + 3) / 4, (images.size(4) + 3) / 4})
+            .mode(torch::kBilinear)
+            .align_corners(false));
   }
   if (config.latent_mode == "all_tokens") return tokens;
   // LAW-style: each camera's queries attend only to that camera's tokens.
@@ -340,20 +388,26 @@ torch::Tensor WorldRftImpl::EncodeLatent(torch::Tensor images) {
 }
 
 torch::Tensor WorldRftImpl::SampleLocal(int task, torch::Tensor points_ego, torch::Tensor query,
-                                        torch::Tensor state, const torch::Tensor& feature_maps) {
+                                        torch::Tensor state, const torch::Tensor& local_maps) {
   const int64_t B = points_ego.size(0), P = points_ego.size(1), S = config.sampling_offsets;
   const int C = static_cast<int>(layout.rig.cameras.size());
-  // Learned offsets in feature-map pixels, shared by the task's points.
-  torch::Tensor offsets = offset_mlp[task]
-                              ->as<torch::nn::Sequential>()
-                              ->forward(torch::cat({query, state}, -1))
-                              .view({B, 1, S, 2});
-  torch::Tensor scale = torch::tensor({2.0 / feature_w, 2.0 / feature_h}, points_ego.options());
-  const Projection proj = ProjectToCameras(layout, points_ego);
-  torch::Tensor sum = torch::zeros({B, P, config.dim}, points_ego.options());
-  torch::Tensor count = torch::zeros({B, P, 1}, points_ego.options());
+  // Where to look is a function of the plan, not a path for its gradient: projections detached.
+  const torch::Tensor points = points_ego.detach();
+  // Learned offsets in feature-map pixels, one set per point (from the task query, the state
+  // and the point itself).
+  torch::Tensor per_point_in =
+      torch::cat({query.unsqueeze(1).expand({B, P, query.size(-1)}),
+                  state.unsqueeze(1).expand({B, P, state.size(-1)}),
+                  points.narrow(-1, 0, 2) / kPositionScaleM},
+                 -1);
+  torch::Tensor offsets =
+      offset_mlp[task]->as<torch::nn::Sequential>()->forward(per_point_in).view({B, P, S, 2});
+  torch::Tensor scale = torch::tensor({2.0 / local_w, 2.0 / local_h}, points.options());
+  const Projection proj = ProjectToCameras(layout, points);
+  torch::Tensor sum = torch::zeros({B, P, config.dim}, points.options());
+  torch::Tensor count = torch::zeros({B, P, 1}, points.options());
   for (int c = 0; c < C; ++c) {
-    torch::Tensor fmap = feature_maps.select(1, layout.view_of_camera[c]);       // [B, D, h, w]
+    torch::Tensor fmap = local_maps.select(1, layout.view_of_camera[c]);             // [B, D, h, w]
     torch::Tensor grid = proj.grid.select(2, c).unsqueeze(2) + offsets * scale;  // [B, P, S, 2]
     torch::Tensor sampled = F::grid_sample(fmap, grid,
                                            F::GridSampleFuncOptions()
@@ -361,22 +415,26 @@ torch::Tensor WorldRftImpl::SampleLocal(int task, torch::Tensor points_ego, torc
                                                .padding_mode(torch::kZeros)
                                                .align_corners(false));
     torch::Tensor per_point = sampled.mean(-1).transpose(1, 2);  // [B, P, D]
-    torch::Tensor valid = proj.valid.select(2, c).unsqueeze(-1).to(points_ego.dtype());
+    torch::Tensor valid = proj.valid.select(2, c).unsqueeze(-1).to(points.dtype());
     sum = sum + per_point * valid;
     count = count + valid;
   }
-  return (sum / count.clamp_min(1.0)).mean(1);  // [B, D]; a point seen by no camera adds zeros
+  // Mean over the cameras that see a point, then over the points that some camera sees; a plan
+  // no camera sees (e.g. standing still) gives zeros.
+  const torch::Tensor point_valid = (count > 0).to(points.dtype());  // [B, P, 1]
+  const torch::Tensor per_point = sum / count.clamp_min(1.0);
+  return (per_point * point_valid).sum(1) / point_valid.sum(1).clamp_min(1.0);  // [B, D]
 }
 
 PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
   PlanOutputs out;
-  torch::Tensor feature_maps;
-  out.latent = Encode(in.images, &feature_maps, &out.semantic_logits);
+  torch::Tensor local_maps;
+  out.latent = Encode(in.images, &local_maps, &out.semantic_logits);
   const int64_t B = in.images.size(0);
   const int N = config.path_points, T = config.traj_points, D = config.dim;
 
   torch::Tensor q = task_queries.unsqueeze(0).expand({B, 3, D}) +
-                    ego_embedding->forward(in.ego_status).unsqueeze(1);
+                    ego_embedding->forward(ScaledEgoStatus(in.ego_status)).unsqueeze(1);
   auto [cross, w1] = task_cross->forward(q.transpose(0, 1), out.latent.transpose(0, 1),
                                          out.latent.transpose(0, 1));
   q = task_norm1->forward(q + cross.transpose(0, 1));
@@ -392,28 +450,34 @@ PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
   torch::Tensor traj_prior = torch::zeros({B, T, 3}, in.ego_status.options());
   traj_prior.select(2, 0).copy_(speed * times.unsqueeze(0));
   torch::Tensor path_prior = torch::zeros({B, N, 2}, in.ego_status.options());
-  path_prior.select(2, 0).copy_((torch::arange(N, in.ego_status.options()) * config.path_spacing_m)
+  path_prior.select(2, 0).copy_((torch::arange(1, N + 1, in.ego_status.options()) * config.path_spacing_m)
                                     .unsqueeze(0)
                                     .expand({B, N}));
   torch::Tensor target_prior = traj_prior.select(1, T - 1).narrow(-1, 0, 2);
 
+  // Residuals in units of kResidualScaleM (yaw in rad), so that unit-size outputs of the heads
+  // reach the metres a plan departs from the prior by.
+  const torch::Tensor pose_scale =
+      torch::tensor({kResidualScaleM, kResidualScaleM, 1.0}, in.ego_status.options());
   torch::Tensor target_raw = target_head->forward(q.select(1, 0));
-  torch::Tensor mu = target_prior + target_raw.index({Slice(), Slice(0, 2)});
+  torch::Tensor mu = target_prior + kResidualScaleM * target_raw.index({Slice(), Slice(0, 2)});
   torch::Tensor b = LaplaceScale(target_raw.index({Slice(), Slice(2, 4)}));
   if (!config.use_target) {
     mu = torch::zeros_like(mu);
     b = torch::ones_like(b);
   }
-  torch::Tensor path = path_prior + path_head->forward(q.select(1, 1)).view({B, N, 2});
+  torch::Tensor path =
+      path_prior + kResidualScaleM * path_head->forward(q.select(1, 1)).view({B, N, 2});
   if (!config.use_path) path = torch::zeros_like(path);
-  torch::Tensor traj = traj_prior + traj_head->forward(q.select(1, 2)).view({B, T, 3});
+  torch::Tensor traj = traj_prior + traj_head->forward(q.select(1, 2)).view({B, T, 3}) * pose_scale;
   out.target_iterations.push_back(mu);
   out.path_iterations.push_back(path);
   out.traj_iterations.push_back(traj);
 
   const double alpha = config.refinement_alpha;
   for (int k = 0; k < config.refinement_iterations; ++k) {
-    torch::Tensor state_in = torch::cat({mu, b, path.flatten(1), traj.flatten(1)}, -1);
+    torch::Tensor state_in =
+        torch::cat({mu, b, path.flatten(1), traj.flatten(1)}, -1) / kPositionScaleM;
     torch::Tensor new_mu = mu, new_path = path, new_traj = traj;
     for (int task = 0; task < 3; ++task) {
       if ((task == 0 && !config.use_target) || (task == 1 && !config.use_path)) continue;
@@ -423,14 +487,15 @@ PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
                                      : traj.index({"...", Slice(0, 2)});
       torch::Tensor points =
           torch::cat({xy, torch::zeros_like(xy.index({"...", Slice(0, 1)}))}, -1);
-      torch::Tensor local = SampleLocal(task, points, q.select(1, task), state, feature_maps);
-      torch::Tensor f_b = uncertainty_mlp[task]->as<torch::nn::Sequential>()->forward(b);
+      torch::Tensor local = SampleLocal(task, points, q.select(1, task), state, local_maps);
+      torch::Tensor f_b =
+          uncertainty_mlp[task]->as<torch::nn::Sequential>()->forward(b / kPositionScaleM);
       torch::Tensor fused = fusion_mlp[task]->as<torch::nn::Sequential>()->forward(
           torch::cat({local, q.select(1, task), state, f_b}, -1));
       torch::Tensor delta = delta_mlp[task]->as<torch::nn::Sequential>()->forward(fused);
-      if (task == 0) new_mu = mu + alpha * delta;
-      if (task == 1) new_path = path + alpha * delta.view({B, N, 2});
-      if (task == 2) new_traj = traj + alpha * delta.view({B, T, 3});
+      if (task == 0) new_mu = mu + alpha * kResidualScaleM * delta;
+      if (task == 1) new_path = path + alpha * kResidualScaleM * delta.view({B, N, 2});
+      if (task == 2) new_traj = traj + alpha * delta.view({B, T, 3}) * pose_scale;
     }
     mu = new_mu;
     path = new_path;
@@ -447,7 +512,8 @@ PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
                      (config.log_std_max - config.log_std_min) *
                          torch::sigmoid(variance_head->forward(q.select(1, 2)).view({B, T, 2}));
   if (config.use_world_model) {
-    torch::Tensor plan = traj.flatten(1).unsqueeze(1).expand({B, out.latent.size(1), T * 3});
+    torch::Tensor plan =
+        (traj.flatten(1) / kPositionScaleM).unsqueeze(1).expand({B, out.latent.size(1), T * 3});
     torch::Tensor x = world_input->forward(torch::cat({out.latent, plan}, -1));
     out.next_latent = world_decoder->forward(x.transpose(0, 1)).transpose(0, 1);
   }

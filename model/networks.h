@@ -18,20 +18,27 @@ namespace wrft::model {
 struct ResNetImpl : torch::nn::Module {
   ResNetImpl(int depth, double width_multiplier);
   torch::Tensor forward(torch::Tensor images);  // [B, 3, H, W] -> [B, C, H / 32, W / 32]
+  // The outputs of the four stages: strides 4, 8, 16, 32.
+  std::vector<torch::Tensor> ForwardStages(torch::Tensor images);
   int out_channels = 0;
+  std::vector<int> stage_channels;  // channels of each stage's output
+  std::vector<int> stage_ends;      // index one past each stage's last block
   torch::nn::Sequential stem{nullptr}, stages{nullptr};
 };
 TORCH_MODULE(ResNet);
 
 // ---- Geometry slot ----------------------------------------------------------------------
 // wrft's own geometry encoder: a small CNN to stride 32 with a depth head for pretraining on
-// rendered depth; frozen (requires_grad false, eval) while the planner trains.
+// rendered depth; frozen (requires_grad false, eval) while the planner trains. The depth head reads
+// every stage (each upsampled to stride 4 and summed), so depth pretraining trains every stage
+// whose stride-32 tokens are fused.
 struct GeometryEncoderImpl : torch::nn::Module {
   explicit GeometryEncoderImpl(int dim);
   torch::Tensor forward(torch::Tensor images);       // -> tokens [B, h * w, dim]
   torch::Tensor PredictDepth(torch::Tensor images);  // -> log depth [B, 1, H / 4, W / 4]
   torch::Tensor Features(torch::Tensor images);      // [B, dim, H / 32, W / 32]
   torch::nn::ModuleList body{nullptr};               // 5 stride-2 conv + ReLU stages
+  torch::nn::ModuleList depth_laterals{nullptr};     // 1x1 conv per stage from stride 4 on
   torch::nn::Sequential depth_head{nullptr};
 };
 TORCH_MODULE(GeometryEncoder);
@@ -45,7 +52,7 @@ struct PlanOutputs {
   torch::Tensor traj_log_std;     // [B, T, 2] per-point log std of x, y (RFT)
   torch::Tensor latent;           // [B, L, D]
   torch::Tensor next_latent;      // [B, L, D] world decoder's prediction (undefined if off)
-  torch::Tensor semantic_logits;  // [B * V, classes, H, W]
+  torch::Tensor semantic_logits;  // [B * V, classes, H / 4, W / 4], decoded from the fused tokens
   // Per refinement iteration (index 0 = before refinement) for deep supervision.
   std::vector<torch::Tensor> traj_iterations, path_iterations, target_iterations;
 };
@@ -53,6 +60,7 @@ struct PlanOutputs {
 struct PlanInputs {
   torch::Tensor images;      // [B, V, 3, H, W] float in [0, 1]
   torch::Tensor ego_status;  // [B, 5]: command one-hot (left, straight, right), speed m/s, accel
+                             // m/s^2 (raw SI; the model scales them)
 };
 
 // ---- The model ----------------------------------------------------------------------------
@@ -73,6 +81,7 @@ struct WorldRftImpl : torch::nn::Module {
 
   ResNet backbone{nullptr};
   torch::nn::Conv2d neck{nullptr};
+  torch::nn::Conv2d local_neck{nullptr};  // stride-8 stage -> D, for local-aware refinement
   torch::Tensor position_embedding;  // [1, V * h * w, D]
   GeometryEncoder geometry{nullptr};
   torch::jit::Module geometry_script;
@@ -100,10 +109,11 @@ struct WorldRftImpl : torch::nn::Module {
   torch::nn::Sequential world_input{nullptr};
   torch::nn::TransformerEncoder world_decoder{nullptr};
 
-  int feature_h = 0, feature_w = 0;
+  int feature_h = 0, feature_w = 0;  // stride-32 token grid of a view
+  int local_h = 0, local_w = 0;      // stride-8 map of a view, sampled by the refinement
 
  private:
-  torch::Tensor Encode(torch::Tensor images, torch::Tensor* feature_maps,
+  torch::Tensor Encode(torch::Tensor images, torch::Tensor* local_maps,
                        torch::Tensor* semantic_logits);
   torch::Tensor SampleLocal(int task, torch::Tensor points_ego, torch::Tensor query,
                             torch::Tensor state, const torch::Tensor& feature_maps);
@@ -118,6 +128,16 @@ struct Projection {
 };
 // Points in the ego frame [B, P, 3] -> each camera of the layout (core's pinhole model).
 Projection ProjectToCameras(const CameraLayout& layout, const torch::Tensor& points_ego);
+
+// Input scales: raw SI inputs are divided by these before entering a linear layer.
+inline constexpr double kSpeedScaleMps = 10.0;
+inline constexpr double kAccelScaleMps2 = 3.0;
+inline constexpr double kPositionScaleM = 20.0;
+// Output scale: the heads' and refinement's position residuals are in units of this.
+inline constexpr double kResidualScaleM = 10.0;
+
+// [B, 5] raw ego status -> speed / kSpeedScaleMps and acceleration / kAccelScaleMps2.
+torch::Tensor ScaledEgoStatus(const torch::Tensor& ego_status);
 
 // Laplace scale activation: ELU(x) + 1 + 1e-3 (HiVT), positive and away from 0.
 torch::Tensor LaplaceScale(const torch::Tensor& x);

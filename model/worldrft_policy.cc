@@ -4,6 +4,7 @@
 
 #include "model/checkpoint.h"
 #include "model/networks.h"
+#include "model/plan_io.h"
 
 namespace wrft::model {
 
@@ -11,6 +12,50 @@ struct WorldRftPolicy::Impl {
   WorldRft model{nullptr};
   CameraLayout layout;
 };
+
+torch::Tensor EgoStatusTensor(const std::vector<EgoStatusInput>& ego) {
+  torch::Tensor t = torch::zeros({static_cast<int64_t>(ego.size()), 5});
+  for (size_t i = 0; i < ego.size(); ++i) {
+    const int command = ego[i].command == DrivingCommand::kLeft    ? 0
+                        : ego[i].command == DrivingCommand::kRight ? 2
+                                                                   : 1;
+    t.index_put_({static_cast<int64_t>(i), command}, 1.0);
+    t.index_put_({static_cast<int64_t>(i), 3}, ego[i].speed_mps);
+    t.index_put_({static_cast<int64_t>(i), 4}, ego[i].accel_mps2);
+  }
+  return t;
+}
+
+PlanInputs MakePlanInputs(const CameraLayout& l, const std::vector<const uint8_t*>& views,
+                          const EgoStatusInput& ego) {
+  std::vector<torch::Tensor> images;
+  for (const uint8_t* rgb : views) {
+    torch::Tensor hwc = torch::from_blob(const_cast<uint8_t*>(rgb),
+                                         {l.view_height_px, l.view_width_px, 3}, torch::kUInt8);
+    images.push_back(hwc.permute({2, 0, 1}).to(torch::kFloat) / 255.0);
+  }
+  PlanInputs in;
+  in.images = torch::stack(images).unsqueeze(0);  // [1, V, 3, H, W]
+  in.ego_status = EgoStatusTensor({ego});
+  return in;
+}
+
+WorldRftPlan PlanFromOutputs(const PlanOutputs& out, const WorldRftConfig& cfg, int64_t b) {
+  WorldRftPlan plan;
+  const torch::Tensor traj = out.traj[b].to(torch::kDouble).contiguous();
+  std::vector<TrajectoryPoint> points;
+  for (int i = 0; i < cfg.traj_points; ++i) {
+    points.push_back({cfg.traj_interval_s * (i + 1), traj[i][0].item<double>(),
+                      traj[i][1].item<double>(), traj[i][2].item<double>()});
+  }
+  plan.traj_ego = Trajectory(std::move(points));
+  plan.target_mu_m = {out.target_mu[b][0].item<double>(), out.target_mu[b][1].item<double>()};
+  plan.target_b_m = {out.target_b[b][0].item<double>(), out.target_b[b][1].item<double>()};
+  const torch::Tensor path = out.path[b].to(torch::kDouble).contiguous();
+  for (int i = 0; i < cfg.path_points; ++i)
+    plan.path_ego.push_back({path[i][0].item<double>(), path[i][1].item<double>()});
+  return plan;
+}
 
 WorldRftConfig CheckpointConfig(const std::string& path) { return ReadCheckpointConfig(path); }
 
@@ -36,37 +81,8 @@ WorldRftPlan WorldRftPolicy::Plan(const std::vector<const uint8_t*>& views,
                                 " views, the layout has " + std::to_string(l.num_views));
   }
   torch::NoGradGuard no_grad;
-  std::vector<torch::Tensor> images;
-  for (const uint8_t* rgb : views) {
-    torch::Tensor hwc = torch::from_blob(const_cast<uint8_t*>(rgb),
-                                         {l.view_height_px, l.view_width_px, 3}, torch::kUInt8);
-    images.push_back(hwc.permute({2, 0, 1}).to(torch::kFloat) / 255.0);
-  }
-  PlanInputs in;
-  in.images = torch::stack(images).unsqueeze(0);  // [1, V, 3, H, W]
-  in.ego_status = torch::zeros({1, 5});
-  const int command = ego.command == DrivingCommand::kLeft    ? 0
-                      : ego.command == DrivingCommand::kRight ? 2
-                                                              : 1;
-  in.ego_status.index_put_({0, command}, 1.0);
-  in.ego_status.index_put_({0, 3}, ego.speed_mps);
-  in.ego_status.index_put_({0, 4}, ego.accel_mps2);
-  const PlanOutputs out = impl_->model->forward(in);
-  const WorldRftConfig& cfg = impl_->model->config;
-  WorldRftPlan plan;
-  const torch::Tensor traj = out.traj[0].to(torch::kDouble).contiguous();
-  std::vector<TrajectoryPoint> points;
-  for (int i = 0; i < cfg.traj_points; ++i) {
-    points.push_back({cfg.traj_interval_s * (i + 1), traj[i][0].item<double>(),
-                      traj[i][1].item<double>(), traj[i][2].item<double>()});
-  }
-  plan.traj_ego = Trajectory(std::move(points));
-  plan.target_mu_m = {out.target_mu[0][0].item<double>(), out.target_mu[0][1].item<double>()};
-  plan.target_b_m = {out.target_b[0][0].item<double>(), out.target_b[0][1].item<double>()};
-  const torch::Tensor path = out.path[0].to(torch::kDouble).contiguous();
-  for (int i = 0; i < cfg.path_points; ++i)
-    plan.path_ego.push_back({path[i][0].item<double>(), path[i][1].item<double>()});
-  return plan;
+  const PlanOutputs out = impl_->model->forward(MakePlanInputs(l, views, ego));
+  return PlanFromOutputs(out, impl_->model->config);
 }
 
 }  // namespace wrft::model

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdlib>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <random>
@@ -310,7 +311,8 @@ ScenarioSpec LoadScenarioFile(const std::string& path) {
   return ParseScenario(LoadYaml(path), FieldsFor(path));
 }
 
-std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_override) {
+std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_override,
+                                         int first_index) {
   const YAML::Node doc = LoadYaml(path);
   const Fields f = FieldsFor(path);
   f.OnlyKeys(doc, "", {"family", "base", "vary", "count", "seed_base", "tags"});
@@ -333,7 +335,7 @@ std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_over
     }
   }
   std::vector<ScenarioSpec> out;
-  for (int i = 0; i < count; ++i) {
+  for (int i = first_index; i < first_index + count; ++i) {
     const uint64_t seed = seed_base + static_cast<uint64_t>(i);
     YAML::Node instance = YAML::Clone(base);
     std::mt19937_64 rng(seed);
@@ -372,11 +374,17 @@ SuiteSpec LoadSuiteFile(const std::string& path) {
     if (!fam.IsSequence()) f.Fail(fam, "families", "expected a list of {file, count}");
     for (size_t i = 0; i < fam.size(); ++i) {
       const std::string p = Fields::Index("families", i);
-      f.OnlyKeys(fam[i], p, {"file", "count"});
+      f.OnlyKeys(fam[i], p, {"file", "count", "first_index"});
       const std::string file =
           f.ExistingPath(f.Required(fam[i], "file", p), Fields::Join(p, "file"), "family file");
       const int count = static_cast<int>(f.NumberOr(fam[i], "count", p, -1));
-      for (ScenarioSpec& s : LoadFamilyFile(file, count)) suite.scenarios.push_back(std::move(s));
+      // Instances first_index .. first_index + count - 1 (seeds seed_base + index): suites that
+      // must not share scenarios (navtrain and the benchmarks) take disjoint index ranges.
+      const double first = f.NonNegativeOr(fam[i], "first_index", p, 0.0);
+      if (first != std::floor(first) || first > 1e6)
+        f.Fail(fam[i]["first_index"], Fields::Join(p, "first_index"), "must be a whole number in 0..1000000");
+      for (ScenarioSpec& s : LoadFamilyFile(file, count, static_cast<int>(first)))
+        suite.scenarios.push_back(std::move(s));
     }
   }
   if (doc["mode"].IsDefined()) {

@@ -18,8 +18,10 @@ class ScenarioError : public std::runtime_error {
 
 ScenarioSpec LoadScenarioFile(const std::string& path);
 // A family: `base` (a scenario) + `vary` (dotted field -> [low, high]) + `count`; scenario i gets
-// seed seed_base + i and each varied number drawn uniformly from its range with that seed.
-std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_override = -1);
+// seed seed_base + i and each varied number drawn uniformly from its range with that seed. A suite
+// takes instances first_index .. first_index + count - 1 (named <family>_<i>).
+std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_override = -1,
+                                         int first_index = 0);
 SuiteSpec LoadSuiteFile(const std::string& path);
 // A suite by name from the shipped folder (smoke, navmini, hard), or a path to a suite file.
 SuiteSpec LoadSuite(const std::string& name_or_path);

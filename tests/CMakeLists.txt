@@ -47,13 +47,13 @@ set_tests_properties(wrft_score_missing_scene PROPERTIES
   PASS_REGULAR_EXPRESSION "no_such.scene.json: cannot open scene file")
 
 wrft_add_test(harness_world_test
-  SOURCES harness/world_test.cc
+  SOURCES harness/sim/world_test.cc
   LIBS wrft_harness wrft_scenarios wrft_scoring wrft::sumo)
 target_include_directories(harness_world_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The same World over libtraci (a headless sumo process) and the sumo-gui viewer built on it.
 wrft_add_test(harness_world_remote_test
-  SOURCES harness/world_remote_test.cc
+  SOURCES harness/sim/world_remote_test.cc
   LIBS wrft_harness wrft_scenarios wrft_scoring ${OpenCV_LIBS})
 target_include_directories(harness_world_remote_test PRIVATE ${PROJECT_SOURCE_DIR})
 # sumo-gui for real, in a virtual X server (xvfb, installed by scripts/install-deps.sh): the window
@@ -86,7 +86,7 @@ wrft_add_test(model_test
   LIBS wrft_model wrft_render)
 
 wrft_add_test(harness_run_test
-  SOURCES harness/run_test.cc
+  SOURCES harness/cli/run_test.cc
   LIBS wrft_harness wrft_scenarios wrft_model wrft_render nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_include_directories(harness_run_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(harness_run_test PRIVATE WRFT_EXE="$<TARGET_FILE:wrft>"

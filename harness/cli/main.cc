@@ -1,17 +1,26 @@
 // The `wrft` command line: one subcommand per job (see DESIGN.md, "CLI").
+#include <malloc.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
 
-#include "harness/doctor.h"
-#include "harness/render_command.h"
-#include "harness/run_command.h"
-#include "harness/scenarios_command.h"
-#include "harness/score_command.h"
+#include "harness/cli/collect_command.h"
+#include "harness/cli/doctor.h"
+#include "harness/cli/render_command.h"
+#include "harness/cli/merge_command.h"
+#include "harness/cli/regress_command.h"
+#include "harness/cli/run_command.h"
+#include "harness/cli/scenarios_command.h"
+#include "harness/cli/score_command.h"
+#include "harness/cli/train_command.h"
 
 int main(int argc, char** argv) {
+  // LibTorch's big per-step tensors: keep freed memory in the heap instead of returning it to the
+  // OS every step (measured by a reviewer: a batch-8 training step 181 -> 126 ms).
+  mallopt(M_MMAP_THRESHOLD, 512 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{
       "wrft: closed-loop driving benchmark (SUMO traffic, OSMesa cameras, NAVSIM PDMS, "
       "WorldRFT)"};
@@ -109,18 +118,31 @@ int main(int argc, char** argv) {
   regress->add_option("--write-baseline", regress_options.write_baseline,
                       "Write a baseline from the run instead");
 
+  std::string self_exe = "/proc/self/exe";
+  {
+    char buf[4096];
+    const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+    if (n > 0) self_exe.assign(buf, n);
+  }
+  std::vector<std::function<int()>> verbs;
+  verbs.push_back(wrft::harness::AddCollectCommand(app, self_exe));
+  verbs.push_back(wrft::harness::AddTrainCommand(app));
+  verbs.push_back(wrft::harness::AddTrainGeometryCommand(app));
+  verbs.push_back(wrft::harness::AddRftCommand(app));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   try {
+    for (const auto& verb : verbs) {
+      const int rc = verb();
+      if (rc >= 0) return rc;
+    }
     if (*score) return wrft::harness::RunScoreCommand(score_options, std::cout);
     if (*run) {
-      run_options.self_exe = "/proc/self/exe";
-      char buf[4096];
-      const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-      if (n > 0) run_options.self_exe.assign(buf, n);
+      run_options.self_exe = self_exe;
       return wrft::harness::RunSuiteCommand(run_options, std::cout);
     }
     if (*merge) return wrft::harness::MergeCommand(merge_dirs, merge_out, std::cout);

@@ -1,0 +1,20 @@
+// `wrft merge`: join shard runs (each a `wrft run --shard i/n` folder) into one run.
+#include "harness/cli/merge_command.h"
+
+#include <ostream>
+#include <stdexcept>
+
+#include "harness/eval/results.h"
+
+namespace wrft::harness {
+
+int MergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                 std::ostream& out) {
+  if (shard_dirs.empty() || out_dir.empty())
+    throw std::invalid_argument("wrft merge: give run folders and --out");
+  MergeRuns(shard_dirs, out_dir);
+  out << "merged " << shard_dirs.size() << " runs into " << out_dir << "\n";
+  return 0;
+}
+
+}  // namespace wrft::harness

@@ -1,0 +1,28 @@
+// `wrft run`: a suite in closed loop, per-window PDMS, reports.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace wrft::harness {
+
+struct RunOptions {
+  std::string suite = "navmini";
+  std::string policy = "pdm-closed";
+  std::string out_dir;
+  int jobs = 1;
+  std::string shard;  // "i/n": this process runs scenarios with index % n == i
+  bool resume = false;
+  std::string mode;                  // overrides every scenario's mode when set
+  int limit = 0;                     // run only the first `limit` scenarios (0: all)
+  bool video = false;                // an MP4 per episode under <out>/videos/
+  bool sumo_gui = false;             // show each episode in sumo-gui (one at a time)
+  int sumo_gui_delay_ms = 100;       // wall ms per shown 0.1 s step, at least (100: real time)
+  std::string sumo_gui_screenshots;  // with sumo_gui: a PNG of the view at every plan here
+  std::string self_exe;              // the wrft binary, for worker processes
+  std::vector<std::string> argv;     // the original command line, for worker processes
+};
+
+int RunSuiteCommand(const RunOptions& options, std::ostream& out);
+}  // namespace wrft::harness

@@ -1,0 +1,107 @@
+// Loads scene + plans, runs PDM-Closed for the EP reference, scores, prints.
+#include "harness/cli/score_command.h"
+
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "harness/eval/score_json.h"
+#include "scoring/pdm_closed.h"
+#include "scoring/pdm_scorer.h"
+#include "scoring/scene_json.h"
+
+namespace wrft::harness {
+
+namespace {
+
+std::string ReadFile(const std::string& path, const char* what) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open " + what);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+nlohmann::json ScoreJson(const scoring::ProposalScore& s) {
+  nlohmann::json j = SubScoresJson(s);
+  j["progress_m"] = s.progress_m;
+  j["collision_step"] = s.collision_step;
+  j["collision_agent"] = s.collision_agent_id;
+  j["ttc_violation_step"] = s.ttc_violation_step;
+  j["off_road_step"] = s.off_road_step;
+  if (!s.valid) j["invalid_reason"] = s.invalid_reason;
+  nlohmann::json comfort = nlohmann::json::array();
+  for (const scoring::ComfortCheck& c : s.comfort_detail.checks) {
+    if (c.name.empty()) continue;
+    comfort.push_back({{"check", c.name},
+                       {"min", c.min_value},
+                       {"max", c.max_value},
+                       {"lower_bound", c.lower_bound},
+                       {"upper_bound", c.upper_bound},
+                       {"passed", c.passed}});
+  }
+  j["comfort_checks"] = comfort;
+  nlohmann::json states = nlohmann::json::array();
+  for (const scoring::SimState& st : s.states) {
+    nlohmann::json row;
+    const auto fields = scoring::SimStateFields(st);
+    for (size_t f = 0; f < fields.size(); ++f) row[scoring::kSimStateFieldNames[f]] = fields[f];
+    states.push_back(row);
+  }
+  j["states"] = states;
+  return j;
+}
+
+void PrintScore(const std::string& label, const scoring::ProposalScore& s, std::ostream& out) {
+  out << std::left << std::setw(12) << label << std::fixed << std::setprecision(4);
+  if (!s.valid) {
+    out << "invalid: " << s.invalid_reason << "  PDMS 0\n";
+    return;
+  }
+  out << "NC " << s.nc << "  DAC " << s.dac << "  DDC " << s.ddc << "  TTC " << s.ttc << "  C "
+      << s.comfort << "  EP " << s.ep << "  PDMS " << s.pdms << "\n";
+}
+
+}  // namespace
+
+int RunScoreCommand(const ScoreCommandOptions& options, std::ostream& out) {
+  const scoring::ScoringScene scene = scoring::LoadSceneFile(options.scene_path);
+  std::vector<Trajectory> plans;
+  if (!options.trajectory_path.empty()) {
+    plans.push_back(scoring::ParseTrajectoryJson(
+        ReadFile(options.trajectory_path, "trajectory file"), options.trajectory_path));
+  }
+  if (!options.trajectories_path.empty()) {
+    for (Trajectory& t : scoring::ParseTrajectoryJsonLines(
+             ReadFile(options.trajectories_path, "trajectories file"), options.trajectories_path)) {
+      plans.push_back(std::move(t));
+    }
+  }
+  if (plans.empty()) throw std::runtime_error("wrft score: give --trajectory or --trajectories");
+
+  const scoring::PdmScorer scorer(scene);
+  const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
+  const std::vector<scoring::ProposalScore> scores = scorer.ScorePlans(reference.reference, plans);
+
+  if (options.json) {
+    nlohmann::json doc;
+    doc["token"] = scene.token;
+    doc["pdm_closed"] = ScoreJson(reference.reference);
+    nlohmann::json arr = nlohmann::json::array();
+    for (const auto& s : scores) arr.push_back(ScoreJson(s));
+    doc["proposals"] = arr;
+    out << doc.dump(1) << "\n";
+    return 0;
+  }
+  out << "scene " << (scene.token.empty() ? options.scene_path : scene.token) << ", "
+      << scene.agents.size() << " agents, " << scene.map.lanes.size() << " lanes\n";
+  PrintScore("pdm-closed", reference.reference, out);
+  for (size_t i = 0; i < scores.size(); ++i)
+    PrintScore("plan " + std::to_string(i), scores[i], out);
+  return 0;
+}
+
+}  // namespace wrft::harness

@@ -1,0 +1,65 @@
+// `wrft train` (imitation) and `wrft train-geometry` (the geometry prior on rendered depth).
+#include "harness/cli/train_command.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include "harness/train/imitation.h"
+#include "harness/train/rft.h"
+
+namespace wrft::harness {
+
+std::function<int()> AddTrainCommand(CLI::App& app) {
+  auto o = std::make_shared<train::TrainOptions>();
+  CLI::App* c = app.add_subcommand("train", "Imitation training of WorldRFT on a collected dataset");
+  c->add_option("--data", o->data_dir, "Dataset folder (wrft collect)")->required();
+  c->add_option("--config", o->config, "tiny (default), paper or a config YAML");
+  c->add_option("--geometry", o->geometry_path, "Pretrained geometry encoder (wrft train-geometry)");
+  c->add_option("--out", o->out_path, "Checkpoint to write (curves beside it)")->required();
+  c->add_option("--steps", o->steps, "Optimizer steps (2000)");
+  c->add_option("--batch", o->batch, "Batch size (16)");
+  c->add_option("--lr", o->lr, "Peak learning rate (1e-3)");
+  c->add_option("--warmup", o->warmup_steps, "Linear warm-up steps (100)");
+  c->add_option("--seed", o->seed, "Seed of the initialisation and the batches");
+  c->add_option("--threads", o->threads, "Torch intra-op threads (0: every core)");
+  c->add_option("--checkpoint-every", o->checkpoint_every, "Steps between checkpoints (250)");
+  c->add_flag("--resume", o->resume, "Continue from --out's checkpoint (same result as uninterrupted)");
+  return [c, o]() -> int { return *c ? train::RunTrain(*o, std::cout) : -1; };
+}
+
+std::function<int()> AddTrainGeometryCommand(CLI::App& app) {
+  auto o = std::make_shared<train::GeometryTrainOptions>();
+  CLI::App* c = app.add_subcommand(
+      "train-geometry", "Pretrain wrft's geometry encoder on the dataset's rendered depth");
+  c->add_option("--data", o->data_dir, "Dataset folder (wrft collect)")->required();
+  c->add_option("--config", o->config, "Model config (its geometry_dim, rig)");
+  c->add_option("--out", o->out_path, "Geometry encoder file to write")->required();
+  c->add_option("--steps", o->steps, "Optimizer steps (1000)");
+  c->add_option("--batch", o->batch, "Batch size (16)");
+  c->add_option("--lr", o->lr, "Learning rate (1e-3)");
+  c->add_option("--seed", o->seed, "Seed");
+  c->add_option("--threads", o->threads, "Torch intra-op threads (0: every core)");
+  return [c, o]() -> int { return *c ? train::RunTrainGeometry(*o, std::cout) : -1; };
+}
+
+std::function<int()> AddRftCommand(CLI::App& app) {
+  auto o = std::make_shared<train::RftOptions>();
+  CLI::App* c = app.add_subcommand(
+      "rft", "GRPO fine-tuning in the simulator (collision reward on closed-loop states)");
+  c->add_option("--init", o->init_path, "Imitation checkpoint (also the KL reference)")->required();
+  c->add_option("--suite", o->suite, "Suite whose scenarios give the states (navtrain)");
+  c->add_option("--out", o->out_path, "Checkpoint to write (curves beside it)")->required();
+  c->add_option("--iterations", o->iterations, "GRPO updates (100)");
+  c->add_option("--states", o->states_per_iteration, "Closed-loop states per update (64)");
+  c->add_option("--epochs", o->epochs, "Passes over each update's groups (2)");
+  c->add_option("--lr", o->lr, "Learning rate (3e-6, the paper's)");
+  c->add_option("--seed", o->seed, "Seed of the scenario draw and the samples");
+  c->add_option("--threads", o->threads, "Torch intra-op threads (0: every core)");
+  c->add_option("--checkpoint-every", o->checkpoint_every, "Iterations between checkpoints (10)");
+  c->add_option("--limit", o->limit, "Only the first N scenarios of the suite");
+  c->add_flag("--resume", o->resume, "Continue from --out's checkpoint");
+  return [c, o]() -> int { return *c ? train::RunRft(*o, std::cout) : -1; };
+}
+
+}  // namespace wrft::harness

@@ -1,0 +1,95 @@
+// One closed-loop episode (DESIGN.md, "The closed loop"): SUMO steps at 0.1 s; every planning
+// period the policy plans from what it may see; the plan is scored NAVSIM-style against the agent
+// futures of the suite's mode; the LQR tracker and bicycle model execute it until the next plan.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/eval/policy.h"
+#include "harness/sim/sumo_gui_viewer.h"
+#include "scenarios/scenario.h"
+#include "scoring/path.h"
+#include "scoring/pdm_scorer.h"
+
+namespace wrft::harness {
+
+struct WindowResult {
+  int window = 0;
+  double time_s = 0.0;
+  scoring::ProposalScore score;  // the plan's PDMS (states cleared)
+  Trajectory plan_ego;
+  Pose2 X_W_ego;  // ego pose at planning time
+  DrivingCommand command = DrivingCommand::kStraight;
+};
+
+struct EpisodeResult {
+  std::string scenario;
+  std::string family;
+  std::vector<std::string> tags;
+  std::string mode;
+  std::string policy;
+  bool ok = true;
+  std::string error;  // when !ok: why the scenario failed (recorded, the suite goes on)
+  std::vector<WindowResult> windows;
+  std::vector<Pose2> executed_world;  // ego rear-axle poses at 10 Hz
+  // Episode metrics.
+  int at_fault_collisions = 0;    // windows whose plan had an at-fault collision (NC < 1)
+  int executed_collisions = 0;    // 0.1 s steps where the executed ego box overlapped an agent
+  double off_road_s = 0.0;        // time with an ego corner outside the drivable area
+  double route_completion = 0.0;  // progress along the route centerline / its length, [0, 1]
+  int comfort_violations = 0;     // windows with C = 0
+  double min_ttc_s = 0.0;         // smallest time to collision seen (constant velocities), capped
+  double mean_pdms = 0.0;
+  int teleports = 0;
+  double wall_s = 0.0;
+  // Where the wall time went (s): SUMO stepping and snapshots, rendering, the policy, scoring
+  // (PDM-Closed reference + PDMS), the rest (recording, set-up, metrics).
+  double sumo_s = 0.0, render_s = 0.0, policy_s = 0.0, scoring_s = 0.0;
+  double simulated_s = 0.0;
+  // For the report: the worst window's scene picture inputs.
+  int worst_window = -1;
+  std::vector<AgentBox> worst_agents;
+  PolicyPlan worst_plan;
+  std::vector<uint8_t> worst_mosaic_png;  // camera mosaic when the policy sees images
+};
+
+// What one planning tick of a closed-loop episode saw and did, for observers (data collection,
+// RFT state gathering). Pointers are valid only during EpisodeObserver::OnTick.
+struct TickView {
+  int window = 0;
+  double time_s = 0.0;
+  int step = 0;                              // 0.1 s steps since the episode start
+  const Observation* observation = nullptr;  // what the policy saw (frames may be the observer's)
+  const render::Frames* frames = nullptr;    // rendered at the observer's rig, or the policy's
+  const scoring::ScoringScene* scene = nullptr;  // agents = this window's scoring futures
+  const PolicyPlan* plan = nullptr;              // what the policy planned
+  const scoring::ProposalScore* score = nullptr;
+  const scoring::Path* route_path = nullptr;  // the route centreline (world frame)
+};
+
+// Watches an episode. It may ask for camera frames (at its own rig) even when the policy does not.
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  virtual const render::RigSpec* Rig() const { return nullptr; }  // nullptr: no frames wanted
+  virtual void OnTick(const TickView& tick) = 0;
+  // After the episode (executed poses are in result.executed_world).
+  virtual void OnEpisodeEnd(const EpisodeResult& /*result*/) {}
+};
+
+struct EpisodeOptions {
+  double planning_period_s = 0.5;
+  bool keep_mosaic = true;
+  std::string video_path;  // when set: an MP4 of the episode (BEV and cameras at every window)
+  // When set: the episode is shown in sumo-gui as it runs (SumoGuiViewer); scores are unchanged.
+  std::optional<SumoGuiOptions> sumo_gui;
+  EpisodeObserver* observer = nullptr;  // closed-loop modes only
+};
+
+// Never throws for a bad scenario: the error is recorded in the result.
+EpisodeResult RunEpisode(const scenarios::ScenarioSpec& scenario, Policy& policy,
+                         const EpisodeOptions& options = {});
+
+}  // namespace wrft::harness

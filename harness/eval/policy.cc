@@ -1,0 +1,199 @@
+// The built-in policies.
+#include "harness/eval/policy.h"
+
+#include "harness/eval/shard.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "model/torchscript_policy.h"
+#include "model/worldrft_policy.h"
+#include "scoring/pdm_closed.h"
+
+namespace wrft::harness {
+
+namespace {
+
+// LibTorch intra-op threads: WRFT_TORCH_THREADS (set per worker by --jobs), else every core.
+int TorchThreads() {
+  if (const char* env = std::getenv("WRFT_TORCH_THREADS")) {
+    const int n = std::atoi(env);
+    if (n >= 1) return n;
+  }
+  return ThreadsPerWorker(1);
+}
+
+// NAVSIM's constant-velocity agent: straight ahead at the current speed.
+class ConstantVelocityPolicy final : public Policy {
+ public:
+  std::string Name() const override { return "constant-velocity"; }
+  PolicyPlan Plan(const Observation& o) override {
+    std::vector<TrajectoryPoint> pts;
+    const double v = o.ego.velocity_body_mps.x;
+    for (int i = 1; i <= 8; ++i) pts.push_back({0.5 * i, v * 0.5 * i, 0.0, 0.0});
+    return {Trajectory(std::move(pts)), std::nullopt, std::nullopt, {}};
+  }
+};
+
+// PDM-Closed on the privileged scene (its 5 s plan; scoring uses the first 4 s).
+class PdmClosedPolicy final : public Policy {
+ public:
+  std::string Name() const override { return "pdm-closed"; }
+  bool Privileged() const override { return true; }
+  PolicyPlan Plan(const Observation& o) override {
+    const scoring::PdmScorer scorer(*o.scene);
+    return {scoring::PlanPdmClosed(scorer).traj_ego, std::nullopt, std::nullopt, {}};
+  }
+};
+
+// The ego as SUMO drives it; its plans are read from the recorded drive by the episode loop.
+class SumoExpertPolicy final : public Policy {
+ public:
+  std::string Name() const override { return "sumo-expert"; }
+  bool DrivenBySumo() const override { return true; }
+  PolicyPlan Plan(const Observation&) override {
+    throw std::logic_error("sumo-expert plans come from the recorded drive");
+  }
+};
+
+// A user's TorchScript model (docs/torchscript-policy.md for the tensor contract).
+class TorchScriptPolicyAdapter final : public Policy {
+ public:
+  TorchScriptPolicyAdapter(const std::string& file, const std::string& rig, double scale)
+      : rig_(render::LoadRig(rig, scale)),
+        policy_(model::TorchScriptPolicy::Load(file, TorchThreads())),
+        name_("torchscript:" + std::filesystem::path(file).filename().string()) {}
+  std::string Name() const override { return name_; }
+  bool NeedsImages() const override { return true; }
+  const render::RigSpec* Rig() const override { return &rig_; }
+  PolicyPlan Plan(const Observation& o) override {
+    std::vector<const uint8_t*> views;
+    int h = 0, w = 0;
+    if (rig_.stitched) {
+      views.push_back(o.frames->stitched.rgb.data());
+      h = o.frames->stitched.height;
+      w = o.frames->stitched.width;
+    } else {
+      for (const render::CameraFrame& f : o.frames->cameras) views.push_back(f.rgb.data());
+      h = o.frames->cameras[0].height;
+      w = o.frames->cameras[0].width;
+    }
+    return {policy_->Plan(views, h, w,
+                          {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x}),
+            std::nullopt,
+            std::nullopt,
+            {}};
+  }
+
+ private:
+  render::RigSpec rig_;
+  std::unique_ptr<model::TorchScriptPolicy> policy_;
+  std::string name_;
+};
+
+// A testing aid: another policy's plans shifted sideways by offset_m x (t / 4 s), so a run can
+// be made worse on purpose (regression checks must catch it).
+class PerturbedPolicy final : public Policy {
+ public:
+  PerturbedPolicy(std::unique_ptr<Policy> base, double offset_m)
+      : base_(std::move(base)), offset_m_(offset_m) {}
+  std::string Name() const override { return "perturbed:" + base_->Name(); }
+  bool NeedsImages() const override { return base_->NeedsImages(); }
+  bool Privileged() const override { return base_->Privileged(); }
+  const render::RigSpec* Rig() const override { return base_->Rig(); }
+  PolicyPlan Plan(const Observation& o) override {
+    PolicyPlan p = base_->Plan(o);
+    std::vector<TrajectoryPoint> pts = p.traj_ego.points();
+    for (TrajectoryPoint& q : pts) q.y_m += offset_m_ * q.t_s / 4.0;
+    p.traj_ego = Trajectory(std::move(pts));
+    return p;
+  }
+
+ private:
+  std::unique_ptr<Policy> base_;
+  double offset_m_;
+};
+
+class WorldRftPolicyAdapter final : public Policy {
+ public:
+  explicit WorldRftPolicyAdapter(const std::string& checkpoint) {
+    const model::WorldRftConfig cfg = model::CheckpointConfig(checkpoint);
+    rig_ = render::LoadRig(cfg.rig, cfg.rig_scale);
+    layout_ = rig_.stitched ? model::StitchedLayout(rig_.rig)
+                            : model::SeparateLayout(rig_.rig, rig_.pad_top_px, rig_.pad_bottom_px);
+    policy_ = model::WorldRftPolicy::Load(checkpoint, layout_, TorchThreads());
+    name_ = "worldrft:" + std::filesystem::path(checkpoint).filename().string();
+  }
+  std::string Name() const override { return name_; }
+  bool NeedsImages() const override { return true; }
+  const render::RigSpec* Rig() const override { return &rig_; }
+  PolicyPlan Plan(const Observation& o) override {
+    std::vector<const uint8_t*> views;
+    if (rig_.stitched) {
+      views.push_back(o.frames->stitched.rgb.data());
+    } else {
+      for (const render::CameraFrame& f : o.frames->cameras) views.push_back(f.rgb.data());
+    }
+    const model::WorldRftPlan p = policy_->Plan(
+        views, {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x});
+    return {p.traj_ego, p.target_mu_m, p.target_b_m, p.path_ego};
+  }
+
+ private:
+  std::string name_;
+  render::RigSpec rig_;
+  model::CameraLayout layout_;
+  std::unique_ptr<model::WorldRftPolicy> policy_;
+};
+
+}  // namespace
+
+std::string ShippedWorldRftCheckpoint() {
+  const std::string path = std::string(WRFT_MODEL_WEIGHTS_DIR) + "/worldrft_tiny.ckpt";
+  return std::filesystem::exists(path) ? path : "";
+}
+
+std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
+  if (spec == "constant-velocity") return std::make_unique<ConstantVelocityPolicy>();
+  if (spec == "pdm-closed") return std::make_unique<PdmClosedPolicy>();
+  if (spec == "sumo-expert") return std::make_unique<SumoExpertPolicy>();
+  if (spec.rfind("perturbed:", 0) == 0) {  // perturbed:<offset_m>:<policy>
+    const std::string rest = spec.substr(10);
+    const size_t colon = rest.find(':');
+    if (colon == std::string::npos)
+      throw std::invalid_argument("policy '" + spec + "': expected perturbed:<offset_m>:<policy>");
+    return std::make_unique<PerturbedPolicy>(MakePolicy(rest.substr(colon + 1)),
+                                             std::stod(rest.substr(0, colon)));
+  }
+  if (spec.rfind("torchscript:", 0) == 0) {
+    // torchscript:<file>[@rig[:scale]], default the tiny NAVSIM view.
+    std::string rest = spec.substr(12), rig = "navsim";
+    double scale = 0.0625;
+    const size_t at = rest.rfind('@');
+    if (at != std::string::npos) {
+      rig = rest.substr(at + 1);
+      rest = rest.substr(0, at);
+      const size_t colon = rig.rfind(':');
+      if (colon != std::string::npos) {
+        scale = std::stod(rig.substr(colon + 1));
+        rig = rig.substr(0, colon);
+      }
+    }
+    return std::make_unique<TorchScriptPolicyAdapter>(rest, rig, scale);
+  }
+  if (spec == "worldrft" || spec.rfind("worldrft:", 0) == 0) {
+    std::string ckpt = spec == "worldrft" ? ShippedWorldRftCheckpoint() : spec.substr(9);
+    if (ckpt.empty()) {
+      throw std::invalid_argument(
+          "policy 'worldrft': no trained checkpoint is shipped yet (model/weights/ is empty); "
+          "give one as worldrft:<checkpoint>");
+    }
+    return std::make_unique<WorldRftPolicyAdapter>(ckpt);
+  }
+  throw std::invalid_argument("unknown policy '" + spec +
+                              "'; expected constant-velocity, pdm-closed, sumo-expert, worldrft, "
+                              "worldrft:<checkpoint> or torchscript:<file>[@rig[:scale]]");
+}
+
+}  // namespace wrft::harness

@@ -1,0 +1,224 @@
+// Markdown and HTML reports; BEV plots with OpenCV.
+#include "harness/eval/report.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+namespace wrft::harness {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+cv::Mat BevImage(const Map& map, const BevInputs& in) {
+  constexpr int kSize = 600;
+  constexpr double kPxPerM = 5.0;  // 120 m across
+  cv::Mat img(kSize, kSize, CV_8UC3, cv::Scalar(235, 240, 235));
+  const Pose2 X_WE = in.X_W_ego;
+  auto px = [&](const Point2& p_W) {
+    const Point2 p = WorldToEgo(X_WE, p_W);
+    return cv::Point(static_cast<int>(std::lround(kSize / 2 - p.y * kPxPerM)),
+                     static_cast<int>(std::lround(kSize * 0.7 - p.x * kPxPerM)));
+  };
+  auto px_ego = [&](const Point2& p_E) { return px(EgoToWorld(X_WE, p_E)); };
+  for (const Lane& lane : map.lanes) {
+    std::vector<cv::Point> poly;
+    for (const Point2& p : lane.polygon.ring) poly.push_back(px(p));
+    cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(200, 200, 200));
+    cv::polylines(img, poly, true, cv::Scalar(160, 160, 160), 1, cv::LINE_AA);
+  }
+  for (const AgentBox& a : in.agents) {
+    std::vector<cv::Point> poly;
+    for (const Point2& c : a.CornersWorld()) poly.push_back(px(c));
+    cv::fillPoly(
+        img, std::vector<std::vector<cv::Point>>{poly},
+        a.cls == AgentClass::kPedestrian ? cv::Scalar(60, 20, 220) : cv::Scalar(170, 90, 30));
+  }
+  if (in.executed_world) {
+    const auto& path = *in.executed_world;
+    for (size_t i = 1; i < path.size(); ++i) {
+      cv::line(img, px({path[i - 1].x, path[i - 1].y}), px({path[i].x, path[i].y}),
+               cv::Scalar(30, 30, 30), 2, cv::LINE_AA);
+    }
+  }
+  if (in.plan_ego) {
+    cv::Point prev = px_ego({0, 0});
+    for (const TrajectoryPoint& p : in.plan_ego->points()) {
+      if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m)) break;
+      const cv::Point q = px_ego({p.x_m, p.y_m});
+      cv::line(img, prev, q, cv::Scalar(40, 40, 230), 2, cv::LINE_AA);
+      cv::circle(img, q, 3, cv::Scalar(40, 40, 230), -1, cv::LINE_AA);
+      prev = q;
+    }
+  }
+  const std::vector<Point2> ego_box = {
+      {4.049, 1.1485}, {-1.127, 1.1485}, {-1.127, -1.1485}, {4.049, -1.1485}};
+  std::vector<cv::Point> ego_poly;
+  for (const Point2& c : ego_box) ego_poly.push_back(px_ego(c));
+  cv::fillPoly(img, std::vector<std::vector<cv::Point>>{ego_poly}, cv::Scalar(60, 170, 60));
+  if (in.policy_plan) {
+    for (const Point2& p : in.policy_plan->path_ego)
+      cv::circle(img, px_ego(p), 2, cv::Scalar(180, 40, 160), -1);
+    if (in.policy_plan->target_mu_m && in.policy_plan->target_b_m) {
+      const Point2 mu = *in.policy_plan->target_mu_m, b = *in.policy_plan->target_b_m;
+      cv::ellipse(img, px_ego(mu),
+                  cv::Size(std::max(1, int(b.y * kPxPerM)), std::max(1, int(b.x * kPxPerM))), 0, 0,
+                  360, cv::Scalar(0, 140, 255), 2, cv::LINE_AA);
+    }
+  }
+  cv::putText(img, in.label, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
+  cv::putText(img, "red: plan  black: executed  green: ego  blue: agents", {8, kSize - 10},
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  return img;
+}
+
+std::vector<uint8_t> BevPng(const Map& map, const EpisodeResult& e) {
+  BevInputs in;
+  if (!e.windows.empty() && e.worst_window >= 0) {
+    const WindowResult& w = e.windows[e.worst_window];
+    in.X_W_ego = w.X_W_ego;
+    in.agents = e.worst_agents;
+    in.plan_ego = &w.plan_ego;
+    in.policy_plan = &e.worst_plan;
+    in.executed_world = &e.executed_world;
+    std::ostringstream label;
+    label << e.scenario << "  window " << w.window << " (t " << std::fixed << std::setprecision(1)
+          << w.time_s << " s)  PDMS " << std::setprecision(3) << w.score.pdms;
+    in.label = label.str();
+  }
+  std::vector<uint8_t> png;
+  cv::imencode(".png", BevImage(map, in), png);
+  return png;
+}
+
+namespace {
+
+std::string Fmt(const json& v, int digits = 3) {
+  if (!v.is_number()) return "-";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v.get<double>();
+  return os.str();
+}
+
+std::string Escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+const char* kColumns[] = {"score",
+                          "no_at_fault_collisions",
+                          "drivable_area_compliance",
+                          "ego_progress",
+                          "time_to_collision_within_bound",
+                          "comfort",
+                          "driving_direction_compliance"};
+const char* kShort[] = {"PDMS", "NC", "DAC", "EP", "TTC", "C", "DDC"};
+
+}  // namespace
+
+void WriteReports(const std::string& out_dir, const json& summary,
+                  const std::vector<json>& episodes) {
+  std::ostringstream md;
+  md << "# wrft run: " << summary.value("suite", "") << " with " << summary.value("policy", "")
+     << "\n\n"
+     << "Mode: **" << summary.value("mode", "") << "**. Git revision "
+     << summary.value("git_revision", "")
+     << ". Scenarios finished: " << summary["scenarios_finished"] << " of "
+     << summary["scenarios_planned"] << ", failed: " << summary["failures"].size() << ".\n\n";
+  md << "| |";
+  for (const char* s : kShort) md << " " << s << " |";
+  md << " windows |\n|---|";
+  for (size_t i = 0; i < 7; ++i) md << "---|";
+  md << "---|\n| all |";
+  for (const char* c : kColumns) md << " " << Fmt(summary["mean"].value(c, json())) << " |";
+  md << " " << summary["mean"]["windows"] << " |\n";
+  for (const auto& [tag, m] : summary["per_tag"].items()) {
+    md << "| tag " << tag << " |";
+    for (const char* c : kColumns) md << " " << Fmt(m.value(c, json())) << " |";
+    md << " " << m["windows"] << " |\n";
+  }
+  md << "\nMeans are unweighted over windows, as NAVSIM averages over scenes; the sub-score means "
+        "do "
+        "not recombine into the mean PDMS.\n\n## Scenarios\n\n| scenario | mean PDMS | at-fault "
+        "windows | "
+        "executed collisions | off-road s | route completion | comfort violations | min TTC s |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (const json& e : episodes) {
+    if (!e["ok"].get<bool>()) {
+      md << "| " << e["scenario"].get<std::string>()
+         << " | FAILED: " << e["error"].get<std::string>() << " | | | | | | |\n";
+      continue;
+    }
+    md << "| " << e["scenario"].get<std::string>() << " | " << Fmt(e["mean_pdms"]) << " | "
+       << e["at_fault_collisions"] << " | " << e["executed_collisions"] << " | "
+       << Fmt(e["off_road_s"], 1) << " | " << Fmt(e["route_completion"], 2) << " | "
+       << e["comfort_violations"] << " | " << Fmt(e["min_ttc_s"], 1) << " |\n";
+  }
+  std::ofstream(fs::path(out_dir) / "report.md") << md.str();
+
+  std::ostringstream h;
+  h << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>wrft report</title><style>"
+       "body{font-family:sans-serif;margin:24px;color:#222}table{border-collapse:collapse;margin:"
+       "8px 0}"
+       "td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}th{background:#f0f0f0}"
+       "td:first-child{text-align:left}.bar{background:#4a7;height:12px;display:inline-block}"
+       ".scen{display:inline-block;vertical-align:top;margin:8px;border:1px solid #ddd;padding:6px}"
+       "img{max-width:600px}</style>"
+       // Self-check for headless browsers: the title says whether every picture decoded.
+       "<script>window.addEventListener('load',()=>{const i=[...document.images];"
+       "const bad=i.filter(x=>!x.complete||x.naturalWidth===0).length;"
+       "document.title=(bad?'images-missing ':'images-ok ')+i.length+(bad?' '+bad:'');});</script>"
+       "</head><body>";
+  h << "<h1>wrft: " << Escape(summary.value("suite", "")) << " with "
+    << Escape(summary.value("policy", "")) << "</h1><p>Mode <b>"
+    << Escape(summary.value("mode", "")) << "</b>, git "
+    << Escape(summary.value("git_revision", "")) << ", " << summary["scenarios_finished"] << " of "
+    << summary["scenarios_planned"] << " scenarios, " << summary["failures"].size()
+    << " failed.</p><table><tr><th></th>";
+  for (const char* s : kShort) h << "<th>" << s << "</th>";
+  h << "<th>windows</th></tr><tr><td>all</td>";
+  for (const char* c : kColumns) h << "<td>" << Fmt(summary["mean"].value(c, json())) << "</td>";
+  h << "<td>" << summary["mean"]["windows"] << "</td></tr></table><h2>PDMS per tag</h2><table>";
+  for (const auto& [tag, m] : summary["per_tag"].items()) {
+    const double v = m.value("score", 0.0);
+    h << "<tr><td>" << Escape(tag)
+      << "</td><td style=\"text-align:left;width:320px\"><span class=\"bar\" style=\"width:"
+      << static_cast<int>(300 * v) << "px\"></span> " << Fmt(m.value("score", json()))
+      << "</td></tr>";
+  }
+  h << "</table><h2>Scenarios (each at its lowest-PDMS window)</h2>";
+  for (const json& e : episodes) {
+    h << "<div class=\"scen\"><b>" << Escape(e["scenario"].get<std::string>()) << "</b>";
+    if (!e["ok"].get<bool>()) {
+      h << "<p style=\"color:#b00\">failed: " << Escape(e["error"].get<std::string>())
+        << "</p></div>";
+      continue;
+    }
+    h << " mean PDMS " << Fmt(e["mean_pdms"]) << ", route " << Fmt(e["route_completion"], 2)
+      << ", collisions " << e["executed_collisions"] << "<br>";
+    const std::string bev = e.value("bev_png_base64", "");
+    if (!bev.empty()) h << "<img src=\"data:image/png;base64," << bev << "\"><br>";
+    const std::string mosaic = e.value("mosaic_png_base64", "");
+    if (!mosaic.empty()) h << "<img src=\"data:image/png;base64," << mosaic << "\">";
+    h << "</div>";
+  }
+  h << "</body></html>\n";
+  std::ofstream(fs::path(out_dir) / "report.html") << h.str();
+}
+
+}  // namespace wrft::harness

@@ -1,0 +1,281 @@
+// Episode JSON files and the derived tables, summary and reports.
+#include "harness/eval/results.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "harness/eval/report.h"
+#include "harness/eval/score_json.h"
+
+namespace wrft::harness {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string Base64(const std::vector<uint8_t>& data) {
+  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  size_t i = 0;
+  for (; i + 2 < data.size(); i += 3) {
+    const uint32_t v = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
+    out += {t[v >> 18], t[(v >> 12) & 63], t[(v >> 6) & 63], t[v & 63]};
+  }
+  if (i + 1 == data.size()) {
+    const uint32_t v = data[i] << 16;
+    out += {t[v >> 18], t[(v >> 12) & 63], '=', '='};
+  } else if (i + 2 == data.size()) {
+    const uint32_t v = (data[i] << 16) | (data[i + 1] << 8);
+    out += {t[v >> 18], t[(v >> 12) & 63], t[(v >> 6) & 63], '='};
+  }
+  return out;
+}
+
+void WriteAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+  }
+  fs::rename(tmp, path);
+}
+
+std::vector<json> LoadEpisodes(const std::string& out_dir) {
+  std::vector<std::pair<int, json>> items;
+  const fs::path dir = fs::path(out_dir) / "episodes";
+  if (!fs::exists(dir)) return {};
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".json") continue;
+    std::ifstream in(e.path());
+    json j = json::parse(in);
+    items.push_back({j.at("index").get<int>(), std::move(j)});
+  }
+  std::sort(items.begin(), items.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<json> out;
+  for (auto& [i, j] : items) out.push_back(std::move(j));
+  return out;
+}
+
+}  // namespace
+
+void WriteEpisode(const std::string& out_dir, int index, const EpisodeResult& e,
+                  const std::vector<uint8_t>& bev_png) {
+  json j;
+  j["index"] = index;
+  j["scenario"] = e.scenario;
+  j["family"] = e.family;
+  j["tags"] = e.tags;
+  j["mode"] = e.mode;
+  j["policy"] = e.policy;
+  j["ok"] = e.ok;
+  j["error"] = e.error;
+  j["at_fault_collisions"] = e.at_fault_collisions;
+  j["executed_collisions"] = e.executed_collisions;
+  j["off_road_s"] = e.off_road_s;
+  j["route_completion"] = e.route_completion;
+  j["comfort_violations"] = e.comfort_violations;
+  j["min_ttc_s"] = e.min_ttc_s;
+  j["mean_pdms"] = e.mean_pdms;
+  j["teleports"] = e.teleports;
+  j["wall_s"] = e.wall_s;
+  j["timing_s"] = {{"sumo", e.sumo_s},
+                   {"render", e.render_s},
+                   {"policy", e.policy_s},
+                   {"scoring", e.scoring_s},
+                   {"simulated", e.simulated_s}};
+  json windows = json::array();
+  for (const WindowResult& w : e.windows) {
+    const scoring::ProposalScore& s = w.score;
+    json row = SubScoresJson(s);
+    row["window"] = w.window;
+    row["time_s"] = w.time_s;
+    row["invalid_reason"] = s.invalid_reason;
+    windows.push_back(std::move(row));
+  }
+  j["windows"] = windows;
+  j["bev_png_base64"] = Base64(bev_png);
+  j["mosaic_png_base64"] = Base64(e.worst_mosaic_png);
+  const fs::path dir = fs::path(out_dir) / "episodes";
+  fs::create_directories(dir);
+  std::ostringstream name;
+  name << std::setw(4) << std::setfill('0') << index << "_" << e.scenario << ".json";
+  WriteAtomically(dir / name.str(), j.dump(1));
+}
+
+std::set<std::string> FinishedScenarios(const std::string& out_dir) {
+  std::set<std::string> names;
+  for (const json& j : LoadEpisodes(out_dir)) names.insert(j.at("scenario").get<std::string>());
+  return names;
+}
+
+void WriteRunInfo(const std::string& out_dir, const RunInfo& info) {
+  fs::create_directories(out_dir);
+  json j = {{"suite", info.suite},         {"policy", info.policy},
+            {"mode", info.mode},           {"seed", info.seed},
+            {"scenarios", info.scenarios}, {"git_revision", info.git_revision},
+            {"versions", info.versions}};
+  WriteAtomically(fs::path(out_dir) / "run.json", j.dump(1));
+}
+
+RunInfo ReadRunInfo(const std::string& out_dir) {
+  RunInfo info;
+  std::ifstream in(fs::path(out_dir) / "run.json");
+  if (!in) return info;
+  const json j = json::parse(in);
+  info.suite = j.value("suite", "");
+  info.policy = j.value("policy", "");
+  info.mode = j.value("mode", "");
+  info.seed = j.value("seed", 0ull);
+  info.scenarios = j.value("scenarios", 0);
+  info.git_revision = j.value("git_revision", "");
+  info.versions = j.value("versions", std::map<std::string, std::string>{});
+  return info;
+}
+
+double Finalize(const std::string& out_dir) {
+  const std::vector<json> episodes = LoadEpisodes(out_dir);
+  const RunInfo info = ReadRunInfo(out_dir);
+  std::ostringstream scores, eps;
+  scores << "token,valid,no_at_fault_collisions,drivable_area_compliance,ego_progress,"
+            "time_to_collision_within_bound,comfort,score,scenario,window,"
+            "driving_direction_compliance\n";
+  eps << "scenario,family,tags,ok,error,windows,mean_pdms,at_fault_collisions,executed_collisions,"
+         "off_road_s,route_completion,comfort_violations,min_ttc_s,teleports,wall_s\n";
+  std::setprecision(6);
+  struct Acc {
+    double nc = 0, dac = 0, ep = 0, ttc = 0, c = 0, ddc = 0, pdms = 0;
+    int n = 0;
+    void Add(const json& w) {
+      nc += w["no_at_fault_collisions"].get<double>();
+      dac += w["drivable_area_compliance"].get<double>();
+      ep += w["ego_progress"].get<double>();
+      ttc += w["time_to_collision_within_bound"].get<double>();
+      c += w["comfort"].get<double>();
+      ddc += w["driving_direction_compliance"].get<double>();
+      pdms += w["score"].get<double>();
+      ++n;
+    }
+    json Mean() const {
+      if (n == 0) return json{{"windows", 0}};
+      return {{"windows", n},
+              {"no_at_fault_collisions", nc / n},
+              {"drivable_area_compliance", dac / n},
+              {"ego_progress", ep / n},
+              {"time_to_collision_within_bound", ttc / n},
+              {"comfort", c / n},
+              {"driving_direction_compliance", ddc / n},
+              {"score", pdms / n}};
+    }
+  };
+  Acc all;
+  std::map<std::string, Acc> per_tag, per_family;
+  json failures = json::array();
+  json per_scenario = json::object();
+  double wall = 0, sumo = 0, render = 0, policy_s = 0, scoring_s = 0, simulated = 0;
+  for (const json& e : episodes) {
+    const std::string name = e["scenario"];
+    std::string tags;
+    for (const auto& t : e["tags"]) tags += (tags.empty() ? "" : ";") + t.get<std::string>();
+    std::string error = e["error"];
+    std::replace(error.begin(), error.end(), ',', ';');
+    std::replace(error.begin(), error.end(), '\n', ' ');
+    eps << name << "," << e["family"].get<std::string>() << "," << tags << ","
+        << (e["ok"].get<bool>() ? 1 : 0) << "," << error << "," << e["windows"].size() << ","
+        << e["mean_pdms"].get<double>() << "," << e["at_fault_collisions"].get<int>() << ","
+        << e["executed_collisions"].get<int>() << "," << e["off_road_s"].get<double>() << ","
+        << e["route_completion"].get<double>() << "," << e["comfort_violations"].get<int>() << ","
+        << e["min_ttc_s"].get<double>() << "," << e["teleports"].get<int>() << ","
+        << e["wall_s"].get<double>() << "\n";
+    if (!e["ok"].get<bool>()) {
+      failures.push_back({{"scenario", name}, {"error", e["error"]}});
+      continue;
+    }
+    per_scenario[name] = e["mean_pdms"];
+    wall += e["wall_s"].get<double>();
+    if (e.contains("timing_s")) {
+      const json& t = e["timing_s"];
+      sumo += t["sumo"].get<double>();
+      render += t["render"].get<double>();
+      policy_s += t["policy"].get<double>();
+      scoring_s += t["scoring"].get<double>();
+      simulated += t["simulated"].get<double>();
+    }
+    for (const json& w : e["windows"]) {
+      scores << name << "_" << w["window"].get<int>() << ","
+             << (w["valid"].get<bool>() ? "True" : "False") << ","
+             << w["no_at_fault_collisions"].get<double>() << ","
+             << w["drivable_area_compliance"].get<double>() << ","
+             << w["ego_progress"].get<double>() << ","
+             << w["time_to_collision_within_bound"].get<double>() << ","
+             << w["comfort"].get<double>() << "," << w["score"].get<double>() << "," << name << ","
+             << w["window"].get<int>() << "," << w["driving_direction_compliance"].get<double>()
+             << "\n";
+      all.Add(w);
+      for (const auto& t : e["tags"]) per_tag[t.get<std::string>()].Add(w);
+      per_family[e["family"].get<std::string>()].Add(w);
+    }
+  }
+  WriteAtomically(fs::path(out_dir) / "scores.csv", scores.str());
+  WriteAtomically(fs::path(out_dir) / "episodes.csv", eps.str());
+  json summary;
+  summary["suite"] = info.suite;
+  summary["policy"] = info.policy;
+  summary["mode"] = info.mode;
+  summary["seed"] = info.seed;
+  summary["git_revision"] = info.git_revision;
+  summary["versions"] = info.versions;
+  summary["scenarios_planned"] = info.scenarios;
+  summary["scenarios_finished"] = episodes.size();
+  summary["mean"] = all.Mean();
+  json tags = json::object(), fams = json::object();
+  for (const auto& [t, a] : per_tag) tags[t] = a.Mean();
+  for (const auto& [f, a] : per_family) fams[f] = a.Mean();
+  summary["per_tag"] = tags;
+  summary["per_family"] = fams;
+  summary["per_scenario_mean_pdms"] = per_scenario;
+  summary["failures"] = failures;
+  summary["timing_s"] = {{"episodes_wall", wall},
+                         {"sumo", sumo},
+                         {"render", render},
+                         {"policy", policy_s},
+                         {"scoring", scoring_s},
+                         {"simulated", simulated},
+                         {"other", wall - sumo - render - policy_s - scoring_s},
+                         {"real_time_factor_per_process", wall > 0 ? simulated / wall : 0.0}};
+  summary["note"] =
+      "Means are unweighted over valid windows (NAVSIM); sub-score means do not "
+      "recombine into the mean PDMS.";
+  WriteAtomically(fs::path(out_dir) / "summary.json", summary.dump(1));
+  WriteReports(out_dir, summary, episodes);
+  return all.n ? all.pdms / all.n : 0.0;
+}
+
+double MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+  fs::create_directories(fs::path(out_dir) / "episodes");
+  RunInfo info;
+  int planned = 0;
+  for (const std::string& d : shard_dirs) {
+    const RunInfo shard = ReadRunInfo(d);
+    if (info.policy.empty()) info = shard;
+    planned += shard.scenarios;
+    if (!fs::exists(fs::path(d) / "episodes")) continue;
+    for (const auto& e : fs::directory_iterator(fs::path(d) / "episodes")) {
+      if (e.path().extension() == ".json") {
+        fs::copy_file(e.path(), fs::path(out_dir) / "episodes" / e.path().filename(),
+                      fs::copy_options::overwrite_existing);
+      }
+    }
+  }
+  info.scenarios = planned;
+  WriteRunInfo(out_dir, info);
+  return Finalize(out_dir);
+}
+
+}  // namespace wrft::harness

@@ -1,0 +1,40 @@
+// Run results on disk. Each finished scenario is one JSON file, written atomically as soon as it
+// finishes (episodes/<index>_<scenario>.json): an interrupted run resumes by skipping those, and
+// shards merge by copying them. scores.csv (NAVSIM's columns, per window), episodes.csv,
+// summary.json, report.md and report.html are derived from the episode files by Finalize, so a
+// merged run equals a single-process run.
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "harness/eval/episode.h"
+
+namespace wrft::harness {
+
+struct RunInfo {
+  std::string suite;
+  std::string policy;
+  std::string mode;
+  uint64_t seed = 0;
+  int scenarios = 0;
+  std::string git_revision;
+  std::map<std::string, std::string> versions;
+};
+
+// `index` is the scenario's position in the suite; bev_png is the scenario's BEV picture.
+void WriteEpisode(const std::string& out_dir, int index, const EpisodeResult& episode,
+                  const std::vector<uint8_t>& bev_png);
+// Scenario names already finished in out_dir.
+std::set<std::string> FinishedScenarios(const std::string& out_dir);
+void WriteRunInfo(const std::string& out_dir, const RunInfo& info);
+RunInfo ReadRunInfo(const std::string& out_dir);
+// Rebuilds scores.csv, episodes.csv, summary.json, report.md and report.html. Returns the
+// summary's mean PDMS.
+double Finalize(const std::string& out_dir);
+// Copies every shard's episode files into out_dir and finalizes it; returns the mean PDMS.
+double MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
+
+}  // namespace wrft::harness

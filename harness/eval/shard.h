@@ -1,0 +1,15 @@
+// Shards of a suite: "i/n" runs every n-th scenario from i (wrft run, wrft collect, wrft merge).
+#pragma once
+
+#include <string>
+#include <utility>
+
+namespace wrft::harness {
+
+// "" -> {0, 1}; "i/n" with 0 <= i < n -> {i, n}; else std::invalid_argument naming `flag`.
+std::pair<int, int> ParseShard(const std::string& shard, const std::string& flag = "--shard");
+
+// Torch intra-op threads for one of `jobs` worker processes on this machine: cores / jobs, >= 1.
+int ThreadsPerWorker(int jobs);
+
+}  // namespace wrft::harness

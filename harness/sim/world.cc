@@ -1,0 +1,620 @@
+// World on a SumoClient (embedded libsumo, or a sumo / sumo-gui process over libtraci): load
+// with generated vTypes/flows, ego insertion and moveToXY, snapshots, scripted events,
+// save/restore.
+#include "harness/sim/world.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/sumo_angle.h"
+#include "harness/sim/sumo_client.h"
+#include "harness/sim/sumo_home.h"
+#include "harness/sim/sumo_map.h"
+#include "scoring/path.h"
+#include "scoring/vehicle_params.h"
+
+namespace wrft::harness {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// libsumo is a process-wide singleton, and libtraci has one default connection: one World of
+// each kind at a time.
+std::atomic<bool> g_embedded_world_open{false};
+std::atomic<bool> g_remote_world_open{false};
+
+std::atomic<bool>& OpenFlag(const WorldOptions& o) {
+  return o.sumo_binary.empty() ? g_embedded_world_open : g_remote_world_open;
+}
+const char* kEgoId = "ego";
+const char* kEgoRouteId = "wrft_ego_route";
+
+std::string Num(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+// Edges of a .net.xml (non-internal) with the indices of their car lanes, by scanning the file:
+// lets us name a bad edge before SUMO and pick departure lanes ourselves.
+std::map<std::string, std::vector<int>> NetworkEdges(const std::string& net_path) {
+  std::ifstream in(net_path);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  std::map<std::string, std::vector<int>> edges;
+  static const std::regex edge_re("<edge id=\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), edge_re);
+       it != std::sregex_iterator(); ++it) {
+    const std::string id = (*it)[1];
+    if (!id.empty() && id[0] != ':') edges[id];
+  }
+  static const std::regex lane_re("<lane id=\"([^\"]+)_([0-9]+)\"([^>]*)>");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), lane_re);
+       it != std::sregex_iterator(); ++it) {
+    auto e = edges.find((*it)[1]);
+    const std::string attrs = (*it)[3];
+    if (e == edges.end() || attrs.find("allow=\"pedestrian\"") != std::string::npos) continue;
+    e->second.push_back(std::stoi((*it)[2]));
+  }
+  return edges;
+}
+
+void CheckEdge(const std::map<std::string, std::vector<int>>& edges, const std::string& edge,
+               const std::string& where) {
+  if (edges.count(edge)) return;
+  std::string known;
+  int n = 0;
+  for (const auto& [e, lanes] : edges) {
+    if (n++ == 12) {
+      known += ", ...";
+      break;
+    }
+    known += (known.empty() ? "" : ", ") + e;
+  }
+  throw std::runtime_error(where + ": unknown edge '" + edge + "'; the network's edges: " + known);
+}
+
+AgentClass ClassOfVehicle(const std::string& vclass) {
+  if (vclass == "truck" || vclass == "trailer" || vclass == "delivery") return AgentClass::kTruck;
+  if (vclass == "bus" || vclass == "coach") return AgentClass::kBus;
+  if (vclass == "bicycle" || vclass == "moped" || vclass == "motorcycle")
+    return AgentClass::kBicycle;
+  if (vclass == "pedestrian") return AgentClass::kPedestrian;
+  return AgentClass::kCar;
+}
+
+// The traffic drawn with wrft's own seeded generator, written as explicit trips and persons:
+// Poisson arrivals per flow, a departure lane and a speed factor per vehicle, a walking speed per
+// pedestrian. SUMO itself draws no random numbers (sigma = 0, speedDev = 0), so the seed alone
+// decides the traffic and the same seed gives the same run, bit for bit.
+void WriteTraffic(const scenarios::ScenarioSpec& s, uint64_t seed,
+                  const std::map<std::string, std::vector<int>>& edges, double step_s,
+                  const fs::path& route_file) {
+  const scoring::VehicleParams ego;
+  std::mt19937_64 rng(seed);
+  const double horizon_s = s.warmup_s + s.duration_s + 30.0;  // nothing departing later matters
+  // Departures half a step after a step time, so rounding never moves one across a step.
+  auto quantise = [&](double t) { return (std::floor(t / step_s) + 0.5) * step_s; };
+  struct Entry {
+    double depart_s;
+    std::string xml;
+  };
+  std::vector<Entry> entries;
+  for (size_t i = 0; i < s.flows.size(); ++i) {
+    const scenarios::FlowSpec& f = s.flows[i];
+    std::exponential_distribution<double> gap(f.vehicles_per_hour / 3600.0);
+    std::normal_distribution<double> speed_factor(1.0, 0.1);
+    const std::vector<int>& lanes = edges.at(f.from_edge);
+    std::uniform_int_distribution<size_t> pick(0, lanes.empty() ? 0 : lanes.size() - 1);
+    int n = 0;
+    for (double t = f.begin_s + gap(rng); t < std::min(f.end_s, horizon_s); t += gap(rng)) {
+      const double factor = std::clamp(speed_factor(rng), 0.8, 1.2);
+      std::string lane = f.depart_lane;
+      if (lane == "random") lane = lanes.empty() ? "best" : std::to_string(lanes[pick(rng)]);
+      std::ostringstream x;
+      x << "  <trip id=\"flow" << i << "." << n++ << "\" type=\"" << f.vehicle_type
+        << "\" depart=\"" << Num(quantise(t)) << "\" from=\"" << f.from_edge << "\" to=\""
+        << f.to_edge << "\" departLane=\"" << lane << "\" departSpeed=\"" << f.depart_speed
+        << "\" speedFactor=\"" << Num(factor) << "\"/>\n";
+      entries.push_back({quantise(t), x.str()});
+    }
+  }
+  for (size_t i = 0; i < s.pedestrian_flows.size(); ++i) {
+    const scenarios::PedestrianFlowSpec& p = s.pedestrian_flows[i];
+    std::exponential_distribution<double> gap(p.persons_per_hour / 3600.0);
+    std::normal_distribution<double> walking_speed(1.3, 0.15);
+    int n = 0;
+    for (double t = p.begin_s + gap(rng); t < std::min(p.end_s, horizon_s); t += gap(rng)) {
+      std::ostringstream x;
+      x << "  <person id=\"peds" << i << "." << n++ << "\" type=\"ped\" depart=\""
+        << Num(quantise(t)) << "\">\n    <walk from=\"" << p.from_edge << "\" to=\"" << p.to_edge
+        << "\" speed=\"" << Num(std::clamp(walking_speed(rng), 0.8, 1.8)) << "\"/>\n  </person>\n";
+      entries.push_back({quantise(t), x.str()});
+    }
+  }
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.depart_s < b.depart_s; });
+  std::ostringstream x;
+  x << "<routes>\n"
+    << "  <vType id=\"ego\" vClass=\"passenger\" length=\"" << ego.LengthM() << "\" width=\""
+    << ego.width_m << "\" height=\"" << ego.height_m
+    << "\" minGap=\"0.5\" sigma=\"0\" speedDev=\"0\" color=\"1,0,0\"/>\n"
+    << "  <vType id=\"car\" vClass=\"passenger\" length=\"4.6\" width=\"1.85\" height=\"1.5\" "
+       "sigma=\"0\" speedDev=\"0\"/>\n"
+    << "  <vType id=\"truck\" vClass=\"truck\" length=\"9.0\" width=\"2.5\" height=\"3.2\" "
+       "sigma=\"0\" speedDev=\"0\"/>\n"
+    << "  <vType id=\"bus\" vClass=\"bus\" length=\"12.0\" width=\"2.55\" height=\"3.0\" "
+       "sigma=\"0\" speedDev=\"0\"/>\n"
+    << "  <vType id=\"bicycle\" vClass=\"bicycle\" length=\"1.8\" width=\"0.65\" height=\"1.7\" "
+       "sigma=\"0\" speedDev=\"0\"/>\n"
+    << "  <vType id=\"ped\" vClass=\"pedestrian\" length=\"0.4\" width=\"0.6\" height=\"1.75\" "
+       "speedDev=\"0\"/>\n";
+  for (const Entry& e : entries) x << e.xml;
+  x << "</routes>\n";
+  std::ofstream(route_file) << x.str();
+}
+
+}  // namespace
+
+// A saved state is the number of steps taken and wrft's ego: Restore rebuilds SUMO's state by
+// reloading the scenario and replaying the recorded ego inputs, which is exact because the run
+// is deterministic (libsumo 1.15's own saveState/loadState is not: it drops transient vehicle
+// state and shifts insertions; measured drift up to 100 m within 5 s).
+struct World::SavedState {
+  size_t steps = 0;
+  EgoState ego;
+  WorldCounters counters;
+};
+
+struct World::Impl {
+  std::unique_ptr<SumoClient> sumo;
+  scenarios::ScenarioSpec scenario;
+  WorldOptions options;
+  fs::path work_dir;
+  const Map* map = nullptr;
+  Route route;
+  EgoState ego;
+  double t0_s = 0.0;  // SUMO time when the ego appeared
+  bool ego_inserted = false;
+  std::vector<char> events_done;
+  std::vector<std::string> frozen_vehicles;  // stopped_vehicle events: held at speed 0
+  DrivingCommand last_command = DrivingCommand::kStraight;
+  WorldCounters counters;
+  // What it takes to rebuild the simulation from scratch (Restore).
+  std::vector<std::string> load_args;
+  int warmup_steps = 0;
+  std::string ego_depart_lane, ego_depart_pos, ego_depart_speed;
+  EgoState start_ego;
+  std::vector<EgoState> inputs;  // wrft's ego at every Step since the start
+  bool replaying = false;        // Restore re-runs steps whose incidents were logged already
+
+  // Warm-up, ego insertion and the first step; loads SUMO first unless `loaded`.
+  void StartSimulation(bool loaded);
+  void StepOnce();
+  void RunEvents();
+  void DetectEgoInsertion();
+  void SyncEgoToSumo();
+};
+
+World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+World::~World() {
+  if (impl_->options.keep_sumo_process && !impl_->options.sumo_binary.empty()) {
+    ParkRemoteSumoClient(std::move(impl_->sumo), impl_->options.sumo_binary,
+                         impl_->options.sumo_extra_args);
+  } else {
+    try {
+      impl_->sumo->Close();
+    } catch (...) {
+    }
+  }
+  std::error_code ignored;
+  fs::remove_all(impl_->work_dir, ignored);
+  OpenFlag(impl_->options) = false;
+}
+
+std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t seed,
+                                   const WorldOptions& options) {
+  if (OpenFlag(options).exchange(true)) {
+    throw std::runtime_error(
+        options.sumo_binary.empty()
+            ? "World::Open: a World is already open in this process (libsumo allows one "
+              "simulation per process; close it first or use another process)"
+            : "World::Open: a World on a SUMO process is already open in this process (one "
+              "libtraci connection; close it first)");
+  }
+  auto impl = std::make_unique<Impl>();
+  std::unique_ptr<SumoClient> kept;
+  if (!options.sumo_binary.empty()) {
+    kept = TakeParkedRemoteSumoClient(options.sumo_binary, options.sumo_extra_args);
+  }
+  impl->scenario = s;
+  impl->options = options;
+  impl->events_done.assign(s.events.size(), 0);
+  static std::atomic<int> counter{0};
+  impl->work_dir = fs::temp_directory_path() /
+                   ("wrft-world-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  try {
+    fs::create_directories(impl->work_dir);
+    EnsureSumoHome();
+    if (!fs::exists(s.network_path)) {
+      throw std::runtime_error(s.source + ": network: file '" + s.network_path +
+                               "' does not exist");
+    }
+    const std::map<std::string, std::vector<int>> edges = NetworkEdges(s.network_path);
+    for (size_t i = 0; i < s.ego.route_edges.size(); ++i) {
+      CheckEdge(edges, s.ego.route_edges[i], s.source + ": ego.route[" + std::to_string(i) + "]");
+    }
+    for (size_t i = 0; i < s.flows.size(); ++i) {
+      const std::string where = s.source + ": traffic.flows[" + std::to_string(i) + "]";
+      CheckEdge(edges, s.flows[i].from_edge, where + ".from");
+      CheckEdge(edges, s.flows[i].to_edge, where + ".to");
+    }
+    for (size_t i = 0; i < s.pedestrian_flows.size(); ++i) {
+      const std::string where = s.source + ": traffic.pedestrians[" + std::to_string(i) + "]";
+      CheckEdge(edges, s.pedestrian_flows[i].from_edge, where + ".from");
+      CheckEdge(edges, s.pedestrian_flows[i].to_edge, where + ".to");
+    }
+    const fs::path traffic_file = impl->work_dir / "traffic.rou.xml";
+    WriteTraffic(s, seed, edges, options.step_s, traffic_file);
+    std::string routes = traffic_file.string();
+    for (const std::string& r : s.route_files) routes += "," + r;
+    impl->load_args = {"-n",
+                       s.network_path,
+                       "-r",
+                       routes,
+                       "--step-length",
+                       Num(options.step_s),
+                       "--seed",
+                       std::to_string(seed % 2147483647),
+                       "--no-step-log",
+                       "true",
+                       "--no-warnings",
+                       "true",
+                       "--duration-log.disable",
+                       "true",
+                       "--collision.action",
+                       "warn",
+                       "--xml-validation",
+                       "never",
+                       "--device.rerouting.probability",
+                       "0",
+                       "--begin",
+                       "0"};
+    if (kept) {
+      try {
+        kept->Reload(impl->load_args);  // the kept SUMO process loads this scenario
+        impl->sumo = std::move(kept);
+      } catch (const std::exception&) {
+        try {
+          kept->Close();  // gone (a closed window): start a new one below
+        } catch (...) {
+        }
+      }
+    }
+    try {
+      if (!impl->sumo) {
+        impl->sumo = options.sumo_binary.empty()
+                         ? MakeEmbeddedSumoClient()
+                         : MakeRemoteSumoClient(options.sumo_binary, options.sumo_extra_args);
+        impl->sumo->Start(impl->load_args);
+      }
+    } catch (const std::exception& e) {
+      if (!options.sumo_binary.empty()) {
+        throw std::runtime_error(s.source + ": could not start '" + options.sumo_binary +
+                                 "' and load network '" + s.network_path +
+                                 "' over TraCI: " + e.what());
+      }
+      throw std::runtime_error(s.source + ": SUMO 1.15 could not load network '" + s.network_path +
+                               "' with its traffic: " + e.what() +
+                               " (a network written by a SUMO newer than 1.15 can fail to load; "
+                               "rebuild it from its sources with this SUMO)");
+    }
+    impl->map = &ExtractSumoMap(s.network_path, *impl->sumo);
+    try {
+      impl->route = BuildRoute(*impl->map, s.ego.route_edges, s.source);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(e.what());
+    }
+    // Ego start: rear axle at start_position_m along the start lane.
+    const std::string& first_edge = s.ego.route_edges.front();
+    const int lanes = impl->sumo->EdgeLaneCount(first_edge);
+    if (s.ego.start_lane_index >= lanes) {
+      throw std::runtime_error(s.source + ": ego.start.lane: edge '" + first_edge + "' has " +
+                               std::to_string(lanes) + " lanes (0.." + std::to_string(lanes - 1) +
+                               "), not " + std::to_string(s.ego.start_lane_index));
+    }
+    const std::string lane_id = first_edge + "_" + std::to_string(s.ego.start_lane_index);
+    if (!impl->map->FindLane(lane_id)) {
+      throw std::runtime_error(s.source + ": ego.start.lane: lane '" + lane_id +
+                               "' does not allow cars (a sidewalk or bike lane); choose another "
+                               "index of edge '" +
+                               first_edge + "'");
+    }
+    const double lane_length = impl->sumo->LaneLength(lane_id);
+    const scoring::VehicleParams vehicle;
+    if (s.ego.start_position_m + vehicle.front_length_m > lane_length) {
+      throw std::runtime_error(s.source + ": ego.start.position_m: " + Num(s.ego.start_position_m) +
+                               " m puts the ego's front beyond lane '" + lane_id + "' (" +
+                               Num(lane_length) + " m long; the rear axle can be at most " +
+                               Num(lane_length - vehicle.front_length_m) + " m)");
+    }
+    impl->warmup_steps = static_cast<int>(std::lround(s.warmup_s / options.step_s));
+    impl->ego_depart_lane = std::to_string(s.ego.start_lane_index);
+    impl->ego_depart_pos = Num(s.ego.start_position_m + vehicle.front_length_m);
+    impl->ego_depart_speed = Num(s.ego.start_speed_mps);
+    // Where the start is, from the lane's own centerline.
+    const Lane* lane = impl->map->FindLane(lane_id);
+    const scoring::Path path(lane->centerline);
+    impl->start_ego.X_W_rear_axle = path.PoseAt(s.ego.start_position_m);
+    impl->start_ego.velocity_body_mps = {s.ego.start_speed_mps, 0.0};
+    impl->StartSimulation(/*loaded=*/true);
+  } catch (...) {
+    try {
+      if (impl->sumo) impl->sumo->Close();
+    } catch (...) {
+    }
+    std::error_code ignored;
+    fs::remove_all(impl->work_dir, ignored);
+    OpenFlag(options) = false;
+    throw;
+  }
+  return std::unique_ptr<World>(new World(std::move(impl)));
+}
+
+void World::Impl::DetectEgoInsertion() {
+  if (!options.ego_in_sumo || ego_inserted) return;
+  const std::vector<std::string> ids = sumo->VehicleIds();
+  ego_inserted = std::find(ids.begin(), ids.end(), kEgoId) != ids.end();
+  if (!ego_inserted || options.ego_driven_by_sumo) return;
+  sumo->SetSpeedMode(kEgoId, 0);       // no safety checks: wrft drives
+  sumo->SetLaneChangeMode(kEgoId, 0);  // no own lane changes
+}
+
+// Called only right before a SUMO step: libsumo 1.15 keeps a raw pointer to every vehicle moved
+// by moveToXY until the next step, and does not clear it on close, so a moveToXY not followed by
+// a step would crash the next simulation that has an "ego".
+void World::Impl::SyncEgoToSumo() {
+  if (!options.ego_in_sumo || !ego_inserted || options.ego_driven_by_sumo) return;
+  const scoring::VehicleParams vehicle;
+  const Pose2& X = ego.X_W_rear_axle;
+  const Point2 front = X * Point2{vehicle.front_length_m, 0.0};
+  const double angle_deg = YawRadToSumoAngleDeg(X.yaw_rad);
+  // keepRoute = 2: placed exactly where wrft says (keepRoute = 1 would snap the front bumper onto
+  // the lane's centerline, cm to dm off on curves); SUMO still matches it to the nearest lane
+  // within 5 m, preferring its route, so traffic sees and reacts to it; further off it is off-road.
+  sumo->MoveToXY(kEgoId, front.x, front.y, angle_deg, 2, 5.0);
+  const double speed = std::max(0.0, ego.velocity_body_mps.x);
+  sumo->SetSpeed(kEgoId, speed);
+  sumo->SetPreviousSpeed(kEgoId, speed, ego.acceleration_body_mps2.x);
+}
+
+void World::Impl::RunEvents() {
+  const double t = sumo->TimeS() - t0_s;
+  for (size_t i = 0; i < scenario.events.size(); ++i) {
+    const scenarios::EventSpec& e = scenario.events[i];
+    if (events_done[i] == 2 || e.time_s > t + 1e-9) continue;
+    const std::string id = "event" + std::to_string(i);
+    if (e.type == "stopped_vehicle" && events_done[i] == 0) {
+      const std::string edge = sumo->LaneEdge(e.lane);
+      const int index = std::stoi(e.lane.substr(e.lane.rfind('_') + 1));
+      sumo->AddRoute(id + "_route", {edge});
+      sumo->AddVehicle(id, id + "_route", "car", "now", std::to_string(index), Num(e.position_m),
+                       "0");
+      frozen_vehicles.push_back(id);
+      events_done[i] = 2;
+    } else if (e.type == "cut_in" && events_done[i] == 0) {
+      events_done[i] = 2;
+      if (!ego_inserted) continue;
+      const std::string ego_edge = sumo->VehicleRoad(kEgoId);
+      const int ego_index = sumo->VehicleLaneIndex(kEgoId);
+      const double ego_pos = sumo->VehicleLanePosition(kEgoId);
+      std::string best;
+      double best_gap = 30.0;
+      for (const std::string& v : sumo->VehicleIds()) {
+        if (v == kEgoId || sumo->VehicleRoad(v) != ego_edge) continue;
+        if (std::abs(sumo->VehicleLaneIndex(v) - ego_index) != 1) continue;
+        const double gap = sumo->VehicleLanePosition(v) - ego_pos;
+        if (gap > 0.0 && gap < best_gap) best_gap = gap, best = v;
+      }
+      if (!best.empty()) {
+        sumo->SetLaneChangeMode(best, 0);
+        sumo->ChangeLane(best, ego_index, 5.0);
+      }
+    } else if (e.type == "red_light") {
+      if (events_done[i] == 0) {
+        const std::string state = sumo->TrafficLightState(e.tls);
+        sumo->SetTrafficLightState(e.tls, std::string(state.size(), 'r'));
+        events_done[i] = 1;
+      } else if (t >= e.time_s + e.duration_s) {
+        sumo->SetTrafficLightProgram(e.tls, "0");
+        events_done[i] = 2;
+      }
+    } else if (e.type == "pedestrian_crossing" && events_done[i] == 0) {
+      sumo->AddPersonWalking(id, e.from_edge, e.position_m, e.to_edge, "ped");
+      events_done[i] = 2;
+    }
+  }
+  if (frozen_vehicles.empty()) return;
+  const std::vector<std::string> present = sumo->VehicleIds();
+  for (const std::string& v : frozen_vehicles) {
+    if (std::find(present.begin(), present.end(), v) == present.end()) continue;
+    sumo->SetSpeedMode(v, 0);
+    sumo->SetSpeed(v, 0.0);
+  }
+}
+
+void World::Impl::StartSimulation(bool loaded) {
+  if (!loaded) sumo->Reload(load_args);
+  for (int i = 0; i < warmup_steps; ++i) sumo->Step();
+  sumo->AddRoute(kEgoRouteId, scenario.ego.route_edges);
+  if (options.ego_in_sumo) {
+    sumo->AddVehicle(kEgoId, kEgoRouteId, "ego", "now", ego_depart_lane, ego_depart_pos,
+                     ego_depart_speed);
+  }
+  ego = start_ego;
+  ego_inserted = false;
+  events_done.assign(scenario.events.size(), 0);
+  frozen_vehicles.clear();
+  last_command = DrivingCommand::kStraight;
+  counters = WorldCounters();
+  sumo->Step();
+  t0_s = sumo->TimeS();
+  ego.time_s = 0.0;
+  DetectEgoInsertion();
+  RunEvents();
+}
+
+void World::Impl::StepOnce() {
+  SyncEgoToSumo();
+  sumo->Step();
+  const double t = sumo->TimeS() - t0_s;
+  // SUMO's own incidents are logged and counted, never fatal.
+  const std::vector<std::string> teleported = sumo->StartingTeleportIds();
+  const std::vector<std::string> colliding = sumo->CollidingVehicleIds();
+  if (options.log_sumo_incidents && !replaying) {
+    for (const std::string& id : teleported) {
+      std::cerr << "wrft: " << scenario.name << " t=" << t << " s: SUMO teleported vehicle " << id
+                << "\n";
+    }
+    for (const std::string& id : colliding) {
+      std::cerr << "wrft: " << scenario.name << " t=" << t << " s: SUMO reports a collision of "
+                << id << "\n";
+    }
+  }
+  counters.teleports += static_cast<int>(teleported.size());
+  counters.sumo_collisions += static_cast<int>(colliding.size());
+  ego.time_s = t;
+  DetectEgoInsertion();
+  RunEvents();
+}
+
+void World::Step() {
+  impl_->inputs.push_back(impl_->ego);
+  impl_->StepOnce();
+}
+
+double World::TimeS() const { return impl_->sumo->TimeS() - impl_->t0_s; }
+
+void World::ApplyEgo(const Pose2& X_W_rear_axle, double speed_mps, double accel_mps2) {
+  if (impl_->options.ego_driven_by_sumo) return;
+  impl_->ego.X_W_rear_axle = X_W_rear_axle;
+  impl_->ego.velocity_body_mps = {speed_mps, 0.0};
+  impl_->ego.acceleration_body_mps2 = {accel_mps2, 0.0};
+}
+
+EgoState World::Ego() const {
+  if (impl_->options.ego_driven_by_sumo && impl_->ego_inserted) {
+    // SUMO's ego: its position is the front bumper; the rear axle is front_length behind it.
+    const SumoObjectState e = impl_->sumo->Vehicle(kEgoId);
+    const double yaw = SumoAngleDegToYawRad(e.angle_deg);
+    const double back = scoring::VehicleParams().front_length_m;
+    impl_->ego.X_W_rear_axle = {e.position.x - back * std::cos(yaw),
+                                e.position.y - back * std::sin(yaw), yaw};
+    impl_->ego.velocity_body_mps = {e.speed_mps, 0.0};
+    impl_->ego.acceleration_body_mps2 = {impl_->sumo->VehicleAcceleration(kEgoId), 0.0};
+  }
+  EgoState ego = impl_->ego;
+  ego.time_s = TimeS();
+  return ego;
+}
+
+WorldSnapshot World::Snapshot() const {
+  SumoClient& sumo = *impl_->sumo;
+  WorldSnapshot snap;
+  snap.ego = Ego();
+  snap.time_s = snap.ego.time_s;  // one time query, not two (a TraCI round trip each remotely)
+  auto add_agent = [&](const std::string& id, const SumoObjectState& o, double center_back_m) {
+    AgentBox a;
+    a.id = id;
+    a.cls = ClassOfVehicle(o.vehicle_class);
+    a.length_m = o.length_m;
+    a.width_m = o.width_m;
+    a.height_m = o.height_m;
+    const double yaw = SumoAngleDegToYawRad(o.angle_deg);
+    a.X_W_center = {o.position.x - center_back_m * std::cos(yaw),
+                    o.position.y - center_back_m * std::sin(yaw), yaw};
+    a.velocity_world_mps = {o.speed_mps * std::cos(yaw), o.speed_mps * std::sin(yaw)};
+    snap.agents.push_back(a);
+  };
+  // A vehicle's position is its front bumper, a person's its centre.
+  for (const std::string& id : sumo.VehicleIds()) {
+    if (id == kEgoId) continue;
+    const SumoObjectState o = sumo.Vehicle(id);
+    add_agent(id, o, 0.5 * o.length_m);
+  }
+  for (const std::string& id : sumo.PersonIds()) add_agent(id, sumo.Person(id), 0.0);
+  for (const std::string& tls : sumo.TrafficLightIds()) {
+    const std::string state = sumo.TrafficLightState(tls);
+    const std::vector<std::vector<std::string>> via = sumo.TrafficLightViaLanes(tls);
+    for (size_t i = 0; i < via.size() && i < state.size(); ++i) {
+      for (const std::string& lane : via[i]) {
+        if (!lane.empty()) snap.traffic_lights.push_back({lane, state[i]});
+      }
+    }
+  }
+  if (impl_->options.ego_in_sumo && impl_->ego_inserted) {
+    snap.ego_edge_id = sumo.VehicleRoad(kEgoId);
+    const DrivingCommand c = CommandAtNextJunction(impl_->route, snap.ego_edge_id, sumo);
+    if (c != DrivingCommand::kUnknown) impl_->last_command = c;
+  }
+  snap.command = impl_->last_command;
+  return snap;
+}
+
+std::shared_ptr<const World::SavedState> World::Save() {
+  auto s = std::make_shared<SavedState>();
+  s->steps = impl_->inputs.size();
+  s->ego = impl_->ego;
+  s->counters = impl_->counters;
+  return s;
+}
+
+void World::Restore(const std::shared_ptr<const SavedState>& s) {
+  if (s->steps > impl_->inputs.size())
+    throw std::logic_error("World::Restore: state from another run");
+  impl_->StartSimulation(/*loaded=*/false);
+  impl_->replaying = true;
+  for (size_t i = 0; i < s->steps; ++i) {
+    impl_->ego = impl_->inputs[i];
+    impl_->StepOnce();
+  }
+  impl_->replaying = false;
+  impl_->inputs.resize(s->steps);
+  impl_->ego = s->ego;
+  impl_->counters = s->counters;
+}
+
+bool World::EgoIsSumoVehicle() const { return impl_->options.ego_in_sumo && impl_->ego_inserted; }
+
+std::optional<Pose2> World::SumoEgoFront() const {
+  if (!EgoIsSumoVehicle()) return std::nullopt;
+  const SumoObjectState front = impl_->sumo->Vehicle(kEgoId);
+  return Pose2{front.position.x, front.position.y, SumoAngleDegToYawRad(front.angle_deg)};
+}
+
+const Map& World::map() const { return *impl_->map; }
+SumoClient& World::sumo() const { return *impl_->sumo; }
+const std::vector<EgoState>& World::ego_inputs() const { return impl_->inputs; }
+const Route& World::route() const { return impl_->route; }
+const scenarios::ScenarioSpec& World::scenario() const { return impl_->scenario; }
+WorldCounters World::counters() const { return impl_->counters; }
+void World::set_log_sumo_incidents(bool log) { impl_->options.log_sumo_incidents = log; }
+bool World::log_sumo_incidents() const { return impl_->options.log_sumo_incidents; }
+void World::set_keep_sumo_process(bool keep) { impl_->options.keep_sumo_process = keep; }
+
+}  // namespace wrft::harness

@@ -1,0 +1,415 @@
+// `wrft collect`: an EpisodeObserver turns every planning tick into a dataset sample; one shard
+// per episode, written when the episode ends, so an interrupted collection resumes by episode.
+#include "harness/train/collect.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <random>
+#include <stdexcept>
+
+#include "harness/eval/version.h"
+#include "harness/eval/episode.h"
+#include "harness/eval/policy.h"
+#include "harness/eval/shard.h"
+#include "harness/train/dataset.h"
+#include "harness/train/tick_sample.h"
+#include "model/config.h"
+#include "render/rig.h"
+#include "scenarios/scenario_loader.h"
+
+namespace wrft::train {
+
+namespace fs = std::filesystem;
+using harness::EpisodeObserver;
+using harness::Observation;
+using harness::Policy;
+using harness::PolicyPlan;
+using harness::TickView;
+
+namespace {
+
+// DAgger's mixture: at each tick the expert drives with probability beta, else the learner. The
+// coin is seeded per scenario, so a collection is reproducible.
+class MixedPolicy final : public Policy {
+ public:
+  MixedPolicy(std::unique_ptr<Policy> learner, Policy* expert, double beta, uint64_t seed)
+      : learner_(std::move(learner)), expert_(expert), beta_(beta), rng_(seed) {}
+  std::string Name() const override { return "mix:" + learner_->Name(); }
+  bool NeedsImages() const override { return learner_->NeedsImages(); }
+  bool Privileged() const override { return true; }
+  const render::RigSpec* Rig() const override { return learner_->Rig(); }
+  PolicyPlan Plan(const Observation& o) override {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    if (u(rng_) < beta_) return expert_->Plan(o);
+    Observation unprivileged = o;
+    if (!learner_->Privileged()) unprivileged.scene = nullptr;
+    return learner_->Plan(unprivileged);
+  }
+  void Reseed(uint64_t seed) { rng_.seed(seed); }
+
+ private:
+  std::unique_ptr<Policy> learner_;
+  Policy* expert_;
+  double beta_;
+  std::mt19937_64 rng_;
+};
+
+// The plan's pose at time t_s (linear between its points, yaw along the shorter arc); throws
+// when the plan ends before t_s.
+TrajectoryPoint PoseAtTime(const Trajectory& plan, double t_s) {
+  const auto& pts = plan.points();
+  double t0 = 0.0, x0 = 0.0, y0 = 0.0, yaw0 = 0.0;  // the plan starts at the ego, t = 0
+  for (const TrajectoryPoint& p : pts) {
+    if (p.t_s >= t_s - 1e-9) {
+      const double u = p.t_s - t0 > 1e-12 ? (t_s - t0) / (p.t_s - t0) : 1.0;
+      const double dyaw = std::remainder(p.yaw_rad - yaw0, 2.0 * M_PI);
+      return {t_s, x0 + u * (p.x_m - x0), y0 + u * (p.y_m - y0), yaw0 + u * dyaw};
+    }
+    t0 = p.t_s;
+    x0 = p.x_m;
+    y0 = p.y_m;
+    yaw0 = p.yaw_rad;
+  }
+  throw std::runtime_error("collect: the label plan ends at " + std::to_string(t0) +
+                           " s, the model needs poses up to " + std::to_string(t_s) + " s");
+}
+
+uint8_t CommandIndex(DrivingCommand c) {
+  return c == DrivingCommand::kLeft ? 0 : c == DrivingCommand::kRight ? 2 : 1;
+}
+
+// The frame of the model's input views: the stitched view, or each camera (padding included).
+std::vector<const render::CameraFrame*> ModelViews(const render::Frames& f, bool stitched) {
+  std::vector<const render::CameraFrame*> v;
+  if (stitched) {
+    v.push_back(&f.stitched);
+  } else {
+    for (const auto& c : f.cameras) v.push_back(&c);
+  }
+  return v;
+}
+
+// Records samples of one episode; the spatial paths are filled in at the episode's end.
+class Recorder final : public EpisodeObserver {
+ public:
+  Recorder(const render::RigSpec& rig, const DatasetShape& shape, double traj_interval_s,
+           Policy* label, int scenario_index)
+      : rig_(rig),
+        shape_(shape),
+        traj_interval_s_(traj_interval_s),
+        label_(label),
+        scenario_index_(scenario_index) {}
+  const render::RigSpec* Rig() const override { return &rig_; }
+
+  void OnTick(const TickView& t) override {
+    if (route_world_.empty()) route_world_ = t.route_path->points();
+    Sample s;
+    s.scenario_index = scenario_index_;
+    s.step = t.step;
+    s.time_s = static_cast<float>(t.time_s);
+    const EgoState& ego = t.observation->ego;
+    s.command = CommandIndex(t.observation->command);
+    s.speed_mps = static_cast<float>(ego.velocity_body_mps.x);
+    s.accel_mps2 = static_cast<float>(ego.acceleration_body_mps2.x);
+    // The label: the driver's own plan, or the labelling expert's from the privileged scene.
+    Trajectory plan = t.plan->traj_ego;
+    if (label_) {
+      Observation o = *t.observation;
+      o.scene = t.scene;
+      plan = label_->Plan(o).traj_ego;
+    }
+    // The label at the model's poses, t = (i + 1) x interval (PDM-Closed plans at 0.1 s).
+    for (int i = 0; i < shape_.traj_points; ++i) {
+      const TrajectoryPoint p = PoseAtTime(plan, (i + 1) * traj_interval_s_);
+      s.plan.insert(s.plan.end(), {static_cast<float>(p.x_m), static_cast<float>(p.y_m),
+                                   static_cast<float>(p.yaw_rad)});
+    }
+    // Views, semantic labels and depth at a quarter of the resolution.
+    const int H = shape_.height_px, W = shape_.width_px, qh = shape_.QuarterHeight(),
+              qw = shape_.QuarterWidth();
+    AppendViewsRgb(*t.frames, rig_.stitched, H, W, &s.rgb);
+    for (const render::CameraFrame* v : ModelViews(*t.frames, rig_.stitched)) {
+      for (int qy = 0; qy < qh; ++qy) {
+        for (int qx = 0; qx < qw; ++qx) {
+          const int cy = std::min(H - 1, 4 * qy + 2), cx = std::min(W - 1, 4 * qx + 2);
+          s.semantic_q.push_back(v->semantic.empty() ? 255 : v->semantic[cy * W + cx]);
+          double sum = 0.0;
+          int n = 0, total = 0;
+          for (int y = 4 * qy; y < std::min(H, 4 * qy + 4); ++y) {
+            for (int x = 4 * qx; x < std::min(W, 4 * qx + 4); ++x) {
+              ++total;
+              const float d = v->depth_m.empty() ? 0.0f : v->depth_m[y * W + x];
+              if (std::isfinite(d) && d > 0.0f) {
+                sum += std::log(d);
+                ++n;
+              }
+            }
+          }
+          s.log_depth_q.push_back(2 * n > total ? static_cast<float>(sum / n) : std::nanf(""));
+        }
+      }
+    }
+    // Agent futures over 0 .. 4 s in the ego frame at the tick.
+    const Pose2& X_WE = ego.X_W_rear_axle;
+    s.agents = FuturesInEgoFrame(*t.scene, X_WE);
+    ego_world_.push_back(X_WE);
+    samples_.push_back(std::move(s));
+  }
+
+  void OnEpisodeEnd(const harness::EpisodeResult& r) override {
+    for (size_t i = 0; i < samples_.size(); ++i) {
+      Sample& s = samples_[i];
+      s.next = i + 1 < samples_.size() ? static_cast<int32_t>(i + 1) : -1;
+      std::vector<Point2> future;
+      for (size_t k = s.step; k < r.executed_world.size(); ++k)
+        future.push_back({r.executed_world[k].x, r.executed_world[k].y});
+      SpatialPathTarget(ego_world_[i], future, route_world_, shape_.path_points,
+                        shape_.path_spacing_m, &s.path, &s.path_mask);
+    }
+    finished_ = true;
+  }
+
+  bool finished() const { return finished_; }
+  std::vector<Sample>& samples() { return samples_; }
+
+ private:
+  const render::RigSpec& rig_;
+  DatasetShape shape_;
+  double traj_interval_s_;
+  Policy* label_;
+  int scenario_index_;
+  std::vector<Point2> route_world_;
+  std::vector<Pose2> ego_world_;
+  std::vector<Sample> samples_;
+  bool finished_ = false;
+};
+
+std::string ShardName(int index) {
+  char name[64];
+  std::snprintf(name, sizeof(name), "ep_%05d", index);
+  return name;
+}
+
+// Runs `jobs` copies of this binary on shards k/jobs into the same folder.
+int RunCollectWorkers(const CollectOptions& o, std::ostream& out) {
+  setenv("WRFT_TORCH_THREADS", std::to_string(harness::ThreadsPerWorker(o.jobs)).c_str(), 1);
+  std::vector<pid_t> pids;
+  for (int k = 0; k < o.jobs; ++k) {
+    std::vector<std::string> args = {o.self_exe, "collect", "--suite", o.suite, "--policy",
+                                     o.policy,   "--out",   o.out_dir, "--config", o.config,
+                                     "--mixing", std::to_string(o.mixing), "--seed",
+                                     std::to_string(o.seed), "--resume", "--shard",
+                                     std::to_string(k) + "/" + std::to_string(o.jobs)};
+    if (!o.label.empty()) args.insert(args.end(), {"--label", o.label});
+    if (o.limit > 0) args.insert(args.end(), {"--limit", std::to_string(o.limit)});
+    const pid_t pid = fork();
+    if (pid == 0) {
+      std::vector<char*> cargs;
+      for (std::string& a : args) cargs.push_back(a.data());
+      cargs.push_back(nullptr);
+      execv(o.self_exe.c_str(), cargs.data());
+      _exit(127);
+    }
+    pids.push_back(pid);
+  }
+  int failed = 0;
+  for (pid_t pid : pids) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
+  }
+  if (failed) out << failed << " collect worker(s) exited with an error\n";
+  return failed ? 1 : 0;
+}
+
+}  // namespace
+
+void SpatialPathTarget(const Pose2& X_W_ego, const std::vector<Point2>& future_world,
+                       const std::vector<Point2>& route_world, int n, double spacing_m,
+                       std::vector<float>* path_ego, std::vector<uint8_t>* mask) {
+  // The polyline in the ego frame: the future positions, then the route beyond the last one.
+  std::vector<Point2> line = {{0.0, 0.0}};
+  for (const Point2& p : future_world) line.push_back(WorldToEgo(X_W_ego, p));
+  const Point2 last_world = future_world.empty() ? Point2{X_W_ego.x, X_W_ego.y} : future_world.back();
+  if (route_world.size() >= 2) {
+    // The route segment nearest to the last position; continue from its projection there.
+    size_t best = 0;
+    double best_d2 = 1e300, best_t = 0.0;
+    for (size_t i = 0; i + 1 < route_world.size(); ++i) {
+      const Point2 a = route_world[i], b = route_world[i + 1];
+      const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+      const double u = len2 > 0 ? std::clamp(((last_world.x - a.x) * dx + (last_world.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+      const double px = a.x + u * dx - last_world.x, py = a.y + u * dy - last_world.y;
+      if (px * px + py * py < best_d2) {
+        best_d2 = px * px + py * py;
+        best = i;
+        best_t = u;
+      }
+    }
+    if (best_d2 < 10.0 * 10.0) {  // only when the ego is still near its route
+      const Point2 a = route_world[best], b = route_world[best + 1];
+      line.push_back(WorldToEgo(X_W_ego, Point2{a.x + best_t * (b.x - a.x), a.y + best_t * (b.y - a.y)}));
+      for (size_t i = best + 1; i < route_world.size(); ++i)
+        line.push_back(WorldToEgo(X_W_ego, route_world[i]));
+    }
+  }
+  path_ego->assign(2 * n, 0.0f);
+  mask->assign(n, 0);
+  double s0 = 0.0;  // arc length at line[seg]
+  size_t seg = 0;
+  for (int i = 0; i < n; ++i) {
+    const double s = (i + 1) * spacing_m;
+    while (seg + 1 < line.size()) {
+      const double len = std::hypot(line[seg + 1].x - line[seg].x, line[seg + 1].y - line[seg].y);
+      if (s0 + len >= s && len > 0) {
+        const double u = (s - s0) / len;
+        (*path_ego)[2 * i] = static_cast<float>(line[seg].x + u * (line[seg + 1].x - line[seg].x));
+        (*path_ego)[2 * i + 1] =
+            static_cast<float>(line[seg].y + u * (line[seg + 1].y - line[seg].y));
+        (*mask)[i] = 1;
+        break;
+      }
+      s0 += len;
+      ++seg;
+    }
+    if (!(*mask)[i]) break;  // past the end of both the drive and the route
+  }
+}
+
+int RunCollect(const CollectOptions& o, std::ostream& out) {
+  if (o.out_dir.empty()) throw std::invalid_argument("wrft collect: --out is required");
+  if (!(o.mixing >= 0.0 && o.mixing <= 1.0))
+    throw std::invalid_argument("wrft collect: --mixing must be in [0, 1]");
+  const model::WorldRftConfig cfg = model::LoadConfig(o.config);
+  const render::RigSpec rig = render::LoadRig(cfg.rig, cfg.rig_scale);
+  DatasetShape shape;
+  shape.views = rig.stitched ? 1 : static_cast<int>(rig.rig.cameras.size());
+  shape.height_px = rig.stitched ? rig.StitchedHeight() : rig.rig.cameras[0].height_px +
+                                                              rig.pad_top_px + rig.pad_bottom_px;
+  shape.width_px = rig.stitched ? rig.StitchedWidth() : rig.rig.cameras[0].width_px;
+  shape.traj_points = cfg.traj_points;
+  shape.path_points = cfg.path_points;
+  shape.path_spacing_m = cfg.path_spacing_m;
+
+  scenarios::SuiteSpec suite = scenarios::LoadSuite(o.suite);
+  if (o.limit > 0 && static_cast<int>(suite.scenarios.size()) > o.limit)
+    suite.scenarios.resize(o.limit);
+  fs::create_directories(o.out_dir);
+  if (!o.resume && fs::exists(fs::path(o.out_dir) / "index.json")) {
+    throw std::invalid_argument("wrft collect: '" + o.out_dir +
+                                "' already holds a dataset; add --resume to continue it");
+  }
+  // Check both policies once, before any work.
+  std::unique_ptr<Policy> driver = harness::MakePolicy(o.policy);
+  const std::string label_spec = o.label.empty() || o.label == o.policy ? "" : o.label;
+  std::unique_ptr<Policy> label = label_spec.empty() ? nullptr : harness::MakePolicy(label_spec);
+  if (driver->DrivenBySumo()) {
+    throw std::invalid_argument("wrft collect: --policy sumo-expert has no closed-loop plans; use "
+                                "pdm-closed (or worldrft with --label pdm-closed)");
+  }
+  if (!label && !driver->Privileged() && o.policy.rfind("worldrft", 0) == 0) {
+    out << "wrft collect: the learner labels its own states (give --label pdm-closed for DAgger)\n";
+  }
+  std::unique_ptr<MixedPolicy> mixed;
+  Policy* drive = driver.get();
+  if (label && !label->Privileged()) {
+    throw std::invalid_argument("wrft collect: --label must be a privileged expert (pdm-closed)");
+  }
+  if (label && o.mixing > 0.0) {
+    mixed = std::make_unique<MixedPolicy>(std::move(driver), label.get(), o.mixing, o.seed);
+    drive = mixed.get();
+  }
+
+  if (o.jobs > 1 && o.shard.empty()) {
+    const int rc = RunCollectWorkers(o, out);
+    if (rc != 0) return rc;
+  } else {
+    const auto [shard_i, shard_n] = harness::ParseShard(o.shard);
+    int mine = 0, k = 0, ran = 0, failed = 0;
+    for (size_t i = 0; i < suite.scenarios.size(); ++i) mine += static_cast<int>(i % shard_n) == shard_i;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (size_t i = 0; i < suite.scenarios.size(); ++i) {
+      if (static_cast<int>(i % shard_n) != shard_i) continue;
+      ++k;
+      const std::string stem = (fs::path(o.out_dir) / ShardName(static_cast<int>(i))).string();
+      if (fs::exists(stem + ".json")) continue;  // resume: this episode is recorded
+      const scenarios::ScenarioSpec& s = suite.scenarios[i];
+      if (mixed) mixed->Reseed(o.seed * 1000003ULL + s.seed);
+      Recorder recorder(rig, shape, cfg.traj_interval_s, label.get(), static_cast<int>(i));
+      harness::EpisodeOptions eo;
+      eo.planning_period_s = s.planning_period_s;
+      eo.keep_mosaic = false;
+      eo.observer = &recorder;
+      const harness::EpisodeResult e = harness::RunEpisode(s, *drive, eo);
+      ++ran;
+      if (!e.ok || !recorder.finished()) {
+        ++failed;
+        out << "[" << k << "/" << mine << "] " << s.name << " FAILED: " << e.error << "\n";
+        continue;
+      }
+      const uint64_t checksum = WriteShard(stem + ".bin", shape, recorder.samples());
+      nlohmann::json side = {{"file", ShardName(static_cast<int>(i)) + ".bin"},
+                             {"scenario_index", i},
+                             {"scenario", s.name},
+                             {"seed", s.seed},
+                             {"samples", recorder.samples().size()},
+                             {"mean_pdms", e.mean_pdms}};
+      std::ostringstream hex;
+      hex << std::hex << checksum;
+      side["fnv1a64"] = hex.str();
+      std::ofstream(stem + ".json.tmp") << side.dump() << "\n";
+      fs::rename(stem + ".json.tmp", stem + ".json");
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out << "[" << k << "/" << mine << "] " << std::left << std::setw(28) << s.name << " "
+          << recorder.samples().size() << " samples  PDMS " << std::fixed << std::setprecision(3)
+          << e.mean_pdms << "  ETA " << std::setprecision(0) << elapsed / ran * (mine - k)
+          << " s\n"
+          << std::flush;
+    }
+    if (!o.shard.empty()) return failed ? 1 : 0;
+  }
+  // The index, from every episode's side file (all shards of a --jobs run are in one folder).
+  DatasetIndex index;
+  index.shape = shape;
+  index.suite = suite.name;
+  index.policy = o.policy;
+  index.label = label_spec.empty() ? o.policy : label_spec;
+  index.mixing = label ? o.mixing : 1.0;
+  index.rig = cfg.rig;
+  index.rig_scale = cfg.rig_scale;
+  index.git_revision = GitRevision();
+  int missing = 0;
+  for (size_t i = 0; i < suite.scenarios.size(); ++i) {
+    const std::string stem = (fs::path(o.out_dir) / ShardName(static_cast<int>(i))).string();
+    if (!fs::exists(stem + ".json")) {
+      ++missing;
+      continue;
+    }
+    const nlohmann::json side = nlohmann::json::parse(std::ifstream(stem + ".json"));
+    ShardEntry e;
+    e.file = side.at("file").get<std::string>();
+    e.scenario_index = side.at("scenario_index").get<int>();
+    e.scenario = side.at("scenario").get<std::string>();
+    e.samples = side.at("samples").get<int>();
+    e.checksum = std::stoull(side.at("fnv1a64").get<std::string>(), nullptr, 16);
+    index.seeds.push_back(side.at("seed").get<uint64_t>());
+    index.shards.push_back(e);
+  }
+  WriteIndex(o.out_dir, index);
+  out << "dataset " << o.out_dir << ": " << index.TotalSamples() << " samples from "
+      << index.shards.size() << " episodes of " << suite.name;
+  if (missing) out << " (" << missing << " scenario(s) failed and are not in it)";
+  out << "\n";
+  return missing ? 1 : 0;
+}
+
+}  // namespace wrft::train

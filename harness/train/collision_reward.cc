@@ -1,0 +1,62 @@
+#include "harness/train/collision_reward.h"
+
+#include <cmath>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/collision.h>
+#include <memory>
+
+namespace wrft::train {
+
+namespace {
+
+fcl::Transform3d BoxPose(double x, double y, double yaw) {
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+  X.translation() = fcl::Vector3d(x, y, 0.0);
+  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return X;
+}
+
+}  // namespace
+
+std::vector<float> CollisionRewards(const float* xy, int G, int T, double interval_s,
+                                    const std::vector<AgentFuture>& agents,
+                                    const scoring::VehicleParams& v) {
+  std::vector<float> rewards(static_cast<size_t>(G) * T, 0.0f);
+  const auto ego_box = std::make_shared<fcl::Boxd>(v.LengthM(), v.width_m, 2.0);
+  std::vector<std::shared_ptr<fcl::Boxd>> boxes;
+  for (const AgentFuture& a : agents)
+    boxes.push_back(std::make_shared<fcl::Boxd>(std::max(0.1f, a.length_m), std::max(0.1f, a.width_m), 2.0));
+  const double ego_radius = std::hypot(v.HalfLengthM(), v.HalfWidthM());
+  for (int g = 0; g < G; ++g) {
+    double prev_x = 0.0, prev_y = 0.0, yaw = 0.0;
+    bool crashed = false;
+    for (int j = 0; j < T; ++j) {
+      const double x = xy[(g * T + j) * 2], y = xy[(g * T + j) * 2 + 1];
+      if (std::hypot(x - prev_x, y - prev_y) >= 0.05) yaw = std::atan2(y - prev_y, x - prev_x);
+      prev_x = x;
+      prev_y = y;
+      if (!crashed) {
+        const int step = static_cast<int>(std::lround((j + 1) * interval_s / 0.1));
+        const double cx = x + v.RearAxleToCenterM() * std::cos(yaw),
+                     cy = y + v.RearAxleToCenterM() * std::sin(yaw);
+        const fcl::CollisionObjectd ego(ego_box, BoxPose(cx, cy, yaw));
+        for (size_t a = 0; a < agents.size() && !crashed; ++a) {
+          const AgentFuture& f = agents[a];
+          if (step >= kFutureSteps || !f.present[step]) continue;
+          const double ax = f.pose[3 * step], ay = f.pose[3 * step + 1];
+          const double reach = ego_radius + 0.5 * std::hypot(f.length_m, f.width_m);
+          if ((ax - cx) * (ax - cx) + (ay - cy) * (ay - cy) > reach * reach) continue;
+          const fcl::CollisionObjectd other(boxes[a], BoxPose(ax, ay, f.pose[3 * step + 2]));
+          fcl::CollisionRequestd request;
+          fcl::CollisionResultd result;
+          fcl::collide(&ego, &other, request, result);
+          crashed = result.isCollision();
+        }
+      }
+      if (crashed) rewards[g * T + j] = -1.0f;
+    }
+  }
+  return rewards;
+}
+
+}  // namespace wrft::train

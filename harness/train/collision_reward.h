@@ -1,0 +1,21 @@
+// WorldRFT's RFT reward (spec/worldrft.md): per trajectory point, -1 where the ego box at that
+// point overlaps an agent box at that time (FCL box-box test), else 0. A sample stays at -1 from
+// its first overlapping point on: a crash ends the drive, whatever the plan does afterwards.
+#pragma once
+
+#include <vector>
+
+#include "harness/train/dataset.h"
+#include "scoring/vehicle_params.h"
+
+namespace wrft::train {
+
+// samples_xy: G x T x 2 floats (ego frame at planning time, m), point j at (j + 1) x interval_s;
+// agents' futures at 0.1 s from the same planning time. The ego's heading at a point is the
+// direction from the previous point (the origin for the first), kept while it moves < 5 cm.
+// Returns G x T rewards.
+std::vector<float> CollisionRewards(const float* samples_xy, int G, int T, double interval_s,
+                                    const std::vector<AgentFuture>& agents,
+                                    const scoring::VehicleParams& vehicle = {});
+
+}  // namespace wrft::train

@@ -1,0 +1,275 @@
+// The imitation and geometry trainers. Batches are drawn by a generator seeded with (seed, step),
+// so a resumed run draws exactly what the uninterrupted run would have.
+#include "harness/train/imitation.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <random>
+
+#include "harness/train/curves.h"
+#include "harness/train/tensor_dataset.h"
+#include "model/camera_layout.h"
+#include "model/checkpoint.h"
+#include "model/config.h"
+#include "model/losses.h"
+#include "model/networks.h"
+#include "render/rig.h"
+
+namespace wrft::train {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+model::CameraLayout LayoutFor(const model::WorldRftConfig& c) {
+  const render::RigSpec rig = render::LoadRig(c.rig, c.rig_scale);
+  return rig.stitched ? model::StitchedLayout(rig.rig)
+                      : model::SeparateLayout(rig.rig, rig.pad_top_px, rig.pad_bottom_px);
+}
+
+// Batch ids for a step: a fixed function of (seed, step).
+torch::Tensor DrawBatch(const std::vector<int64_t>& pool, int batch, uint64_t seed, int64_t step) {
+  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(step));
+  std::uniform_int_distribution<size_t> u(0, pool.size() - 1);
+  std::vector<int64_t> ids(batch);
+  for (int64_t& id : ids) id = pool[u(rng)];
+  return torch::tensor(ids, torch::kLong);
+}
+
+double LearningRate(double base, int64_t step, int warmup, int total) {
+  if (step < warmup) return base * (step + 1) / warmup;
+  const double progress = static_cast<double>(step - warmup) / std::max(1, total - warmup);
+  return base * 0.5 * (1.0 + std::cos(M_PI * std::min(1.0, progress)));
+}
+
+std::string Eta(double s) {
+  std::ostringstream os;
+  if (s >= 3600) os << static_cast<int>(s / 3600) << "h";
+  if (s >= 60) os << static_cast<int>(std::fmod(s, 3600) / 60) << "m";
+  os << static_cast<int>(std::fmod(s, 60)) << "s";
+  return os.str();
+}
+
+void LoadGeometry(const std::string& path, model::GeometryEncoder& g) {
+  if (!fs::is_regular_file(path))
+    throw std::invalid_argument(path + ": geometry encoder file does not exist");
+  torch::serialize::InputArchive a;
+  try {
+    a.load_from(path);
+  } catch (const c10::Error& e) {
+    throw std::invalid_argument(path + ": not a readable geometry encoder: " +
+                                e.what_without_backtrace());
+  }
+  torch::NoGradGuard no_grad;
+  for (auto& p : g->named_parameters()) {
+    torch::Tensor t;
+    if (!a.try_read(p.key(), t) || !t.sizes().equals(p.value().sizes()))
+      throw std::invalid_argument(path + ": geometry parameter " + p.key() +
+                                  " missing or of another shape (geometry_dim differs?)");
+    p.value().copy_(t);
+  }
+}
+
+}  // namespace
+
+int RunTrain(const TrainOptions& o, std::ostream& out) {
+  if (o.out_path.empty()) throw std::invalid_argument("wrft train: --out is required");
+  if (o.steps < 1 || o.batch < 1) throw std::invalid_argument("wrft train: --steps and --batch must be >= 1");
+  torch::set_num_threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
+  torch::manual_seed(o.seed);
+  const model::WorldRftConfig cfg = model::LoadConfig(o.config);
+  const TensorDataset data = LoadTensorDataset(o.data_dir, o.val_every_scenario);
+  CheckDatasetFitsConfig(data, cfg, o.data_dir);
+  model::WorldRft net(cfg, LayoutFor(cfg));
+  if (cfg.geometry_encoder == "builtin") {
+    if (o.geometry_path.empty()) {
+      throw std::invalid_argument(
+          "wrft train: config geometry_encoder is builtin: give --geometry GEO from wrft "
+          "train-geometry (or use geometry_encoder: none)");
+    }
+    LoadGeometry(o.geometry_path, net->geometry);
+  }
+  net->FreezeGeometry();
+  // The geometry prior stays frozen: no parameter of it may train.
+  std::vector<torch::Tensor> backbone, rest;
+  for (auto& p : net->named_parameters()) {
+    if (!p.value().requires_grad()) continue;
+    if (p.key().rfind("geometry.", 0) == 0)
+      throw std::logic_error("wrft train: geometry parameter " + p.key() + " is trainable");
+    (p.key().rfind("backbone.", 0) == 0 ? backbone : rest).push_back(p.value());
+  }
+  using torch::optim::AdamW;
+  using torch::optim::AdamWOptions;
+  std::vector<torch::optim::OptimizerParamGroup> groups;
+  groups.emplace_back(backbone, std::make_unique<AdamWOptions>(
+                                    AdamWOptions(o.lr * o.backbone_lr_multiplier).weight_decay(o.weight_decay)));
+  groups.emplace_back(rest, std::make_unique<AdamWOptions>(AdamWOptions(o.lr).weight_decay(o.weight_decay)));
+  AdamW optimizer(std::move(groups), AdamWOptions(o.lr).weight_decay(o.weight_decay));
+
+  int64_t step = 0;
+  if (o.resume && fs::exists(o.out_path)) {
+    model::LoadCheckpointInto(o.out_path, net);
+    step = model::LoadOptimizerState(o.out_path, optimizer);
+    net->FreezeGeometry();
+    out << "resuming " << o.out_path << " at step " << step << "\n";
+  } else if (fs::exists(o.out_path) && !o.resume) {
+    throw std::invalid_argument("wrft train: '" + o.out_path +
+                                "' exists; add --resume to continue it, or choose another --out");
+  }
+  if (!o.out_path.empty() && fs::path(o.out_path).has_parent_path())
+    fs::create_directories(fs::path(o.out_path).parent_path());
+  const std::string stem = fs::path(o.out_path).replace_extension("").string();
+  CurveLog log(stem + ".train.csv",
+               {"lr", "total", "trajectory", "path", "target", "semantic", "reconstruction",
+                "val_trajectory", "samples_per_s"},
+               o.resume, step);
+  out << "wrft train: " << data.train_ids.size() << " training and " << data.val_ids.size()
+      << " validation samples, " << model::CountParameters(*net, true) << " trainable parameters, "
+      << o.steps << " steps of batch " << o.batch << "\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int64_t first = step;
+  int64_t last_good = step;
+  std::map<std::string, double> acc;
+  int acc_n = 0;
+  auto validate = [&]() {
+    if (data.val_ids.empty()) return std::nan("");
+    torch::NoGradGuard no_grad;
+    net->eval();
+    double sum = 0.0;
+    int n = 0;
+    const size_t count = std::min<size_t>(data.val_ids.size(), 256);
+    for (size_t i = 0; i < count; i += 32) {
+      std::vector<int64_t> v(data.val_ids.begin() + i,
+                             data.val_ids.begin() + std::min(count, i + 32));
+      const torch::Tensor ids = torch::tensor(v, torch::kLong);
+      const model::PlanOutputs po = net->forward(BatchInputs(data, ids));
+      const model::PlanTargets tg = BatchTargets(data, ids);
+      sum += (po.traj - tg.traj).abs().mean().item<double>() * v.size();
+      n += static_cast<int>(v.size());
+    }
+    net->train();
+    net->FreezeGeometry();
+    return sum / n;
+  };
+  net->train();
+  net->FreezeGeometry();
+  while (step < o.steps) {
+    const double lr = LearningRate(o.lr, step, o.warmup_steps, o.steps);
+    optimizer.param_groups()[0].options().set_lr(lr * o.backbone_lr_multiplier);
+    optimizer.param_groups()[1].options().set_lr(lr);
+    const torch::Tensor ids = DrawBatch(data.train_ids, o.batch, o.seed, step);
+    model::PlanInputs in = BatchInputs(data, ids);
+    model::PlanTargets tg = BatchTargets(data, ids);
+    if (cfg.use_world_model) {
+      torch::NoGradGuard no_grad;
+      tg.next_latent = net->EncodeLatent(BatchInputs(data, NextIds(data, ids)).images);
+    }
+    const model::PlanOutputs po = net->forward(in);
+    const auto losses = model::Losses(po, tg, cfg);
+    const torch::Tensor total = losses.at("total");
+    if (!std::isfinite(total.item<double>())) {
+      std::string terms;
+      for (const auto& [k, v] : losses) terms += " " + k + "=" + std::to_string(v.item<double>());
+      throw std::runtime_error("wrft train: non-finite loss at step " + std::to_string(step) +
+                               " (terms:" + terms + "; batch seed " + std::to_string(o.seed) +
+                               "); the last good checkpoint is " + o.out_path + " at step " +
+                               std::to_string(last_good));
+    }
+    optimizer.zero_grad();
+    total.backward();
+    torch::nn::utils::clip_grad_norm_(net->parameters(), o.grad_clip);
+    optimizer.step();
+    ++step;
+    for (const auto& [k, v] : losses) acc[k] += v.item<double>();
+    ++acc_n;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const bool save = step % o.checkpoint_every == 0 || step == o.steps;
+    if (step % o.log_every == 0 || save) {
+      std::map<std::string, double> row;
+      for (const auto& [k, v] : acc) row[k] = v / acc_n;
+      row["lr"] = lr;
+      row["samples_per_s"] = (step - first) * o.batch / std::max(1e-9, elapsed);
+      if (save) row["val_trajectory"] = validate();
+      log.Add(step, row);
+      out << "step " << step << "/" << o.steps << "  loss " << std::fixed << std::setprecision(4)
+          << row["total"] << "  traj " << row["trajectory"] << "  path " << row["path"] << "  sem "
+          << row["semantic"] << "  rec " << row["reconstruction"];
+      if (save && std::isfinite(row["val_trajectory"])) out << "  val traj " << row["val_trajectory"];
+      out << "  " << std::setprecision(1) << row["samples_per_s"] << " samples/s  ETA "
+          << Eta(elapsed / (step - first) * (o.steps - step)) << "\n"
+          << std::flush;
+      acc.clear();
+      acc_n = 0;
+    }
+    if (save) {
+      model::SaveCheckpoint(o.out_path, net, &optimizer, step);
+      last_good = step;
+      log.Plot(stem + ".train.png", "wrft train " + fs::path(o.out_path).filename().string());
+    }
+  }
+  out << "wrote " << o.out_path << "\n";
+  return 0;
+}
+
+int RunTrainGeometry(const GeometryTrainOptions& o, std::ostream& out) {
+  if (o.out_path.empty()) throw std::invalid_argument("wrft train-geometry: --out is required");
+  torch::set_num_threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
+  torch::manual_seed(o.seed);
+  const model::WorldRftConfig cfg = model::LoadConfig(o.config);
+  const TensorDataset data = LoadTensorDataset(o.data_dir, 20);
+  CheckDatasetFitsConfig(data, cfg, o.data_dir);
+  model::GeometryEncoder g(cfg.geometry_dim);
+  torch::optim::AdamW optimizer(g->parameters(), torch::optim::AdamWOptions(o.lr).weight_decay(0.01));
+  const std::string stem = fs::path(o.out_path).replace_extension("").string();
+  CurveLog log(stem + ".geometry.csv", {"depth_l1_log", "val_depth_l1_log"}, false, 0);
+  auto depth_loss = [&](const torch::Tensor& ids) {
+    const model::PlanInputs in = BatchInputs(data, ids);
+    const torch::Tensor pred = g->PredictDepth(in.images.flatten(0, 1));  // [B*V, 1, h, w]
+    const torch::Tensor target = data.log_depth_q.index_select(0, ids).flatten(0, 1).unsqueeze(1);
+    const torch::Tensor valid = torch::isfinite(target);
+    const torch::Tensor diff = (pred - torch::nan_to_num(target, 0.0)).abs() * valid;
+    return diff.sum() / valid.sum().clamp_min(1);
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  double acc = 0.0;
+  int acc_n = 0;
+  for (int64_t step = 0; step < o.steps;) {
+    const torch::Tensor ids = DrawBatch(data.train_ids, o.batch, o.seed, step);
+    const torch::Tensor loss = depth_loss(ids);
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+    ++step;
+    acc += loss.item<double>();
+    ++acc_n;
+    if (step % 50 == 0 || step == o.steps) {
+      double val = std::nan("");
+      if (!data.val_ids.empty()) {
+        torch::NoGradGuard no_grad;
+        std::vector<int64_t> v(data.val_ids.begin(),
+                               data.val_ids.begin() + std::min<size_t>(64, data.val_ids.size()));
+        val = depth_loss(torch::tensor(v, torch::kLong)).item<double>();
+      }
+      log.Add(step, {{"depth_l1_log", acc / acc_n}, {"val_depth_l1_log", val}});
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out << "step " << step << "/" << o.steps << "  depth L1 (log m) " << std::fixed
+          << std::setprecision(4) << acc / acc_n << "  val " << val << "  ETA "
+          << Eta(elapsed / step * (o.steps - step)) << "\n"
+          << std::flush;
+      acc = 0.0;
+      acc_n = 0;
+    }
+  }
+  torch::serialize::OutputArchive a;
+  for (const auto& p : g->named_parameters()) a.write(p.key(), p.value().detach());
+  a.save_to(o.out_path + ".tmp");
+  fs::rename(o.out_path + ".tmp", o.out_path);
+  log.Plot(stem + ".geometry.png", "wrft train-geometry");
+  out << "wrote " << o.out_path << "\n";
+  return 0;
+}
+
+}  // namespace wrft::train

@@ -1,0 +1,49 @@
+// `wrft train` (imitation: the paper's losses on a collected dataset) and `wrft train-geometry`
+// (wrft's geometry encoder pretrained on the rendered depth, then frozen inside WorldRFT).
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+namespace wrft::train {
+
+struct TrainOptions {
+  std::string data_dir;
+  std::string config = "tiny";  // model/configs name or a YAML file
+  std::string geometry_path;    // a train-geometry output (needed for geometry_encoder: builtin)
+  std::string out_path;         // the checkpoint; its .csv / .png beside it
+  int steps = 2000;
+  int batch = 16;
+  // From scratch on CPU: lr 1e-3 (the paper's 5e-5 assumes pretrained backbones), backbone x 0.1
+  // (LAW), AdamW weight decay 0.01, gradient clip 35, linear warm-up then cosine to 0.
+  double lr = 1e-3;
+  double backbone_lr_multiplier = 0.1;
+  double weight_decay = 0.01;
+  int warmup_steps = 100;
+  double grad_clip = 35.0;
+  uint64_t seed = 0;
+  int threads = 0;  // torch intra-op threads (0: every core)
+  int checkpoint_every = 250;
+  int log_every = 10;
+  int val_every_scenario = 20;  // every 20th scenario is held out
+  bool resume = false;
+};
+
+int RunTrain(const TrainOptions& options, std::ostream& out);
+
+struct GeometryTrainOptions {
+  std::string data_dir;
+  std::string config = "tiny";
+  std::string out_path;
+  int steps = 1000;
+  int batch = 16;
+  double lr = 1e-3;
+  uint64_t seed = 0;
+  int threads = 0;
+  bool resume = false;
+};
+
+int RunTrainGeometry(const GeometryTrainOptions& options, std::ostream& out);
+
+}  // namespace wrft::train

@@ -1,0 +1,250 @@
+// The RFT loop: gather closed-loop states with the current policy, GRPO on groups sampled there.
+#include "harness/train/rft.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <random>
+
+#include "harness/eval/episode.h"
+#include "harness/eval/policy.h"
+#include "harness/train/collision_reward.h"
+#include "harness/train/curves.h"
+#include "harness/train/tick_sample.h"
+#include "model/camera_layout.h"
+#include "model/checkpoint.h"
+#include "model/grpo.h"
+#include "model/networks.h"
+#include "model/plan_io.h"
+#include "render/rig.h"
+#include "scenarios/scenario_loader.h"
+
+namespace wrft::train {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RftState {
+  std::vector<uint8_t> rgb;  // [V, H, W, 3]
+  model::EgoStatusInput ego;
+  std::vector<AgentFuture> agents;
+};
+
+// The network being fine-tuned, driving (mean plan, no gradient, BN statistics frozen).
+class LivePolicy final : public harness::Policy {
+ public:
+  LivePolicy(model::WorldRft& net, const render::RigSpec& rig, const model::CameraLayout& layout)
+      : net_(net), rig_(rig), layout_(layout) {}
+  std::string Name() const override { return "worldrft:rft"; }
+  bool NeedsImages() const override { return true; }
+  const render::RigSpec* Rig() const override { return &rig_; }
+  harness::PolicyPlan Plan(const harness::Observation& o) override {
+    std::vector<uint8_t> rgb;
+    AppendViewsRgb(*o.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &rgb);
+    std::vector<const uint8_t*> views;
+    const size_t view_bytes = static_cast<size_t>(layout_.view_height_px) * layout_.view_width_px * 3;
+    for (int v = 0; v < layout_.num_views; ++v) views.push_back(rgb.data() + v * view_bytes);
+    torch::NoGradGuard no_grad;
+    const model::PlanOutputs out = net_->forward(model::MakePlanInputs(
+        layout_, views, {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x}));
+    const model::WorldRftPlan p = model::PlanFromOutputs(out, net_->config);
+    return {p.traj_ego, p.target_mu_m, p.target_b_m, p.path_ego};
+  }
+
+ private:
+  model::WorldRft& net_;
+  const render::RigSpec& rig_;
+  const model::CameraLayout& layout_;
+};
+
+// Keeps every tick's views, ego status and futures.
+class StateRecorder final : public harness::EpisodeObserver {
+ public:
+  StateRecorder(const render::RigSpec& rig, const model::CameraLayout& layout,
+                std::vector<RftState>* states)
+      : rig_(rig), layout_(layout), states_(states) {}
+  void OnTick(const harness::TickView& t) override {
+    RftState s;
+    AppendViewsRgb(*t.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &s.rgb);
+    const EgoState& ego = t.observation->ego;
+    s.ego = {t.observation->command, ego.velocity_body_mps.x, ego.acceleration_body_mps2.x};
+    s.agents = FuturesInEgoFrame(*t.scene, ego.X_W_rear_axle);
+    states_->push_back(std::move(s));
+  }
+
+ private:
+  const render::RigSpec& rig_;
+  const model::CameraLayout& layout_;
+  std::vector<RftState>* states_;
+};
+
+}  // namespace
+
+int RunRft(const RftOptions& o, std::ostream& out) {
+  if (o.out_path.empty() || o.init_path.empty())
+    throw std::invalid_argument("wrft rft: --init and --out are required");
+  if (o.iterations < 1 || o.states_per_iteration < 1 || o.epochs < 1)
+    throw std::invalid_argument("wrft rft: --iterations, --states and --epochs must be >= 1");
+  torch::set_num_threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
+  const model::WorldRftConfig cfg = model::ReadCheckpointConfig(o.init_path);
+  const render::RigSpec rig = render::LoadRig(cfg.rig, cfg.rig_scale);
+  const model::CameraLayout layout =
+      rig.stitched ? model::StitchedLayout(rig.rig)
+                   : model::SeparateLayout(rig.rig, rig.pad_top_px, rig.pad_bottom_px);
+  model::WorldRft net = model::LoadCheckpoint(o.init_path, layout);
+  model::WorldRft reference = model::LoadCheckpoint(o.init_path, layout);  // frozen
+  for (auto& p : reference->parameters()) p.set_requires_grad(false);
+  scenarios::SuiteSpec suite = scenarios::LoadSuite(o.suite);
+  if (o.limit > 0 && static_cast<int>(suite.scenarios.size()) > o.limit) suite.scenarios.resize(o.limit);
+  for (auto& s : suite.scenarios) {
+    if (s.mode != scenarios::EvalMode::kClosedLoopNonReactive) s.mode = scenarios::EvalMode::kClosedLoopNonReactive;
+  }
+  std::vector<torch::Tensor> params;
+  for (auto& p : net->parameters())
+    if (p.requires_grad()) params.push_back(p);
+  torch::optim::AdamW optimizer(params, torch::optim::AdamWOptions(o.lr).weight_decay(0.0));
+  int64_t iteration = 0;
+  if (o.resume && fs::exists(o.out_path)) {
+    model::LoadCheckpointInto(o.out_path, net);
+    iteration = model::LoadOptimizerState(o.out_path, optimizer);
+    out << "resuming " << o.out_path << " at iteration " << iteration << "\n";
+  } else if (fs::exists(o.out_path)) {
+    throw std::invalid_argument("wrft rft: '" + o.out_path +
+                                "' exists; add --resume to continue it, or choose another --out");
+  }
+  if (fs::path(o.out_path).has_parent_path()) fs::create_directories(fs::path(o.out_path).parent_path());
+  const std::string stem = fs::path(o.out_path).replace_extension("").string();
+  CurveLog log(stem + ".rft.csv",
+               {"mean_reward", "sample_collision_rate", "mean_collision_rate", "kl", "entropy",
+                "reference_l2", "clip_fraction", "mean_log_std", "episode_pdms", "groups_per_s"},
+               o.resume, iteration + 1);
+  const int G = cfg.group_size, T = cfg.traj_points;
+  const model::GrpoCoefficients coef{cfg.grpo_clip_eps, cfg.kl_coef, cfg.reference_coef,
+                                     cfg.entropy_coef};
+  out << "wrft rft: " << suite.scenarios.size() << " scenarios, G = " << G << ", "
+      << o.states_per_iteration << " states per iteration, lr " << o.lr << ", KL " << coef.kl
+      << ", reference " << coef.reference << ", entropy " << coef.entropy << "\n";
+  net->eval();  // BatchNorm statistics stay those of imitation; gradients still flow
+  reference->eval();
+  while (iteration < o.iterations) {
+    // States from closed-loop episodes of the current policy (scenarios drawn by (seed, iteration)).
+    std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(iteration));
+    std::uniform_int_distribution<size_t> pick(0, suite.scenarios.size() - 1);
+    std::vector<RftState> states;
+    double pdms_sum = 0.0;
+    int episodes = 0;
+    LivePolicy live(net, rig, layout);
+    while (static_cast<int>(states.size()) < o.states_per_iteration) {
+      const scenarios::ScenarioSpec& s = suite.scenarios[pick(rng)];
+      StateRecorder recorder(rig, layout, &states);
+      harness::EpisodeOptions eo;
+      eo.planning_period_s = s.planning_period_s;
+      eo.keep_mosaic = false;
+      eo.observer = &recorder;
+      const harness::EpisodeResult e = harness::RunEpisode(s, live, eo);
+      if (!e.ok) throw std::runtime_error("wrft rft: episode " + s.name + " failed: " + e.error);
+      pdms_sum += e.mean_pdms;
+      ++episodes;
+    }
+    states.resize(o.states_per_iteration);
+    const auto t_update = std::chrono::steady_clock::now();
+    const int64_t S = static_cast<int64_t>(states.size());
+    const int64_t V = layout.num_views, H = layout.view_height_px, W = layout.view_width_px;
+    torch::Tensor rgb = torch::empty({S, V, H, W, 3}, torch::kUInt8);
+    std::vector<model::EgoStatusInput> egos;
+    for (int64_t i = 0; i < S; ++i) {
+      std::memcpy(rgb[i].data_ptr<uint8_t>(), states[i].rgb.data(), states[i].rgb.size());
+      egos.push_back(states[i].ego);
+    }
+    model::PlanInputs in;
+    in.images = rgb.permute({0, 1, 4, 2, 3}).to(torch::kFloat).div_(255.0);
+    in.ego_status = model::EgoStatusTensor(egos);
+    torch::Tensor mu_ref;
+    {
+      torch::NoGradGuard no_grad;
+      mu_ref = reference->forward(in).traj.narrow(-1, 0, 2);  // [S, T, 2]
+    }
+    // Sample groups from the current policy; the rewards from the futures (FCL).
+    torch::Tensor samples, old_log_prob, rewards = torch::zeros({S, G, T});
+    {
+      torch::NoGradGuard no_grad;
+      const model::PlanOutputs po = net->forward(in);
+      const torch::Tensor mu = po.traj.narrow(-1, 0, 2).unsqueeze(1).expand({S, G, T, 2});
+      const torch::Tensor log_std = po.traj_log_std.unsqueeze(1).expand({S, G, T, 2});
+      auto gen = at::detail::createCPUGenerator(o.seed * 1000003ULL + static_cast<uint64_t>(iteration));
+      samples = (mu + torch::exp(log_std) * torch::randn({S, G, T, 2}, gen)).contiguous();
+      old_log_prob = model::GaussianLogProb(samples, mu, log_std);
+    }
+    int collided = 0;
+    for (int64_t i = 0; i < S; ++i) {
+      const std::vector<float> r = CollisionRewards(samples[i].data_ptr<float>(), G, T,
+                                                    cfg.traj_interval_s, states[i].agents);
+      std::memcpy(rewards[i].data_ptr<float>(), r.data(), r.size() * sizeof(float));
+      for (int g = 0; g < G; ++g) collided += r[g * T + T - 1] < 0;
+    }
+    std::map<std::string, double> row;
+    for (int epoch = 0; epoch < o.epochs; ++epoch) {
+      const model::PlanOutputs po = net->forward(in);
+      const torch::Tensor mu = po.traj.narrow(-1, 0, 2);
+      torch::Tensor loss = torch::zeros({});
+      double kl = 0, entropy = 0, ref = 0, clip = 0;
+      for (int64_t i = 0; i < S; ++i) {
+        const torch::Tensor mu_g = mu[i].unsqueeze(0).expand({G, T, 2});
+        const torch::Tensor ls_g = po.traj_log_std[i].unsqueeze(0).expand({G, T, 2});
+        const model::GrpoTerms t =
+            model::GrpoLoss(samples[i], mu_g, ls_g, mu_ref[i].unsqueeze(0).expand({G, T, 2}),
+                            old_log_prob[i], rewards[i], coef);
+        loss = loss + t.loss / static_cast<double>(S);
+        kl += t.kl.item<double>();
+        entropy += t.entropy.item<double>();
+        ref += t.reference.item<double>();
+        const torch::Tensor ratio =
+            torch::exp(model::GaussianLogProb(samples[i], mu_g, ls_g) - old_log_prob[i]);
+        clip += ((ratio - 1.0).abs() > coef.clip_eps).to(torch::kFloat).mean().item<double>();
+      }
+      if (!std::isfinite(loss.item<double>())) {
+        throw std::runtime_error("wrft rft: non-finite GRPO loss at iteration " +
+                                 std::to_string(iteration) + "; the last good checkpoint is " +
+                                 o.out_path);
+      }
+      optimizer.zero_grad();
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(params, o.grad_clip);
+      optimizer.step();
+      if (epoch == 0) {
+        row["kl"] = kl / S;
+        row["entropy"] = entropy / S;
+        row["reference_l2"] = ref / S;
+        row["mean_log_std"] = po.traj_log_std.mean().item<double>();
+      }
+      row["clip_fraction"] = clip / S;  // of the last epoch
+    }
+    const double update_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_update).count();
+    ++iteration;
+    row["mean_reward"] = rewards.mean().item<double>();
+    row["sample_collision_rate"] = static_cast<double>(collided) / (S * G);
+    row["mean_collision_rate"] = (rewards.select(2, T - 1) < 0).to(torch::kFloat).mean().item<double>();
+    row["episode_pdms"] = pdms_sum / episodes;
+    row["groups_per_s"] = S / std::max(1e-9, update_s);
+    log.Add(iteration, row);
+    out << "iteration " << iteration << "/" << o.iterations << "  reward " << std::fixed
+        << std::setprecision(4) << row["mean_reward"] << "  collided samples "
+        << row["sample_collision_rate"] << "  KL " << row["kl"] << "  entropy " << row["entropy"]
+        << "  log_std " << row["mean_log_std"] << "  clip " << row["clip_fraction"]
+        << "  episode PDMS " << row["episode_pdms"] << "  " << std::setprecision(1)
+        << row["groups_per_s"] << " groups/s\n"
+        << std::flush;
+    if (iteration % o.checkpoint_every == 0 || iteration == o.iterations) {
+      model::SaveCheckpoint(o.out_path, net, &optimizer, iteration);
+      log.Plot(stem + ".rft.png", "wrft rft " + fs::path(o.out_path).filename().string());
+    }
+  }
+  out << "wrote " << o.out_path << "\n";
+  return 0;
+}
+
+}  // namespace wrft::train

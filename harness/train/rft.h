@@ -1,0 +1,33 @@
+// `wrft rft`: GRPO fine-tuning of WorldRFT inside the simulator (spec/worldrft.md). Each iteration
+// drives closed-loop episodes of the current policy in SUMO to gather states; per state a group of
+// G trajectories is sampled from the Gaussian head and rewarded -1 per point in collision with the
+// agent futures (the non-reactive recording); group-relative rewards, reverse cumulative
+// advantages, the clipped objective, KL to the frozen imitation policy, the reference loss and the
+// entropy bonus with the paper's coefficients.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+namespace wrft::train {
+
+struct RftOptions {
+  std::string init_path;  // the imitation checkpoint (also the frozen reference policy)
+  std::string suite = "navtrain";
+  std::string out_path;
+  int iterations = 100;
+  int states_per_iteration = 64;  // closed-loop states gathered per update
+  int epochs = 2;                 // GRPO passes over one iteration's groups (ratio != 1 after 1)
+  double lr = 3e-6;               // the paper's
+  double grad_clip = 35.0;
+  uint64_t seed = 0;
+  int threads = 0;
+  int checkpoint_every = 10;
+  int limit = 0;  // only the first N scenarios of the suite
+  bool resume = false;
+};
+
+int RunRft(const RftOptions& options, std::ostream& out);
+
+}  // namespace wrft::train

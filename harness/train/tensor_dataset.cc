@@ -1,0 +1,97 @@
+#include "harness/train/tensor_dataset.h"
+
+#include <cmath>
+#include <filesystem>
+
+namespace wrft::train {
+
+namespace fs = std::filesystem;
+
+TensorDataset LoadTensorDataset(const std::string& dir, int val_every) {
+  TensorDataset d;
+  d.index = ReadIndex(dir);
+  const DatasetShape& sh = d.index.shape;
+  const int64_t S = d.index.TotalSamples();
+  if (S == 0) throw DatasetError(dir + ": the dataset holds no samples");
+  const int64_t V = sh.views, H = sh.height_px, W = sh.width_px, qh = sh.QuarterHeight(),
+                qw = sh.QuarterWidth(), T = sh.traj_points, N = sh.path_points;
+  d.rgb = torch::empty({S, V, H, W, 3}, torch::kUInt8);
+  d.semantic_q = torch::empty({S, V, qh, qw}, torch::kUInt8);
+  d.log_depth_q = torch::empty({S, V, qh, qw}, torch::kFloat);
+  d.ego_status = torch::zeros({S, 5}, torch::kFloat);
+  d.plan = torch::empty({S, T, 3}, torch::kFloat);
+  d.path = torch::empty({S, N, 2}, torch::kFloat);
+  d.path_mask = torch::empty({S, N}, torch::kFloat);
+  d.next = torch::empty({S}, torch::kLong);
+  int64_t at = 0;
+  for (const ShardEntry& e : d.index.shards) {
+    const std::string path = (fs::path(dir) / e.file).string();
+    uint64_t checksum = 0;
+    const std::vector<Sample> samples = ReadShard(path, sh, &checksum);
+    if (checksum != e.checksum)
+      throw DatasetError(path + ": checksum differs from index.json's (file replaced or corrupt)");
+    if (static_cast<int>(samples.size()) != e.samples) {
+      throw DatasetError(path + ": holds " + std::to_string(samples.size()) +
+                         " samples, index.json says " + std::to_string(e.samples));
+    }
+    const int64_t base = at;
+    for (const Sample& s : samples) {
+      std::memcpy(d.rgb[at].data_ptr<uint8_t>(), s.rgb.data(), s.rgb.size());
+      std::memcpy(d.semantic_q[at].data_ptr<uint8_t>(), s.semantic_q.data(), s.semantic_q.size());
+      std::memcpy(d.log_depth_q[at].data_ptr<float>(), s.log_depth_q.data(),
+                  s.log_depth_q.size() * sizeof(float));
+      std::memcpy(d.plan[at].data_ptr<float>(), s.plan.data(), s.plan.size() * sizeof(float));
+      std::memcpy(d.path[at].data_ptr<float>(), s.path.data(), s.path.size() * sizeof(float));
+      for (int64_t i = 0; i < N; ++i) d.path_mask[at][i] = static_cast<float>(s.path_mask[i]);
+      d.ego_status[at][s.command] = 1.0;
+      d.ego_status[at][3] = s.speed_mps;
+      d.ego_status[at][4] = s.accel_mps2;
+      d.next[at] = s.next < 0 ? -1 : base + s.next;
+      d.scenario.push_back(e.scenario_index);
+      const bool val = val_every > 0 && e.scenario_index % val_every == val_every - 1;
+      (val ? d.val_ids : d.train_ids).push_back(at);
+      ++at;
+    }
+  }
+  if (d.train_ids.empty()) throw DatasetError(dir + ": no training samples outside the validation split");
+  return d;
+}
+
+model::PlanInputs BatchInputs(const TensorDataset& d, const torch::Tensor& ids) {
+  model::PlanInputs in;
+  in.images = d.rgb.index_select(0, ids).permute({0, 1, 4, 2, 3}).to(torch::kFloat).div_(255.0);
+  in.ego_status = d.ego_status.index_select(0, ids);
+  return in;
+}
+
+model::PlanTargets BatchTargets(const TensorDataset& d, const torch::Tensor& ids) {
+  model::PlanTargets t;
+  t.traj = d.plan.index_select(0, ids);
+  t.path = d.path.index_select(0, ids);
+  t.path_mask = d.path_mask.index_select(0, ids);
+  t.semantic = d.semantic_q.index_select(0, ids).flatten(0, 1).to(torch::kLong);
+  return t;
+}
+
+torch::Tensor NextIds(const TensorDataset& d, const torch::Tensor& ids) {
+  const torch::Tensor next = d.next.index_select(0, ids);
+  return torch::where(next >= 0, next, ids);
+}
+
+void CheckDatasetFitsConfig(const TensorDataset& d, const model::WorldRftConfig& c,
+                            const std::string& dir) {
+  if (d.index.rig != c.rig || std::abs(d.index.rig_scale - c.rig_scale) > 1e-12 ||
+      d.index.shape.traj_points != c.traj_points || d.index.shape.path_points != c.path_points ||
+      d.index.shape.path_spacing_m != c.path_spacing_m) {
+    throw DatasetError(dir + ": recorded with rig " + d.index.rig + " at scale " +
+                       std::to_string(d.index.rig_scale) + ", " +
+                       std::to_string(d.index.shape.traj_points) + " poses and " +
+                       std::to_string(d.index.shape.path_points) +
+                       " path points; the model config wants rig " + c.rig + " at scale " +
+                       std::to_string(c.rig_scale) + ", " + std::to_string(c.traj_points) +
+                       " poses and " + std::to_string(c.path_points) +
+                       " path points (collect again with --config)");
+  }
+}
+
+}  // namespace wrft::train
