@@ -106,3 +106,9 @@ foreach(policy pdm-closed constant-velocity)
              "rm -rf ${CMAKE_BINARY_DIR}/regress-${policy} && $<TARGET_FILE:wrft> run --suite smoke --policy ${policy} --out ${CMAKE_BINARY_DIR}/regress-${policy} && $<TARGET_FILE:wrft> regress --baseline ${PROJECT_SOURCE_DIR}/results/baselines/smoke-${policy}.json --run ${CMAKE_BINARY_DIR}/regress-${policy}")
   set_tests_properties(regress_smoke_${policy} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# harness/train: dataset, spatial paths, reward, GRPO step; collect -> train -> rft on smoke.
+wrft_add_test(harness_train_test
+  SOURCES harness/train/train_test.cc
+  LIBS wrft_harness_train wrft_model)
+target_include_directories(harness_train_test PRIVATE ${PROJECT_SOURCE_DIR})

@@ -25,6 +25,8 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
   c->add_option("--threads", o->threads, "Torch intra-op threads (0: every core)");
   c->add_option("--checkpoint-every", o->checkpoint_every, "Steps between checkpoints (250)");
   c->add_flag("--resume", o->resume, "Continue from --out's checkpoint (same result as uninterrupted)");
+  c->add_option("--stop-after", o->stop_after,
+                "Stop after this step, the schedule still spanning --steps (resume later)");
   return [c, o]() -> int { return *c ? train::RunTrain(*o, std::cout) : -1; };
 }
 

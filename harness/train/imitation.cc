@@ -209,6 +209,11 @@ int RunTrain(const TrainOptions& o, std::ostream& out) {
       last_good = step;
       log.Plot(stem + ".train.png", "wrft train " + fs::path(o.out_path).filename().string());
     }
+    if (o.stop_after > 0 && step >= o.stop_after) {
+      if (!save) model::SaveCheckpoint(o.out_path, net, &optimizer, step);
+      out << "stopped after step " << step << " (--stop-after); --resume continues\n";
+      return 0;
+    }
   }
   out << "wrote " << o.out_path << "\n";
   return 0;

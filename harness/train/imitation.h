@@ -28,6 +28,7 @@ struct TrainOptions {
   int log_every = 10;
   int val_every_scenario = 20;  // every 20th scenario is held out
   bool resume = false;
+  int stop_after = 0;  // > 0: stop after this step (the schedule still spans `steps`)
 };
 
 int RunTrain(const TrainOptions& options, std::ostream& out);

@@ -54,8 +54,8 @@ TEST(WorldRft, OutputShapesTinyAndPaper) {
       EXPECT_EQ(out.latent.sizes(), (std::vector<int64_t>{B, 3 * cfg.queries_per_view, cfg.dim}));
       EXPECT_EQ(out.next_latent.sizes(), out.latent.sizes());
       EXPECT_EQ(out.semantic_logits.sizes(),
-                (std::vector<int64_t>{B, cfg.num_semantic_classes, layout.view_height_px,
-                                      layout.view_width_px}));
+                (std::vector<int64_t>{B, cfg.num_semantic_classes, (layout.view_height_px + 3) / 4,
+                                      (layout.view_width_px + 3) / 4}));
       EXPECT_EQ(out.traj_iterations.size(), static_cast<size_t>(cfg.refinement_iterations + 1));
       EXPECT_TRUE((out.target_b > 0).all().item<bool>());
     }
@@ -72,10 +72,12 @@ PlanTargets TargetsFor(WorldRft& model, const PlanInputs& in, int B) {
   t.traj = torch::zeros({B, cfg.traj_points, 3});
   for (int i = 0; i < cfg.traj_points; ++i) t.traj.index_put_({Slice(), i, 0}, 4.0 * (i + 1));
   t.path = torch::zeros({B, cfg.path_points, 2});
-  for (int i = 0; i < cfg.path_points; ++i) t.path.index_put_({Slice(), i, 0}, 2.0 * i);
+  for (int i = 0; i < cfg.path_points; ++i) t.path.index_put_({Slice(), i, 0}, 2.0 * (i + 1));
   t.path_mask = torch::ones({B, cfg.path_points});
+  // Labels at 1/4 resolution, as wrft collect records them.
   t.semantic = torch::randint(0, cfg.num_semantic_classes,
-                              {B, in.images.size(3), in.images.size(4)}, torch::kLong);
+                              {B, (in.images.size(3) + 3) / 4, (in.images.size(4) + 3) / 4},
+                              torch::kLong);
   {
     torch::NoGradGuard no_grad;
     t.next_latent = model->EncodeLatent(torch::rand_like(in.images));
@@ -200,8 +202,10 @@ TEST(WorldRft, RefinementMovesOutputsByAlphaTimesDelta) {
   const torch::Tensor d1 = step(0.1), d2 = step(0.2);
   EXPECT_GT(d1.abs().max().item<double>(), 0.0);
   // delta is computed from the pre-update state, so the step is alpha * delta: doubling alpha
-  // doubles it (float rounding aside).
-  EXPECT_LT((d2 - 2.0 * d1).abs().max().item<double>(), 1e-6);
+  // doubles it (float rounding aside: a few ulps of positions of tens of metres).
+  // The differences are of float positions up to 32 m (8 m/s over 4 s): 4 float ulps of 40 m.
+  EXPECT_LT((d2 - 2.0 * d1).abs().max().item<double>(),
+            4.0 * std::numeric_limits<float>::epsilon() * 40.0);
 }
 
 TEST(WorldRft, OverfitsEightFixedSamples) {
@@ -272,6 +276,43 @@ TEST(Checkpoint, RoundTripBitForBitAndClearErrors) {
   EXPECT_THROW(LoadCheckpoint("/nonexistent.ckpt", layout), CheckpointError);
 }
 
+// Imitation weights load into an RFT config whose loss and GRPO coefficients differ, and the
+// optimizer state travels with the checkpoint (a training run resumes exactly).
+TEST(Checkpoint, TrainingOnlyFieldsDifferAndOptimizerStateRoundTrips) {
+  torch::manual_seed(9);
+  const WorldRftConfig cfg = LoadConfig("tiny");
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  WorldRft model(cfg, layout);
+  torch::optim::AdamW opt(model->parameters(), torch::optim::AdamWOptions(1e-3));
+  const PlanInputs in = RandomInputs(layout, 2);
+  opt.zero_grad();
+  Losses(model->forward(in), TargetsFor(model, in, 2), cfg).at("total").backward();
+  opt.step();
+  const std::string path = (std::filesystem::temp_directory_path() / "wrft_test_opt.ckpt").string();
+  SaveCheckpoint(path, model, &opt, 17);
+  WorldRftConfig rft = cfg;
+  rft.kl_coef = 0.3;
+  rft.entropy_coef = 0.0;
+  rft.weight_semantic = 0.5;
+  WorldRft loaded(rft, layout);
+  EXPECT_NO_THROW(LoadCheckpointInto(path, loaded));
+  EXPECT_EQ(loaded->config.kl_coef, 0.3);
+  torch::optim::AdamW opt2(loaded->parameters(), torch::optim::AdamWOptions(1e-3));
+  EXPECT_EQ(LoadOptimizerState(path, opt2), 17);
+  // The same next step from the restored state as from the original (same targets, every loss).
+  const PlanTargets tg = TargetsFor(model, in, 2);
+  for (auto* o : {&opt, &opt2}) {
+    WorldRft& m = o == &opt ? model : loaded;
+    o->zero_grad();
+    Losses(m->forward(in), tg, cfg).at("total").backward();
+    o->step();
+  }
+  const auto a = model->named_parameters(), b = loaded->named_parameters();
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_TRUE(torch::equal(a[i].value(), b[i].value())) << a[i].key();
+  }
+}
+
 TEST(Config, BadFieldsAreNamed) {
   try {
     ParseConfigYaml("resnet_depth: 20\n", "cfg.yaml");
@@ -322,6 +363,84 @@ def forward(self, x):
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), HasSubstr("geometry encoder '/nonexistent/geometry.pt': cannot load"));
   }
+}
+
+// Depth pretraining reaches every stage of the geometry encoder whose stride-32 tokens the world
+// encoder fuses (the depth head reads all of them).
+TEST(GeometryEncoder, DepthLossReachesEveryStage) {
+  torch::manual_seed(3);
+  GeometryEncoder g(32);
+  const torch::Tensor images = torch::rand({2, 3, 64, 256});
+  const torch::Tensor depth = 5.0 + 20.0 * torch::rand({2, 64, 256});
+  DepthLoss(g->PredictDepth(images), depth).backward();
+  int checked = 0;
+  for (const auto& p : g->named_parameters()) {
+    ASSERT_TRUE(p.value().grad().defined()) << p.key();
+    EXPECT_GT(p.value().grad().abs().sum().item<double>(), 0.0) << p.key();
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2 * 5 + 2 * 4 + 2 * 2);  // 5 stages, 4 laterals, the 2-conv head
+}
+
+// Frozen inside WorldRFT: after training steps on every loss, the geometry encoder's parameters
+// are bit for bit those it started with, while the rest moved.
+TEST(WorldRft, FrozenGeometryIsBitEqualAfterTrainingSteps) {
+  torch::manual_seed(4);
+  const WorldRftConfig cfg = LoadConfig("tiny");
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  WorldRft model(cfg, layout);
+  model->FreezeGeometry();
+  std::vector<torch::Tensor> before, others_before;
+  for (const auto& p : model->named_parameters()) {
+    (p.key().rfind("geometry.", 0) == 0 ? before : others_before).push_back(p.value().clone());
+  }
+  torch::optim::AdamW opt(model->parameters(), torch::optim::AdamWOptions(1e-3));
+  const PlanInputs in = RandomInputs(layout, 2);
+  for (int it = 0; it < 3; ++it) {
+    opt.zero_grad();
+    Losses(model->forward(in), TargetsFor(model, in, 2), cfg).at("total").backward();
+    opt.step();
+  }
+  size_t g = 0, o = 0;
+  double moved = 0.0;
+  for (const auto& p : model->named_parameters()) {
+    if (p.key().rfind("geometry.", 0) == 0) {
+      EXPECT_TRUE(torch::equal(p.value(), before[g++])) << p.key();
+    } else {
+      moved += (p.value() - others_before[o++]).abs().sum().item<double>();
+    }
+  }
+  EXPECT_GT(g, 0u);
+  EXPECT_GT(moved, 0.0);
+}
+
+// Local-aware refinement sees local features: a bright box drawn where the plan projects (in front
+// of the ego) changes the refinement's step, with everything else equal.
+TEST(WorldRft, ObstacleInFrontChangesTheRefinedTrajectory) {
+  torch::manual_seed(8);
+  const WorldRftConfig cfg = LoadConfig("tiny");
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  WorldRft model(cfg, layout);
+  model->eval();
+  torch::NoGradGuard no_grad;
+  PlanInputs in = RandomInputs(layout, 1);
+  in.images.fill_(0.3);
+  const PlanOutputs a = model->forward(in);
+  // Where a point 12 m ahead on the ground lands in the stitched view.
+  const Projection proj = ProjectToCameras(layout, torch::tensor({{{12.0f, 0.0f, 0.0f}}}));
+  int cam = -1;
+  for (int c = 0; c < proj.valid.size(2); ++c)
+    if (proj.valid[0][0][c].item<bool>()) cam = c;
+  ASSERT_GE(cam, 0);
+  const int u = static_cast<int>(proj.uv[0][0][cam][0].item<float>()) + layout.x0_px[cam];
+  const int v = static_cast<int>(proj.uv[0][0][cam][1].item<float>()) + layout.y0_px[cam];
+  in.images.index_put_({0, 0, Slice(), Slice(std::max(0, v - 6), v + 2),
+                        Slice(std::max(0, u - 6), u + 6)},
+                       1.0);
+  const PlanOutputs b = model->forward(in);
+  const double step_a = (a.traj_iterations.back() - a.traj_iterations[0]).abs().sum().item<double>();
+  const double step_b = (b.traj_iterations.back() - b.traj_iterations[0]).abs().sum().item<double>();
+  EXPECT_GT(std::abs(step_a - step_b), 1e-5) << step_a << " vs " << step_b;
 }
 
 TEST(WorldRft, AblationSwitchesRun) {

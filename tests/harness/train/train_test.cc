@@ -1,0 +1,278 @@
+// harness/train: the dataset round trip, the spatial-path ground truth, the collision reward and a
+// GRPO step by hand, and collect -> train-geometry -> train (with resume) -> rft end to end on
+// the smoke suite, one thread.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "harness/train/collect.h"
+#include "harness/train/collision_reward.h"
+#include "harness/train/dataset.h"
+#include "harness/train/imitation.h"
+#include "harness/train/rft.h"
+#include "harness/train/tensor_dataset.h"
+#include "model/checkpoint.h"
+#include "model/grpo.h"
+#include "model/networks.h"
+
+namespace wrft::train {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("wrft_train_test_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+Sample MakeSample(const DatasetShape& sh, int k) {
+  Sample s;
+  s.scenario_index = 3;
+  s.step = 5 * k;
+  s.time_s = 0.5f * k;
+  s.next = -1;
+  s.command = static_cast<uint8_t>(k % 3);
+  s.speed_mps = 7.5f + k;
+  s.accel_mps2 = -0.5f;
+  for (int i = 0; i < 3 * sh.traj_points; ++i) s.plan.push_back(0.25f * i + k);
+  for (int i = 0; i < 2 * sh.path_points; ++i) s.path.push_back(1.5f * i);
+  s.path_mask.assign(sh.path_points, 1);
+  s.path_mask.back() = 0;
+  const size_t px = static_cast<size_t>(sh.views) * sh.height_px * sh.width_px;
+  for (size_t i = 0; i < 3 * px; ++i) s.rgb.push_back(static_cast<uint8_t>((i * 7 + k) % 251));
+  const size_t q = static_cast<size_t>(sh.views) * sh.QuarterHeight() * sh.QuarterWidth();
+  for (size_t i = 0; i < q; ++i) {
+    s.semantic_q.push_back(static_cast<uint8_t>(i % 12));
+    s.log_depth_q.push_back(i % 5 == 0 ? std::nanf("") : 0.01f * i);
+  }
+  AgentFuture a;
+  a.cls = 1;
+  a.length_m = 4.5f;
+  a.width_m = 1.9f;
+  a.present.assign(kFutureSteps, 1);
+  a.present[40] = 0;
+  for (int j = 0; j < kFutureSteps; ++j) a.pose.insert(a.pose.end(), {10.0f + j, 0.5f, 0.01f * j});
+  s.agents.push_back(a);
+  return s;
+}
+
+TEST(Dataset, ShardRoundTripIsExactAndCorruptionIsNamed) {
+  const fs::path dir = TempDir("roundtrip");
+  DatasetShape sh;
+  sh.height_px = 8;
+  sh.width_px = 16;
+  std::vector<Sample> in = {MakeSample(sh, 0), MakeSample(sh, 1)};
+  in[0].next = 1;
+  const std::string path = (dir / "ep_00000.bin").string();
+  const uint64_t checksum = WriteShard(path, sh, in);
+  uint64_t read_checksum = 0;
+  const std::vector<Sample> out = ReadShard(path, sh, &read_checksum);
+  EXPECT_EQ(read_checksum, checksum);
+  ASSERT_EQ(out.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(out[k].next, in[k].next);
+    EXPECT_EQ(out[k].command, in[k].command);
+    EXPECT_EQ(out[k].speed_mps, in[k].speed_mps);
+    EXPECT_EQ(out[k].plan, in[k].plan);
+    EXPECT_EQ(out[k].path, in[k].path);
+    EXPECT_EQ(out[k].path_mask, in[k].path_mask);
+    EXPECT_EQ(out[k].rgb, in[k].rgb);
+    EXPECT_EQ(out[k].semantic_q, in[k].semantic_q);
+    for (size_t i = 0; i < in[k].log_depth_q.size(); ++i) {
+      const float a = in[k].log_depth_q[i], b = out[k].log_depth_q[i];
+      EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << i;
+    }
+    ASSERT_EQ(out[k].agents.size(), 1u);
+    EXPECT_EQ(out[k].agents[0].pose, in[k].agents[0].pose);
+    EXPECT_EQ(out[k].agents[0].present, in[k].agents[0].present);
+  }
+  // One flipped byte: the checksum names the file.
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(200);
+    f.put('\x7f');
+  }
+  try {
+    ReadShard(path, sh);
+    FAIL();
+  } catch (const DatasetError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("ep_00000.bin: checksum mismatch"));
+  }
+  std::ofstream(dir / "empty.bin").close();
+  EXPECT_THROW(ReadShard((dir / "empty.bin").string(), sh), DatasetError);
+  DatasetShape other = sh;
+  other.width_px = 32;
+  Sample bad = MakeSample(sh, 0);
+  EXPECT_THROW(WriteShard((dir / "bad.bin").string(), other, {bad}), DatasetError);
+  try {
+    ReadIndex(dir.string());
+    FAIL();
+  } catch (const DatasetError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("no dataset index"));
+  }
+}
+
+TEST(Collect, SpatialPathFollowsTheDriveThenTheRoute) {
+  // The ego at (100, 50) heading north (+y); it drives 10 m north, then the route turns east.
+  const Pose2 X_WE{100.0, 50.0, M_PI / 2};
+  std::vector<Point2> future;
+  for (int k = 0; k <= 100; ++k) future.push_back({100.0, 50.0 + 0.1 * k});
+  const std::vector<Point2> route = {{100.0, 0.0}, {100.0, 60.0}, {130.0, 60.0}};
+  std::vector<float> path;
+  std::vector<uint8_t> mask;
+  SpatialPathTarget(X_WE, future, route, 25, 2.0, &path, &mask);
+  // Ego frame: x forward (north), y left (west). 2 m, 4 m, ... along the drive.
+  EXPECT_NEAR(path[0], 2.0, 1e-4);
+  EXPECT_NEAR(path[1], 0.0, 1e-4);
+  EXPECT_NEAR(path[2 * 4], 10.0, 1e-4);  // 10 m: the end of the drive
+  // 14 m along: 4 m past the turn's corner at 10 m ahead, i.e. 4 m to the right (y = -4).
+  EXPECT_NEAR(path[2 * 6], 10.0, 1e-4);
+  EXPECT_NEAR(path[2 * 6 + 1], -4.0, 1e-4);
+  // The route ends 30 m past the corner: 40 m in all, so 20 points exist and 5 are masked.
+  for (int i = 0; i < 25; ++i) EXPECT_EQ(mask[i], i < 20 ? 1 : 0) << i;
+}
+
+TEST(CollisionReward, DrivingIntoAStoppedCarIsMinusOneFromFirstContactStoppingShortIsZero) {
+  AgentFuture car;
+  car.length_m = 4.0f;
+  car.width_m = 2.0f;
+  car.present.assign(kFutureSteps, 1);
+  for (int j = 0; j < kFutureSteps; ++j) car.pose.insert(car.pose.end(), {20.0f, 0.0f, 0.0f});
+  // Sample 0 drives 4 m per 0.5 s straight into it; sample 1 stops 10 m short of its rear.
+  const int T = 8;
+  std::vector<float> xy;
+  for (int j = 0; j < T; ++j) xy.insert(xy.end(), {4.0f * (j + 1), 0.0f});
+  for (int j = 0; j < T; ++j) xy.insert(xy.end(), {std::min(2.0f * (j + 1), 8.0f - 4.1f), 0.0f});
+  const std::vector<float> r = CollisionRewards(xy.data(), 2, T, 0.5, {car});
+  // The ego's front bumper (4.049 m ahead of the rear axle) reaches the car's rear (18 m) when the
+  // rear axle passes 13.95 m: point 3 (16 m) and every later one.
+  for (int j = 0; j < T; ++j) EXPECT_EQ(r[j], j >= 3 ? -1.0f : 0.0f) << j;
+  for (int j = 0; j < T; ++j) EXPECT_EQ(r[T + j], 0.0f) << j;
+}
+
+TEST(Grpo, OneStepMovesTheMeanTowardsThePositiveAdvantageSample) {
+  // A group of two samples of one point in 2D: one left of the mean (no collision), one right of
+  // it (collision). One gradient step on the GRPO loss must move the mean to the left.
+  torch::Tensor mu = torch::zeros({1, 1, 2}, torch::requires_grad());
+  const torch::Tensor log_std = torch::zeros({2, 1, 2});
+  const torch::Tensor samples = torch::tensor({0.0f, 1.0f, 0.0f, -1.0f}).view({2, 1, 2});
+  const torch::Tensor rewards = torch::tensor({0.0f, -1.0f}).view({2, 1});
+  const torch::Tensor mu_g = mu.expand({2, 1, 2});
+  const torch::Tensor old = model::GaussianLogProb(samples, mu_g, log_std).detach();
+  model::GrpoCoefficients c;
+  c.kl = c.reference = c.entropy = 0.0;
+  model::GrpoLoss(samples, mu_g, log_std, mu_g.detach(), old, rewards, c).loss.backward();
+  const torch::Tensor step = -mu.grad();  // a gradient-descent step
+  EXPECT_GT(step[0][0][1].item<float>(), 0.0f);        // towards y = +1, the good sample
+  EXPECT_NEAR(step[0][0][0].item<float>(), 0.0f, 1e-6);  // nothing along x
+}
+
+std::vector<float> Parameters(const std::string& checkpoint) {
+  const model::WorldRftConfig cfg = model::ReadCheckpointConfig(checkpoint);
+  (void)cfg;
+  torch::serialize::InputArchive a;
+  a.load_from(checkpoint);
+  std::vector<float> out;
+  for (const std::string& key : a.keys()) {
+    if (key.rfind("param.", 0) != 0) continue;
+    torch::Tensor t;
+    a.read(key, t);
+    const torch::Tensor f = t.flatten().to(torch::kFloat).contiguous();
+    out.insert(out.end(), f.data_ptr<float>(), f.data_ptr<float>() + f.numel());
+  }
+  return out;
+}
+
+TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
+  torch::set_num_threads(1);
+  const fs::path dir = TempDir("e2e");
+  CollectOptions c;
+  c.suite = "smoke";
+  c.limit = 2;
+  c.out_dir = (dir / "data").string();
+  std::ostringstream log;
+  ASSERT_EQ(RunCollect(c, log), 0) << log.str();
+  // What collect wrote is what the loader reads.
+  const DatasetIndex index = ReadIndex(c.out_dir);
+  ASSERT_EQ(index.shards.size(), 2u);
+  const TensorDataset data = LoadTensorDataset(c.out_dir, 0);
+  EXPECT_EQ(data.size(), index.TotalSamples());
+  EXPECT_EQ(data.rgb.sizes(), (std::vector<int64_t>{data.size(), 1, 64, 256, 3}));
+  const std::vector<Sample> first = ReadShard((fs::path(c.out_dir) / index.shards[0].file).string(),
+                                              index.shape);
+  EXPECT_EQ(data.plan[0][7][0].item<float>(), first[0].plan[21]);
+  EXPECT_EQ(data.next[0].item<int64_t>(), 1);
+  // The label is PDM-Closed's plan at 0.5 s steps: about 0.5 s x speed at the first pose.
+  EXPECT_NEAR(first[0].plan[0], 0.5 * first[0].speed_mps, 0.3 * first[0].speed_mps + 0.5);
+  EXPECT_GT(std::count(first[0].path_mask.begin(), first[0].path_mask.end(), 1), 10);
+
+  GeometryTrainOptions g;
+  g.data_dir = c.out_dir;
+  g.out_path = (dir / "geo.pt").string();
+  g.steps = 4;
+  g.batch = 4;
+  g.threads = 1;
+  ASSERT_EQ(RunTrainGeometry(g, log), 0);
+
+  TrainOptions t;
+  t.data_dir = c.out_dir;
+  t.geometry_path = g.out_path;
+  t.batch = 4;
+  t.steps = 6;
+  t.warmup_steps = 2;
+  t.checkpoint_every = 3;
+  t.threads = 1;
+  t.val_every_scenario = 0;
+  t.out_path = (dir / "straight.ckpt").string();
+  ASSERT_EQ(RunTrain(t, log), 0);
+  // Interrupted after its step-3 checkpoint (--stop-after 3, as a kill there would leave it),
+  // then resumed to 6: the same parameters as the uninterrupted run, bit for bit.
+  TrainOptions part = t;
+  part.out_path = (dir / "resumed.ckpt").string();
+  part.stop_after = 3;
+  ASSERT_EQ(RunTrain(part, log), 0);
+  EXPECT_NE(Parameters(part.out_path), Parameters(t.out_path));
+  part.stop_after = 0;
+  part.resume = true;
+  ASSERT_EQ(RunTrain(part, log), 0);
+  EXPECT_EQ(Parameters(part.out_path), Parameters(t.out_path));
+  EXPECT_GT(Parameters(t.out_path).size(), 100000u);
+
+  RftOptions r;
+  r.init_path = t.out_path;
+  r.suite = "smoke";
+  r.limit = 1;
+  r.out_path = (dir / "rft.ckpt").string();
+  r.iterations = 2;
+  r.states_per_iteration = 4;
+  r.threads = 1;
+  r.checkpoint_every = 1;
+  ASSERT_EQ(RunRft(r, log), 0) << log.str();
+  EXPECT_THAT(log.str(), HasSubstr("iteration 2/2"));
+  EXPECT_TRUE(fs::exists(dir / "rft.rft.csv"));
+  EXPECT_TRUE(fs::exists(dir / "rft.rft.png"));
+  // Bad input: a dataset with no index, an imitation run without its geometry prior.
+  TrainOptions bad = t;
+  bad.data_dir = (dir / "nowhere").string();
+  bad.out_path = (dir / "bad.ckpt").string();
+  EXPECT_THROW(RunTrain(bad, log), DatasetError);
+  bad.data_dir = c.out_dir;
+  bad.geometry_path.clear();
+  try {
+    RunTrain(bad, log);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--geometry"));
+  }
+}
+
+}  // namespace
+}  // namespace wrft::train
