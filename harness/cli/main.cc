@@ -90,6 +90,8 @@ int main(int argc, char** argv) {
   run->add_option("--shard", run_options.shard,
                   "i/n: run every n-th scenario from i (merge with wrft merge)");
   run->add_flag("--resume", run_options.resume, "Continue an interrupted run in --out");
+  run->add_flag("--allow-failures", run_options.allow_failures,
+                "Exit 0 even when a scenario failed (default: exit 3 after writing all results)");
   run->add_option("--mode", run_options.mode,
                   "Override: closed-loop-nonreactive or closed-loop-reactive");
   run->add_option("--limit", run_options.limit, "Only the first N scenarios");

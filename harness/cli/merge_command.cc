@@ -12,8 +12,9 @@ int MergeCommand(const std::vector<std::string>& shard_dirs, const std::string& 
                  std::ostream& out) {
   if (shard_dirs.empty() || out_dir.empty())
     throw std::invalid_argument("wrft merge: give run folders and --out");
-  MergeRuns(shard_dirs, out_dir);
-  out << "merged " << shard_dirs.size() << " runs into " << out_dir << "\n";
+  const RunTotals totals = MergeRuns(shard_dirs, out_dir);
+  out << "merged " << shard_dirs.size() << " runs into " << out_dir << ": " << totals.Describe()
+      << "\n";
   return 0;
 }
 

@@ -1,6 +1,7 @@
 // `wrft run`: a suite in closed loop with worker processes, shards and resume.
 #include "harness/cli/run_command.h"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +12,8 @@
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
+#include <sstream>
 #include <ostream>
 #include <stdexcept>
 
@@ -39,8 +42,50 @@ std::string Duration(double s) {
   return os.str();
 }
 
-// Runs `jobs` copies of this binary on shards k/jobs into out/shards/k, then merges.
-int RunWorkers(const RunOptions& o, std::ostream& out) {
+// Progress of worker shards from their episode files: files are parsed once each.
+class ShardProgress {
+ public:
+  explicit ShardProgress(std::vector<std::string> dirs) : dirs_(std::move(dirs)) {}
+  void Poll() {
+    for (const std::string& d : dirs_) {
+      const fs::path ep = fs::path(d) / "episodes";
+      std::error_code ec;
+      if (!fs::exists(ep, ec)) continue;
+      for (const auto& f : fs::directory_iterator(ep, ec)) {
+        if (f.path().extension() != ".json" || seen_.count(f.path().string())) continue;
+        try {
+          const json e = json::parse(std::ifstream(f.path()));
+          seen_.insert(f.path().string());
+          ++done_;
+          if (!e.value("ok", false)) {
+            ++failed_;
+            continue;
+          }
+          for (const json& w : e["windows"]) {
+            sum_ += w["score"].get<double>();
+            ++windows_;
+          }
+        } catch (const std::exception&) {
+          // being written (renamed into place only when complete; a partial read retries)
+        }
+      }
+    }
+  }
+  int done() const { return done_; }
+  int failed() const { return failed_; }
+  double mean() const { return windows_ ? sum_ / windows_ : 0.0; }
+
+ private:
+  std::vector<std::string> dirs_;
+  std::set<std::string> seen_;
+  int done_ = 0, failed_ = 0, windows_ = 0;
+  double sum_ = 0.0;
+};
+
+// Runs `jobs` copies of this binary on shards k/jobs into out/shards/k, then merges. Workers
+// write their own lines to out/shards/k/worker.log; this process prints one progress line for
+// the suite.
+int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
   std::vector<pid_t> pids;
   std::vector<std::string> dirs;
   // Never oversubscribe: each worker's LibTorch gets cores / jobs intra-op threads.
@@ -48,17 +93,27 @@ int RunWorkers(const RunOptions& o, std::ostream& out) {
   for (int k = 0; k < o.jobs; ++k) {
     const std::string dir = (fs::path(o.out_dir) / "shards" / std::to_string(k)).string();
     dirs.push_back(dir);
+    fs::create_directories(dir);
     std::vector<std::string> args = {o.self_exe, "run",
                                      "--suite",  o.suite,
                                      "--policy", o.policy,
                                      "--out",    dir,
-                                     "--shard",  std::to_string(k) + "/" + std::to_string(o.jobs)};
+                                     "--shard",  std::to_string(k) + "/" + std::to_string(o.jobs),
+                                     "--allow-failures"};
     if (o.resume) args.push_back("--resume");
     if (!o.mode.empty()) args.insert(args.end(), {"--mode", o.mode});
     if (o.limit > 0) args.insert(args.end(), {"--limit", std::to_string(o.limit)});
     if (o.video) args.push_back("--video");
+    const std::string log = (fs::path(dir) / "worker.log").string();
+    out.flush();
     const pid_t pid = fork();
     if (pid == 0) {
+      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      if (fd >= 0) {
+        dup2(fd, STDOUT_FILENO);
+        dup2(fd, STDERR_FILENO);
+        close(fd);
+      }
       std::vector<char*> cargs;
       for (std::string& a : args) cargs.push_back(a.data());
       cargs.push_back(nullptr);
@@ -67,19 +122,44 @@ int RunWorkers(const RunOptions& o, std::ostream& out) {
     }
     pids.push_back(pid);
   }
-  int failed = 0;
-  for (pid_t pid : pids) {
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
+  const bool tty = isatty(STDOUT_FILENO);
+  ShardProgress progress(dirs);
+  const auto t0 = std::chrono::steady_clock::now();
+  int running = static_cast<int>(pids.size()), failed = 0, last_done = -1;
+  std::vector<bool> alive(pids.size(), true);
+  while (running > 0) {
+    for (size_t i = 0; i < pids.size(); ++i) {
+      if (!alive[i]) continue;
+      int status = 0;
+      if (waitpid(pids[i], &status, WNOHANG) == pids[i]) {
+        alive[i] = false;
+        --running;
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
+      }
+    }
+    progress.Poll();
+    if (progress.done() != last_done || running == 0) {
+      last_done = progress.done();
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::ostringstream line;
+      line << "[" << progress.done() << "/" << total << "] mean PDMS so far " << std::fixed
+           << std::setprecision(3) << progress.mean();
+      if (progress.failed()) line << "  " << progress.failed() << " failed";
+      if (progress.done() > 0)
+        line << "  ETA " << Duration(elapsed / progress.done() * (total - progress.done()));
+      out << (tty ? "\r" : "") << line.str() << (tty ? "" : "\n") << std::flush;
+    }
+    if (running > 0) usleep(200000);
   }
-  if (failed) out << failed << " worker process(es) exited with an error; merging what finished\n";
-  const double mean = MergeRuns(dirs, o.out_dir);
+  if (tty) out << "\n";
+  if (failed) out << failed << " worker process(es) exited with an error (see shards/*/worker.log); merging what finished\n";
+  const RunTotals totals = MergeRuns(dirs, o.out_dir);
   const RunInfo info = ReadRunInfo(o.out_dir);
-  out << "merged " << o.jobs << " workers: mean PDMS " << std::fixed << std::setprecision(4) << mean
-      << " over " << info.suite << " (" << info.mode << ", " << info.policy << "); results in "
-      << o.out_dir << "\n";
-  return failed ? 1 : 0;
+  out << "merged " << o.jobs << " workers: " << totals.Describe() << " of " << info.suite << " ("
+      << info.mode << ", " << info.policy << "); results in " << o.out_dir << "\n";
+  if (failed) return 1;
+  return totals.failed > 0 && !o.allow_failures ? kExitScenariosFailed : 0;
 }
 
 }  // namespace
@@ -128,7 +208,7 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
   }
   if (o.jobs > 1 && o.shard.empty() && !o.sumo_gui) {
     policy.reset();
-    return RunWorkers(o, out);
+    return RunWorkers(o, static_cast<int>(suite.scenarios.size()), out);
   }
 
   const std::set<std::string> done = FinishedScenarios(o.out_dir);
@@ -165,10 +245,11 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
     out << (tty ? "\r" : "") << line.str() << "\n" << std::flush;
   }
   if (gui) CloseParkedRemoteSumoClient();  // the suite's sumo-gui window
-  const double mean = Finalize(o.out_dir);
-  out << "mean PDMS " << std::fixed << std::setprecision(4) << mean << " over " << suite.name
-      << " (" << info.mode << ", " << info.policy << "); results in " << o.out_dir << "\n";
-  return 0;
+  const RunTotals totals = Finalize(o.out_dir);
+  out << totals.Describe() << " of " << suite.name << " (" << info.mode << ", " << info.policy
+      << "); results in " << o.out_dir << "\n";
+  // Every result is written; a failed scenario still makes the run's exit code say so.
+  return totals.failed > 0 && !o.allow_failures ? kExitScenariosFailed : 0;
 }
 
 }  // namespace wrft::harness

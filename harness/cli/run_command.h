@@ -7,6 +7,11 @@
 
 namespace wrft::harness {
 
+// `wrft run` exit codes: 0 all scenarios ran; 1 a worker process died; 2 bad input or usage
+// (nothing ran, one message says why); 3 every result is written but some scenario failed (its
+// error is in summary.json "failures" and episodes.csv); --allow-failures turns 3 into 0.
+inline constexpr int kExitScenariosFailed = 3;
+
 struct RunOptions {
   std::string suite = "navmini";
   std::string policy = "pdm-closed";
@@ -14,6 +19,7 @@ struct RunOptions {
   int jobs = 1;
   std::string shard;  // "i/n": this process runs scenarios with index % n == i
   bool resume = false;
+  bool allow_failures = false;       // exit 0 even when a scenario failed
   std::string mode;                  // overrides every scenario's mode when set
   int limit = 0;                     // run only the first `limit` scenarios (0: all)
   bool video = false;                // an MP4 per episode under <out>/videos/

@@ -13,8 +13,10 @@ namespace wrft::harness {
 std::function<int()> AddTrainCommand(CLI::App& app) {
   auto o = std::make_shared<train::TrainOptions>();
   CLI::App* c = app.add_subcommand("train", "Imitation training of WorldRFT on a collected dataset");
-  c->add_option("--data", o->data_dir, "Dataset folder (wrft collect)")->required();
+  c->add_option("--data", o->data_dirs, "Dataset folder(s) (wrft collect; several: aggregated)")
+      ->required();
   c->add_option("--config", o->config, "tiny (default), paper or a config YAML");
+  c->add_option("--init", o->init_path, "Start from this checkpoint's weights (e.g. a DAgger round)");
   c->add_option("--geometry", o->geometry_path, "Pretrained geometry encoder (wrft train-geometry)");
   c->add_option("--out", o->out_path, "Checkpoint to write (curves beside it)")->required();
   c->add_option("--steps", o->steps, "Optimizer steps (2000)");

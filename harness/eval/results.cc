@@ -139,7 +139,37 @@ RunInfo ReadRunInfo(const std::string& out_dir) {
   return info;
 }
 
-double Finalize(const std::string& out_dir) {
+std::string RunTotals::Describe() const {
+  std::ostringstream os;
+  if (finished > 0 && failed == finished) {
+    os << "all " << finished << " scenario(s) failed: no mean PDMS";
+    return os.str();
+  }
+  os << "mean PDMS " << std::fixed << std::setprecision(4) << mean_pdms << " over "
+     << finished - failed << " scenario(s)";
+  if (failed) os << " (" << failed << " failed)";
+  return os.str();
+}
+
+RunTotals PeekEpisodes(const std::string& out_dir) {
+  RunTotals t;
+  double sum = 0.0;
+  for (const json& e : LoadEpisodes(out_dir)) {
+    ++t.finished;
+    if (!e.value("ok", false)) {
+      ++t.failed;
+      continue;
+    }
+    for (const json& w : e["windows"]) {
+      sum += w["score"].get<double>();
+      ++t.windows;
+    }
+  }
+  t.mean_pdms = t.windows ? sum / t.windows : 0.0;
+  return t;
+}
+
+RunTotals Finalize(const std::string& out_dir) {
   const std::vector<json> episodes = LoadEpisodes(out_dir);
   const RunInfo info = ReadRunInfo(out_dir);
   std::ostringstream scores, eps;
@@ -152,6 +182,7 @@ double Finalize(const std::string& out_dir) {
   struct Acc {
     double nc = 0, dac = 0, ep = 0, ttc = 0, c = 0, ddc = 0, pdms = 0;
     int n = 0;
+    int scenarios = 0, failed = 0;
     void Add(const json& w) {
       nc += w["no_at_fault_collisions"].get<double>();
       dac += w["drivable_area_compliance"].get<double>();
@@ -163,8 +194,13 @@ double Finalize(const std::string& out_dir) {
       ++n;
     }
     json Mean() const {
-      if (n == 0) return json{{"windows", 0}};
+      // A group whose scenarios all failed is listed as failed, not left out.
+      if (n == 0)
+        return json{{"windows", 0}, {"scenarios", scenarios}, {"failed_scenarios", failed},
+                    {"status", failed > 0 ? "failed" : "empty"}};
       return {{"windows", n},
+              {"scenarios", scenarios},
+              {"failed_scenarios", failed},
               {"no_at_fault_collisions", nc / n},
               {"drivable_area_compliance", dac / n},
               {"ego_progress", ep / n},
@@ -193,8 +229,12 @@ double Finalize(const std::string& out_dir) {
         << e["route_completion"].get<double>() << "," << e["comfort_violations"].get<int>() << ","
         << e["min_ttc_s"].get<double>() << "," << e["teleports"].get<int>() << ","
         << e["wall_s"].get<double>() << "\n";
+    for (const auto& t : e["tags"]) ++per_tag[t.get<std::string>()].scenarios;
+    ++per_family[e["family"].get<std::string>()].scenarios;
     if (!e["ok"].get<bool>()) {
       failures.push_back({{"scenario", name}, {"error", e["error"]}});
+      for (const auto& t : e["tags"]) ++per_tag[t.get<std::string>()].failed;
+      ++per_family[e["family"].get<std::string>()].failed;
       continue;
     }
     per_scenario[name] = e["mean_pdms"];
@@ -254,10 +294,15 @@ double Finalize(const std::string& out_dir) {
       "recombine into the mean PDMS.";
   WriteAtomically(fs::path(out_dir) / "summary.json", summary.dump(1));
   WriteReports(out_dir, summary, episodes);
-  return all.n ? all.pdms / all.n : 0.0;
+  RunTotals totals;
+  totals.mean_pdms = all.n ? all.pdms / all.n : 0.0;
+  totals.windows = all.n;
+  totals.finished = static_cast<int>(episodes.size());
+  totals.failed = static_cast<int>(failures.size());
+  return totals;
 }
 
-double MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+RunTotals MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
   fs::create_directories(fs::path(out_dir) / "episodes");
   RunInfo info;
   int planned = 0;

@@ -31,10 +31,20 @@ void WriteEpisode(const std::string& out_dir, int index, const EpisodeResult& ep
 std::set<std::string> FinishedScenarios(const std::string& out_dir);
 void WriteRunInfo(const std::string& out_dir, const RunInfo& info);
 RunInfo ReadRunInfo(const std::string& out_dir);
-// Rebuilds scores.csv, episodes.csv, summary.json, report.md and report.html. Returns the
-// summary's mean PDMS.
-double Finalize(const std::string& out_dir);
-// Copies every shard's episode files into out_dir and finalizes it; returns the mean PDMS.
-double MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
+struct RunTotals {
+  double mean_pdms = 0.0;  // over valid windows of finished scenarios (0 when there are none)
+  int windows = 0;
+  int finished = 0;  // scenarios with a result file (ok or failed)
+  int failed = 0;    // of those, failed
+  // "mean PDMS 0.8240 over 100 scenarios (2 failed)" or "all 5 scenarios failed".
+  std::string Describe() const;
+};
+
+// Rebuilds scores.csv, episodes.csv, summary.json, report.md and report.html.
+RunTotals Finalize(const std::string& out_dir);
+// Copies every shard's episode files into out_dir and finalizes it.
+RunTotals MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
+// The mean PDMS and counts of the episode files in out_dir now (for progress lines; no writes).
+RunTotals PeekEpisodes(const std::string& out_dir);
 
 }  // namespace wrft::harness

@@ -81,10 +81,12 @@ int RunTrain(const TrainOptions& o, std::ostream& out) {
   torch::set_num_threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
   torch::manual_seed(o.seed);
   const model::WorldRftConfig cfg = model::LoadConfig(o.config);
-  const TensorDataset data = LoadTensorDataset(o.data_dir, o.val_every_scenario);
-  CheckDatasetFitsConfig(data, cfg, o.data_dir);
+  const TensorDataset data = LoadTensorDatasets(o.data_dirs, o.val_every_scenario);
+  CheckDatasetFitsConfig(data, cfg, o.data_dirs.front());
   model::WorldRft net(cfg, LayoutFor(cfg));
-  if (cfg.geometry_encoder == "builtin") {
+  if (!o.init_path.empty()) {
+    model::LoadCheckpointInto(o.init_path, net);  // the geometry prior comes with it
+  } else if (cfg.geometry_encoder == "builtin") {
     if (o.geometry_path.empty()) {
       throw std::invalid_argument(
           "wrft train: config geometry_encoder is builtin: give --geometry GEO from wrft "

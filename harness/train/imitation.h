@@ -5,13 +5,15 @@
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace wrft::train {
 
 struct TrainOptions {
-  std::string data_dir;
+  std::vector<std::string> data_dirs;  // one or more datasets (DAgger aggregates), same shape
   std::string config = "tiny";  // model/configs name or a YAML file
   std::string geometry_path;    // a train-geometry output (needed for geometry_encoder: builtin)
+  std::string init_path;        // start from this checkpoint's weights (its geometry included)
   std::string out_path;         // the checkpoint; its .csv / .png beside it
   int steps = 2000;
   int batch = 16;

@@ -7,6 +7,46 @@ namespace wrft::train {
 
 namespace fs = std::filesystem;
 
+TensorDataset LoadTensorDatasets(const std::vector<std::string>& dirs, int val_every) {
+  if (dirs.empty()) throw DatasetError("no dataset folder given");
+  std::vector<TensorDataset> parts;
+  for (const std::string& d : dirs) {
+    parts.push_back(LoadTensorDataset(d, val_every));
+    const DatasetIndex& a = parts.front().index;
+    const DatasetIndex& b = parts.back().index;
+    if (!(a.shape == b.shape) || a.rig != b.rig || a.rig_scale != b.rig_scale)
+      throw DatasetError(d + ": shape or rig differs from " + dirs.front() + "'s");
+  }
+  if (parts.size() == 1) return std::move(parts.front());
+  TensorDataset d;
+  d.index = parts.front().index;
+  std::vector<torch::Tensor> rgb, sem, depth, ego, plan, path, mask, next;
+  int64_t offset = 0;
+  for (TensorDataset& p : parts) {
+    rgb.push_back(p.rgb);
+    sem.push_back(p.semantic_q);
+    depth.push_back(p.log_depth_q);
+    ego.push_back(p.ego_status);
+    plan.push_back(p.plan);
+    path.push_back(p.path);
+    mask.push_back(p.path_mask);
+    next.push_back(torch::where(p.next >= 0, p.next + offset, p.next));
+    d.scenario.insert(d.scenario.end(), p.scenario.begin(), p.scenario.end());
+    for (int64_t id : p.train_ids) d.train_ids.push_back(id + offset);
+    for (int64_t id : p.val_ids) d.val_ids.push_back(id + offset);
+    offset += p.size();
+  }
+  d.rgb = torch::cat(rgb);
+  d.semantic_q = torch::cat(sem);
+  d.log_depth_q = torch::cat(depth);
+  d.ego_status = torch::cat(ego);
+  d.plan = torch::cat(plan);
+  d.path = torch::cat(path);
+  d.path_mask = torch::cat(mask);
+  d.next = torch::cat(next);
+  return d;
+}
+
 TensorDataset LoadTensorDataset(const std::string& dir, int val_every) {
   TensorDataset d;
   d.index = ReadIndex(dir);

@@ -31,6 +31,8 @@ struct TensorDataset {
 // Reads every shard of the index (checksums checked against the index). Episodes whose scenario
 // index % val_every == val_every - 1 form the validation split (0: none).
 TensorDataset LoadTensorDataset(const std::string& dir, int val_every = 20);
+// Several datasets of one shape and rig as one (DAgger's aggregate); the index is the first's.
+TensorDataset LoadTensorDatasets(const std::vector<std::string>& dirs, int val_every = 20);
 
 // Network inputs for samples `ids`: images [B, V, 3, H, W] float in [0, 1].
 model::PlanInputs BatchInputs(const TensorDataset& d, const torch::Tensor& ids);

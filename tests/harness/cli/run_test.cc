@@ -94,14 +94,46 @@ TEST(RunSuite, FailingScenarioIsRecordedAndTheSuiteGoesOn) {
   std::ofstream(dir / "suite.yaml")
       << "name: failing\nscenarios: [bad.yaml]\nfamilies:\n  - {file: " << fam << ", count: 1}\n";
   const fs::path out = Fresh("failing_out");
-  ASSERT_EQ(RunSuiteIn((dir / "suite.yaml").string(), "pdm-closed", out), 0);
+  // All results written, and the exit code says a scenario failed (--allow-failures: 0).
+  ASSERT_EQ(RunSuiteIn((dir / "suite.yaml").string(), "pdm-closed", out), kExitScenariosFailed);
+  {
+    RunOptions o;
+    o.suite = (dir / "suite.yaml").string();
+    o.policy = "pdm-closed";
+    o.out_dir = Fresh("failing_out_allowed").string();
+    o.allow_failures = true;
+    std::ostringstream log;
+    EXPECT_EQ(RunSuiteCommand(o, log), 0);
+    EXPECT_THAT(log.str(), HasSubstr("(1 failed)"));
+  }
   const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
+  // The family of the failed scenario is listed as failed, not left out.
+  EXPECT_EQ(summary["per_family"][""]["status"], "failed");
+  EXPECT_EQ(summary["per_family"]["red_light"]["failed_scenarios"], 0);
   ASSERT_EQ(summary["failures"].size(), 1u);
   EXPECT_EQ(summary["failures"][0]["scenario"], "bad_edge");
   EXPECT_THAT(summary["failures"][0]["error"].get<std::string>(),
               HasSubstr("ego.route[1]: unknown edge 'nowhere'"));
   EXPECT_EQ(summary["scenarios_finished"], 2);
   EXPECT_GT(summary["mean"]["windows"].get<int>(), 10);
+}
+
+// --jobs 2: one progress line for the whole suite reaching the total, and the merged run equals
+// one process's.
+TEST(RunSuite, WorkersPrintOneMergedProgressLine) {
+  const fs::path one = Fresh("jobs_one"), two = Fresh("jobs_two");
+  ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", one), 0);
+  RunOptions o;
+  o.suite = "smoke";
+  o.policy = "constant-velocity";
+  o.out_dir = two.string();
+  o.jobs = 2;
+  o.self_exe = WRFT_EXE;
+  std::ostringstream log;
+  ASSERT_EQ(RunSuiteCommand(o, log), 0) << log.str();
+  EXPECT_THAT(log.str(), HasSubstr("[5/5] mean PDMS so far"));
+  EXPECT_THAT(log.str(), ::testing::Not(HasSubstr("[1/3]")));  // no per-worker counters
+  EXPECT_EQ(Slurp(one / "scores.csv"), Slurp(two / "scores.csv"));
 }
 
 TEST(RunSuite, WorldRftPolicyRunsInTheLoopWithRenderedCameras) {

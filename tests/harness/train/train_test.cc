@@ -223,7 +223,7 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   ASSERT_EQ(RunTrainGeometry(g, log), 0);
 
   TrainOptions t;
-  t.data_dir = c.out_dir;
+  t.data_dirs = {c.out_dir};
   t.geometry_path = g.out_path;
   t.batch = 4;
   t.steps = 6;
@@ -261,10 +261,10 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   EXPECT_TRUE(fs::exists(dir / "rft.rft.png"));
   // Bad input: a dataset with no index, an imitation run without its geometry prior.
   TrainOptions bad = t;
-  bad.data_dir = (dir / "nowhere").string();
+  bad.data_dirs = {(dir / "nowhere").string()};
   bad.out_path = (dir / "bad.ckpt").string();
   EXPECT_THROW(RunTrain(bad, log), DatasetError);
-  bad.data_dir = c.out_dir;
+  bad.data_dirs = {c.out_dir};
   bad.geometry_path.clear();
   try {
     RunTrain(bad, log);
