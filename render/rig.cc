@@ -65,11 +65,18 @@ double Number(const std::string& src, const YAML::Node& map, const std::string& 
 }  // namespace
 
 RigSpec LoadRig(const std::string& name_or_path, double scale_override) {
-  std::string path = name_or_path;
-  if (!fs::exists(path)) path = (fs::path(RigsDir()) / (name_or_path + ".yaml")).string();
-  if (!fs::exists(path)) {
-    throw RigError("unknown rig '" + name_or_path +
-                   "': not a file, and not a shipped rig (navsim, nuscenes, bev)");
+  // A name is a name: only something with a '/' or ending in .yaml is a path (a folder named
+  // "navsim" in the current directory must not shadow the shipped rig).
+  const bool is_path = name_or_path.find('/') != std::string::npos ||
+                       (name_or_path.size() > 5 &&
+                        name_or_path.compare(name_or_path.size() - 5, 5, ".yaml") == 0);
+  const std::string path =
+      is_path ? name_or_path : (fs::path(RigsDir()) / (name_or_path + ".yaml")).string();
+  if (!fs::is_regular_file(path)) {
+    throw RigError(is_path ? "rig file '" + name_or_path + "' does not exist or is not a file"
+                           : "unknown rig '" + name_or_path +
+                                 "': not a shipped rig (navsim, nuscenes, bev); a rig file is a "
+                                 "path with a '/' or ending in .yaml");
   }
   YAML::Node doc;
   try {

@@ -321,7 +321,17 @@ std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_over
   const int count =
       count_override >= 0 ? count_override : static_cast<int>(f.PositiveOr(doc, "count", "", 1.0));
   const uint64_t seed_base = static_cast<uint64_t>(f.NonNegativeOr(doc, "seed_base", "", 0.0));
+  {
+    // Validate base once where its nodes still carry their line numbers (clones do not), so an
+    // unknown or bad field of base points at its own line.
+    YAML::Node probe = base;
+    const bool had_name = probe["name"].IsDefined();
+    if (!had_name) probe["name"] = family + "_base";
+    ParseScenario(probe, f);
+    if (!had_name) probe.remove("name");
+  }
   std::map<std::string, std::pair<double, double>> ranges;  // sorted: a stable draw order
+  std::map<std::string, YAML::Node> range_nodes;            // each key's own node, for errors
   if (const YAML::Node vary = doc["vary"]; vary.IsDefined() && !vary.IsNull()) {
     if (!vary.IsMap()) f.Fail(vary, "vary", "expected field: [low, high] pairs");
     for (const auto& kv : vary) {
@@ -332,6 +342,7 @@ std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_over
       const double lo = f.Number(kv.second[0], p), hi = f.Number(kv.second[1], p);
       if (hi < lo) f.Fail(kv.second, p, "high must be >= low");
       ranges[key] = {lo, hi};
+      range_nodes[key] = kv.second;
     }
   }
   std::vector<ScenarioSpec> out;
@@ -341,7 +352,7 @@ std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_over
     std::mt19937_64 rng(seed);
     for (const auto& [key, range] : ranges) {
       std::uniform_real_distribution<double> u(range.first, range.second);
-      SetPath(instance, key, u(rng), f, doc["vary"]);
+      SetPath(instance, key, u(rng), f, range_nodes.at(key));
     }
     char name[256];
     std::snprintf(name, sizeof(name), "%s_%03d", family.c_str(), i);
@@ -412,7 +423,16 @@ std::string ScenariosDir() {
 }
 
 SuiteSpec LoadSuite(const std::string& name_or_path) {
-  if (fs::exists(name_or_path)) return LoadSuiteFile(name_or_path);
+  // A name is a name: only what has a '/' or ends in .yaml is a path (a folder called navtrain in
+  // the current directory must not shadow the shipped suite).
+  const bool is_path = name_or_path.find('/') != std::string::npos ||
+                       (name_or_path.size() > 5 &&
+                        name_or_path.compare(name_or_path.size() - 5, 5, ".yaml") == 0);
+  if (is_path) {
+    if (!fs::is_regular_file(name_or_path))
+      throw ScenarioError(name_or_path + ": suite file does not exist or is not a file");
+    return LoadSuiteFile(name_or_path);
+  }
   const fs::path shipped = fs::path(ScenariosDir()) / "suites" / (name_or_path + ".yaml");
   if (fs::exists(shipped)) return LoadSuiteFile(shipped.string());
   std::string known;

@@ -8,6 +8,7 @@
 
 #include "harness/cli/collect_command.h"
 #include "harness/cli/doctor.h"
+#include "harness/eval/compare.h"
 #include "harness/cli/render_command.h"
 #include "harness/cli/merge_command.h"
 #include "harness/cli/regress_command.h"
@@ -105,6 +106,15 @@ int main(int argc, char** argv) {
   run->add_option("--sumo-gui-screenshots", run_options.sumo_gui_screenshots,
                   "With --sumo-gui: save the view at every plan as PNG in this folder");
 
+  wrft::harness::CompareOptions compare_options;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Runs side by side: overall, per family and tag, episode figures, what changed");
+  compare->add_option("runs", compare_options.run_dirs, "Run folders (the first is the reference)")
+      ->required();
+  compare->add_option("--out", compare_options.out_dir, "Folder for compare.md and pictures")
+      ->required();
+  compare->add_option("--top", compare_options.top_changed, "Changed scenarios shown with BEVs");
+
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   CLI::App* merge = app.add_subcommand("merge", "Join shard runs into one run");
@@ -146,6 +156,10 @@ int main(int argc, char** argv) {
     if (*run) {
       run_options.self_exe = self_exe;
       return wrft::harness::RunSuiteCommand(run_options, std::cout);
+    }
+    if (*compare) {
+      wrft::harness::CompareRuns(compare_options, std::cout);
+      return 0;
     }
     if (*merge) return wrft::harness::MergeCommand(merge_dirs, merge_out, std::cout);
     if (*regress) return wrft::harness::RegressCommand(regress_options, std::cout);

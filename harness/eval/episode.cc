@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -367,6 +368,13 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
         const scoring::PdmScorer scorer(scene);
         const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
         if (const char* dump = std::getenv("WRFT_DUMP_SCENES")) {
+          // Created, or one clear error (never a silent run that writes nothing).
+          std::error_code ec;
+          std::filesystem::create_directories(dump, ec);
+          if (!std::filesystem::is_directory(dump)) {
+            throw std::runtime_error(std::string("WRFT_DUMP_SCENES='") + dump +
+                                     "': cannot create that folder");
+          }
           // Debugging aid: every window's scene and plan, ready for `wrft score`.
           const std::string stem =
               std::string(dump) + "/" + s.name + "_" + std::to_string(r.windows.size());

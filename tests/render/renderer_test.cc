@@ -221,5 +221,19 @@ TEST(Rig, BadFieldGivesAClearError) {
   }
 }
 
+// A name is a name: a folder called navsim (or bev) in the current directory does not shadow the
+// shipped rig; a path is what has a '/' or ends in .yaml.
+TEST(Rig, NamesAreNotShadowedByFoldersOfTheSameName) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wrft_rig_cwd";
+  std::filesystem::create_directories(dir / "navsim");
+  std::filesystem::create_directories(dir / "bev");
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  EXPECT_EQ(LoadRig("navsim").rig.cameras.size(), 3u);
+  EXPECT_NO_THROW(LoadRig("bev"));
+  EXPECT_THROW(LoadRig("./navsim"), RigError);  // a path, and a folder, not a rig file
+  std::filesystem::current_path(before);
+}
+
 }  // namespace
 }  // namespace wrft::render

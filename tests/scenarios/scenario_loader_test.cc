@@ -4,6 +4,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
 #include <filesystem>
 #include <fstream>
 
@@ -127,6 +131,55 @@ TEST_F(ScenarioFiles, FamilyExpandsDeterministicallyWithinRanges) {
     FAIL();
   } catch (const ScenarioError& e) {
     EXPECT_THAT(e.what(), HasSubstr("vary.ego.nothing: 'nothing' is not a field of base"));
+    EXPECT_THAT(e.what(), HasSubstr("badfam.yaml:3"));  // the line of that vary key
+  }
+  // An unknown field inside base points at its own line, not at line 1.
+  const std::string unknown =
+      Write("unknownfam.yaml", "family: f
+count: 2
+base:
+" + indented + "  colour: red
+");
+  const int line = 4 + static_cast<int>(std::count(indented.begin(), indented.end(), '\n'));
+  try {
+    LoadFamilyFile(unknown);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("unknownfam.yaml:" + std::to_string(line)));
+    EXPECT_THAT(e.what(), HasSubstr("colour"));
+  }
+}
+
+// Training seeds never meet the benchmarks': navtrain's scenarios are disjoint from navmini's,
+// hard's and navtest's (when it exists), by seed and by name.
+// A folder named like a suite in the current directory does not shadow the shipped suite.
+TEST(ShippedSuites, NamesAreNotShadowedByFolders) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wrft_suite_cwd";
+  std::filesystem::create_directories(dir / "smoke");
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  EXPECT_EQ(LoadSuite("smoke").scenarios.size(), 5u);
+  EXPECT_THROW(LoadSuite("./smoke"), ScenarioError);  // a path: a folder, not a suite file
+  std::filesystem::current_path(before);
+}
+
+TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
+  const SuiteSpec train = LoadSuite("navtrain");
+  EXPECT_GE(train.scenarios.size(), 1000u);
+  std::set<std::pair<std::string, uint64_t>> seeds;
+  std::set<std::string> families;
+  for (const ScenarioSpec& s : train.scenarios) {
+    seeds.insert({s.family, s.seed});
+    families.insert(s.family);
+  }
+  EXPECT_EQ(families.size(), 12u);  // every family
+  for (const char* bench : {"navmini", "hard", "smoke", "navtest"}) {
+    if (bench == std::string("navtest") &&
+        !std::filesystem::exists(ScenariosDir() + "/suites/navtest.yaml"))
+      continue;
+    for (const ScenarioSpec& s : LoadSuite(bench).scenarios) {
+      EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << bench << " " << s.name;
+    }
   }
 }
 
