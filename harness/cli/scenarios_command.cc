@@ -35,17 +35,27 @@ std::string Join(const std::vector<std::string>& v) {
 }  // namespace
 
 int RunScenariosList(const std::string& suite, std::ostream& out) {
+  // Columns as wide as their longest entry (plus two spaces), so long names stay aligned.
   if (suite.empty()) {
+    std::vector<std::pair<std::string, size_t>> rows;
+    size_t w = 0;
     for (const std::string& name : ShippedSuites()) {
-      const scenarios::SuiteSpec s = scenarios::LoadSuite(name);
-      out << std::left << std::setw(10) << name << s.scenarios.size() << " scenarios\n";
+      rows.push_back({name, scenarios::LoadSuite(name).scenarios.size()});
+      w = std::max(w, name.size());
     }
+    for (const auto& [name, n] : rows)
+      out << std::left << std::setw(static_cast<int>(w + 2)) << name << n << " scenarios\n";
     return 0;
   }
   const scenarios::SuiteSpec s = scenarios::LoadSuite(suite);
+  size_t wn = 0, wf = 0;
   for (const scenarios::ScenarioSpec& sc : s.scenarios) {
-    out << std::left << std::setw(28) << sc.name << std::setw(24) << sc.family << Join(sc.tags)
-        << "\n";
+    wn = std::max(wn, sc.name.size());
+    wf = std::max(wf, sc.family.size());
+  }
+  for (const scenarios::ScenarioSpec& sc : s.scenarios) {
+    out << std::left << std::setw(static_cast<int>(wn + 2)) << sc.name
+        << std::setw(static_cast<int>(wf + 2)) << sc.family << Join(sc.tags) << "\n";
   }
   return 0;
 }

@@ -150,8 +150,12 @@ class WorldRftPolicyAdapter final : public Policy {
 }  // namespace
 
 std::string ShippedWorldRftCheckpoint() {
-  const std::string path = std::string(WRFT_MODEL_WEIGHTS_DIR) + "/worldrft_tiny.ckpt";
-  return std::filesystem::exists(path) ? path : "";
+  // The RFT checkpoint when shipped, else the imitation one.
+  for (const char* name : {"/worldrft_tiny_rft.ckpt", "/worldrft_tiny.ckpt"}) {
+    const std::string path = std::string(WRFT_MODEL_WEIGHTS_DIR) + name;
+    if (std::filesystem::is_regular_file(path)) return path;
+  }
+  return "";
 }
 
 std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
@@ -181,6 +185,10 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
       }
     }
     return std::make_unique<TorchScriptPolicyAdapter>(rest, rig, scale);
+  }
+  if (spec == "worldrft-il") {
+    return std::make_unique<WorldRftPolicyAdapter>(std::string(WRFT_MODEL_WEIGHTS_DIR) +
+                                                   "/worldrft_tiny.ckpt");
   }
   if (spec == "worldrft" || spec.rfind("worldrft:", 0) == 0) {
     std::string ckpt = spec == "worldrft" ? ShippedWorldRftCheckpoint() : spec.substr(9);

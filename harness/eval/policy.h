@@ -44,7 +44,8 @@ class Policy {
   virtual bool DrivenBySumo() const { return false; }
 };
 
-// "constant-velocity", "pdm-closed", "sumo-expert", "worldrft" (the shipped checkpoint),
+// "constant-velocity", "pdm-closed", "sumo-expert", "worldrft" (the shipped RFT checkpoint),
+// "worldrft-il" (the shipped imitation checkpoint, before RFT),
 // "worldrft:<checkpoint>" or "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md).
 // Throws std::invalid_argument listing the choices.
 std::unique_ptr<Policy> MakePolicy(const std::string& spec);

@@ -15,14 +15,16 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 cv::Mat BevImage(const Map& map, const BevInputs& in) {
+  // Ego-centred at a fixed scale: 60 m x 60 m, forward up, 48 m ahead of the rear axle and 12 m
+  // behind it, so a lane, a car and the plan are readable at a glance.
   constexpr int kSize = 600;
-  constexpr double kPxPerM = 5.0;  // 120 m across
+  constexpr double kPxPerM = 10.0;
   cv::Mat img(kSize, kSize, CV_8UC3, cv::Scalar(235, 240, 235));
   const Pose2 X_WE = in.X_W_ego;
   auto px = [&](const Point2& p_W) {
     const Point2 p = WorldToEgo(X_WE, p_W);
     return cv::Point(static_cast<int>(std::lround(kSize / 2 - p.y * kPxPerM)),
-                     static_cast<int>(std::lround(kSize * 0.7 - p.x * kPxPerM)));
+                     static_cast<int>(std::lround(kSize * 0.8 - p.x * kPxPerM)));
   };
   auto px_ego = [&](const Point2& p_E) { return px(EgoToWorld(X_WE, p_E)); };
   for (const Lane& lane : map.lanes) {
@@ -74,6 +76,23 @@ cv::Mat BevImage(const Map& map, const BevInputs& in) {
               cv::LINE_AA);
   cv::putText(img, "red: plan  black: executed  green: ego  blue: agents", {8, kSize - 10},
               cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  // A 10 m scale bar and an arrow to world north (+y), bottom and top right.
+  cv::line(img, {kSize - 130, kSize - 50}, {kSize - 130 + static_cast<int>(10 * kPxPerM), kSize - 50},
+           cv::Scalar(0, 0, 0), 2);
+  for (int x : {kSize - 130, kSize - 130 + static_cast<int>(10 * kPxPerM)})
+    cv::line(img, {x, kSize - 55}, {x, kSize - 45}, cv::Scalar(0, 0, 0), 2);
+  cv::putText(img, "10 m", {kSize - 100, kSize - 58}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  {
+    const Point2 north_E = WorldToEgo(Pose2{0.0, 0.0, X_WE.yaw_rad}, Point2{0.0, 1.0});
+    const cv::Point c(kSize - 40, 60);
+    const cv::Point tip(c.x - static_cast<int>(std::lround(25 * north_E.y)),
+                        c.y - static_cast<int>(std::lround(25 * north_E.x)));
+    cv::arrowedLine(img, c, tip, cv::Scalar(0, 0, 0), 2, cv::LINE_AA, 0, 0.3);
+    cv::putText(img, "N", {tip.x - 5 + static_cast<int>(10 * (tip.x - c.x) / 25),
+                           tip.y + 5 + static_cast<int>(10 * (tip.y - c.y) / 25)},
+                cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
   return img;
 }
 

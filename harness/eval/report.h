@@ -21,12 +21,13 @@ struct BevInputs {
   const std::vector<Pose2>* executed_world = nullptr;
   std::string label;
 };
-// 600 x 600 px, 5 px per m: lanes, agents, executed path (black), plan (red), ego (green),
+// 600 x 600 px, 10 px per m (60 m x 60 m, 48 m ahead of the ego), a 10 m scale bar and a north
+// arrow: lanes, agents, executed path (black), plan (red), ego (green),
 // WorldRFT's spatial path (purple) and target region (orange, 1 b ellipse).
 cv::Mat BevImage(const Map& map, const BevInputs& in);
 
 // Lanes, agents at the worst window, that window's plan, the executed path, and for WorldRFT the
-// target-region ellipse (1 b) and the spatial path; 600 x 600 px around the worst window's ego.
+// target-region ellipse (1 b) and the spatial path, around the worst window's ego.
 std::vector<uint8_t> BevPng(const Map& map, const EpisodeResult& episode);
 
 void WriteReports(const std::string& out_dir, const nlohmann::json& summary,

@@ -135,11 +135,7 @@ TEST_F(ScenarioFiles, FamilyExpandsDeterministicallyWithinRanges) {
   }
   // An unknown field inside base points at its own line, not at line 1.
   const std::string unknown =
-      Write("unknownfam.yaml", "family: f
-count: 2
-base:
-" + indented + "  colour: red
-");
+      Write("unknownfam.yaml", "family: f\ncount: 2\nbase:\n" + indented + "  colour: red\n");
   const int line = 4 + static_cast<int>(std::count(indented.begin(), indented.end(), '\n'));
   try {
     LoadFamilyFile(unknown);
