@@ -178,7 +178,17 @@ int RunRft(const RftOptions& o, std::ostream& out) {
       samples = (mu + torch::exp(log_std) * torch::randn({S, G, T, 2}, gen)).contiguous();
       old_log_prob = model::GaussianLogProb(samples, mu, log_std);
     }
-    int collided = 0;
+    int collided = 0, mean_collided = 0;
+    {
+      // The mean plan (what the policy executes) against the same futures.
+      torch::NoGradGuard no_grad;
+      const torch::Tensor mu = net->forward(in).traj.narrow(-1, 0, 2).contiguous();
+      for (int64_t i = 0; i < S; ++i) {
+        const std::vector<float> r = CollisionRewards(mu[i].data_ptr<float>(), 1, T,
+                                                      cfg.traj_interval_s, states[i].agents);
+        mean_collided += r[T - 1] < 0;
+      }
+    }
     for (int64_t i = 0; i < S; ++i) {
       const std::vector<float> r = CollisionRewards(samples[i].data_ptr<float>(), G, T,
                                                     cfg.traj_interval_s, states[i].agents);
@@ -227,7 +237,7 @@ int RunRft(const RftOptions& o, std::ostream& out) {
     ++iteration;
     row["mean_reward"] = rewards.mean().item<double>();
     row["sample_collision_rate"] = static_cast<double>(collided) / (S * G);
-    row["mean_collision_rate"] = (rewards.select(2, T - 1) < 0).to(torch::kFloat).mean().item<double>();
+    row["mean_collision_rate"] = static_cast<double>(mean_collided) / S;
     row["episode_pdms"] = pdms_sum / episodes;
     row["groups_per_s"] = S / std::max(1e-9, update_s);
     log.Add(iteration, row);
