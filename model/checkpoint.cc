@@ -94,6 +94,14 @@ void LoadCheckpointInto(const std::string& path, WorldRft& model) {
     if (!archive.try_read("param." + p.key(), t))
       throw CheckpointError(path + ": missing parameter " + p.key());
     if (!t.sizes().equals(p.value().sizes())) {
+      if (p.key() == "position_embedding") {
+        // One embedding per input token: a different count means another camera layout.
+        throw CheckpointError(path + ": the checkpoint was trained for " +
+                              std::to_string(t.size(1)) + " image tokens, this rig layout gives " +
+                              std::to_string(p.value().size(1)) +
+                              " (rig or rig_scale differ from the checkpoint's; render with its "
+                              "rig: " + model->config.rig + ")");
+      }
       throw CheckpointError(path + ": parameter " + p.key() + " has the wrong shape");
     }
     p.value().copy_(t);

@@ -274,6 +274,14 @@ TEST(Checkpoint, RoundTripBitForBitAndClearErrors) {
     EXPECT_THAT(e.what(), HasSubstr("truncated or corrupt"));
   }
   EXPECT_THROW(LoadCheckpoint("/nonexistent.ckpt", layout), CheckpointError);
+  // The same config rendered at another scale: the layout check names the cause.
+  WorldRft wider(cfg, NavsimLayout(cfg.rig_scale * 2));
+  try {
+    LoadCheckpointInto(path, wider);
+    FAIL();
+  } catch (const CheckpointError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("this rig layout gives"));
+  }
 }
 
 // Imitation weights load into an RFT config whose loss and GRPO coefficients differ, and the
