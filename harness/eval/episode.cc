@@ -241,6 +241,275 @@ class ScopedTimer {
 };
 }  // namespace
 
+namespace {
+
+// The state of one closed-loop episode and its named steps: every planning tick is Observe ->
+// Plan -> Execute -> Score -> Record, and every 0.1 s step Advance.
+class ClosedLoopEpisode {
+ public:
+  ClosedLoopEpisode(const scenarios::ScenarioSpec& s, Policy& policy, const EpisodeOptions& opt,
+                    EpisodeResult* r)
+      : s_(s), policy_(policy), opt_(opt), r_(*r), reactive_(s.mode == scenarios::EvalMode::kClosedLoopReactive) {
+    // Non-reactive: the ego is not in SUMO, so traffic runs exactly as in the recording, which
+    // is also the exact future for scoring every window.
+    if (!reactive_) recording_ = RecordTraffic(s, s.seed, 5.0);
+    WorldOptions wopt;
+    wopt.ego_in_sumo = reactive_;
+    world_ = World::Open(s, s.seed, wopt);
+    viewer_ = opt.sumo_gui ? SumoGuiViewer::OpenUnlessLost(s, s.seed, wopt, *opt.sumo_gui) : nullptr;
+    index_ = scoring::BuildMapIndex(world_->map(), world_->route());
+    const Pose2 start = world_->Snapshot().ego.X_W_rear_axle;
+    route_path_ =
+        scoring::FindCenterline(world_->map(), world_->route(), start, index_, vehicle_, 1000).path;
+    s_start_ = route_path_.Project({start.x, start.y});
+    scene_.token = s.name;
+    scene_.map = world_->map();
+    scene_.map.IndexLanes();
+    scene_.route = world_->route();
+    carried_ = scoring::InitialSimState(world_->Snapshot().ego);
+    r_.executed_world.push_back(start);
+  }
+
+  void Run() {
+    const int steps = static_cast<int>(std::lround(s_.duration_s / 0.1));
+    const int plan_every = std::max(1, static_cast<int>(std::lround(opt_.planning_period_s / 0.1)));
+    for (int k = 0; k < steps; ++k) {
+      if (k % plan_every == 0) {
+        Tick tick;
+        Observe(&tick);
+        PlanWindow(&tick);
+        Execute(&tick);
+        Score(&tick);
+        Record(k, &tick);
+      }
+      Advance(executed_[(k % plan_every) + 1]);
+    }
+    FinishEpisode(route_path_, s_start_, r_.executed_world.back(), ttc_min_, steps, *world_, &r_);
+    if (opt_.observer) opt_.observer->OnEpisodeEnd(r_);
+  }
+
+ private:
+  // What one planning tick carries from step to step.
+  struct Tick {
+    WorldSnapshot snap;
+    Observation obs;
+    render::Frames frames, observer_frames;
+    PolicyPlan plan;
+    WindowResult window;
+  };
+
+  // The snapshot, the scene's ego, red lights and (non-reactive) recorded futures, the policy's
+  // observation and the rendered views (the policy's rig and the observer's).
+  void Observe(Tick* t) {
+    t->snap = world_->Snapshot();
+    const WorldSnapshot& snap = t->snap;
+    scene_.ego = snap.ego;
+    scene_.red_light_lane_ids.clear();
+    for (const TrafficLightLink& l : snap.traffic_lights) {
+      if (l.state == 'r' || l.state == 'R') scene_.red_light_lane_ids.push_back(l.connector_lane_id);
+    }
+    // Futures for scoring: recorded (non-reactive) or a constant-velocity fork placeholder
+    // until the plan is known (reactive, in Execute).
+    if (!reactive_) scene_.agents = FuturesFromRecording(recording_, k_, 50);
+    t->obs.time_s = snap.time_s;
+    t->obs.ego = snap.ego;
+    t->obs.command = snap.command;
+    const render::RigSpec* observer_rig = opt_.observer ? opt_.observer->Rig() : nullptr;
+    if (policy_.NeedsImages() || observer_rig) {
+      std::vector<render::TrafficLightState> lights;
+      for (const TrafficLightLink& l : snap.traffic_lights)
+        lights.push_back({l.connector_lane_id, l.state});
+      ScopedTimer timer(&r_.render_s);
+      render::Renderer& renderer = ProcessRenderer(world_->map(), s_.network_path, s_.seed);
+      const render::Mesh dynamic = render::BuildDynamicMesh(snap.agents, lights, world_->map());
+      if (policy_.NeedsImages()) {
+        t->frames = renderer.Render(dynamic, snap.ego.X_W_rear_axle, *policy_.Rig(),
+                                    render::RenderOptions{});
+        t->obs.frames = &t->frames;
+      }
+      // The observer's rig, unless the policy's frames are already those.
+      if (observer_rig && (!policy_.NeedsImages() || policy_.Rig()->source != observer_rig->source ||
+                           policy_.Rig()->rig.cameras.front().width_px !=
+                               observer_rig->rig.cameras.front().width_px)) {
+        t->observer_frames = renderer.Render(dynamic, snap.ego.X_W_rear_axle, *observer_rig,
+                                             render::RenderOptions{});
+      }
+    }
+    if (reactive_) {
+      // Privileged policies see the current agents (constant-velocity futures are PDM-Closed's
+      // own forecast anyway).
+      scene_.agents.clear();
+      for (const AgentBox& a : snap.agents) {
+        scoring::AgentTrack track{a.id, a.cls, a.length_m, a.width_m, {}};
+        track.steps.push_back(scoring::AgentSample{a.X_W_center, a.velocity_world_mps});
+        scene_.agents.push_back(track);
+      }
+    }
+    if (policy_.Privileged()) t->obs.scene = &scene_;
+  }
+
+  void PlanWindow(Tick* t) {
+    ScopedTimer timer(&r_.policy_s);
+    t->plan = policy_.Plan(t->obs);
+  }
+
+  // The executed motion: the plan through the LQR tracker and bicycle model (an invalid plan is
+  // recorded as such and the ego brakes); in reactive mode the fork's futures with the ego on it.
+  void Execute(Tick* t) {
+    const WorldSnapshot& snap = t->snap;
+    const std::string why = t->plan.traj_ego.Validate(2);
+    // Execution continues the vehicle's own state (steering angle and rates carry over between
+    // windows); only the scoring simulation restarts from NAVSIM's zero-steering state.
+    const std::vector<Pose2> executed_reference = scoring::BuildReferencePoses(
+        snap.ego, why.empty() ? t->plan.traj_ego : BrakingPlan(snap.ego.velocity_body_mps.x), 41,
+        0.1);
+    executed_ = scoring::TrackReference(carried_, executed_reference, 0.1, vehicle_,
+                                        scoring::LqrParams());
+    if (reactive_) {
+      scene_.agents = ReactiveFutures(
+          *world_,
+          [&](double time) {
+            const auto& st = executed_[std::min<size_t>(executed_.size() - 1, std::lround(time / 0.1))];
+            return Pose2{st.x_m, st.y_m, st.heading_rad};
+          },
+          [&](double time) {
+            return executed_[std::min<size_t>(executed_.size() - 1, std::lround(time / 0.1))].vx_mps;
+          },
+          50);
+    }
+  }
+
+  // PDMS of the plan against PDM-Closed's reference, from the scene's futures.
+  void Score(Tick* t) {
+    const auto scoring_t0 = std::chrono::steady_clock::now();
+    const scoring::PdmScorer scorer(scene_);
+    const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
+    if (const char* dump = std::getenv("WRFT_DUMP_SCENES")) DumpScene(dump, t->plan);
+    WindowResult& w = t->window;
+    w.window = static_cast<int>(r_.windows.size());
+    w.time_s = t->snap.time_s;
+    w.score = scorer.ScorePlans(reference.reference, {t->plan.traj_ego}).at(0);
+    r_.scoring_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - scoring_t0).count();
+    w.score.states.clear();
+    w.plan_ego = t->plan.traj_ego;
+    w.X_W_ego = t->snap.ego.X_W_rear_axle;
+    w.command = t->snap.command;
+  }
+
+  // Debugging aid: every window's scene and plan, ready for `wrft score`.
+  void DumpScene(const char* dump, const PolicyPlan& plan) {
+    // Created, or one clear error (never a silent run that writes nothing).
+    std::error_code ec;
+    std::filesystem::create_directories(dump, ec);
+    if (!std::filesystem::is_directory(dump)) {
+      throw std::runtime_error(std::string("WRFT_DUMP_SCENES='") + dump +
+                               "': cannot create that folder");
+    }
+    const std::string stem =
+        std::string(dump) + "/" + s_.name + "_" + std::to_string(r_.windows.size());
+    std::ofstream(stem + ".scene.json") << scoring::SceneToJson(scene_);
+    nlohmann::json pj;
+    for (const TrajectoryPoint& p : plan.traj_ego.points())
+      pj["points"].push_back({p.t_s, p.x_m, p.y_m, p.yaw_rad});
+    std::ofstream(stem + ".plan.json") << pj.dump();
+  }
+
+  // The viewer, the video frame, the observer, and the window into the episode result (with the
+  // worst window's picture inputs).
+  void Record(int k, Tick* t) {
+    const WorldSnapshot& snap = t->snap;
+    WindowResult& w = t->window;
+    if (viewer_) viewer_->ShowPlan(snap.ego.X_W_rear_axle, t->plan.traj_ego);
+    if (!opt_.video_path.empty()) WriteVideoFrame(*t);
+    if (opt_.observer) {
+      TickView tick;
+      tick.window = w.window;
+      tick.time_s = snap.time_s;
+      tick.step = k;
+      tick.observation = &t->obs;
+      tick.frames = t->observer_frames.cameras.empty() ? t->obs.frames : &t->observer_frames;
+      tick.scene = &scene_;
+      tick.plan = &t->plan;
+      tick.score = &w.score;
+      tick.route_path = &route_path_;
+      opt_.observer->OnTick(tick);
+    }
+    if (AddWindow(std::move(w), &r_)) {
+      r_.worst_agents = snap.agents;
+      r_.worst_plan = t->plan;
+      r_.worst_mosaic_png.clear();
+      if (opt_.keep_mosaic && t->obs.frames) {
+        std::vector<const render::CameraFrame*> views;
+        for (const auto& f : t->frames.cameras) views.push_back(&f);
+        cv::imencode(".png", Mosaic(views), r_.worst_mosaic_png);
+      }
+    }
+  }
+
+  void WriteVideoFrame(const Tick& t) {
+    BevInputs bev;
+    bev.X_W_ego = t.window.X_W_ego;
+    bev.agents = t.snap.agents;
+    bev.plan_ego = &t.window.plan_ego;
+    bev.policy_plan = &t.plan;
+    bev.executed_world = &r_.executed_world;
+    std::ostringstream label;
+    label << s_.name << "  t " << std::fixed << std::setprecision(1) << t.snap.time_s
+          << " s  PDMS " << std::setprecision(3) << t.window.score.pdms;
+    bev.label = label.str();
+    cv::Mat frame = BevImage(world_->map(), bev);
+    if (t.obs.frames) {
+      cv::Mat cams = RgbImage(t.frames.stitched.width > 0 ? t.frames.stitched : t.frames.cameras.front());
+      cv::resize(cams, cams, cv::Size(frame.cols, std::max(1, cams.rows * frame.cols / cams.cols)));
+      cv::vconcat(frame, cams, frame);
+    }
+    if (!video_.isOpened()) {
+      video_.open(opt_.video_path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                  1.0 / opt_.planning_period_s, frame.size());
+      if (!video_.isOpened()) throw std::runtime_error("cannot write video " + opt_.video_path);
+    }
+    video_.write(frame);
+  }
+
+  // One 0.1 s step: the ego to its next executed state, SUMO steps, the executed-step metrics.
+  void Advance(const scoring::SimState& next) {
+    carried_ = next;
+    world_->ApplyEgo(Pose2{next.x_m, next.y_m, next.heading_rad}, next.vx_mps, next.ax_mps2);
+    WorldSnapshot after;
+    {
+      ScopedTimer timer(&r_.sumo_s);
+      world_->Step();
+      after = world_->Snapshot();
+    }
+    if (viewer_) viewer_->CatchUp(*world_);
+    r_.executed_world.push_back(after.ego.X_W_rear_axle);
+    AddExecutedStep(after.ego, after.agents, index_, vehicle_, &ttc_min_, &r_);
+    ++k_;
+  }
+
+  const scenarios::ScenarioSpec& s_;
+  Policy& policy_;
+  const EpisodeOptions& opt_;
+  EpisodeResult& r_;
+  const bool reactive_;
+  TrafficRecording recording_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<SumoGuiViewer> viewer_;
+  const scoring::VehicleParams vehicle_;
+  scoring::MapIndex index_;
+  scoring::Path route_path_;
+  double s_start_ = 0.0;
+  scoring::ScoringScene scene_;
+  std::vector<scoring::SimState> executed_;
+  scoring::SimState carried_;
+  cv::VideoWriter video_;
+  double ttc_min_ = 3.0;
+  int k_ = 0;  // 0.1 s steps done
+};
+
+}  // namespace
+
 EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
                          const EpisodeOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -254,212 +523,9 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
     if (policy.DrivenBySumo() || s.mode == scenarios::EvalMode::kOpenLoop) {
       RunLoggedEpisode(s, policy.DrivenBySumo() ? nullptr : &policy, opt, &r);
       if (policy.DrivenBySumo()) r.mode = "sumo-drives-ego";
-      r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      return r;
+    } else {
+      ClosedLoopEpisode(s, policy, opt, &r).Run();
     }
-    const bool reactive = s.mode == scenarios::EvalMode::kClosedLoopReactive;
-    // Non-reactive: the ego is not in SUMO, so traffic runs exactly as in the recording, which
-    // is also the exact future for scoring every window.
-    TrafficRecording recording;
-    if (!reactive) recording = RecordTraffic(s, s.seed, 5.0);
-    WorldOptions wopt;
-    wopt.ego_in_sumo = reactive;
-    std::unique_ptr<World> world = World::Open(s, s.seed, wopt);
-    std::unique_ptr<SumoGuiViewer> viewer =
-        opt.sumo_gui ? SumoGuiViewer::OpenUnlessLost(s, s.seed, wopt, *opt.sumo_gui) : nullptr;
-    const scoring::VehicleParams vehicle;
-    const scoring::MapIndex index = scoring::BuildMapIndex(world->map(), world->route());
-    const Pose2 start = world->Snapshot().ego.X_W_rear_axle;
-    const scoring::Path route_path =
-        scoring::FindCenterline(world->map(), world->route(), start, index, vehicle, 1000).path;
-    const double s_start = route_path.Project({start.x, start.y});
-
-    scoring::ScoringScene scene;
-    scene.token = s.name;
-    scene.map = world->map();
-    scene.map.IndexLanes();
-    scene.route = world->route();
-
-    const int steps = static_cast<int>(std::lround(s.duration_s / 0.1));
-    const int plan_every = std::max(1, static_cast<int>(std::lround(opt.planning_period_s / 0.1)));
-    std::vector<scoring::SimState> executed;
-    cv::VideoWriter video;
-    scoring::SimState carried = scoring::InitialSimState(world->Snapshot().ego);
-    double ttc_min = 3.0;
-    r.executed_world.push_back(start);
-    for (int k = 0; k < steps; ++k) {
-      if (k % plan_every == 0) {
-        const WorldSnapshot snap = world->Snapshot();
-        scene.ego = snap.ego;
-        scene.red_light_lane_ids.clear();
-        for (const TrafficLightLink& l : snap.traffic_lights) {
-          if (l.state == 'r' || l.state == 'R')
-            scene.red_light_lane_ids.push_back(l.connector_lane_id);
-        }
-        // Futures for scoring: recorded (non-reactive) or a constant-velocity fork placeholder
-        // until the plan is known (reactive, below).
-        if (!reactive) scene.agents = FuturesFromRecording(recording, k, 50);
-        Observation obs;
-        obs.time_s = snap.time_s;
-        obs.ego = snap.ego;
-        obs.command = snap.command;
-        render::Frames frames, observer_frames;
-        const render::RigSpec* observer_rig = opt.observer ? opt.observer->Rig() : nullptr;
-        if (policy.NeedsImages() || observer_rig) {
-          std::vector<render::TrafficLightState> lights;
-          for (const TrafficLightLink& l : snap.traffic_lights)
-            lights.push_back({l.connector_lane_id, l.state});
-          ScopedTimer timer(&r.render_s);
-          render::Renderer& renderer = ProcessRenderer(world->map(), s.network_path, s.seed);
-          const render::Mesh dynamic = render::BuildDynamicMesh(snap.agents, lights, world->map());
-          if (policy.NeedsImages()) {
-            frames = renderer.Render(dynamic, snap.ego.X_W_rear_axle, *policy.Rig(),
-                                     render::RenderOptions{});
-            obs.frames = &frames;
-          }
-          // The observer's rig, unless the policy's frames are already those.
-          if (observer_rig && (!policy.NeedsImages() || policy.Rig()->source != observer_rig->source ||
-                               policy.Rig()->rig.cameras.front().width_px !=
-                                   observer_rig->rig.cameras.front().width_px)) {
-            observer_frames = renderer.Render(dynamic, snap.ego.X_W_rear_axle, *observer_rig,
-                                              render::RenderOptions{});
-          }
-        }
-        if (reactive) {
-          // Privileged policies see the current agents (constant-velocity futures are PDM-Closed's
-          // own forecast anyway).
-          scene.agents.clear();
-          for (const AgentBox& a : snap.agents) {
-            scoring::AgentTrack t{a.id, a.cls, a.length_m, a.width_m, {}};
-            t.steps.push_back(scoring::AgentSample{a.X_W_center, a.velocity_world_mps});
-            scene.agents.push_back(t);
-          }
-        }
-        if (policy.Privileged()) obs.scene = &scene;
-        PolicyPlan plan;
-        {
-          ScopedTimer timer(&r.policy_s);
-          plan = policy.Plan(obs);
-        }
-        // The executed motion: the plan through the LQR tracker and bicycle model (an invalid plan
-        // is recorded as such and the ego brakes).
-        const std::string why = plan.traj_ego.Validate(2);
-        // Execution continues the vehicle's own state (steering angle and rates carry over between
-        // windows); only the scoring simulation restarts from NAVSIM's zero-steering state.
-        const std::vector<Pose2> executed_reference = scoring::BuildReferencePoses(
-            snap.ego, why.empty() ? plan.traj_ego : BrakingPlan(snap.ego.velocity_body_mps.x), 41,
-            0.1);
-        executed = scoring::TrackReference(carried, executed_reference, 0.1, vehicle,
-                                           scoring::LqrParams());
-        if (reactive) {
-          scene.agents = ReactiveFutures(
-              *world,
-              [&](double t) {
-                const auto& st =
-                    executed[std::min<size_t>(executed.size() - 1, std::lround(t / 0.1))];
-                return Pose2{st.x_m, st.y_m, st.heading_rad};
-              },
-              [&](double t) {
-                return executed[std::min<size_t>(executed.size() - 1, std::lround(t / 0.1))].vx_mps;
-              },
-              50);
-        }
-        const auto scoring_t0 = std::chrono::steady_clock::now();
-        const scoring::PdmScorer scorer(scene);
-        const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
-        if (const char* dump = std::getenv("WRFT_DUMP_SCENES")) {
-          // Created, or one clear error (never a silent run that writes nothing).
-          std::error_code ec;
-          std::filesystem::create_directories(dump, ec);
-          if (!std::filesystem::is_directory(dump)) {
-            throw std::runtime_error(std::string("WRFT_DUMP_SCENES='") + dump +
-                                     "': cannot create that folder");
-          }
-          // Debugging aid: every window's scene and plan, ready for `wrft score`.
-          const std::string stem =
-              std::string(dump) + "/" + s.name + "_" + std::to_string(r.windows.size());
-          std::ofstream(stem + ".scene.json") << scoring::SceneToJson(scene);
-          nlohmann::json pj;
-          for (const TrajectoryPoint& p : plan.traj_ego.points())
-            pj["points"].push_back({p.t_s, p.x_m, p.y_m, p.yaw_rad});
-          std::ofstream(stem + ".plan.json") << pj.dump();
-        }
-        if (viewer) viewer->ShowPlan(snap.ego.X_W_rear_axle, plan.traj_ego);
-        WindowResult w;
-        w.window = static_cast<int>(r.windows.size());
-        w.time_s = snap.time_s;
-        w.score = scorer.ScorePlans(reference.reference, {plan.traj_ego}).at(0);
-        r.scoring_s +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - scoring_t0).count();
-        w.score.states.clear();
-        w.plan_ego = plan.traj_ego;
-        w.X_W_ego = snap.ego.X_W_rear_axle;
-        w.command = snap.command;
-        if (!opt.video_path.empty()) {
-          BevInputs bev;
-          bev.X_W_ego = w.X_W_ego;
-          bev.agents = snap.agents;
-          bev.plan_ego = &w.plan_ego;
-          bev.policy_plan = &plan;
-          bev.executed_world = &r.executed_world;
-          std::ostringstream label;
-          label << s.name << "  t " << std::fixed << std::setprecision(1) << snap.time_s
-                << " s  PDMS " << std::setprecision(3) << w.score.pdms;
-          bev.label = label.str();
-          cv::Mat frame = BevImage(world->map(), bev);
-          if (obs.frames) {
-            cv::Mat cams =
-                RgbImage(frames.stitched.width > 0 ? frames.stitched : frames.cameras.front());
-            cv::resize(cams, cams,
-                       cv::Size(frame.cols, std::max(1, cams.rows * frame.cols / cams.cols)));
-            cv::vconcat(frame, cams, frame);
-          }
-          if (!video.isOpened()) {
-            video.open(opt.video_path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                       1.0 / opt.planning_period_s, frame.size());
-            if (!video.isOpened()) throw std::runtime_error("cannot write video " + opt.video_path);
-          }
-          video.write(frame);
-        }
-        if (opt.observer) {
-          TickView tick;
-          tick.window = w.window;
-          tick.time_s = snap.time_s;
-          tick.step = k;
-          tick.observation = &obs;
-          tick.frames = observer_frames.cameras.empty() ? obs.frames : &observer_frames;
-          tick.scene = &scene;
-          tick.plan = &plan;
-          tick.score = &w.score;
-          tick.route_path = &route_path;
-          opt.observer->OnTick(tick);
-        }
-        if (AddWindow(std::move(w), &r)) {
-          r.worst_agents = snap.agents;
-          r.worst_plan = plan;
-          r.worst_mosaic_png.clear();
-          if (opt.keep_mosaic && obs.frames) {
-            std::vector<const render::CameraFrame*> views;
-            for (const auto& f : frames.cameras) views.push_back(&f);
-            cv::imencode(".png", Mosaic(views), r.worst_mosaic_png);
-          }
-        }
-      }
-      const scoring::SimState& next = executed[(k % plan_every) + 1];
-      carried = next;
-      world->ApplyEgo(Pose2{next.x_m, next.y_m, next.heading_rad}, next.vx_mps, next.ax_mps2);
-      WorldSnapshot after;
-      {
-        ScopedTimer timer(&r.sumo_s);
-        world->Step();
-        after = world->Snapshot();
-      }
-      if (viewer) viewer->CatchUp(*world);
-      r.executed_world.push_back(after.ego.X_W_rear_axle);
-      AddExecutedStep(after.ego, after.agents, index, vehicle, &ttc_min, &r);
-    }
-    FinishEpisode(route_path, s_start, r.executed_world.back(), ttc_min, steps, *world, &r);
-    if (opt.observer) opt.observer->OnEpisodeEnd(r);
   } catch (const std::exception& e) {
     r.ok = false;
     r.error = e.what();
