@@ -30,7 +30,9 @@ std::string Slurp(const fs::path& p) {
 }
 
 fs::path Fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("wrft_run_test_" + name);
+  // Per process: two test runs at once (two checkouts, two CI jobs) must not share folders.
+  const fs::path d = fs::temp_directory_path() /
+                     ("wrft_run_test_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(d);
   return d;
 }

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "harness/train/collect.h"
 #include "harness/train/collision_reward.h"
 #include "harness/train/dataset.h"
@@ -27,7 +29,8 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 fs::path TempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("wrft_train_test_" + name);
+  const fs::path p = fs::temp_directory_path() /
+                     ("wrft_train_test_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
