@@ -1,4 +1,4 @@
-// Map value types in the world frame, the layers NAVSIM's scorer reads (see shared/spec/pdms.md,
+// Map value types in the world frame, the layers NAVSIM's scorer reads (see docs/scoring.md,
 // "Map layers in wrft"): lanes and lane connectors with centerlines and polygons, road segments,
 // intersections and car parks. Filled from a SUMO network by scenarios/, or from a scene file.
 #pragma once

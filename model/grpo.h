@@ -1,5 +1,5 @@
 // The GRPO math of WorldRFT's reinforcement fine-tuning as plain functions on tensors
-// (shared/spec/worldrft.md, "Reinforcement fine-tuning"). Shapes: G samples of a group, T points,
+// (docs/worldrft.md, "Reinforcement fine-tuning"). Shapes: G samples of a group, T points,
 // 2 coordinates (x, y) per point.
 #pragma once
 

@@ -1,4 +1,4 @@
-// WorldRFT's training losses (shared/spec/worldrft.md), each returned by name.
+// WorldRFT's training losses (docs/worldrft.md), each returned by name.
 #pragma once
 
 #include <map>

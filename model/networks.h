@@ -1,4 +1,4 @@
-// WorldRFT in LibTorch (shared/spec/worldrft.md): backbone, spatial-aware world encoder with the
+// WorldRFT in LibTorch (docs/worldrft.md): backbone, spatial-aware world encoder with the
 // geometry slot, hierarchical planner with local-aware iterative refinement, latent world
 // decoder. Internal to model/ and the training sources in harness/ (it includes torch).
 #pragma once

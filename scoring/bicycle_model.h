@@ -11,7 +11,7 @@ struct BicycleCommand {
   double steering_rate_radps = 0.0;
 };
 
-// One step of dt_s from `state` under `command` (see shared/spec/pdms.md, "Bicycle propagation").
+// One step of dt_s from `state` under `command` (see docs/scoring.md, "Bicycle propagation").
 SimState PropagateBicycle(const SimState& state, const BicycleCommand& command, double dt_s,
                           const VehicleParams& vehicle);
 

@@ -1,4 +1,4 @@
-// NAVSIM v1.1's six comfort checks on the simulated ego states (shared/spec/pdms.md, "Comfort").
+// NAVSIM v1.1's six comfort checks on the simulated ego states (docs/scoring.md, "Comfort").
 #pragma once
 
 #include <array>

@@ -1,6 +1,6 @@
 // NAVSIM's LQR trajectory tracker: least-squares speed and curvature profiles fitted once over the
 // whole reference, then per step a longitudinal speed controller and a lateral LQR on
-// (lateral error, heading error, steering angle). See shared/spec/pdms.md.
+// (lateral error, heading error, steering angle). See docs/scoring.md.
 #pragma once
 
 #include <vector>

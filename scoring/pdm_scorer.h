@@ -1,4 +1,4 @@
-// The PDM Score of NAVSIM v1.1 (shared/spec/pdms.md): each plan is upsampled and executed by the
+// The PDM Score of NAVSIM v1.1 (docs/scoring.md): each plan is upsampled and executed by the
 // LQR tracker and bicycle model, then judged for no at-fault collision (NC), drivable area (DAC),
 // driving direction (DDC), time to collision (TTC), comfort (C) and ego progress (EP) against the
 // PDM-Closed reference. A pure function of the scene and the plans; batch-capable.

@@ -1,5 +1,5 @@
 // Every weight and threshold of the PDM Score, with NAVSIM v1.1's values as the one set of
-// defaults (sources: navsim pdm_scorer.py / nuPlan metrics, read for shared/spec/pdms.md).
+// defaults (sources: navsim pdm_scorer.py / nuPlan metrics, summarised in docs/scoring.md).
 #pragma once
 
 #include <array>

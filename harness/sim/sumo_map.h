@@ -1,4 +1,4 @@
-// Reads the loaded SUMO network through a SumoClient into core's Map (shared/spec/pdms.md, "Map
+// Reads the loaded SUMO network through a SumoClient into core's Map (docs/scoring.md, "Map
 // layers in wrft"): each edge's drivable lanes -> lanes of a road segment, internal junction lanes
 // -> lane connectors, junction shapes -> intersections, sidewalks and crossings -> walkways. Needs
 // a loaded simulation. Lane polygons are the lane shape buffered by width / 2 (GEOS).

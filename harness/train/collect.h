@@ -30,7 +30,7 @@ struct CollectOptions {
 // Returns the process exit code (0: every scenario recorded).
 int RunCollect(const CollectOptions& options, std::ostream& out);
 
-// Spatial-path ground truth (SIM, spec/worldrft.md): the ego's future path (world poses from the
+// Spatial-path ground truth (docs/worldrft.md): the ego's future path (world poses from the
 // tick on), extended along the route centreline where it is shorter than N x spacing, resampled
 // at arc length (i + 1) x spacing in the ego frame at the tick. mask[i] = 0 where neither exists.
 // future_world: the ego's positions from the tick on (10 Hz); route_world: the route centreline.

@@ -1,4 +1,4 @@
-// WorldRFT's RFT reward (spec/worldrft.md): per trajectory point, -1 where the ego box at that
+// WorldRFT's RFT reward (docs/worldrft.md): per trajectory point, -1 where the ego box at that
 // point overlaps an agent box at that time (FCL box-box test), else 0. A sample stays at -1 from
 // its first overlapping point on: a crash ends the drive, whatever the plan does afterwards.
 #pragma once

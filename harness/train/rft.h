@@ -1,4 +1,4 @@
-// `wrft rft`: GRPO fine-tuning of WorldRFT inside the simulator (spec/worldrft.md). Each iteration
+// `wrft rft`: GRPO fine-tuning of WorldRFT inside the simulator (docs/worldrft.md). Each iteration
 // drives closed-loop episodes of the current policy in SUMO to gather states; per state a group of
 // G trajectories is sampled from the Gaussian head and rewarded -1 per point in collision with the
 // agent futures (the non-reactive recording); group-relative rewards, reverse cumulative
