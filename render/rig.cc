@@ -1,6 +1,8 @@
 // YAML -> RigSpec with crop/scale folded into the intrinsics.
 #include "render/rig.h"
 
+#include "core/name_or_path.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -65,11 +67,7 @@ double Number(const std::string& src, const YAML::Node& map, const std::string& 
 }  // namespace
 
 RigSpec LoadRig(const std::string& name_or_path, double scale_override) {
-  // A name is a name: only something with a '/' or ending in .yaml is a path (a folder named
-  // "navsim" in the current directory must not shadow the shipped rig).
-  const bool is_path = name_or_path.find('/') != std::string::npos ||
-                       (name_or_path.size() > 5 &&
-                        name_or_path.compare(name_or_path.size() - 5, 5, ".yaml") == 0);
+  const bool is_path = LooksLikePath(name_or_path);
   const std::string path =
       is_path ? name_or_path : (fs::path(RigsDir()) / (name_or_path + ".yaml")).string();
   if (!fs::is_regular_file(path)) {

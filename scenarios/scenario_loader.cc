@@ -2,6 +2,8 @@
 // silently fall back to a default).
 #include "scenarios/scenario_loader.h"
 
+#include "core/name_or_path.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cstdlib>
@@ -423,12 +425,7 @@ std::string ScenariosDir() {
 }
 
 SuiteSpec LoadSuite(const std::string& name_or_path) {
-  // A name is a name: only what has a '/' or ends in .yaml is a path (a folder called navtrain in
-  // the current directory must not shadow the shipped suite).
-  const bool is_path = name_or_path.find('/') != std::string::npos ||
-                       (name_or_path.size() > 5 &&
-                        name_or_path.compare(name_or_path.size() - 5, 5, ".yaml") == 0);
-  if (is_path) {
+  if (LooksLikePath(name_or_path)) {
     if (!fs::is_regular_file(name_or_path))
       throw ScenarioError(name_or_path + ": suite file does not exist or is not a file");
     return LoadSuiteFile(name_or_path);

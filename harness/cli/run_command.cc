@@ -106,20 +106,7 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
     if (o.video) args.push_back("--video");
     const std::string log = (fs::path(dir) / "worker.log").string();
     out.flush();
-    const pid_t pid = fork();
-    if (pid == 0) {
-      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-      if (fd >= 0) {
-        dup2(fd, STDOUT_FILENO);
-        dup2(fd, STDERR_FILENO);
-        close(fd);
-      }
-      std::vector<char*> cargs;
-      for (std::string& a : args) cargs.push_back(a.data());
-      cargs.push_back(nullptr);
-      execv(o.self_exe.c_str(), cargs.data());
-      _exit(127);
-    }
+    const pid_t pid = SpawnProcess(o.self_exe, args, log);
     pids.push_back(pid);
   }
   const bool tty = isatty(STDOUT_FILENO);

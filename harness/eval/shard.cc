@@ -1,5 +1,8 @@
 #include "harness/eval/shard.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <stdexcept>
 #include <thread>
@@ -19,6 +22,27 @@ std::pair<int, int> ParseShard(const std::string& shard, const std::string& flag
     throw std::invalid_argument(flag + " '" + shard + "': expected i/n with 0 <= i < n");
   }
   return {i, n};
+}
+
+int SpawnProcess(const std::string& exe, std::vector<std::string> args,
+                 const std::string& log_path) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!log_path.empty()) {
+      const int fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      if (fd >= 0) {
+        dup2(fd, STDOUT_FILENO);
+        dup2(fd, STDERR_FILENO);
+        close(fd);
+      }
+    }
+    std::vector<char*> cargs;
+    for (std::string& a : args) cargs.push_back(a.data());
+    cargs.push_back(nullptr);
+    execv(exe.c_str(), cargs.data());
+    _exit(127);
+  }
+  return pid;
 }
 
 int ThreadsPerWorker(int jobs) {

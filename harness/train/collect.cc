@@ -210,15 +210,7 @@ int RunCollectWorkers(const CollectOptions& o, std::ostream& out) {
                                      std::to_string(k) + "/" + std::to_string(o.jobs)};
     if (!o.label.empty()) args.insert(args.end(), {"--label", o.label});
     if (o.limit > 0) args.insert(args.end(), {"--limit", std::to_string(o.limit)});
-    const pid_t pid = fork();
-    if (pid == 0) {
-      std::vector<char*> cargs;
-      for (std::string& a : args) cargs.push_back(a.data());
-      cargs.push_back(nullptr);
-      execv(o.self_exe.c_str(), cargs.data());
-      _exit(127);
-    }
-    pids.push_back(pid);
+    pids.push_back(harness::SpawnProcess(o.self_exe, args));
   }
   int failed = 0;
   for (pid_t pid : pids) {
