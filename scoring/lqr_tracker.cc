@@ -29,6 +29,17 @@ Eigen::VectorXd RegularisedLeastSquares(const Eigen::MatrixXd& A, const Eigen::V
 
 }  // namespace
 
+const char* VelocityFitName(VelocityFit fit) {
+  return fit == VelocityFit::kNavsim ? "navsim" : "intended";
+}
+
+VelocityFit ParseVelocityFit(const std::string& text, const std::string& field) {
+  if (text == "navsim") return VelocityFit::kNavsim;
+  if (text == "intended") return VelocityFit::kIntended;
+  throw std::invalid_argument(field + ": '" + text +
+                              "' is not a velocity fit (navsim | intended)");
+}
+
 ReferenceProfiles FitReferenceProfiles(const std::vector<Pose2>& poses, double dt_s,
                                        const LqrParams& params) {
   if (poses.size() < 3) throw std::invalid_argument("FitReferenceProfiles: need at least 3 poses");
@@ -48,12 +59,22 @@ ReferenceProfiles FitReferenceProfiles(const std::vector<Pose2>& poses, double d
       A(2 * i + 1, j) = dt_s * dt_s * s;
     }
   }
+  // Unknown 1 + i is a_i (i = 0 .. M - 2); v_0 is never regularised.
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(M, M);
-  for (int j = 1; j + 1 < M; ++j) {  // jerk_penalty * (a_j - a_{j-1})^2 over the accel unknowns
-    R(j, j) += params.jerk_penalty;
-    R(j + 1, j + 1) += params.jerk_penalty;
-    R(j, j + 1) -= params.jerk_penalty;
-    R(j + 1, j) -= params.jerk_penalty;
+  auto add_difference = [&](int u, int w) {  // jerk_penalty * (x_w - x_u)^2
+    R(u, u) += params.jerk_penalty;
+    R(w, w) += params.jerk_penalty;
+    R(u, w) -= params.jerk_penalty;
+    R(w, u) -= params.jerk_penalty;
+  };
+  if (params.velocity_fit == VelocityFit::kIntended) {
+    for (int j = 1; j + 1 < M; ++j) add_difference(j, j + 1);  // (a_j - a_{j-1})^2
+  } else if (M >= 3) {
+    // NAVSIM's N x (N + 1) matrix over the N + 1 = M - 1 accelerations: -1 at (r, r) for every
+    // row, +1 only at (N - 1, N). Rows 0 .. N - 2 penalise a_r^2, the last (a_N - a_{N-1})^2.
+    const int N = M - 2;
+    for (int r = 0; r + 1 < N; ++r) R(1 + r, 1 + r) += params.jerk_penalty;
+    add_difference(N, N + 1);
   }
   const Eigen::VectorXd speed_solution = RegularisedLeastSquares(A, y, R);
 

@@ -3,6 +3,7 @@
 // (lateral error, heading error, steering angle). See docs/scoring.md.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/pose2.h"
@@ -11,6 +12,16 @@
 #include "scoring/vehicle_params.h"
 
 namespace wrft::scoring {
+
+// The regulariser of the speed fit. NAVSIM's code (every release up to v2.2) builds its "banded
+// difference matrix" by writing the -1 diagonal over the +1 band, so its penalty is
+// a_0^2 + .. + a_{N-2}^2 + (a_N - a_{N-1})^2 (mostly a ridge); `kIntended` is the first difference
+// sum (a_{j+1} - a_j)^2 that NAVSIM's comment describes. docs/scoring.md says why the default is
+// NAVSIM's.
+enum class VelocityFit { kNavsim, kIntended };
+const char* VelocityFitName(VelocityFit fit);  // "navsim" / "intended"
+// Throws std::invalid_argument naming `field` and the allowed values.
+VelocityFit ParseVelocityFit(const std::string& text, const std::string& field);
 
 struct LqrParams {
   int horizon_steps = 10;  // 1 s at 0.1 s
@@ -22,7 +33,8 @@ struct LqrParams {
   double r_lateral = 1.0;
   double stopping_speed_mps = 0.2;  // below it, with the reference, use the stopping controller
   double stopping_gain = 0.5;
-  double jerk_penalty = 1e-4;  // speed fit, on differences of consecutive accelerations
+  double jerk_penalty = 1e-4;  // speed fit regulariser weight (see VelocityFit)
+  VelocityFit velocity_fit = VelocityFit::kNavsim;
   double curvature_rate_penalty = 1e-2;
   double initial_curvature_penalty = 1e-10;
 };

@@ -19,9 +19,11 @@ set_tests_properties(wrft_doctor PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION 
 
 wrft_add_test(scoring_test
   SOURCES scoring/scene_builder.cc scoring/pdm_scorer_test.cc scoring/lqr_tracker_test.cc
-          scoring/savgol_test.cc scoring/scene_json_test.cc
+          scoring/savgol_test.cc scoring/scene_json_test.cc scoring/velocity_fit_fixture_test.cc
   LIBS wrft_scoring nlohmann_json::nlohmann_json)
 target_include_directories(scoring_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(scoring_test PRIVATE
+  WRFT_SCORE_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/scoring")
 
 # `wrft score` end to end on hand-written fixtures.
 set(WRFT_SCORE_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/scoring)

@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
       "score", "Score plans against a scene file with NAVSIM v1.1 PDMS (docs/scene-format.md)");
   score->add_option("--scene", score_options.scene_path, "Scene JSON")->required();
   score->add_option("--trajectory", score_options.trajectory_path, "One plan (JSON)");
+  score->add_option("--lqr-velocity-fit", score_options.lqr_velocity_fit,
+                    "navsim (NAVSIM's own regulariser, default) or intended (docs/scoring.md)");
   score->add_option("--trajectories", score_options.trajectories_path,
                     "Many plans, one JSON per line, scored in one batch");
   score->add_flag("--json", score_options.json,
@@ -96,6 +98,9 @@ int main(int argc, char** argv) {
   run->add_option("--mode", run_options.mode,
                   "Override: closed-loop-nonreactive or closed-loop-reactive");
   run->add_option("--limit", run_options.limit, "Only the first N scenarios");
+  run->add_option("--lqr-velocity-fit", run_options.lqr_velocity_fit,
+                  "navsim (NAVSIM's own speed-fit regulariser, default) or intended "
+                  "(docs/scoring.md); drives scoring, PDM-Closed and execution");
   run->add_flag("--video", run_options.video,
                 "An MP4 per episode (BEV and cameras) in <out>/videos");
   run->add_flag("--sumo-gui", run_options.sumo_gui,

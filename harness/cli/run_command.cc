@@ -175,6 +175,9 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
   } else if (!o.sumo_gui_screenshots.empty()) {
     throw std::invalid_argument("wrft run: --sumo-gui-screenshots needs --sumo-gui");
   }
+  scoring::ScorerConfig scorer_config;
+  scorer_config.lqr.velocity_fit =
+      scoring::ParseVelocityFit(o.lqr_velocity_fit, "wrft run --lqr-velocity-fit");
   // Check the policy before any work (a bad checkpoint fails here, once).
   std::unique_ptr<Policy> policy = MakePolicy(o.policy);
   RunInfo info;
@@ -182,6 +185,7 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
   info.policy = policy->Name();
   info.mode = o.mode.empty() ? scenarios::EvalModeName(suite.scenarios.front().mode) : o.mode;
   info.git_revision = GitRevision();
+  info.lqr_velocity_fit = scoring::VelocityFitName(scorer_config.lqr.velocity_fit);
   for (const ComponentVersion& v : CollectVersions()) info.versions[v.name] = v.version;
   const auto [shard_i, shard_n] = ParseShard(o.shard);
   int mine = 0;
@@ -210,6 +214,7 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
     EpisodeOptions eo;
     eo.planning_period_s = s.planning_period_s;
     eo.sumo_gui = gui;
+    eo.scorer = scorer_config;
     if (o.video) {
       fs::create_directories(fs::path(o.out_dir) / "videos");
       eo.video_path = (fs::path(o.out_dir) / "videos" / (s.name + ".mp4")).string();

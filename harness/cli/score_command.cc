@@ -82,7 +82,9 @@ int RunScoreCommand(const ScoreCommandOptions& options, std::ostream& out) {
   }
   if (plans.empty()) throw std::runtime_error("wrft score: give --trajectory or --trajectories");
 
-  const scoring::PdmScorer scorer(scene);
+  scoring::ScorerConfig config;
+  config.lqr.velocity_fit = scoring::ParseVelocityFit(options.lqr_velocity_fit, "--lqr-velocity-fit");
+  const scoring::PdmScorer scorer(scene, config);
   const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
   const std::vector<scoring::ProposalScore> scores = scorer.ScorePlans(reference.reference, plans);
 

@@ -12,6 +12,7 @@ struct ScoreCommandOptions {
   std::string trajectory_path;    // one plan (JSON)
   std::string trajectories_path;  // many plans (JSON lines), scored in one batch
   bool json = false;
+  std::string lqr_velocity_fit = "navsim";  // scoring::VelocityFit
 };
 
 // Returns the process exit code. Bad input throws (the CLI prints the message).

@@ -195,10 +195,13 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
                                  ego[k].X_W_rear_axle, *policy->Rig(), render::RenderOptions{});
         obs.frames = &frames;
       }
-      if (policy->Privileged()) obs.scene = &scene;
+      if (policy->Privileged()) {
+        obs.scene = &scene;
+        obs.scorer_config = &opt.scorer;
+      }
       policy_plan = policy->Plan(obs);
     }
-    const scoring::PdmScorer scorer(scene);
+    const scoring::PdmScorer scorer(scene, opt.scorer);
     const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
     WindowResult w;
     w.window = static_cast<int>(r->windows.size());
@@ -345,7 +348,10 @@ class ClosedLoopEpisode {
         scene_.agents.push_back(track);
       }
     }
-    if (policy_.Privileged()) t->obs.scene = &scene_;
+    if (policy_.Privileged()) {
+      t->obs.scene = &scene_;
+      t->obs.scorer_config = &opt_.scorer;
+    }
   }
 
   void PlanWindow(Tick* t) {
@@ -364,7 +370,7 @@ class ClosedLoopEpisode {
         snap.ego, why.empty() ? t->plan.traj_ego : BrakingPlan(snap.ego.velocity_body_mps.x), 41,
         0.1);
     executed_ = scoring::TrackReference(carried_, executed_reference, 0.1, vehicle_,
-                                        scoring::LqrParams());
+                                        opt_.scorer.lqr);
     if (reactive_) {
       scene_.agents = ReactiveFutures(
           *world_,
@@ -382,7 +388,7 @@ class ClosedLoopEpisode {
   // PDMS of the plan against PDM-Closed's reference, from the scene's futures.
   void Score(Tick* t) {
     const auto scoring_t0 = std::chrono::steady_clock::now();
-    const scoring::PdmScorer scorer(scene_);
+    const scoring::PdmScorer scorer(scene_, opt_.scorer);
     const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
     if (const char* dump = std::getenv("WRFT_DUMP_SCENES")) DumpScene(dump, t->plan);
     WindowResult& w = t->window;

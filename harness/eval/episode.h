@@ -86,6 +86,8 @@ struct EpisodeOptions {
   // When set: the episode is shown in sumo-gui as it runs (SumoGuiViewer); scores are unchanged.
   std::optional<SumoGuiOptions> sumo_gui;
   EpisodeObserver* observer = nullptr;  // closed-loop modes only
+  // The scorer's settings; its LQR settings also drive the executed tracker and PDM-Closed.
+  scoring::ScorerConfig scorer;
 };
 
 // Never throws for a bad scenario: the error is recorded in the result.

@@ -42,7 +42,8 @@ class PdmClosedPolicy final : public Policy {
   std::string Name() const override { return "pdm-closed"; }
   bool Privileged() const override { return true; }
   PolicyPlan Plan(const Observation& o) override {
-    const scoring::PdmScorer scorer(*o.scene);
+    const scoring::PdmScorer scorer(*o.scene,
+                                    o.scorer_config ? *o.scorer_config : scoring::ScorerConfig());
     return {scoring::PlanPdmClosed(scorer).traj_ego, std::nullopt, std::nullopt, {}};
   }
 };

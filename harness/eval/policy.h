@@ -13,6 +13,7 @@
 #include "core/trajectory.h"
 #include "render/renderer.h"
 #include "scoring/scene.h"
+#include "scoring/scorer_config.h"
 
 namespace wrft::harness {
 
@@ -22,6 +23,7 @@ struct Observation {
   DrivingCommand command = DrivingCommand::kStraight;
   const render::Frames* frames = nullptr;        // when the policy needs images
   const scoring::ScoringScene* scene = nullptr;  // when the policy is privileged
+  const scoring::ScorerConfig* scorer_config = nullptr;  // with scene: the run's scorer settings
 };
 
 struct PolicyPlan {

@@ -120,7 +120,7 @@ void WriteRunInfo(const std::string& out_dir, const RunInfo& info) {
   json j = {{"suite", info.suite},         {"policy", info.policy},
             {"mode", info.mode},           {"seed", info.seed},
             {"scenarios", info.scenarios}, {"git_revision", info.git_revision},
-            {"versions", info.versions}};
+            {"versions", info.versions},   {"scorer", {{"lqr_velocity_fit", info.lqr_velocity_fit}}}};
   WriteAtomically(fs::path(out_dir) / "run.json", j.dump(1));
 }
 
@@ -136,6 +136,7 @@ RunInfo ReadRunInfo(const std::string& out_dir) {
   info.scenarios = j.value("scenarios", 0);
   info.git_revision = j.value("git_revision", "");
   info.versions = j.value("versions", std::map<std::string, std::string>{});
+  if (j.contains("scorer")) info.lqr_velocity_fit = j["scorer"].value("lqr_velocity_fit", "navsim");
   return info;
 }
 
@@ -271,6 +272,7 @@ RunTotals Finalize(const std::string& out_dir) {
   summary["seed"] = info.seed;
   summary["git_revision"] = info.git_revision;
   summary["versions"] = info.versions;
+  summary["scorer"] = {{"lqr_velocity_fit", info.lqr_velocity_fit}};
   summary["scenarios_planned"] = info.scenarios;
   summary["scenarios_finished"] = episodes.size();
   summary["mean"] = all.Mean();

@@ -22,6 +22,7 @@ struct RunInfo {
   int scenarios = 0;
   std::string git_revision;
   std::map<std::string, std::string> versions;
+  std::string lqr_velocity_fit = "navsim";  // the scorer config's scoring::VelocityFit
 };
 
 // `index` is the scenario's position in the suite; bev_png is the scenario's BEV picture.

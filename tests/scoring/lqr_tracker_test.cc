@@ -34,6 +34,48 @@ SimState StartState(double speed_mps) {
   return s;
 }
 
+// Five poses on the x axis (M = 4 displacements, accelerations a_0 .. a_2), solved by hand in
+// exact fractions from the normal equations (A^T A + 1e-4 D^T D) x = A^T y with x = [v_0, a_0..a_2].
+// NAVSIM's matrix D = [[-1, 0, 0], [0, -1, 1]] gives v_0 = 54/5, a = (8, 6, 32); the intended
+// first difference D = [[-1, 1, 0], [0, -1, 1]] gives v_0 = 115/11, a = (130, 80, 350) / 11.
+std::vector<Pose2> UnevenStraightReference() {
+  return {{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {2.5, 0.0, 0.0}, {3.2, 0.0, 0.0}, {5.0, 0.0, 0.0}};
+}
+
+TEST(LqrTracker, NavsimVelocityFitMatchesTheHandSolvedCase) {
+  LqrParams params;
+  ASSERT_EQ(params.velocity_fit, VelocityFit::kNavsim);  // the default
+  const ReferenceProfiles p = FitReferenceProfiles(UnevenStraightReference(), kDt, params);
+  ASSERT_EQ(p.accel_mps2.size(), 3u);
+  EXPECT_NEAR(p.speed_mps[0], 54.0 / 5.0, 1e-9);
+  EXPECT_NEAR(p.accel_mps2[0], 8.0, 1e-8);
+  EXPECT_NEAR(p.accel_mps2[1], 6.0, 1e-8);
+  EXPECT_NEAR(p.accel_mps2[2], 32.0, 1e-8);
+  EXPECT_NEAR(p.speed_mps[3], 54.0 / 5.0 + kDt * (8.0 + 6.0 + 32.0), 1e-8);
+}
+
+TEST(LqrTracker, IntendedVelocityFitMatchesTheHandSolvedCase) {
+  LqrParams params;
+  params.velocity_fit = VelocityFit::kIntended;
+  const ReferenceProfiles p = FitReferenceProfiles(UnevenStraightReference(), kDt, params);
+  EXPECT_NEAR(p.speed_mps[0], 115.0 / 11.0, 1e-9);
+  EXPECT_NEAR(p.accel_mps2[0], 130.0 / 11.0, 1e-8);
+  EXPECT_NEAR(p.accel_mps2[1], 80.0 / 11.0, 1e-8);
+  EXPECT_NEAR(p.accel_mps2[2], 350.0 / 11.0, 1e-8);
+}
+
+TEST(LqrTracker, VelocityFitNamesRoundTripAndBadNamesAreRefused) {
+  EXPECT_EQ(ParseVelocityFit(VelocityFitName(VelocityFit::kNavsim), "f"), VelocityFit::kNavsim);
+  EXPECT_EQ(ParseVelocityFit(VelocityFitName(VelocityFit::kIntended), "f"), VelocityFit::kIntended);
+  try {
+    ParseVelocityFit("ridge", "scorer.lqr_velocity_fit");
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("scorer.lqr_velocity_fit"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("navsim | intended"), std::string::npos);
+  }
+}
+
 TEST(LqrTracker, ProfileFitOfConstantSpeedReturnsThatSpeed) {
   const ReferenceProfiles p = FitReferenceProfiles(StraightReference(10.0), kDt, LqrParams());
   ASSERT_EQ(p.speed_mps.size(), 40u);
