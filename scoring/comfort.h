@@ -33,8 +33,26 @@ struct ComfortResult {
   bool passed = false;  // all six
 };
 
+// The Savitzky-Golay windows of the checks and the point the accelerations are taken at; v1.1's
+// comfort (C) and v2.2's history comfort (HC) differ only here (docs/scoring.md).
+struct ComfortFilters {
+  int accel_window = 41;  // lon / lat acceleration smoothing, order 2
+  int jerk_window = 41;   // derivative of the window-8 smoothed acceleration, order 2
+  // HC shifts the longitudinal acceleration from the rear axle to the box center (nuPlan's
+  // rigid-body formula): ax_c = ax + d (yaw_rate^2 + yaw_accel), d = this many m (0: none).
+  double center_shift_m = 0.0;
+};
+
+// NAVSIM v1.1's filters.
+inline ComfortFilters V1ComfortFilters() { return {}; }
+// NAVSIM v2.2's history comfort: windows 8 and 15, accelerations at the center 1.461 m ahead.
+inline ComfortFilters V2HistoryComfortFilters(double rear_axle_to_center_m) {
+  return {8, 15, rear_axle_to_center_m};
+}
+
 // states are at spacing dt_s (0.1 s in NAVSIM).
 ComfortResult EvaluateComfort(const std::vector<SimState>& states, double dt_s,
-                              const ComfortBounds& bounds);
+                              const ComfortBounds& bounds,
+                              const ComfortFilters& filters = V1ComfortFilters());
 
 }  // namespace wrft::scoring

@@ -33,6 +33,15 @@ bool SegmentIntersectsQuad(const Point2& a, const Point2& b, const std::array<Po
   return PointStrictlyInside(ring, a);
 }
 
+bool QuadTouchesRing(const std::array<Point2, 4>& quad, const std::vector<Point2>& ring) {
+  if (ring.size() < 3) return false;
+  for (size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    if (SegmentIntersectsQuad(ring[j], ring[i], quad)) return true;
+  }
+  // No edge of the ring touches the quad: the quad is wholly inside the ring or outside it.
+  return PointStrictlyInside(ring, quad[0]);
+}
+
 bool QuadsOverlap(const std::array<Point2, 4>& a, const std::array<Point2, 4>& b) {
   for (const auto* poly : {&a, &b}) {
     for (int i = 0; i < 4; ++i) {

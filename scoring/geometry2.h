@@ -21,6 +21,8 @@ bool SegmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const 
 bool SegmentIntersectsQuad(const Point2& a, const Point2& b, const std::array<Point2, 4>& quad);
 // Two convex quadrilaterals (corners in order) overlap, touching included (separating axes).
 bool QuadsOverlap(const std::array<Point2, 4>& a, const std::array<Point2, 4>& b);
+// The convex quadrilateral and a simple polygon (any winding) share a point, touching included.
+bool QuadTouchesRing(const std::array<Point2, 4>& quad, const std::vector<Point2>& ring);
 // Corners of a box centered at X_W_center, order FL, RL, RR, FR.
 std::array<Point2, 4> BoxCorners(const Pose2& X_W_center, double half_length_m,
                                  double half_width_m);

@@ -12,6 +12,7 @@ namespace wrft::scoring {
 namespace {
 
 struct Forecast {
+  size_t track;  // index into the scene's agents
   Pose2 X_W_center0;
   Point2 velocity_world_mps;
   double half_length_m, half_width_m;
@@ -48,7 +49,7 @@ std::vector<Forecast> ForecastAgents(const ScoringScene& scene, const PdmClosedP
     ++*count;
     const AgentSample& s = *a.steps[0];
     const bool is_static = IsStaticClass(a.cls);
-    out.push_back({s.X_W_center, is_static ? Point2{0.0, 0.0} : s.velocity_world_mps,
+    out.push_back({c.index, s.X_W_center, is_static ? Point2{0.0, 0.0} : s.velocity_world_mps,
                    0.5 * a.length_m, 0.5 * a.width_m, is_static});
   }
   return out;
@@ -84,6 +85,29 @@ std::vector<PathObstacle> ObstaclesOnPath(const Path& path, const std::vector<Fo
     out.push_back({s - half_along, s, f.is_static ? 0.0 : v_along});
   }
   for (double s : red_light_s) out.push_back({s, s, 0.0});
+  return out;
+}
+
+// PDM-Closed's observation as tracks for its scorer: each forecast agent at constant velocity
+// (heading held) over steps 0 .. steps, as NAVSIM's PDM-Closed sees the world.
+std::vector<AgentTrack> ForecastTracks(const ScoringScene& scene, const std::vector<Forecast>& agents,
+                                       int steps, double dt_s) {
+  std::vector<AgentTrack> out;
+  out.reserve(agents.size());
+  for (const Forecast& f : agents) {
+    const AgentTrack& a = scene.agents[f.track];
+    AgentTrack t{a.id, a.cls, a.length_m, a.width_m, {}};
+    t.steps.reserve(steps + 1);
+    for (int k = 0; k <= steps; ++k) {
+      const double time = k * dt_s;
+      AgentSample s;
+      s.X_W_center = {f.X_W_center0.x + f.velocity_world_mps.x * time,
+                      f.X_W_center0.y + f.velocity_world_mps.y * time, f.X_W_center0.yaw_rad};
+      s.velocity_world_mps = f.velocity_world_mps;
+      t.steps.push_back(s);
+    }
+    out.push_back(std::move(t));
+  }
   return out;
 }
 
@@ -179,7 +203,10 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
     }
   }
 
-  // Execute and score the 4 s proposals; EP is normalised among them.
+  // Execute the 4 s proposals and score them against PDM-Closed's own forecast (never the
+  // scene's futures, which a real planner does not have); EP is normalised among them.
+  const std::unique_ptr<PdmScorer> own =
+      scorer.WithAgents(ForecastTracks(scene, agents, params.proposal_steps, dt));
   const int n_ref = params.proposal_steps + 1;
   for (size_t i = 0; i < progress.size(); ++i) {
     std::vector<Pose2> reference(n_ref);
@@ -187,23 +214,34 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
     if (!params.navsim_quirks) reference[0] = X_ego;
     std::vector<SimState> states =
         TrackReference(InitialSimState(scene.ego), reference, dt, veh, scorer.config().lqr);
-    plan.proposals.push_back(scorer.EvaluateStates(std::move(states)));
+    plan.proposals.push_back(own->EvaluateStates(std::move(states)));
   }
-  scorer.NormaliseProgress(&plan.proposals);
+  own->NormaliseProgress(&plan.proposals);
   plan.chosen = 0;
+  plan.chosen_v2 = 0;
   for (size_t i = 1; i < plan.proposals.size(); ++i) {
     if (plan.proposals[i].pdms > plan.proposals[plan.chosen].pdms)
       plan.chosen = static_cast<int>(i);
+    if (plan.proposals[i].v2.epdms > plan.proposals[plan.chosen_v2].v2.epdms)
+      plan.chosen_v2 = static_cast<int>(i);
   }
 
-  std::vector<TrajectoryPoint> points;
-  for (int t = 1; t <= params.output_steps; ++t) {
-    const Pose2 X_E =
-        WorldToEgo(X_ego, proposal_path[plan.chosen]->PoseAt(progress[plan.chosen][t]));
-    points.push_back({t * dt, X_E.x, X_E.y, X_E.yaw_rad});
-  }
-  plan.traj_ego = Trajectory(std::move(points));
+  auto output = [&](int chosen) {
+    std::vector<TrajectoryPoint> points;
+    for (int t = 1; t <= params.output_steps; ++t) {
+      const Pose2 X_E = WorldToEgo(X_ego, proposal_path[chosen]->PoseAt(progress[chosen][t]));
+      points.push_back({t * dt, X_E.x, X_E.y, X_E.yaw_rad});
+    }
+    return Trajectory(std::move(points));
+  };
+  // The chosen plans, scored by the scene's own scorer (its futures): the EP references.
+  plan.traj_ego = output(plan.chosen);
   plan.reference = scorer.EvaluatePlan(plan.traj_ego);
+  if (scorer.config().epdms) {
+    plan.traj_ego_v2 = plan.chosen_v2 == plan.chosen ? plan.traj_ego : output(plan.chosen_v2);
+    plan.reference_v2 =
+        plan.chosen_v2 == plan.chosen ? plan.reference : scorer.EvaluatePlan(plan.traj_ego_v2);
+  }
   return plan;
 }
 

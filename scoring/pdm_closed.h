@@ -1,10 +1,13 @@
 // PDM-Closed (NAVSIM's privileged rule-based planner): IDM along the centerline and two lateral
-// offsets at five target speeds, against a constant-velocity forecast of the agents, each
-// proposal executed and scored by the PDM scorer; the best proposal wins. It is the EP reference
+// offsets at five target speeds, against a constant-velocity forecast of the current agents;
+// each proposal is executed and scored by the PDM scorer against that same forecast (what
+// NAVSIM's PDM-Closed sees, so its choice never depends on the scene's true futures); the best
+// proposal wins. It is the EP reference
 // of every PDMS and a baseline policy.
 #pragma once
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "core/trajectory.h"
@@ -42,9 +45,17 @@ struct PdmClosedParams {
 
 struct PdmClosedPlan {
   Trajectory traj_ego;                   // output_steps poses, t = dt .. output_steps * dt
-  int chosen = -1;                       // index into proposals
-  std::vector<ProposalScore> proposals;  // scored jointly (path-major: offset, then speed)
-  ProposalScore reference;  // traj_ego executed and evaluated: the EP reference for plans
+  int chosen = -1;                       // index into proposals, by PDMS
+  // Scored jointly against PDM-Closed's own constant-velocity forecast of the current agents
+  // (path-major: offset, then speed).
+  std::vector<ProposalScore> proposals;
+  // traj_ego executed and evaluated by the scene's scorer (true futures): the PDMS EP reference.
+  ProposalScore reference;
+  // NAVSIM v2.2 picks its proposal by the EPDMS without EC (when config.epdms): that choice and
+  // its evaluation, the EPDMS EP reference.
+  int chosen_v2 = -1;
+  Trajectory traj_ego_v2;
+  ProposalScore reference_v2;
 };
 
 PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& params = {});

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scoring/epdms.h"
 #include "scoring/geometry2.h"
 #include "scoring/trajectory_sim.h"
 
@@ -59,24 +60,20 @@ struct PdmScorer::AgentGeometry {
   std::vector<bool> is_static;                    // [agent]
 };
 
-PdmScorer::PdmScorer(const ScoringScene& scene, const ScorerConfig& config)
-    : scene_(scene), config_(config), agents_(std::make_unique<AgentGeometry>()) {
-  config_.ValidateOrThrow();
-  index_ = BuildMapIndex(scene_.map, scene_.route);
-  centerline_ =
-      FindCenterline(scene_.map, scene_.route, scene_.ego.X_W_rear_axle, index_, config_.vehicle);
-
-  AgentGeometry& g = *agents_;
-  const size_t n = scene_.agents.size();
+std::unique_ptr<PdmScorer::AgentGeometry> PdmScorer::BuildAgentGeometry(
+    const std::vector<AgentTrack>& tracks) const {
+  auto geometry = std::make_unique<AgentGeometry>();
+  AgentGeometry& g = *geometry;
+  const size_t n = tracks.size();
   g.boxes.resize(n);
   g.radius_m.resize(n);
   g.stopped_or_static.resize(n);
   g.is_static.resize(n);
   size_t max_steps = 0;
-  for (const AgentTrack& a : scene_.agents) max_steps = std::max(max_steps, a.steps.size());
+  for (const AgentTrack& a : tracks) max_steps = std::max(max_steps, a.steps.size());
   g.steps.resize(max_steps);
   for (size_t i = 0; i < n; ++i) {
-    const AgentTrack& a = scene_.agents[i];
+    const AgentTrack& a = tracks[i];
     g.boxes[i] = std::make_shared<fcl::Boxd>(a.length_m, a.width_m, kBoxHeightM);
     g.radius_m[i] = 0.5 * std::hypot(a.length_m, a.width_m);
     g.is_static[i] = IsStaticClass(a.cls);
@@ -94,6 +91,109 @@ PdmScorer::PdmScorer(const ScoringScene& scene, const ScorerConfig& config)
                             BoxCorners(a.steps[k]->X_W_center, 0.5 * a.length_m, 0.5 * a.width_m)});
     }
   }
+  return geometry;
+}
+
+PdmScorer::PdmScorer(const ScoringScene& scene, const ScorerConfig& config)
+    : scene_(scene), config_(config), tracks_(&scene.agents) {
+  config_.ValidateOrThrow();
+  index_ = std::make_shared<const MapIndex>(BuildMapIndex(scene_.map, scene_.route));
+  centerline_ =
+      FindCenterline(scene_.map, scene_.route, scene_.ego.X_W_rear_axle, *index_, config_.vehicle);
+  agents_ = BuildAgentGeometry(*tracks_);
+  if (config_.epdms) {
+    history_states_ = HistoryStates(scene_.ego_history, config_.history_dt_s);
+    const std::vector<std::vector<std::string>> frames =
+        scene_.red_light_lane_ids_per_frame.empty()
+            ? std::vector<std::vector<std::string>>{scene_.red_light_lane_ids}
+            : scene_.red_light_lane_ids_per_frame;
+    for (const std::vector<std::string>& ids : frames) {
+      std::vector<const std::vector<Point2>*> rings;
+      for (const std::string& id : ids) {
+        if (const Lane* lane = scene_.map.FindLane(id)) rings.push_back(&lane->polygon.ring);
+      }
+      red_rings_per_frame_.push_back(std::move(rings));
+    }
+  }
+}
+
+void PdmScorer::EvaluateExtended(const std::vector<Pose2>& centers,
+                                 const std::vector<std::array<Point2, 4>>& corners,
+                                 const std::vector<char>& oncoming,
+                                 const std::vector<char>& center_in_intersection,
+                                 ProposalScore* out) const {
+  const ScorerConfig& c = config_;
+  ExtendedScores& v2 = out->v2;
+  v2.computed = true;
+  const int T = static_cast<int>(centers.size());
+  v2.nc = out->nc;
+  v2.dac = out->dac;
+  // TTC over steps whose furthest lookahead stays inside the horizon.
+  v2.ttc = out->ttc_violation_step >= 0 &&
+                   out->ttc_violation_step + c.ttc_v2_last_lookahead_steps <= T - 1
+               ? 0.0
+               : 1.0;
+  // DDC: oncoming displacement, none counted while the center is inside an intersection.
+  const int window = static_cast<int>(std::lround(c.ddc_window_s / c.dt_s));
+  std::vector<double> step_m(T, 0.0);
+  double worst_m = 0.0;
+  for (int t = 0; t < T; ++t) {
+    if (t > 0 && oncoming[t] && !center_in_intersection[t]) {
+      step_m[t] = std::hypot(centers[t].x - centers[t - 1].x, centers[t].y - centers[t - 1].y);
+    }
+    double sum = 0.0;
+    for (int k = std::max(0, t - window); k <= t; ++k) sum += step_m[k];
+    worst_m = std::max(worst_m, sum);
+  }
+  v2.ddc = worst_m < c.ddc_full_m ? 1.0 : worst_m < c.ddc_half_m ? 0.5 : 0.0;
+  // TLC: the red set of step k is that of 0.5 s frame k / 5 (the last frame held).
+  v2.tlc = 1.0;
+  const int steps_per_frame = std::max(1, static_cast<int>(std::lround(0.5 / c.dt_s)));
+  for (int t = 0; t < T && v2.tlc > 0.0 && !red_rings_per_frame_.empty(); ++t) {
+    const size_t frame = std::min<size_t>(t / steps_per_frame, red_rings_per_frame_.size() - 1);
+    for (const std::vector<Point2>* ring : red_rings_per_frame_[frame]) {
+      if (QuadTouchesRing(corners[t], *ring)) {
+        v2.tlc = 0.0;
+        v2.red_light_step = t;
+        break;
+      }
+    }
+  }
+  // LK: consecutive samples farther than the bound from the centerline; intersection samples
+  // neither count nor reset.
+  v2.lk = 1.0;
+  const int lk_samples = static_cast<int>(std::ceil(c.lane_keeping_max_s / c.dt_s - 1e-9));
+  int run = 0;
+  for (int t = 0; t < T && !centerline_.path.empty(); ++t) {
+    if (center_in_intersection[t]) continue;
+    const double d = std::abs(centerline_.path.LateralOffset({centers[t].x, centers[t].y}));
+    run = d > c.lane_keeping_max_m ? run + 1 : 0;
+    if (run >= lk_samples) {
+      v2.lk = 0.0;
+      v2.lane_departure_step = t;
+      break;
+    }
+  }
+  v2.history_comfort = HistoryComfort(history_states_, out->states, c);
+  v2.hc = v2.history_comfort.passed ? 1.0 : 0.0;
+  v2.ep = 1.0;
+  v2.epdms = CombineEpdms(*out);
+}
+
+PdmScorer::PdmScorer(const PdmScorer& base, std::vector<AgentTrack> agents)
+    : scene_(base.scene_),
+      config_(base.config_),
+      index_(base.index_),
+      centerline_(base.centerline_),
+      owned_tracks_(std::make_unique<std::vector<AgentTrack>>(std::move(agents))),
+      history_states_(base.history_states_),
+      red_rings_per_frame_(base.red_rings_per_frame_) {
+  tracks_ = owned_tracks_.get();
+  agents_ = BuildAgentGeometry(*tracks_);
+}
+
+std::unique_ptr<PdmScorer> PdmScorer::WithAgents(std::vector<AgentTrack> agents) const {
+  return std::unique_ptr<PdmScorer>(new PdmScorer(*this, std::move(agents)));
 }
 
 PdmScorer::~PdmScorer() = default;
@@ -107,7 +207,8 @@ ProposalScore PdmScorer::EvaluateStates(std::vector<SimState> states) const {
 
   // Ego boxes and per-step map flags.
   std::vector<EgoBox> ego(T);
-  std::vector<char> multiple_lanes(T), non_drivable(T), oncoming(T), in_intersection(T);
+  std::vector<char> multiple_lanes(T), non_drivable(T), oncoming(T), in_intersection(T),
+      center_in_intersection(T);
   std::vector<int> lanes_scratch;
   for (int t = 0; t < T; ++t) {
     const Pose2 X{states[t].x_m, states[t].y_m, states[t].heading_rad};
@@ -117,14 +218,14 @@ ProposalScore PdmScorer::EvaluateStates(std::vector<SimState> states) const {
     std::vector<int> first_corner_lanes;
     for (int c = 0; c < 4; ++c) {
       std::vector<int> here;
-      index_.lanes.Containing(ego[t].corners[c], &here);
+      index_->lanes.Containing(ego[t].corners[c], &here);
       if (c == 0) first_corner_lanes = here;
       for (int l : here) {
         if (std::find(lanes_scratch.begin(), lanes_scratch.end(), l) == lanes_scratch.end()) {
           lanes_scratch.push_back(l);
         }
       }
-      if (!index_.drivable.AnyContains(ego[t].corners[c])) non_drivable[t] = 1;
+      if (!index_->drivable.AnyContains(ego[t].corners[c])) non_drivable[t] = 1;
     }
     // A single lane polygon holding all four corners.
     for (int l : first_corner_lanes) {
@@ -135,8 +236,9 @@ ProposalScore PdmScorer::EvaluateStates(std::vector<SimState> states) const {
     }
     multiple_lanes[t] = lanes_scratch.size() > 1 && !all_in_one;
     const Point2 center{ego[t].X_W_center.x, ego[t].X_W_center.y};
-    oncoming[t] = !index_.route_lanes.AnyContains(center);
-    in_intersection[t] = index_.intersections.AnyContains({X.x, X.y});
+    oncoming[t] = !index_->route_lanes.AnyContains(center);
+    in_intersection[t] = index_->intersections.AnyContains({X.x, X.y});
+    if (config_.epdms) center_in_intersection[t] = index_->intersections.AnyContains(center);
     if (non_drivable[t] && out.off_road_step < 0) out.off_road_step = t;
   }
 
@@ -154,7 +256,7 @@ ProposalScore PdmScorer::EvaluateStates(std::vector<SimState> states) const {
   };
 
   // NC: first match of the at-fault rules, in time order.
-  std::vector<char> ignored(scene_.agents.size(), 0);
+  std::vector<char> ignored(tracks_->size(), 0);
   out.nc = 1.0;
   const int agent_steps = static_cast<int>(g.steps.size());
   for (int t = 0; t < T && t < agent_steps; ++t) {
@@ -183,7 +285,7 @@ ProposalScore PdmScorer::EvaluateStates(std::vector<SimState> states) const {
       const double score = g.is_static[a.agent] ? config_.static_collision_score : 0.0;
       if (out.collision_step < 0) {
         out.collision_step = t;
-        out.collision_agent_id = scene_.agents[a.agent].id;
+        out.collision_agent_id = (*tracks_)[a.agent].id;
       }
       out.nc = std::min(out.nc, score);
     }
@@ -193,7 +295,7 @@ ProposalScore PdmScorer::EvaluateStates(std::vector<SimState> states) const {
   // its own ignore set, starting empty: NAVSIM v1.1 gives each metric its own copy of the
   // (initially empty) collided-track set, so NC's not-at-fault agents still count here.
   out.ttc = 1.0;
-  std::vector<char> ttc_ignored(scene_.agents.size(), 0);
+  std::vector<char> ttc_ignored(tracks_->size(), 0);
   for (int t = 0; t < T && out.ttc > 0.0; ++t) {
     const double speed = std::hypot(states[t].vx_mps, states[t].vy_mps);
     if (speed < config_.ttc_min_ego_speed_mps) continue;
@@ -248,6 +350,15 @@ ProposalScore PdmScorer::EvaluateStates(std::vector<SimState> states) const {
       0.0, centerline_.path.Project({c1.x, c1.y}) - centerline_.path.Project({c0.x, c0.y}));
   out.pdms = CombinePdms(out);
   out.states = std::move(states);
+  if (config_.epdms) {
+    std::vector<Pose2> centers(T);
+    std::vector<std::array<Point2, 4>> corners(T);
+    for (int t = 0; t < T; ++t) {
+      centers[t] = ego[t].X_W_center;
+      corners[t] = ego[t].corners;
+    }
+    EvaluateExtended(centers, corners, oncoming, center_in_intersection, &out);
+  }
   return out;
 }
 
@@ -285,7 +396,31 @@ double PdmScorer::CombinePdms(const ProposalScore& s) const {
   return s.nc * s.dac * weighted / (c.weight_ep + c.weight_ttc + c.weight_comfort + c.weight_ddc);
 }
 
+double PdmScorer::EpdmsMultiplier(const ProposalScore& s) const {
+  return s.valid ? s.v2.nc * s.v2.dac * s.v2.ddc * s.v2.tlc : 0.0;
+}
+
+double PdmScorer::CombineEpdms(const ProposalScore& s) const {
+  if (!s.valid) return 0.0;
+  const ScorerConfig& c = config_;
+  double weighted = c.epdms_weight_ep * s.v2.ep + c.epdms_weight_ttc * s.v2.ttc +
+                    c.epdms_weight_lk * s.v2.lk + c.epdms_weight_hc * s.v2.hc;
+  double total = c.epdms_weight_ep + c.epdms_weight_ttc + c.epdms_weight_lk + c.epdms_weight_hc;
+  if (!std::isnan(s.v2.ec)) {
+    weighted += c.epdms_weight_ec * s.v2.ec;
+    total += c.epdms_weight_ec;
+  }
+  return EpdmsMultiplier(s) * weighted / total;
+}
+
 namespace {
+// v2.2's EP: raw progress (not masked) over the best masked progress of the compared set, capped
+// at 1, when that best exceeds the threshold; otherwise 1 for every proposal.
+double EgoProgressScoreV2(const ProposalScore& p, double best_masked_m, double threshold_m) {
+  if (!p.valid) return 0.0;
+  if (best_masked_m > threshold_m) return std::min(1.0, p.progress_m / best_masked_m);
+  return 1.0;
+}
 // NAVSIM's EP: progress over the best of the compared set when that best exceeds the threshold,
 // else 1 for every proposal that neither collided at fault nor left the road.
 double EgoProgressScore(const ProposalScore& p, double best_masked_m, double threshold_m) {
@@ -299,16 +434,25 @@ double MaskedProgress(const ProposalScore& p) {
 }  // namespace
 
 void PdmScorer::NormaliseProgress(std::vector<ProposalScore>* proposals) const {
-  double best_m = 0.0;
-  for (const ProposalScore& p : *proposals) best_m = std::max(best_m, MaskedProgress(p));
+  double best_m = 0.0, best_v2_m = 0.0;
+  for (const ProposalScore& p : *proposals) {
+    best_m = std::max(best_m, MaskedProgress(p));
+    if (config_.epdms) best_v2_m = std::max(best_v2_m, p.progress_m * EpdmsMultiplier(p));
+  }
   for (ProposalScore& p : *proposals) {
     p.ep = EgoProgressScore(p, best_m, config_.progress_threshold_m);
     p.pdms = CombinePdms(p);
+    if (config_.epdms) {
+      p.v2.ep = EgoProgressScoreV2(p, best_v2_m, config_.progress_threshold_m);
+      p.v2.epdms = CombineEpdms(p);
+    }
   }
 }
 
 std::vector<ProposalScore> PdmScorer::ScorePlans(const ProposalScore& reference,
-                                                 const std::vector<Trajectory>& plans_ego) const {
+                                                 const std::vector<Trajectory>& plans_ego,
+                                                 const ProposalScore* reference_v2) const {
+  const ProposalScore& ref_v2 = reference_v2 ? *reference_v2 : reference;
   std::vector<ProposalScore> out;
   out.reserve(plans_ego.size());
   for (const Trajectory& plan : plans_ego) {
@@ -316,6 +460,12 @@ std::vector<ProposalScore> PdmScorer::ScorePlans(const ProposalScore& reference,
     const double best_m = std::max(MaskedProgress(reference), MaskedProgress(s));
     s.ep = EgoProgressScore(s, best_m, config_.progress_threshold_m);
     s.pdms = CombinePdms(s);
+    if (config_.epdms) {
+      const double best_v2_m = std::max(ref_v2.progress_m * EpdmsMultiplier(ref_v2),
+                                        s.progress_m * EpdmsMultiplier(s));
+      s.v2.ep = EgoProgressScoreV2(s, best_v2_m, config_.progress_threshold_m);
+      s.v2.epdms = CombineEpdms(s);
+    }
     out.push_back(std::move(s));
   }
   return out;

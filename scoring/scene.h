@@ -36,6 +36,12 @@ struct ScoringScene {
   EgoState ego;
   std::vector<AgentTrack> agents;               // vehicles, cyclists, pedestrians, static objects
   std::vector<std::string> red_light_lane_ids;  // lane connectors behind a red light now
+  // Red lane connectors per 0.5 s frame from now (frame 0 = now), for EPDMS's traffic-light
+  // compliance; empty: red_light_lane_ids held over the horizon.
+  std::vector<std::vector<std::string>> red_light_lane_ids_per_frame;
+  // The ego's recent past for EPDMS's history comfort, oldest first, ending with `ego` (NAVSIM:
+  // the frames at -1.5, -1.0, -0.5 and 0 s). Fewer than 2 states: no history, HC = 1.
+  std::vector<EgoState> ego_history;
   double agent_dt_s = 0.1;
 };
 

@@ -210,6 +210,34 @@ ScoringScene ParseSceneJson(const std::string& text, const std::string& source) 
   scene.ego.velocity_body_mps = {r.Number(ego, "vx", "ego"), r.NumberOr(ego, "vy", "ego", 0.0)};
   scene.ego.acceleration_body_mps2 = {r.NumberOr(ego, "ax", "ego", 0.0),
                                       r.NumberOr(ego, "ay", "ego", 0.0)};
+  scene.ego.yaw_rate_radps = r.NumberOr(ego, "yaw_rate", "ego", 0.0);
+  scene.ego.yaw_accel_radps2 = r.NumberOr(ego, "yaw_accel", "ego", 0.0);
+  scene.ego.steering_angle_rad = r.NumberOr(ego, "steering_angle", "ego", 0.0);
+  scene.ego.time_s = r.NumberOr(ego, "time", "ego", 0.0);
+  // EPDMS's history comfort: past ego states, oldest first, the last at or before "time".
+  if (const json* history = r.Optional(doc, "ego_history")) {
+    r.Array(*history, "ego_history");
+    for (size_t i = 0; i < history->size(); ++i) {
+      const std::string p = Reader::Index("ego_history", i);
+      const json& h = (*history)[i];
+      EgoState e;
+      e.time_s = r.Number(h, "time", p);
+      e.X_W_rear_axle = {r.Number(h, "x", p), r.Number(h, "y", p), r.Number(h, "yaw", p)};
+      e.velocity_body_mps = {r.NumberOr(h, "vx", p, 0.0), r.NumberOr(h, "vy", p, 0.0)};
+      e.acceleration_body_mps2 = {r.NumberOr(h, "ax", p, 0.0), r.NumberOr(h, "ay", p, 0.0)};
+      if (!scene.ego_history.empty() && !(e.time_s > scene.ego_history.back().time_s)) {
+        r.Fail(Reader::Join(p, "time"), "history times must increase");
+      }
+      scene.ego_history.push_back(e);
+    }
+    if (!scene.ego_history.empty() && scene.ego_history.back().time_s > scene.ego.time_s) {
+      r.Fail("ego_history", "the last history state is after ego.time");
+    }
+    // The current state ends the history, as in closed loop.
+    if (!scene.ego_history.empty() && scene.ego_history.back().time_s < scene.ego.time_s) {
+      scene.ego_history.push_back(scene.ego);
+    }
+  }
 
   scene.agent_dt_s = r.NumberOr(doc, "agent_dt", "", 0.1);
   if (std::abs(scene.agent_dt_s - 0.1) > 1e-9) {
@@ -250,6 +278,19 @@ ScoringScene ParseSceneJson(const std::string& text, const std::string& source) 
     }
   }
   scene.red_light_lane_ids = r.Strings(doc, "red_light_lanes", "", false);
+  if (const json* frames = r.Optional(doc, "red_light_lanes_per_frame")) {
+    r.Array(*frames, "red_light_lanes_per_frame");
+    for (size_t f = 0; f < frames->size(); ++f) {
+      const std::string p = Reader::Index("red_light_lanes_per_frame", f);
+      if (!(*frames)[f].is_array()) r.Fail(p, "expected an array of lane ids");
+      std::vector<std::string> ids;
+      for (size_t i = 0; i < (*frames)[f].size(); ++i) {
+        if (!(*frames)[f][i].is_string()) r.Fail(Reader::Index(p, i), "expected a lane id");
+        ids.push_back((*frames)[f][i].get<std::string>());
+      }
+      scene.red_light_lane_ids_per_frame.push_back(std::move(ids));
+    }
+  }
   try {
     CompleteMapPolygons(scene.map, source);
   } catch (const std::invalid_argument& e) {
@@ -315,7 +356,21 @@ std::string SceneToJson(const ScoringScene& scene) {
   doc["ego"] = {{"x", e.X_W_rear_axle.x},          {"y", e.X_W_rear_axle.y},
                 {"yaw", e.X_W_rear_axle.yaw_rad},  {"vx", e.velocity_body_mps.x},
                 {"vy", e.velocity_body_mps.y},     {"ax", e.acceleration_body_mps2.x},
-                {"ay", e.acceleration_body_mps2.y}};
+                {"ay", e.acceleration_body_mps2.y}, {"yaw_rate", e.yaw_rate_radps},
+                {"yaw_accel", e.yaw_accel_radps2}, {"steering_angle", e.steering_angle_rad},
+                {"time", e.time_s}};
+  if (!scene.ego_history.empty()) {
+    json history = json::array();
+    for (const EgoState& h : scene.ego_history) {
+      history.push_back({{"time", h.time_s}, {"x", h.X_W_rear_axle.x}, {"y", h.X_W_rear_axle.y},
+                         {"yaw", h.X_W_rear_axle.yaw_rad}, {"vx", h.velocity_body_mps.x},
+                         {"vy", h.velocity_body_mps.y}, {"ax", h.acceleration_body_mps2.x},
+                         {"ay", h.acceleration_body_mps2.y}});
+    }
+    doc["ego_history"] = history;
+  }
+  if (!scene.red_light_lane_ids_per_frame.empty())
+    doc["red_light_lanes_per_frame"] = scene.red_light_lane_ids_per_frame;
   doc["agent_dt"] = scene.agent_dt_s;
   json agents = json::array();
   for (const AgentTrack& a : scene.agents) {

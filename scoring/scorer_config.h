@@ -35,6 +35,21 @@ struct ScorerConfig {
   double ddc_full_m = 2.0;  // < 2 m oncoming in the window: 1
   double ddc_half_m = 6.0;  // < 6 m: 0.5, else 0
 
+  // NAVSIM v2.2's EPDMS beside the v1.1 columns (docs/scoring.md, "EPDMS"): NC DAC DDC TLC x
+  // (5 EP + 5 TTC + 2 LK + 2 HC + 2 EC) / 16; without a previous plan EC and its weight drop.
+  bool epdms = true;
+  double epdms_weight_ep = 5.0, epdms_weight_ttc = 5.0, epdms_weight_lk = 2.0,
+         epdms_weight_hc = 2.0, epdms_weight_ec = 2.0;
+  int ttc_v2_last_lookahead_steps = 9;  // v2.2 checks TTC only at steps k with k + 9 <= 40
+  double lane_keeping_max_m = 0.5;      // center farther than this from the centerline ...
+  double lane_keeping_max_s = 2.0;      // ... for ceil(2.0 / dt) samples in a row: LK = 0
+  double history_dt_s = 0.1;            // HC resamples the ego history at this spacing
+  // Two-frame extended comfort: RMS of the difference between this plan's and the previous
+  // plan's filtered signals over their common time, inclusive bounds.
+  double ec_accel_rms_mps2 = 0.7, ec_jerk_rms_mps3 = 0.5, ec_yaw_rate_rms_radps = 0.1,
+         ec_yaw_accel_rms_radps2 = 0.1;
+  double ec_max_frame_gap_s = 0.55;  // NAVSIM asserts 0 < gap < 0.55 s
+
   // Throws std::invalid_argument naming the bad field and its valid range.
   void ValidateOrThrow() const;
 };

@@ -14,7 +14,10 @@ SimState InitialSimState(const EgoState& ego) {
   s.vy_mps = ego.velocity_body_mps.y;
   s.ax_mps2 = ego.acceleration_body_mps2.x;
   s.ay_mps2 = ego.acceleration_body_mps2.y;
-  return s;
+  s.steering_angle_rad = ego.steering_angle_rad;
+  s.yaw_rate_radps = ego.yaw_rate_radps;
+  s.yaw_accel_radps2 = ego.yaw_accel_radps2;
+  return s;  // steering rate 0: NAVSIM's ego state has none
 }
 
 std::vector<Pose2> BuildReferencePoses(const EgoState& ego, const Trajectory& traj_ego,

@@ -20,6 +20,7 @@ set_tests_properties(wrft_doctor PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION 
 wrft_add_test(scoring_test
   SOURCES scoring/scene_builder.cc scoring/pdm_scorer_test.cc scoring/lqr_tracker_test.cc
           scoring/savgol_test.cc scoring/scene_json_test.cc scoring/velocity_fit_fixture_test.cc
+          scoring/epdms_test.cc
   LIBS wrft_scoring nlohmann_json::nlohmann_json)
 target_include_directories(scoring_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(scoring_test PRIVATE
@@ -37,6 +38,15 @@ add_test(NAME wrft_score_batch
                  --trajectories ${WRFT_SCORE_FIXTURES}/batch.plans.jsonl)
 set_tests_properties(wrft_score_batch PROPERTIES PASS_REGULAR_EXPRESSION
   "plan 1      invalid: pose 2 field y is not finite.*plan 3      NC 1.0000  DAC 0.0000")
+# EPDMS columns with the previous frame's plan (EC): the same straight drive gives EC 1, a plan
+# that suddenly brakes EC 0, and EPDMS = (5 EP + 5 TTC + 2 LK + 2 HC + 2 EC) / 16 of its columns.
+add_test(NAME wrft_score_epdms
+         COMMAND wrft score --scene ${WRFT_SCORE_FIXTURES}/two_lane_parked_car.scene.json
+                 --trajectories ${WRFT_SCORE_FIXTURES}/batch.plans.jsonl --epdms
+                 --previous-scene ${WRFT_SCORE_FIXTURES}/two_lane_parked_car_previous.scene.json
+                 --previous-trajectory ${WRFT_SCORE_FIXTURES}/straight_10mps.plan.json)
+set_tests_properties(wrft_score_epdms PROPERTIES PASS_REGULAR_EXPRESSION
+  "plan 0 [^\n]*\n  v2.2 [^\n]*EC 1.0000  EPDMS 1.0000\nplan 1[^\n]*\nplan 2 [^\n]*\n  v2.2 [^\n]*EP 0.2903  TTC 1.0000  LK 1.0000  HC 1.0000  EC 0.0000  EPDMS 0.6532")
 add_test(NAME wrft_score_json
          COMMAND wrft score --scene ${WRFT_SCORE_FIXTURES}/two_lane_parked_car.scene.json
                  --trajectory ${WRFT_SCORE_FIXTURES}/straight_10mps.plan.json --json)

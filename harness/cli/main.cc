@@ -43,9 +43,15 @@ int main(int argc, char** argv) {
 
   wrft::harness::ScoreCommandOptions score_options;
   CLI::App* score = app.add_subcommand(
-      "score", "Score plans against a scene file with NAVSIM v1.1 PDMS (docs/scene-format.md)");
+      "score", "Score plans against a scene file: NAVSIM v1.1 PDMS, and v2.2 EPDMS with --epdms");
   score->add_option("--scene", score_options.scene_path, "Scene JSON")->required();
   score->add_option("--trajectory", score_options.trajectory_path, "One plan (JSON)");
+  score->add_flag("--epdms", score_options.epdms,
+                  "Also print NAVSIM v2.2's EPDMS columns (NC DAC DDC TLC EP TTC LK HC EC)");
+  score->add_option("--previous-scene", score_options.previous_scene_path,
+                    "EPDMS's two-frame comfort: the scene 0.5 s earlier (with --previous-trajectory)");
+  score->add_option("--previous-trajectory", score_options.previous_trajectory_path,
+                    "The plan made at --previous-scene");
   score->add_option("--lqr-velocity-fit", score_options.lqr_velocity_fit,
                     "navsim (NAVSIM's own regulariser, default) or intended (docs/scoring.md)");
   score->add_option("--trajectories", score_options.trajectories_path,
@@ -98,6 +104,9 @@ int main(int argc, char** argv) {
   run->add_option("--mode", run_options.mode,
                   "Override: closed-loop-nonreactive or closed-loop-reactive");
   run->add_option("--limit", run_options.limit, "Only the first N scenarios");
+  run->add_option("--metric", run_options.metric,
+                  "Headline of the report: pdms (NAVSIM v1.1, default) or epdms (v2.2); both "
+                  "are always computed");
   run->add_option("--lqr-velocity-fit", run_options.lqr_velocity_fit,
                   "navsim (NAVSIM's own speed-fit regulariser, default) or intended "
                   "(docs/scoring.md); drives scoring, PDM-Closed and execution");
@@ -134,6 +143,8 @@ int main(int argc, char** argv) {
   regress->add_option("--run", regress_options.run_dir, "Run folder")->required();
   regress->add_option("--write-baseline", regress_options.write_baseline,
                       "Write a baseline from the run instead");
+  regress->add_option("--metric", regress_options.metric,
+                      "pdms (NAVSIM v1.1, default) or epdms (v2.2): the score compared");
 
   std::string self_exe = "/proc/self/exe";
   {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <stdexcept>
+#include <vector>
 
 namespace wrft::harness {
 
@@ -15,6 +16,12 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 int RegressCommand(const RegressOptions& o, std::ostream& out) {
+  if (o.metric != "pdms" && o.metric != "epdms") {
+    throw std::invalid_argument("wrft regress --metric: '" + o.metric +
+                                "' is not a metric (pdms | epdms)");
+  }
+  const bool epdms = o.metric == "epdms";
+  const char* per_scenario_key = epdms ? "per_scenario_mean_epdms" : "per_scenario_mean_pdms";
   std::ifstream run_in(fs::path(o.run_dir) / "summary.json");
   if (!run_in)
     throw std::invalid_argument(o.run_dir + ": no summary.json (is it a wrft run folder?)");
@@ -27,6 +34,7 @@ int RegressCommand(const RegressOptions& o, std::ostream& out) {
               {"scenario_tolerance", o.scenario_tolerance},
               {"mean", run["mean"]},
               {"per_scenario_mean_pdms", run["per_scenario_mean_pdms"]},
+              {"per_scenario_mean_epdms", run.value("per_scenario_mean_epdms", json::object())},
               {"source_git_revision", run["git_revision"]}};
     fs::create_directories(fs::path(o.write_baseline).parent_path());
     std::ofstream(o.write_baseline) << b.dump(1) << "\n";
@@ -51,18 +59,32 @@ int RegressCommand(const RegressOptions& o, std::ostream& out) {
           << "\n";
     }
   };
-  for (const char* key : {"score", "no_at_fault_collisions", "drivable_area_compliance",
-                          "ego_progress", "time_to_collision_within_bound", "comfort"}) {
+  const std::vector<const char*> keys =
+      epdms ? std::vector<const char*>{"epdms", "v2_no_at_fault_collisions",
+                                       "v2_drivable_area_compliance",
+                                       "v2_driving_direction_compliance",
+                                       "traffic_light_compliance", "v2_ego_progress",
+                                       "v2_time_to_collision_within_bound", "lane_keeping",
+                                       "history_comfort", "two_frame_extended_comfort"}
+            : std::vector<const char*>{"score", "no_at_fault_collisions",
+                                       "drivable_area_compliance", "ego_progress",
+                                       "time_to_collision_within_bound", "comfort"};
+  if (epdms && (!base.contains(per_scenario_key) || !base["mean"].contains("epdms"))) {
+    throw std::invalid_argument(o.baseline +
+                                ": the baseline has no EPDMS (written before wrft computed it); "
+                                "write a new one with --write-baseline");
+  }
+  for (const char* key : keys) {
     row(std::string("mean ") + key, base["mean"].value(key, 0.0), run["mean"].value(key, 0.0),
         mean_tol);
   }
-  for (const auto& [name, b] : base["per_scenario_mean_pdms"].items()) {
-    if (!run["per_scenario_mean_pdms"].contains(name)) {
+  for (const auto& [name, b] : base[per_scenario_key].items()) {
+    if (!run[per_scenario_key].contains(name)) {
       out << std::setw(36) << name << "missing or failed in the run: REGRESSED\n";
       ++regressions;
       continue;
     }
-    row(name, b.get<double>(), run["per_scenario_mean_pdms"][name].get<double>(), scen_tol);
+    row(name, b.get<double>(), run[per_scenario_key][name].get<double>(), scen_tol);
   }
   out << (regressions ? std::to_string(regressions) + " regression(s)"
                       : std::string("no regression"))

@@ -186,6 +186,11 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
   info.mode = o.mode.empty() ? scenarios::EvalModeName(suite.scenarios.front().mode) : o.mode;
   info.git_revision = GitRevision();
   info.lqr_velocity_fit = scoring::VelocityFitName(scorer_config.lqr.velocity_fit);
+  if (o.metric != "pdms" && o.metric != "epdms") {
+    throw std::invalid_argument("wrft run --metric: '" + o.metric +
+                                "' is not a metric (pdms | epdms)");
+  }
+  info.metric = o.metric;
   for (const ComponentVersion& v : CollectVersions()) info.versions[v.name] = v.version;
   const auto [shard_i, shard_n] = ParseShard(o.shard);
   int mine = 0;

@@ -23,6 +23,7 @@ struct RunOptions {
   std::string mode;                  // overrides every scenario's mode when set
   int limit = 0;                     // run only the first `limit` scenarios (0: all)
   std::string lqr_velocity_fit = "navsim";  // scoring::VelocityFit of scorer and tracker
+  std::string metric = "pdms";              // the report's headline: pdms | epdms
   bool video = false;                // an MP4 per episode under <out>/videos/
   bool sumo_gui = false;             // show each episode in sumo-gui (one at a time)
   int sumo_gui_delay_ms = 100;       // wall ms per shown 0.1 s step, at least (100: real time)

@@ -1,6 +1,7 @@
 // Loads scene + plans, runs PDM-Closed for the EP reference, scores, prints.
 #include "harness/cli/score_command.h"
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
@@ -9,7 +10,9 @@
 #include <stdexcept>
 
 #include "harness/eval/score_json.h"
+#include "scoring/epdms.h"
 #include "scoring/pdm_closed.h"
+#include "scoring/trajectory_sim.h"
 #include "scoring/pdm_scorer.h"
 #include "scoring/scene_json.h"
 
@@ -55,6 +58,20 @@ nlohmann::json ScoreJson(const scoring::ProposalScore& s) {
   return j;
 }
 
+void PrintEpdms(const scoring::ProposalScore& s, std::ostream& out) {
+  if (!s.valid) return;
+  const scoring::ExtendedScores& v = s.v2;
+  out << std::left << std::setw(12) << "  v2.2" << std::fixed << std::setprecision(4) << "NC "
+      << v.nc << "  DAC " << v.dac << "  DDC " << v.ddc << "  TLC " << v.tlc << "  EP " << v.ep
+      << "  TTC " << v.ttc << "  LK " << v.lk << "  HC " << v.hc << "  EC ";
+  if (std::isnan(v.ec)) {
+    out << "-";
+  } else {
+    out << v.ec;
+  }
+  out << "  EPDMS " << v.epdms << "\n";
+}
+
 void PrintScore(const std::string& label, const scoring::ProposalScore& s, std::ostream& out) {
   out << std::left << std::setw(12) << label << std::fixed << std::setprecision(4);
   if (!s.valid) {
@@ -86,12 +103,40 @@ int RunScoreCommand(const ScoreCommandOptions& options, std::ostream& out) {
   config.lqr.velocity_fit = scoring::ParseVelocityFit(options.lqr_velocity_fit, "--lqr-velocity-fit");
   const scoring::PdmScorer scorer(scene, config);
   const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
-  const std::vector<scoring::ProposalScore> scores = scorer.ScorePlans(reference.reference, plans);
+  std::vector<scoring::ProposalScore> scores =
+      scorer.ScorePlans(reference.reference, plans, &reference.reference_v2);
+  if (options.previous_scene_path.empty() != options.previous_trajectory_path.empty()) {
+    throw std::invalid_argument(
+        "wrft score: --previous-scene and --previous-trajectory go together (EPDMS's EC)");
+  }
+  if (!options.previous_scene_path.empty()) {
+    const scoring::ScoringScene previous = scoring::LoadSceneFile(options.previous_scene_path);
+    const Trajectory previous_plan = scoring::ParseTrajectoryJson(
+        ReadFile(options.previous_trajectory_path, "previous trajectory file"),
+        options.previous_trajectory_path);
+    const double gap_s = scene.ego.time_s - previous.ego.time_s;
+    if (!(gap_s > 0.0 && gap_s < config.ec_max_frame_gap_s)) {
+      throw std::invalid_argument(options.previous_scene_path + ": ego.time " +
+                                  std::to_string(previous.ego.time_s) + " must be 0 .. " +
+                                  std::to_string(config.ec_max_frame_gap_s) + " s before " +
+                                  options.scene_path + "'s ego.time " +
+                                  std::to_string(scene.ego.time_s));
+    }
+    const std::vector<scoring::SimState> previous_states =
+        scoring::SimulatePlan(previous.ego, previous_plan, config.num_states, config.dt_s,
+                              config.vehicle, config.lqr);
+    for (scoring::ProposalScore& s : scores) {
+      if (!s.valid) continue;
+      s.v2.ec = scoring::TwoFrameExtendedComfort(s.states, previous_states, gap_s, config);
+      s.v2.epdms = scorer.CombineEpdms(s);
+    }
+  }
 
   if (options.json) {
     nlohmann::json doc;
     doc["token"] = scene.token;
     doc["pdm_closed"] = ScoreJson(reference.reference);
+    doc["pdm_closed_v2"] = SubScoresJson(reference.reference_v2);
     nlohmann::json arr = nlohmann::json::array();
     for (const auto& s : scores) arr.push_back(ScoreJson(s));
     doc["proposals"] = arr;
@@ -101,8 +146,11 @@ int RunScoreCommand(const ScoreCommandOptions& options, std::ostream& out) {
   out << "scene " << (scene.token.empty() ? options.scene_path : scene.token) << ", "
       << scene.agents.size() << " agents, " << scene.map.lanes.size() << " lanes\n";
   PrintScore("pdm-closed", reference.reference, out);
-  for (size_t i = 0; i < scores.size(); ++i)
+  if (options.epdms) PrintEpdms(reference.reference_v2, out);
+  for (size_t i = 0; i < scores.size(); ++i) {
     PrintScore("plan " + std::to_string(i), scores[i], out);
+    if (options.epdms) PrintEpdms(scores[i], out);
+  }
   return 0;
 }
 

@@ -13,6 +13,11 @@ struct ScoreCommandOptions {
   std::string trajectories_path;  // many plans (JSON lines), scored in one batch
   bool json = false;
   std::string lqr_velocity_fit = "navsim";  // scoring::VelocityFit
+  bool epdms = false;                       // print NAVSIM v2.2's EPDMS columns too
+  // EPDMS's two-frame comfort: the previous frame's scene and plan (its ego time must be 0 .. 0.55
+  // s before this scene's).
+  std::string previous_scene_path;
+  std::string previous_trajectory_path;
 };
 
 // Returns the process exit code. Bad input throws (the CLI prints the message).

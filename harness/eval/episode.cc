@@ -19,6 +19,7 @@
 #include "harness/eval/report.h"
 #include "harness/sim/world.h"
 #include "scoring/centerline.h"
+#include "scoring/epdms.h"
 #include "scoring/geometry2.h"
 #include "scoring/map_index.h"
 #include "scoring/pdm_closed.h"
@@ -66,6 +67,62 @@ double TimeToCollision(const EgoState& ego, const std::vector<AgentBox>& agents,
     }
   }
   return best;
+}
+
+// SUMO's logged ego has no yaw rate or steering: estimated from the log as a vehicle's sensors
+// would give them (finite differences at 0.1 s; the bicycle's steering for that yaw rate).
+void FillDynamicsFromLog(std::vector<EgoState>* log, const scoring::VehicleParams& vehicle) {
+  std::vector<EgoState>& e = *log;
+  for (size_t k = 1; k < e.size(); ++k) {
+    e[k].yaw_rate_radps =
+        WrapAngle(e[k].X_W_rear_axle.yaw_rad - e[k - 1].X_W_rear_axle.yaw_rad) / 0.1;
+    e[k].yaw_accel_radps2 = k >= 2 ? (e[k].yaw_rate_radps - e[k - 1].yaw_rate_radps) / 0.1 : 0.0;
+    const double v = e[k].velocity_body_mps.x;
+    e[k].steering_angle_rad =
+        v > 0.5 ? std::atan(vehicle.wheel_base_m * e[k].yaw_rate_radps / v) : 0.0;
+  }
+}
+
+// The lane connectors behind a red light (not yellow, not unknown) in one signal snapshot.
+std::vector<std::string> RedLanes(const std::vector<TrafficLightLink>& lights) {
+  std::vector<std::string> out;
+  for (const TrafficLightLink& l : lights) {
+    if (l.state == 'r' || l.state == 'R') out.push_back(l.connector_lane_id);
+  }
+  return out;
+}
+
+// The red sets of the 0.5 s frames 0 .. 8 from step k of a per-step signal log (clamped to it).
+std::vector<std::vector<std::string>> RedLanesPerFrame(
+    const std::vector<std::vector<TrafficLightLink>>& lights, int k) {
+  std::vector<std::vector<std::string>> out;
+  for (int f = 0; f <= 8 && !lights.empty(); ++f) {
+    out.push_back(RedLanes(lights[std::min<size_t>(k + 5 * f, lights.size() - 1)]));
+  }
+  return out;
+}
+
+// EPDMS's ego history at step k of a per-step ego log: the states at -1.5, -1.0, -0.5 and 0 s
+// (those inside the log), timed from the log's start.
+std::vector<EgoState> EgoHistory(const std::vector<EgoState>& log, int k) {
+  std::vector<EgoState> out;
+  for (int back = 15; back >= 0; back -= 5) {
+    if (k - back < 0) continue;
+    EgoState e = log[k - back];
+    e.time_s = 0.1 * (k - back);
+    out.push_back(e);
+  }
+  return out;
+}
+
+// EC against the previous window's simulated plan, then the EPDMS with it.
+void AddExtendedComfort(const scoring::PdmScorer& scorer,
+                        const std::vector<scoring::SimState>& previous_states, double gap_s,
+                        scoring::ProposalScore* score) {
+  if (!scorer.config().epdms || !score->valid) return;
+  score->v2.ec = scoring::TwoFrameExtendedComfort(score->states, previous_states, gap_s,
+                                                  scorer.config());
+  score->v2.epdms = scorer.CombineEpdms(*score);
 }
 
 // Executed states when a plan is invalid: brake to a stop at 3 m/s^2, straight ahead.
@@ -120,9 +177,13 @@ void FinishEpisode(const scoring::Path& route_path, double s_start, const Pose2&
   r->min_ttc_s = ttc_min;
   r->teleports = world.counters().teleports;
   r->simulated_s = 0.1 * steps;
-  double sum = 0.0;
-  for (const WindowResult& w : r->windows) sum += w.score.pdms;
+  double sum = 0.0, sum_v2 = 0.0;
+  for (const WindowResult& w : r->windows) {
+    sum += w.score.pdms;
+    sum_v2 += w.score.v2.epdms;
+  }
   r->mean_pdms = r->windows.empty() ? 0.0 : sum / r->windows.size();
+  r->mean_epdms = r->windows.empty() ? 0.0 : sum_v2 / r->windows.size();
 }
 
 }  // namespace
@@ -158,6 +219,7 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
     rec.steps.push_back(std::move(snap.agents));
     lights.push_back(std::move(snap.traffic_lights));
   }
+  FillDynamicsFromLog(&ego, vehicle);
   const Pose2 start = ego.front().X_W_rear_axle;
   const scoring::Path route_path =
       scoring::FindCenterline(world->map(), world->route(), start, index, vehicle, 1000).path;
@@ -167,13 +229,13 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
   scene.map.IndexLanes();
   scene.route = world->route();
   double ttc_min = 3.0;
+  std::vector<scoring::SimState> previous_states;  // the last window's simulated plan (EC)
   for (int k = 0; k < steps; k += 5) {
     scene.ego = ego[k];
     scene.agents = FuturesFromRecording(rec, k, 50);
-    scene.red_light_lane_ids.clear();
-    for (const TrafficLightLink& l : lights[k]) {
-      if (l.state == 'r' || l.state == 'R') scene.red_light_lane_ids.push_back(l.connector_lane_id);
-    }
+    scene.red_light_lane_ids = RedLanes(lights[k]);
+    scene.red_light_lane_ids_per_frame = RedLanesPerFrame(lights, k);
+    scene.ego_history = EgoHistory(ego, k);
     std::vector<TrajectoryPoint> pts;
     for (int i = 1; i <= 8; ++i) {
       const Pose2 X_E = WorldToEgo(ego[k].X_W_rear_axle,
@@ -207,7 +269,18 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
     w.window = static_cast<int>(r->windows.size());
     w.time_s = 0.1 * k;
     w.plan_ego = policy_plan.traj_ego;
-    w.score = scorer.ScorePlans(reference.reference, {w.plan_ego}).at(0);
+    w.score = scorer.ScorePlans(reference.reference, {w.plan_ego}, &reference.reference_v2).at(0);
+    AddExtendedComfort(scorer, previous_states, 0.5, &w.score);
+    previous_states = w.score.states;
+    if (policy && opt.scorer.epdms) {
+      // Open loop: NAVSIM's human filter. The logged drive is the human, scored alone (one
+      // proposal, so its EP is 1; no history, so its HC is 1).
+      scoring::ProposalScore human = scorer.EvaluatePlan(Trajectory(pts));
+      human.v2.ep = 1.0;
+      human.v2.hc = 1.0;
+      scoring::ApplyHumanFilter(human, &w.score);
+      w.score.v2.epdms = scorer.CombineEpdms(w.score);
+    }
     w.score.states.clear();
     w.X_W_ego = ego[k].X_W_rear_axle;
     if (AddWindow(std::move(w), r)) {
@@ -307,15 +380,23 @@ class ClosedLoopEpisode {
     t->snap = world_->Snapshot();
     const WorldSnapshot& snap = t->snap;
     scene_.ego = snap.ego;
-    scene_.red_light_lane_ids.clear();
-    for (const TrafficLightLink& l : snap.traffic_lights) {
-      if (l.state == 'r' || l.state == 'R') scene_.red_light_lane_ids.push_back(l.connector_lane_id);
-    }
+    // NAVSIM's dynamic ego fields from the executed vehicle state.
+    scene_.ego.yaw_rate_radps = carried_.yaw_rate_radps;
+    scene_.ego.yaw_accel_radps2 = carried_.yaw_accel_radps2;
+    scene_.ego.steering_angle_rad = carried_.steering_angle_rad;
+    t->obs.ego = scene_.ego;
+    scene_.red_light_lane_ids = RedLanes(snap.traffic_lights);
+    // Non-reactive: the recording's signals are the future's (no ego in SUMO in either); reactive:
+    // the current signals are held over the horizon.
+    scene_.red_light_lane_ids_per_frame.clear();
+    if (!reactive_) scene_.red_light_lane_ids_per_frame = RedLanesPerFrame(recording_.traffic_lights, k_);
+    ego_log_.resize(k_ + 1);
+    ego_log_[k_] = snap.ego;
+    scene_.ego_history = EgoHistory(ego_log_, k_);
     // Futures for scoring: recorded (non-reactive) or a constant-velocity fork placeholder
     // until the plan is known (reactive, in Execute).
     if (!reactive_) scene_.agents = FuturesFromRecording(recording_, k_, 50);
     t->obs.time_s = snap.time_s;
-    t->obs.ego = snap.ego;
     t->obs.command = snap.command;
     const render::RigSpec* observer_rig = opt_.observer ? opt_.observer->Rig() : nullptr;
     if (policy_.NeedsImages() || observer_rig) {
@@ -394,7 +475,11 @@ class ClosedLoopEpisode {
     WindowResult& w = t->window;
     w.window = static_cast<int>(r_.windows.size());
     w.time_s = t->snap.time_s;
-    w.score = scorer.ScorePlans(reference.reference, {t->plan.traj_ego}).at(0);
+    w.score =
+        scorer.ScorePlans(reference.reference, {t->plan.traj_ego}, &reference.reference_v2).at(0);
+    AddExtendedComfort(scorer, previous_states_, t->snap.time_s - previous_time_s_, &w.score);
+    previous_states_ = w.score.states;
+    previous_time_s_ = t->snap.time_s;
     r_.scoring_s +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - scoring_t0).count();
     w.score.states.clear();
@@ -512,6 +597,9 @@ class ClosedLoopEpisode {
   cv::VideoWriter video_;
   double ttc_min_ = 3.0;
   int k_ = 0;  // 0.1 s steps done
+  std::vector<EgoState> ego_log_;                   // the executed ego at every step so far
+  std::vector<scoring::SimState> previous_states_;  // the last window's simulated plan (EC)
+  double previous_time_s_ = 0.0;
 };
 
 }  // namespace

@@ -42,6 +42,7 @@ struct EpisodeResult {
   int comfort_violations = 0;     // windows with C = 0
   double min_ttc_s = 0.0;         // smallest time to collision seen (constant velocities), capped
   double mean_pdms = 0.0;
+  double mean_epdms = 0.0;  // NAVSIM v2.2's score, mean over windows (0 when not computed)
   int teleports = 0;
   double wall_s = 0.0;
   // Where the wall time went (s): SUMO stepping and snapshots, rendering, the policy, scoring

@@ -139,19 +139,46 @@ std::string Escape(const std::string& s) {
   return out;
 }
 
-const char* kColumns[] = {"score",
-                          "no_at_fault_collisions",
-                          "drivable_area_compliance",
-                          "ego_progress",
-                          "time_to_collision_within_bound",
-                          "comfort",
-                          "driving_direction_compliance"};
-const char* kShort[] = {"PDMS", "NC", "DAC", "EP", "TTC", "C", "DDC"};
+struct Column {
+  const char* key;    // in summary.json's means
+  const char* label;  // in the tables
+};
+// The headline metric's table: NAVSIM v1.1's PDMS or v2.2's EPDMS with their sub-scores.
+const std::vector<Column> kPdmsColumns = {{"score", "PDMS"},
+                                          {"no_at_fault_collisions", "NC"},
+                                          {"drivable_area_compliance", "DAC"},
+                                          {"ego_progress", "EP"},
+                                          {"time_to_collision_within_bound", "TTC"},
+                                          {"comfort", "C"},
+                                          {"driving_direction_compliance", "DDC"}};
+const std::vector<Column> kEpdmsColumns = {{"epdms", "EPDMS"},
+                                           {"v2_no_at_fault_collisions", "NC"},
+                                           {"v2_drivable_area_compliance", "DAC"},
+                                           {"v2_driving_direction_compliance", "DDC"},
+                                           {"traffic_light_compliance", "TLC"},
+                                           {"v2_ego_progress", "EP"},
+                                           {"v2_time_to_collision_within_bound", "TTC"},
+                                           {"lane_keeping", "LK"},
+                                           {"history_comfort", "HC"},
+                                           {"two_frame_extended_comfort", "EC"}};
 
 }  // namespace
 
 void WriteReports(const std::string& out_dir, const json& summary,
                   const std::vector<json>& episodes) {
+  const bool epdms = summary.value("metric", "pdms") == "epdms";
+  const std::vector<Column>& columns = epdms ? kEpdmsColumns : kPdmsColumns;
+  const char* headline = epdms ? "EPDMS" : "PDMS";
+  const char* headline_key = epdms ? "epdms" : "score";
+  const char* episode_key = epdms ? "mean_epdms" : "mean_pdms";
+  const std::string other =
+      epdms ? "PDMS (v1.1) " + Fmt(summary["mean"].value("score", json()))
+            : "EPDMS (v2.2) " + Fmt(summary["mean"].value("epdms", json()));
+  const std::string filter_note =
+      summary.value("epdms_human_filter", false)
+          ? "EPDMS applies NAVSIM's human filter (the logged drive scored alone on each window)."
+          : "EPDMS is reported without NAVSIM's human filter: in closed loop no logged human "
+            "drives the same window.";
   std::ostringstream md;
   md << "# wrft run: " << summary.value("suite", "") << " with " << summary.value("policy", "")
      << "\n\n"
@@ -159,21 +186,23 @@ void WriteReports(const std::string& out_dir, const json& summary,
      << summary.value("git_revision", "")
      << ". Scenarios finished: " << summary["scenarios_finished"] << " of "
      << summary["scenarios_planned"] << ", failed: " << summary["failures"].size() << ".\n\n";
+  md << "Headline: **" << headline << "**; " << other << ". " << filter_note << "\n\n";
   md << "| |";
-  for (const char* s : kShort) md << " " << s << " |";
+  for (const Column& c : columns) md << " " << c.label << " |";
   md << " windows |\n|---|";
-  for (size_t i = 0; i < 7; ++i) md << "---|";
+  for (size_t i = 0; i < columns.size(); ++i) md << "---|";
   md << "---|\n| all |";
-  for (const char* c : kColumns) md << " " << Fmt(summary["mean"].value(c, json())) << " |";
+  for (const Column& c : columns) md << " " << Fmt(summary["mean"].value(c.key, json())) << " |";
   md << " " << summary["mean"]["windows"] << " |\n";
   for (const auto& [tag, m] : summary["per_tag"].items()) {
     md << "| tag " << tag << " |";
-    for (const char* c : kColumns) md << " " << Fmt(m.value(c, json())) << " |";
+    for (const Column& c : columns) md << " " << Fmt(m.value(c.key, json())) << " |";
     md << " " << m["windows"] << " |\n";
   }
   md << "\nMeans are unweighted over windows, as NAVSIM averages over scenes; the sub-score means "
-        "do "
-        "not recombine into the mean PDMS.\n\n## Scenarios\n\n| scenario | mean PDMS | at-fault "
+        "do not recombine into the mean "
+     << headline << ".\n\n## Scenarios\n\n| scenario | mean " << headline
+     << " | at-fault "
         "windows | "
         "executed collisions | off-road s | route completion | comfort violations | min TTC s |\n"
         "|---|---|---|---|---|---|---|---|\n";
@@ -183,7 +212,8 @@ void WriteReports(const std::string& out_dir, const json& summary,
          << " | FAILED: " << e["error"].get<std::string>() << " | | | | | | |\n";
       continue;
     }
-    md << "| " << e["scenario"].get<std::string>() << " | " << Fmt(e["mean_pdms"]) << " | "
+    md << "| " << e["scenario"].get<std::string>() << " | " << Fmt(e.value(episode_key, json()))
+       << " | "
        << e["at_fault_collisions"] << " | " << e["executed_collisions"] << " | "
        << Fmt(e["off_road_s"], 1) << " | " << Fmt(e["route_completion"], 2) << " | "
        << e["comfort_violations"] << " | " << Fmt(e["min_ttc_s"], 1) << " |\n";
@@ -208,16 +238,19 @@ void WriteReports(const std::string& out_dir, const json& summary,
     << Escape(summary.value("mode", "")) << "</b>, git "
     << Escape(summary.value("git_revision", "")) << ", " << summary["scenarios_finished"] << " of "
     << summary["scenarios_planned"] << " scenarios, " << summary["failures"].size()
-    << " failed.</p><table><tr><th></th>";
-  for (const char* s : kShort) h << "<th>" << s << "</th>";
+    << " failed.</p><p>Headline <b>" << headline << "</b>; " << Escape(other) << ". "
+    << Escape(filter_note) << "</p><table><tr><th></th>";
+  for (const Column& c : columns) h << "<th>" << c.label << "</th>";
   h << "<th>windows</th></tr><tr><td>all</td>";
-  for (const char* c : kColumns) h << "<td>" << Fmt(summary["mean"].value(c, json())) << "</td>";
-  h << "<td>" << summary["mean"]["windows"] << "</td></tr></table><h2>PDMS per tag</h2><table>";
+  for (const Column& c : columns)
+    h << "<td>" << Fmt(summary["mean"].value(c.key, json())) << "</td>";
+  h << "<td>" << summary["mean"]["windows"] << "</td></tr></table><h2>" << headline
+    << " per tag</h2><table>";
   for (const auto& [tag, m] : summary["per_tag"].items()) {
-    const double v = m.value("score", 0.0);
+    const double v = m.value(headline_key, 0.0);
     h << "<tr><td>" << Escape(tag)
       << "</td><td style=\"text-align:left;width:320px\"><span class=\"bar\" style=\"width:"
-      << static_cast<int>(300 * v) << "px\"></span> " << Fmt(m.value("score", json()))
+      << static_cast<int>(300 * v) << "px\"></span> " << Fmt(m.value(headline_key, json()))
       << "</td></tr>";
   }
   h << "</table><h2>Scenarios (each at its lowest-PDMS window)</h2>";
@@ -228,7 +261,7 @@ void WriteReports(const std::string& out_dir, const json& summary,
         << "</p></div>";
       continue;
     }
-    h << " mean PDMS " << Fmt(e["mean_pdms"]) << ", route " << Fmt(e["route_completion"], 2)
+    h << " mean " << headline << " " << Fmt(e.value(episode_key, json())) << ", route " << Fmt(e["route_completion"], 2)
       << ", collisions " << e["executed_collisions"] << "<br>";
     const std::string bev = e.value("bev_png_base64", "");
     if (!bev.empty()) h << "<img src=\"data:image/png;base64," << bev << "\"><br>";

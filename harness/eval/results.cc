@@ -19,6 +19,25 @@ using nlohmann::json;
 
 namespace {
 
+// The window columns that summaries average.
+const char* const kMeanColumns[] = {"no_at_fault_collisions",
+                                    "drivable_area_compliance",
+                                    "ego_progress",
+                                    "time_to_collision_within_bound",
+                                    "comfort",
+                                    "driving_direction_compliance",
+                                    "score",
+                                    "v2_no_at_fault_collisions",
+                                    "v2_drivable_area_compliance",
+                                    "v2_driving_direction_compliance",
+                                    "traffic_light_compliance",
+                                    "v2_ego_progress",
+                                    "v2_time_to_collision_within_bound",
+                                    "lane_keeping",
+                                    "history_comfort",
+                                    "two_frame_extended_comfort",
+                                    "epdms"};
+
 std::string Base64(const std::vector<uint8_t>& data) {
   static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
@@ -83,6 +102,7 @@ void WriteEpisode(const std::string& out_dir, int index, const EpisodeResult& e,
   j["comfort_violations"] = e.comfort_violations;
   j["min_ttc_s"] = e.min_ttc_s;
   j["mean_pdms"] = e.mean_pdms;
+  j["mean_epdms"] = e.mean_epdms;
   j["teleports"] = e.teleports;
   j["wall_s"] = e.wall_s;
   j["timing_s"] = {{"sumo", e.sumo_s},
@@ -120,7 +140,8 @@ void WriteRunInfo(const std::string& out_dir, const RunInfo& info) {
   json j = {{"suite", info.suite},         {"policy", info.policy},
             {"mode", info.mode},           {"seed", info.seed},
             {"scenarios", info.scenarios}, {"git_revision", info.git_revision},
-            {"versions", info.versions},   {"scorer", {{"lqr_velocity_fit", info.lqr_velocity_fit}}}};
+            {"versions", info.versions},   {"scorer", {{"lqr_velocity_fit", info.lqr_velocity_fit}}},
+            {"metric", info.metric}};
   WriteAtomically(fs::path(out_dir) / "run.json", j.dump(1));
 }
 
@@ -137,6 +158,7 @@ RunInfo ReadRunInfo(const std::string& out_dir) {
   info.git_revision = j.value("git_revision", "");
   info.versions = j.value("versions", std::map<std::string, std::string>{});
   if (j.contains("scorer")) info.lqr_velocity_fit = j["scorer"].value("lqr_velocity_fit", "navsim");
+  info.metric = j.value("metric", "pdms");
   return info;
 }
 
@@ -176,21 +198,27 @@ RunTotals Finalize(const std::string& out_dir) {
   std::ostringstream scores, eps;
   scores << "token,valid,no_at_fault_collisions,drivable_area_compliance,ego_progress,"
             "time_to_collision_within_bound,comfort,score,scenario,window,"
-            "driving_direction_compliance\n";
+            "driving_direction_compliance";
+  for (const char* c : kEpdmsColumns) scores << "," << c;
+  scores << "\n";
   eps << "scenario,family,tags,ok,error,windows,mean_pdms,at_fault_collisions,executed_collisions,"
-         "off_road_s,route_completion,comfort_violations,min_ttc_s,teleports,wall_s\n";
+         "off_road_s,route_completion,comfort_violations,min_ttc_s,teleports,wall_s,mean_epdms\n";
   std::setprecision(6);
+  // Column means over windows; a null (EC without a previous plan) or absent column is skipped
+  // for that window, as NAVSIM skips NaN.
   struct Acc {
-    double nc = 0, dac = 0, ep = 0, ttc = 0, c = 0, ddc = 0, pdms = 0;
+    std::map<std::string, std::pair<double, int>> sums;
     int n = 0;
     int scenarios = 0, failed = 0;
+    double pdms = 0;
     void Add(const json& w) {
-      nc += w["no_at_fault_collisions"].get<double>();
-      dac += w["drivable_area_compliance"].get<double>();
-      ep += w["ego_progress"].get<double>();
-      ttc += w["time_to_collision_within_bound"].get<double>();
-      c += w["comfort"].get<double>();
-      ddc += w["driving_direction_compliance"].get<double>();
+      for (const char* c : kMeanColumns) {
+        const auto it = w.find(c);
+        if (it == w.end() || !it->is_number()) continue;
+        auto& [sum, count] = sums[c];
+        sum += it->get<double>();
+        ++count;
+      }
       pdms += w["score"].get<double>();
       ++n;
     }
@@ -199,22 +227,15 @@ RunTotals Finalize(const std::string& out_dir) {
       if (n == 0)
         return json{{"windows", 0}, {"scenarios", scenarios}, {"failed_scenarios", failed},
                     {"status", failed > 0 ? "failed" : "empty"}};
-      return {{"windows", n},
-              {"scenarios", scenarios},
-              {"failed_scenarios", failed},
-              {"no_at_fault_collisions", nc / n},
-              {"drivable_area_compliance", dac / n},
-              {"ego_progress", ep / n},
-              {"time_to_collision_within_bound", ttc / n},
-              {"comfort", c / n},
-              {"driving_direction_compliance", ddc / n},
-              {"score", pdms / n}};
+      json m = {{"windows", n}, {"scenarios", scenarios}, {"failed_scenarios", failed}};
+      for (const auto& [c, sc] : sums) m[c] = sc.first / sc.second;
+      return m;
     }
   };
   Acc all;
   std::map<std::string, Acc> per_tag, per_family;
   json failures = json::array();
-  json per_scenario = json::object();
+  json per_scenario = json::object(), per_scenario_epdms = json::object();
   double wall = 0, sumo = 0, render = 0, policy_s = 0, scoring_s = 0, simulated = 0;
   for (const json& e : episodes) {
     const std::string name = e["scenario"];
@@ -229,7 +250,7 @@ RunTotals Finalize(const std::string& out_dir) {
         << e["executed_collisions"].get<int>() << "," << e["off_road_s"].get<double>() << ","
         << e["route_completion"].get<double>() << "," << e["comfort_violations"].get<int>() << ","
         << e["min_ttc_s"].get<double>() << "," << e["teleports"].get<int>() << ","
-        << e["wall_s"].get<double>() << "\n";
+        << e["wall_s"].get<double>() << "," << e.value("mean_epdms", 0.0) << "\n";
     for (const auto& t : e["tags"]) ++per_tag[t.get<std::string>()].scenarios;
     ++per_family[e["family"].get<std::string>()].scenarios;
     if (!e["ok"].get<bool>()) {
@@ -239,6 +260,7 @@ RunTotals Finalize(const std::string& out_dir) {
       continue;
     }
     per_scenario[name] = e["mean_pdms"];
+    per_scenario_epdms[name] = e.value("mean_epdms", 0.0);
     wall += e["wall_s"].get<double>();
     if (e.contains("timing_s")) {
       const json& t = e["timing_s"];
@@ -256,8 +278,13 @@ RunTotals Finalize(const std::string& out_dir) {
              << w["ego_progress"].get<double>() << ","
              << w["time_to_collision_within_bound"].get<double>() << ","
              << w["comfort"].get<double>() << "," << w["score"].get<double>() << "," << name << ","
-             << w["window"].get<int>() << "," << w["driving_direction_compliance"].get<double>()
-             << "\n";
+             << w["window"].get<int>() << "," << w["driving_direction_compliance"].get<double>();
+      for (const char* c : kEpdmsColumns) {
+        scores << ",";
+        const auto it = w.find(c);
+        if (it != w.end() && it->is_number()) scores << it->get<double>();
+      }
+      scores << "\n";
       all.Add(w);
       for (const auto& t : e["tags"]) per_tag[t.get<std::string>()].Add(w);
       per_family[e["family"].get<std::string>()].Add(w);
@@ -282,6 +309,10 @@ RunTotals Finalize(const std::string& out_dir) {
   summary["per_tag"] = tags;
   summary["per_family"] = fams;
   summary["per_scenario_mean_pdms"] = per_scenario;
+  summary["per_scenario_mean_epdms"] = per_scenario_epdms;
+  summary["metric"] = info.metric;
+  // NAVSIM's human filter needs a logged human on the same window: open-loop mode has it.
+  summary["epdms_human_filter"] = info.mode == "open-loop";
   summary["failures"] = failures;
   summary["timing_s"] = {{"episodes_wall", wall},
                          {"sumo", sumo},

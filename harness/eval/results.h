@@ -23,6 +23,7 @@ struct RunInfo {
   std::string git_revision;
   std::map<std::string, std::string> versions;
   std::string lqr_velocity_fit = "navsim";  // the scorer config's scoring::VelocityFit
+  std::string metric = "pdms";              // the headline of reports: pdms | epdms
 };
 
 // `index` is the scenario's position in the suite; bev_png is the scenario's BEV picture.

@@ -20,12 +20,7 @@ using testing::kLane1CenterY;
 using testing::PlanFrom;
 using testing::StraightRoadScene;
 
-// Scores one plan the way `wrft score` does: PDM-Closed first, then the plan against it.
-ProposalScore ScoreOne(const ScoringScene& scene, const Trajectory& plan) {
-  const PdmScorer scorer(scene);
-  const PdmClosedPlan reference = PlanPdmClosed(scorer);
-  return scorer.ScorePlans(reference.reference, {plan}).at(0);
-}
+using testing::ScoreOne;
 
 TEST(PdmScorer, StraightRoadAtConstantSpeedScoresOne) {
   const ScoringScene scene = StraightRoadScene(10.0);
@@ -227,6 +222,39 @@ TEST(PdmScorer, BatchEqualsOneAtATimeBitForBit) {
                           one.states.size() * sizeof(SimState)),
               0);
   }
+}
+
+}  // namespace
+}  // namespace wrft::scoring
+
+namespace wrft::scoring {
+namespace {
+
+// NAVSIM's PDM-Closed sees only the current agents and forecasts them at constant velocity: its
+// plan must not depend on what the scene's futures hold.
+TEST(PdmClosed, ChoosesTheSamePlanWithTrueFuturesOrOnlyTheCurrentAgents) {
+  ScoringScene with_future = StraightRoadScene(10.0);
+  AgentTrack lead = ConstantVelocityAgent("lead", AgentClass::kCar, {25.0, kLane0CenterY, 0.0},
+                                          {8.0, 0.0});
+  // Its true future brakes hard after 1 s (an oracle would slow down for it).
+  for (size_t k = 10; k < lead.steps.size(); ++k) {
+    lead.steps[k]->X_W_center.x = lead.steps[9]->X_W_center.x + 0.2 * (k - 9);
+    lead.steps[k]->velocity_world_mps = {2.0, 0.0};
+  }
+  with_future.agents.push_back(lead);
+  ScoringScene now_only = with_future;
+  now_only.agents[0].steps.resize(1);
+  const PdmScorer a(with_future), b(now_only);
+  const PdmClosedPlan pa = PlanPdmClosed(a), pb = PlanPdmClosed(b);
+  EXPECT_EQ(pa.chosen, pb.chosen);
+  EXPECT_EQ(pa.chosen_v2, pb.chosen_v2);
+  ASSERT_EQ(pa.traj_ego.size(), pb.traj_ego.size());
+  for (size_t i = 0; i < pa.traj_ego.size(); ++i) {
+    EXPECT_EQ(pa.traj_ego[i].x_m, pb.traj_ego[i].x_m);
+    EXPECT_EQ(pa.traj_ego[i].y_m, pb.traj_ego[i].y_m);
+    EXPECT_EQ(pa.traj_ego[i].yaw_rad, pb.traj_ego[i].yaw_rad);
+  }
+  for (size_t i = 0; i < pa.proposals.size(); ++i) EXPECT_EQ(pa.proposals[i].pdms, pb.proposals[i].pdms);
 }
 
 }  // namespace

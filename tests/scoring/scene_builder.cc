@@ -1,6 +1,7 @@
 #include "tests/scoring/scene_builder.h"
 
 #include "scoring/map_polygons.h"
+#include "scoring/pdm_closed.h"
 
 namespace wrft::scoring::testing {
 
@@ -43,6 +44,12 @@ AgentTrack ConstantVelocityAgent(const std::string& id, AgentClass cls, const Po
     a.steps.push_back(AgentSample{{X0.x + v.x * t, X0.y + v.y * t, X0.yaw_rad}, v});
   }
   return a;
+}
+
+ProposalScore ScoreOne(const ScoringScene& scene, const Trajectory& plan) {
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan reference = PlanPdmClosed(scorer);
+  return scorer.ScorePlans(reference.reference, {plan}, &reference.reference_v2).at(0);
 }
 
 Trajectory ConstantSpeedPlan(double speed_mps, double lateral_m) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/trajectory.h"
+#include "scoring/pdm_scorer.h"
 #include "scoring/scene.h"
 
 namespace wrft::scoring::testing {
@@ -40,6 +41,10 @@ Trajectory PlanFrom(F&& pose_at_time) {
   }
   return Trajectory(pts);
 }
+
+// Scores one plan the way `wrft score` does: PDM-Closed first (both its v1.1 and v2.2 choices),
+// then the plan against it.
+ProposalScore ScoreOne(const ScoringScene& scene, const Trajectory& plan);
 
 // Straight ahead at constant speed.
 Trajectory ConstantSpeedPlan(double speed_mps, double lateral_m = 0.0);
