@@ -3,7 +3,10 @@
 
 #include <geos_c.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <unordered_map>
 #include <memory>
 #include <stdexcept>
 
@@ -54,22 +57,108 @@ std::vector<Point2> ExteriorRing(GEOSContextHandle_t h, const GEOSGeometry* poly
   return out;
 }
 
-// The largest polygon of a (multi)polygon result.
-std::vector<Point2> LargestPolygonRing(GEOSContextHandle_t h, const GEOSGeometry* g) {
-  std::vector<Point2> best;
-  double best_area = -1.0;
+// Every polygon piece of a (multi)polygon result, largest first.
+std::vector<std::vector<Point2>> AllPolygonRings(GEOSContextHandle_t h, const GEOSGeometry* g) {
+  std::vector<std::pair<double, std::vector<Point2>>> pieces;
   const int n = GEOSGetNumGeometries_r(h, g);
   for (int i = 0; i < n; ++i) {
     const GEOSGeometry* part = GEOSGetGeometryN_r(h, g, i);
     if (GEOSGeomTypeId_r(h, part) != GEOS_POLYGON) continue;
     std::vector<Point2> ring = ExteriorRing(h, part);
     const double area = std::abs(RingArea(ring));
-    if (area > best_area) {
-      best_area = area;
-      best = std::move(ring);
+    if (ring.size() >= 3 && area >= 1e-9) pieces.push_back({area, std::move(ring)});
+  }
+  std::stable_sort(pieces.begin(), pieces.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::vector<Point2>> out;
+  for (auto& p : pieces) out.push_back(std::move(p.second));
+  return out;
+}
+
+// The largest polygon of a (multi)polygon result (empty when it has none of non-zero area).
+std::vector<Point2> LargestPolygonRing(GEOSContextHandle_t h, const GEOSGeometry* g) {
+  std::vector<std::vector<Point2>> all = AllPolygonRings(h, g);
+  return all.empty() ? std::vector<Point2>{} : std::move(all.front());
+}
+
+std::vector<std::vector<Point2>> UnionRingsWith(GEOSContextHandle_t h,
+                                                const std::vector<std::vector<Point2>>& rings) {
+  std::vector<GEOSGeometry*> parts;
+  for (const std::vector<Point2>& ring : rings) {
+    if (ring.size() < 3) continue;
+    GeomPtr polygon(PolygonOf(h, ring), GeomDeleter{h});
+    GEOSGeometry* grown = GEOSBufferWithStyle_r(h, polygon.get(), kMergeToleranceM, 1,
+                                                GEOSBUF_CAP_FLAT, GEOSBUF_JOIN_MITRE, 5.0);
+    if (grown) parts.push_back(grown);
+  }
+  if (parts.empty()) return {};
+  GeomPtr collection(
+      GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, parts.data(), parts.size()),
+      GeomDeleter{h});
+  GeomPtr merged(GEOSUnaryUnion_r(h, collection.get()), GeomDeleter{h});
+  return merged ? AllPolygonRings(h, merged.get()) : std::vector<std::vector<Point2>>{};
+}
+
+size_t DistinctPoints(const std::vector<Point2>& pts) {
+  size_t n = pts.empty() ? 0 : 1;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    bool seen = false;
+    for (size_t j = 0; j < i && !seen; ++j) seen = pts[i].x == pts[j].x && pts[i].y == pts[j].y;
+    n += !seen;
+  }
+  return n;
+}
+
+// Removes lanes that have no polygon and no centerline of two distinct points; a link to a
+// removed lane is replaced by that lane's own links (so A -> removed -> B becomes A -> B).
+void RemoveDegenerateLanes(Map& map, const std::string& source) {
+  std::unordered_map<std::string, const Lane*> removed;
+  for (const Lane& lane : map.lanes) {
+    if (lane.polygon.ring.empty() && DistinctPoints(lane.centerline) < 2) {
+      removed[lane.id] = &lane;
     }
   }
-  return best;
+  if (removed.empty()) return;
+  for (const auto& [id, lane] : removed) {
+    std::cerr << "warning: " << source << ": lane '" << id
+              << "' has fewer than two distinct shape points (a zero-length connector); skipped"
+              << std::endl;
+  }
+  auto splice = [&](const std::vector<std::string>& ids, bool successors) {
+    std::vector<std::string> out;
+    std::vector<std::string> todo(ids.rbegin(), ids.rend());
+    int guard = 0;
+    while (!todo.empty() && ++guard < 10000) {
+      const std::string id = todo.back();
+      todo.pop_back();
+      auto it = removed.find(id);
+      if (it == removed.end()) {
+        if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+        continue;
+      }
+      const auto& next = successors ? it->second->successor_ids : it->second->predecessor_ids;
+      todo.insert(todo.end(), next.rbegin(), next.rend());
+    }
+    return out;
+  };
+  std::vector<Lane> kept;
+  for (const Lane& lane : map.lanes) {
+    if (removed.count(lane.id)) continue;
+    Lane l = lane;
+    l.successor_ids = splice(lane.successor_ids, true);
+    l.predecessor_ids = splice(lane.predecessor_ids, false);
+    kept.push_back(std::move(l));
+  }
+  map.lanes = std::move(kept);
+  for (RoadSegment& seg : map.road_segments) {
+    seg.lane_ids.erase(std::remove_if(seg.lane_ids.begin(), seg.lane_ids.end(),
+                                      [&](const std::string& id) { return removed.count(id) > 0; }),
+                       seg.lane_ids.end());
+  }
+  map.road_segments.erase(
+      std::remove_if(map.road_segments.begin(), map.road_segments.end(),
+                     [](const RoadSegment& s) { return s.lane_ids.empty() && s.polygon.ring.empty(); }),
+      map.road_segments.end());
 }
 
 void CheckRing(const std::vector<Point2>& ring, const std::string& what) {
@@ -96,9 +185,15 @@ double RingArea(const std::vector<Point2>& ring) {
   return 0.5 * twice;
 }
 
+std::vector<std::vector<Point2>> UnionRings(const std::vector<std::vector<Point2>>& rings) {
+  GeosContext ctx;
+  return UnionRingsWith(ctx.h, rings);
+}
+
 void CompleteMapPolygons(Map& map, const std::string& source) {
   GeosContext ctx;
   GEOSContextHandle_t h = ctx.h;
+  RemoveDegenerateLanes(map, source);
   for (size_t i = 0; i < map.lanes.size(); ++i) {
     Lane& lane = map.lanes[i];
     const std::string what = source + ": map.lanes[" + std::to_string(i) + "] (" + lane.id + ")";
@@ -117,26 +212,28 @@ void CompleteMapPolygons(Map& map, const std::string& source) {
     CheckRing(lane.polygon.ring, what);
   }
   map.IndexLanes();
+  std::vector<RoadSegment> extra_pieces;
   for (size_t i = 0; i < map.road_segments.size(); ++i) {
     RoadSegment& seg = map.road_segments[i];
     const std::string what =
         source + ": map.road_segments[" + std::to_string(i) + "] (" + seg.id + ")";
     if (seg.polygon.ring.empty()) {
-      std::vector<GEOSGeometry*> parts;
+      std::vector<std::vector<Point2>> lane_rings;
       for (const std::string& lane_id : seg.lane_ids) {
         const Lane* lane = map.FindLane(lane_id);
         if (!lane) throw std::invalid_argument(what + ": unknown lane '" + lane_id + "'");
-        parts.push_back(PolygonOf(h, lane->polygon.ring));
+        lane_rings.push_back(lane->polygon.ring);
       }
-      if (parts.empty()) throw std::invalid_argument(what + ": no polygon and no lanes");
-      GeomPtr collection(
-          GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, parts.data(), parts.size()),
-          GeomDeleter{h});
-      GeomPtr merged(GEOSUnaryUnion_r(h, collection.get()), GeomDeleter{h});
-      if (merged) seg.polygon.ring = LargestPolygonRing(h, merged.get());
+      if (lane_rings.empty()) throw std::invalid_argument(what + ": no polygon and no lanes");
+      std::vector<std::vector<Point2>> pieces = UnionRingsWith(h, lane_rings);
+      if (!pieces.empty()) seg.polygon.ring = pieces.front();
+      for (size_t k = 1; k < pieces.size(); ++k) {
+        extra_pieces.push_back({seg.id, seg.lane_ids, {pieces[k]}});
+      }
     }
     CheckRing(seg.polygon.ring, what);
   }
+  map.road_segments.insert(map.road_segments.end(), extra_pieces.begin(), extra_pieces.end());
   for (size_t i = 0; i < map.intersections.size(); ++i) {
     CheckRing(map.intersections[i].polygon.ring, source + ": map.intersections[" +
                                                      std::to_string(i) + "] (" +

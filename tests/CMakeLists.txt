@@ -63,6 +63,12 @@ wrft_add_test(harness_world_test
   LIBS wrft_harness wrft_scenarios wrft_scoring wrft::sumo)
 target_include_directories(harness_world_test PRIVATE ${PROJECT_SOURCE_DIR})
 
+# Map extraction on networks built by netconvert as OSM conversions make them.
+wrft_add_test(harness_sumo_map_test
+  SOURCES harness/sim/sumo_map_test.cc
+  LIBS wrft_harness wrft_scenarios wrft_scoring wrft::sumo)
+target_include_directories(harness_sumo_map_test PRIVATE ${PROJECT_SOURCE_DIR})
+
 # The same World over libtraci (a headless sumo process) and the sumo-gui viewer built on it.
 wrft_add_test(harness_world_remote_test
   SOURCES harness/sim/world_remote_test.cc

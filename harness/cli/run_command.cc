@@ -104,6 +104,7 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
     if (!o.mode.empty()) args.insert(args.end(), {"--mode", o.mode});
     if (o.limit > 0) args.insert(args.end(), {"--limit", std::to_string(o.limit)});
     if (o.video) args.push_back("--video");
+    args.insert(args.end(), {"--lqr-velocity-fit", o.lqr_velocity_fit, "--metric", o.metric});
     const std::string log = (fs::path(dir) / "worker.log").string();
     out.flush();
     const pid_t pid = SpawnProcess(o.self_exe, args, log);

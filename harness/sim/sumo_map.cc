@@ -1,4 +1,5 @@
-// SUMO's network queries -> Map; route lanes by following lane links.
+// SUMO's network queries -> Map (lanes, road segments, intersections, sidewalks); route lanes by
+// following lane links.
 #include "harness/sim/sumo_map.h"
 
 #include <algorithm>
@@ -15,9 +16,18 @@ namespace {
 
 bool IsInternal(const std::string& id) { return !id.empty() && id[0] == ':'; }
 
-bool AllowsCars(SumoClient& sumo, const std::string& lane_id) {
+// Road surface: every lane a vehicle of some class may use (buses, taxis, bicycles included, as
+// nuPlan's roadblocks hold every lane); sidewalks are the lanes that allow pedestrians only.
+bool IsRoadSurface(SumoClient& sumo, const std::string& lane_id) {
   const std::vector<std::string> allowed = sumo.LaneAllowed(lane_id);
-  return allowed.empty() || std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end();
+  return allowed.empty() ||
+         std::any_of(allowed.begin(), allowed.end(), [](const std::string& c) { return c != "pedestrian"; });
+}
+
+// The junction of an internal edge ":<junction>_<index>".
+std::string JunctionOfInternalEdge(const std::string& edge_id) {
+  const size_t us = edge_id.rfind('_');
+  return edge_id.substr(1, us == std::string::npos ? std::string::npos : us - 1);
 }
 
 Map Extract(const std::string& network_path, SumoClient& sumo) {
@@ -26,7 +36,7 @@ Map Extract(const std::string& network_path, SumoClient& sumo) {
   for (const std::string& lane_id : sumo.LaneIds()) {
     std::vector<Point2> centerline = sumo.LaneShape(lane_id);
     const double width = sumo.LaneWidth(lane_id);
-    if (!AllowsCars(sumo, lane_id)) {
+    if (!IsRoadSurface(sumo, lane_id)) {
       Lane walk;
       walk.centerline = centerline;
       walk.width_m = width;
@@ -34,6 +44,7 @@ Map Extract(const std::string& network_path, SumoClient& sumo) {
       tmp.lanes.push_back(walk);
       tmp.lanes[0].id = lane_id;
       scoring::CompleteMapPolygons(tmp, network_path);
+      if (tmp.lanes.empty()) continue;  // degenerate (skipped with a warning)
       // SUMO names crossing lanes ":<junction>_c<k>_0", walking areas ":<junction>_w<k>_0".
       const bool crossing = IsInternal(lane_id) && lane_id.find("_c") != std::string::npos &&
                             lane_id.find("_w") == std::string::npos;
@@ -50,7 +61,7 @@ Map Extract(const std::string& network_path, SumoClient& sumo) {
     for (const SumoLaneLink& link : sumo.LaneLinks(lane_id)) {
       const std::string next =
           link.approached_internal.empty() ? link.approached_lane : link.approached_internal;
-      if (AllowsCars(sumo, next)) lane.successor_ids.push_back(next);
+      if (IsRoadSurface(sumo, next)) lane.successor_ids.push_back(next);
     }
     if (!lane.is_connector) {
       auto it = segment_of_edge.find(lane.road_segment_id);
@@ -62,15 +73,6 @@ Map Extract(const std::string& network_path, SumoClient& sumo) {
     }
     map.lanes.push_back(std::move(lane));
   }
-  for (const std::string& junction_id : sumo.JunctionIds()) {
-    if (IsInternal(junction_id)) continue;
-    std::vector<Point2> ring = sumo.JunctionShape(junction_id);
-    if (ring.size() > 3 && ring.front().x == ring.back().x && ring.front().y == ring.back().y) {
-      ring.pop_back();
-    }
-    if (ring.size() < 3 || std::abs(scoring::RingArea(ring)) < 1e-6) continue;  // dead ends
-    map.intersections.push_back({junction_id, {ring}});
-  }
   std::map<std::string, size_t> index_of;
   for (size_t i = 0; i < map.lanes.size(); ++i) index_of[map.lanes[i].id] = i;
   for (size_t i = 0; i < map.lanes.size(); ++i) {
@@ -80,6 +82,30 @@ Map Extract(const std::string& network_path, SumoClient& sumo) {
     }
   }
   scoring::CompleteMapPolygons(map, network_path);
+  // Intersections: the junction's shape united with the polygons of its internal lanes (SUMO's
+  // junction shapes often leave parts of their connectors out; nuPlan's never do).
+  std::map<std::string, std::vector<std::vector<Point2>>> rings_of_junction;
+  for (const std::string& junction_id : sumo.JunctionIds()) {
+    if (IsInternal(junction_id)) continue;
+    std::vector<Point2> ring = sumo.JunctionShape(junction_id);
+    if (ring.size() > 3 && ring.front().x == ring.back().x && ring.front().y == ring.back().y) {
+      ring.pop_back();
+    }
+    // A dead end's shape has no area; its turnaround lanes may still make one.
+    if (ring.size() >= 3 && std::abs(scoring::RingArea(ring)) >= 1e-6) {
+      rings_of_junction[junction_id].push_back(std::move(ring));
+    }
+  }
+  for (const Lane& lane : map.lanes) {
+    if (lane.is_connector) {
+      rings_of_junction[JunctionOfInternalEdge(lane.road_segment_id)].push_back(lane.polygon.ring);
+    }
+  }
+  for (const auto& [junction_id, rings] : rings_of_junction) {
+    for (std::vector<Point2>& piece : scoring::UnionRings(rings)) {
+      map.intersections.push_back({junction_id, {std::move(piece)}});
+    }
+  }
   return map;
 }
 

@@ -86,8 +86,9 @@ TEST(World, MapMatchesSumoForEveryShippedNetwork) {
     int car_lanes = 0;
     for (const std::string& lane_id : libsumo::Lane::getIDList()) {
       const std::vector<std::string> allowed = libsumo::Lane::getAllowed(lane_id);
-      if (allowed.empty() ||
-          std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end()) {
+      // Road surface: every lane some vehicle may use; pedestrian-only lanes are sidewalks.
+      if (allowed.empty() || std::any_of(allowed.begin(), allowed.end(),
+                                         [](const std::string& c) { return c != "pedestrian"; })) {
         ++car_lanes;
       }
     }

@@ -1,0 +1,201 @@
+// The map layer on networks the way OpenStreetMap conversions make them, each built here with
+// netconvert from plain XML: a zero-length connector, a four-lane edge, bus / bicycle / sidewalk
+// lanes, and a roundabout whose junction shapes leave parts of their entries out.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "harness/sim/sumo_client.h"
+#include "harness/sim/sumo_map.h"
+#include "harness/sim/world.h"
+#include "scoring/map_index.h"
+
+namespace wrft::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A folder of this test process's own, removed at the end.
+class NetDir {
+ public:
+  NetDir() : dir_(fs::temp_directory_path() / ("wrft_map_test_" + std::to_string(getpid()))) {
+    fs::create_directories(dir_);
+  }
+  ~NetDir() { fs::remove_all(dir_); }
+  // Writes the plain-XML nodes / edges and runs netconvert; returns the .net.xml path.
+  std::string Build(const std::string& name, const std::string& nodes, const std::string& edges,
+                    const std::string& options = "") const {
+    const fs::path nod = dir_ / (name + ".nod.xml"), edg = dir_ / (name + ".edg.xml"),
+                   net = dir_ / (name + ".net.xml");
+    std::ofstream(nod) << "<nodes>" << nodes << "</nodes>\n";
+    std::ofstream(edg) << "<edges>" << edges << "</edges>\n";
+    const std::string cmd = "netconvert --no-warnings -n " + nod.string() + " -e " + edg.string() +
+                            " " + options + " -o " + net.string() + " > /dev/null 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return net.string();
+  }
+
+ private:
+  fs::path dir_;
+};
+
+scenarios::ScenarioSpec On(const std::string& net, std::vector<std::string> route) {
+  scenarios::ScenarioSpec s;
+  s.name = "map_test";
+  s.source = "map_test";
+  s.network_path = net;
+  s.ego.route_edges = std::move(route);
+  s.ego.start_position_m = 10.0;
+  s.ego.start_speed_mps = 5.0;
+  return s;
+}
+
+// The point `lateral_m` left of a lane's centerline, halfway along it.
+Point2 AlongLane(const Lane& lane, double lateral_m = 0.0) {
+  const Point2& a = lane.centerline.front();
+  const Point2& b = lane.centerline.back();
+  const double len = std::hypot(b.x - a.x, b.y - a.y);
+  return {0.5 * (a.x + b.x) - (b.y - a.y) / len * lateral_m,
+          0.5 * (a.y + b.y) + (b.x - a.x) / len * lateral_m};
+}
+
+const Lane& LaneById(const Map& map, const std::string& id) {
+  const Lane* lane = map.FindLane(id);
+  if (!lane) throw std::runtime_error("no lane " + id);
+  return *lane;
+}
+
+TEST(SumoMap, ZeroLengthConnectorIsSkippedWithAWarningAndTheRouteStillJoins) {
+  const NetDir dir;
+  // Two edges meeting straight at a priority node: netconvert gives the connector ':B_0_0' two
+  // identical shape points.
+  const std::string net = dir.Build(
+      "zero",
+      R"(<node id="A" x="0" y="0"/><node id="B" x="100" y="0" type="priority"/>
+         <node id="C" x="200" y="0"/>)",
+      R"(<edge id="AB" from="A" to="B" numLanes="1" speed="13.89"/>
+         <edge id="BC" from="B" to="C" numLanes="1" speed="13.89"/>)",
+      "--no-turnarounds");
+  testing::internal::CaptureStderr();
+  std::unique_ptr<World> world = World::Open(On(net, {"AB", "BC"}), 1);
+  const std::string log = testing::internal::GetCapturedStderr();
+  EXPECT_NE(log.find("lane ':B_0_0' has fewer than two distinct shape points"), std::string::npos)
+      << log;
+  const Map& map = world->map();
+  EXPECT_EQ(map.FindLane(":B_0_0"), nullptr);
+  // AB_0 now leads straight to BC_0, and the route holds both edges' lanes.
+  EXPECT_EQ(LaneById(map, "AB_0").successor_ids, std::vector<std::string>{"BC_0"});
+  const std::vector<std::string>& route = world->route().lane_ids;
+  EXPECT_NE(std::find(route.begin(), route.end(), "BC_0"), route.end());
+}
+
+TEST(SumoMap, EveryLaneOfAFourLaneEdgeIsDrivable) {
+  const NetDir dir;
+  // Default 3.2 m lanes (their sides meet only up to rounding) and a diagonal edge whose
+  // coordinates are written to 10 decimals.
+  const std::string net = dir.Build(
+      "four",
+      R"(<node id="A" x="0" y="0"/><node id="B" x="100" y="0"/>
+         <node id="C" x="0" y="50"/><node id="D" x="86.6025403784" y="100"/>)",
+      R"(<edge id="W4" from="A" to="B" numLanes="4" speed="13.89"/>
+         <edge id="D4" from="C" to="D" numLanes="4" speed="13.89"/>)",
+      "--precision 10");
+  for (const char* edge : {"W4", "D4"}) {
+    SCOPED_TRACE(edge);
+    std::unique_ptr<World> world = World::Open(On(net, {edge}), 1);
+    const Map& map = world->map();
+    const scoring::MapIndex index = scoring::BuildMapIndex(map, world->route());
+    int pieces = 0;
+    for (const RoadSegment& seg : map.road_segments) pieces += seg.id == edge;
+    EXPECT_EQ(pieces, 1);  // the four lanes merge into one road polygon
+    for (int i = 0; i < 4; ++i) {
+      const Lane& lane = LaneById(map, std::string(edge) + "_" + std::to_string(i));
+      for (double lateral : {-1.5, 0.0, 1.5}) {
+        EXPECT_TRUE(index.drivable.AnyContains(AlongLane(lane, lateral)))
+            << lane.id << " at " << lateral << " m";
+      }
+    }
+  }
+}
+
+TEST(SumoMap, BusAndBicycleLanesAreRoadAndPedestrianLanesAreSidewalk) {
+  const NetDir dir;
+  const std::string net = dir.Build(
+      "bus",
+      R"(<node id="A" x="0" y="0"/><node id="B" x="100" y="0"/><node id="C" x="200" y="0"/>)",
+      R"(<edge id="AB" from="A" to="B" numLanes="3" speed="13.89">
+           <lane index="0" allow="pedestrian" width="2.0"/><lane index="1" allow="bus"/></edge>
+         <edge id="BC" from="B" to="C" numLanes="3" speed="13.89">
+           <lane index="0" allow="pedestrian" width="2.0"/>
+           <lane index="1" allow="bicycle" width="1.5"/></edge>)",
+      "--no-turnarounds");
+  scenarios::ScenarioSpec s = On(net, {"AB", "BC"});
+  s.ego.start_lane_index = 2;  // the one lane for cars
+  std::unique_ptr<World> world = World::Open(s, 1);
+  const Map& map = world->map();
+  const scoring::MapIndex index = scoring::BuildMapIndex(map, world->route());
+  for (const char* id : {"AB_1", "BC_1", "AB_2", "BC_2"}) {
+    SCOPED_TRACE(id);
+    ASSERT_NE(map.FindLane(id), nullptr);
+    EXPECT_TRUE(index.drivable.AnyContains(AlongLane(LaneById(map, id))));
+  }
+  for (const char* id : {"AB_0", "BC_0"}) EXPECT_EQ(map.FindLane(id), nullptr) << id;
+  EXPECT_EQ(map.walkways.size(), 2u);
+  // The middle of the 2 m sidewalk right of the bus lane is not drivable.
+  EXPECT_FALSE(index.drivable.AnyContains(AlongLane(LaneById(map, "AB_1"), -(0.5 * 3.2 + 1.0))));
+}
+
+TEST(SumoMap, RoundaboutConnectorsLieInsideTheirIntersection) {
+  const NetDir dir;
+  // Radius 10 m, two-lane ring and arms; with rectangular lane cuts the entries' internal lanes
+  // end up to 2.6 m outside their junction's shape.
+  std::ostringstream nodes, edges;
+  const char* arm[4] = {"E", "N", "W", "S"};
+  for (int i = 0; i < 4; ++i) {
+    const double a = i * kPi / 2;
+    nodes << "<node id=\"r" << arm[i] << "\" x=\"" << 10 * std::cos(a) << "\" y=\""
+          << 10 * std::sin(a) << "\" type=\"priority\"/><node id=\"o" << arm[i] << "\" x=\""
+          << 80 * std::cos(a) << "\" y=\"" << 80 * std::sin(a) << "\"/>";
+    const char* next = arm[(i + 1) % 4];
+    edges << "<edge id=\"ring_" << arm[i] << next << "\" from=\"r" << arm[i] << "\" to=\"r" << next
+          << "\" numLanes=\"2\" speed=\"8.33\" shape=\"";
+    for (int k = 0; k <= 5; ++k) {
+      const double b = a + k * kPi / 10;
+      edges << (k ? " " : "") << 10 * std::cos(b) << "," << 10 * std::sin(b);
+    }
+    edges << "\"/><edge id=\"in_" << arm[i] << "\" from=\"o" << arm[i] << "\" to=\"r" << arm[i]
+          << "\" numLanes=\"2\" speed=\"13.89\"/><edge id=\"out_" << arm[i] << "\" from=\"r"
+          << arm[i] << "\" to=\"o" << arm[i] << "\" numLanes=\"2\" speed=\"13.89\"/>";
+  }
+  edges << "<roundabout nodes=\"rE rN rW rS\" edges=\"ring_EN ring_NW ring_WS ring_SE\"/>";
+  const std::string net =
+      dir.Build("rb", nodes.str(), edges.str(), "--no-turnarounds --rectangular-lane-cut");
+  std::unique_ptr<World> world = World::Open(On(net, {"in_E", "ring_EN", "out_N"}), 1);
+  const Map& map = world->map();
+  const scoring::MapIndex index = scoring::BuildMapIndex(map, world->route());
+  int connectors = 0, points_outside_shape = 0;
+  for (const Lane& lane : map.lanes) {
+    if (!lane.is_connector) continue;
+    ++connectors;
+    for (const Point2& p : lane.centerline) {
+      SCOPED_TRACE(lane.id);
+      EXPECT_TRUE(index.intersections.AnyContains(p) || index.drivable.AnyContains(p));
+      // Where SUMO's own junction shape leaves the point out.
+      const std::string junction = lane.road_segment_id.substr(1, lane.road_segment_id.rfind('_') - 1);
+      std::vector<Point2> shape;
+      for (const auto& xy : world->sumo().JunctionShape(junction)) shape.push_back(xy);
+      points_outside_shape += shape.size() >= 3 && !scoring::PointStrictlyInside(shape, p);
+    }
+  }
+  EXPECT_GT(connectors, 8);
+  EXPECT_GT(points_outside_shape, 0);  // the case this test is about does occur
+}
+
+}  // namespace
+}  // namespace wrft::harness
