@@ -27,6 +27,29 @@ BENCHMARK(BM_ScorePlans)
     ->ArgsProduct({{10, 50, 200}, {50, 200, 1000}})
     ->Unit(benchmark::kMicrosecond);
 
+// PDMS alone against PDMS with NAVSIM v2.2's EPDMS beside it (arg 2: 0 off, 1 on), same scene
+// and plans, 50 agents and 200 lanes; the scene carries an ego history so HC does real work.
+void BM_ScorePlansEpdms(benchmark::State& state) {
+  auto scene = SyntheticScene(200, 50, 1);
+  for (int f = 0; f < 4; ++f) {
+    wrft::EgoState e = scene.ego;
+    e.time_s = -1.5 + 0.5 * f;
+    e.X_W_rear_axle = scene.ego.X_W_rear_axle * wrft::Pose2{10.0 * e.time_s, 0.0, 0.0};
+    scene.ego_history.push_back(e);
+  }
+  wrft::scoring::ScorerConfig config;
+  config.epdms = state.range(0) != 0;
+  const wrft::scoring::PdmScorer scorer(scene, config);
+  const auto reference = wrft::scoring::PlanPdmClosed(scorer);
+  const auto plans = SyntheticPlans(64, 2);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(scorer.ScorePlans(reference.reference, plans, &reference.reference_v2));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(plans.size()));
+  state.counters["epdms"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_ScorePlansEpdms)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 void BM_PdmClosed(benchmark::State& state) {
   const auto scene =
       SyntheticScene(static_cast<int>(state.range(1)), static_cast<int>(state.range(0)), 1);
