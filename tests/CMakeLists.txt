@@ -121,7 +121,7 @@ set_tests_properties(report_html_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIME
 foreach(policy pdm-closed constant-velocity)
   add_test(NAME regress_smoke_${policy}
            COMMAND ${CMAKE_COMMAND} -E env bash -c
-             "rm -rf ${CMAKE_BINARY_DIR}/regress-${policy} && $<TARGET_FILE:wrft> run --suite smoke --policy ${policy} --out ${CMAKE_BINARY_DIR}/regress-${policy} && $<TARGET_FILE:wrft> regress --baseline ${PROJECT_SOURCE_DIR}/results/baselines/smoke-${policy}.json --run ${CMAKE_BINARY_DIR}/regress-${policy}")
+             "rm -rf ${CMAKE_BINARY_DIR}/regress-${policy} && $<TARGET_FILE:wrft> run --suite smoke --policy ${policy} --out ${CMAKE_BINARY_DIR}/regress-${policy} && $<TARGET_FILE:wrft> regress --baseline ${PROJECT_SOURCE_DIR}/results/baselines/smoke-${policy}.json --run ${CMAKE_BINARY_DIR}/regress-${policy} && $<TARGET_FILE:wrft> regress --metric epdms --baseline ${PROJECT_SOURCE_DIR}/results/baselines/smoke-${policy}.json --run ${CMAKE_BINARY_DIR}/regress-${policy}")
   set_tests_properties(regress_smoke_${policy} PROPERTIES TIMEOUT 300)
 endforeach()
 
