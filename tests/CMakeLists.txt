@@ -38,6 +38,15 @@ add_test(NAME wrft_score_batch
                  --trajectories ${WRFT_SCORE_FIXTURES}/batch.plans.jsonl)
 set_tests_properties(wrft_score_batch PROPERTIES PASS_REGULAR_EXPRESSION
   "plan 1      invalid: pose 2 field y is not finite.*plan 3      NC 1.0000  DAC 0.0000")
+# An OpenStreetMap extract (hand-written: a roundabout, a two-lane road whose speed limit changes,
+# a signalised crossing) to a network and a random-route suite that SUMO runs; its zero-length
+# connectors are skipped with a warning naming them.
+add_test(NAME wrft_import_osm
+         COMMAND ${CMAKE_COMMAND} -E env bash -c
+           "rm -rf ${CMAKE_BINARY_DIR}/osm-import && $<TARGET_FILE:wrft> scenarios import-osm ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/osm/tiny.osm --out ${CMAKE_BINARY_DIR}/osm-import --count 4 2>&1 && $<TARGET_FILE:wrft> run --suite ${CMAKE_BINARY_DIR}/osm-import/tiny.suite.yaml --policy constant-velocity --limit 2 --out ${CMAKE_BINARY_DIR}/osm-import/run 2>&1")
+set_tests_properties(wrft_import_osm PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+  "lane ':1_[01]_0' has fewer than two distinct shape points.*4 scenarios checked and run, 0 problems.*mean PDMS [0-9.]+ over 2 scenario")
+
 # EPDMS columns with the previous frame's plan (EC): the same straight drive gives EC 1, a plan
 # that suddenly brakes EC 0, and EPDMS = (5 EP + 5 TTC + 2 LK + 2 HC + 2 EC) / 16 of its columns.
 add_test(NAME wrft_score_epdms

@@ -13,6 +13,7 @@
 #include "harness/cli/merge_command.h"
 #include "harness/cli/regress_command.h"
 #include "harness/cli/run_command.h"
+#include "harness/cli/import_osm_command.h"
 #include "harness/cli/scenarios_command.h"
 #include "harness/cli/score_command.h"
 #include "harness/cli/train_command.h"
@@ -70,6 +71,13 @@ int main(int argc, char** argv) {
   scen_check->add_option("--suite", scen_suite,
                          "Suite name or file (default: every shipped suite)");
   scen_check->add_option("--run", scen_run_s, "Open each scenario in SUMO and step this many s");
+  wrft::harness::ImportOsmOptions osm_options;
+  CLI::App* scen_osm = scen->add_subcommand(
+      "import-osm", "OpenStreetMap file -> SUMO network + random-route suite, then check --run");
+  scen_osm->add_option("osm", osm_options.osm_path, "The .osm file")->required();
+  scen_osm->add_option("--out", osm_options.out_dir, "Folder for the network and suite")->required();
+  scen_osm->add_option("--count", osm_options.count, "Scenarios (random routes), default 10");
+  scen_osm->add_option("--seed", osm_options.seed, "Route sampling seed, default 1");
   CLI::App* scen_show = scen->add_subcommand("show", "Print a scenario's resolved parameters");
   scen_show->add_option("--suite", scen_suite, "Suite name or file")->required();
   scen_show->add_option("scenario", scen_name, "Scenario name")->required();
@@ -184,6 +192,7 @@ int main(int argc, char** argv) {
     if (*scen_check) {
       return wrft::harness::RunScenariosCheck(scen_suite, scen_run_s, std::cout) == 0 ? 0 : 1;
     }
+    if (*scen_osm) return wrft::harness::RunImportOsm(osm_options, std::cout) == 0 ? 0 : 1;
     if (*scen_show) return wrft::harness::RunScenariosShow(scen_suite, scen_name, std::cout);
   } catch (const std::exception& e) {
     std::cerr << "wrft: " << e.what() << "\n";
