@@ -206,19 +206,13 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
   const scoring::VehicleParams vehicle;
   const scoring::MapIndex index = scoring::BuildMapIndex(world->map(), world->route());
   const int steps = static_cast<int>(std::lround(s.duration_s / 0.1));
-  TrafficRecording rec;
-  std::vector<EgoState> ego;
-  std::vector<std::vector<TrafficLightLink>> lights;
-  std::vector<DrivingCommand> commands;
-  for (int k = 0; k <= steps + 50; ++k) {
-    if (k > 0) world->Step();
-    if (viewer) viewer->CatchUp(*world);
-    WorldSnapshot snap = world->Snapshot();
-    ego.push_back(snap.ego);
-    commands.push_back(snap.command);
-    rec.steps.push_back(std::move(snap.agents));
-    lights.push_back(std::move(snap.traffic_lights));
-  }
+  if (viewer) viewer->CatchUp(*world);
+  TrafficRecording rec = RecordWorld(*world, steps + 50, [&](const World& w) {
+    if (viewer) viewer->CatchUp(w);
+  });
+  std::vector<EgoState>& ego = rec.ego;
+  const std::vector<std::vector<TrafficLightLink>>& lights = rec.traffic_lights;
+  const std::vector<DrivingCommand>& commands = rec.commands;
   FillDynamicsFromLog(&ego, vehicle);
   const Pose2 start = ego.front().X_W_rear_axle;
   const scoring::Path route_path =
@@ -231,6 +225,8 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
   double ttc_min = 3.0;
   std::vector<scoring::SimState> previous_states;  // the last window's simulated plan (EC)
   for (int k = 0; k < steps; k += 5) {
+    // The log ends where SUMO's ego left the network (its route's end): no window after that.
+    if (!rec.ego_present[std::min<size_t>(k + 40, rec.ego_present.size() - 1)]) break;
     scene.ego = ego[k];
     scene.agents = FuturesFromRecording(rec, k, 50);
     scene.red_light_lane_ids = RedLanes(lights[k]);
@@ -326,9 +322,9 @@ class ClosedLoopEpisode {
   ClosedLoopEpisode(const scenarios::ScenarioSpec& s, Policy& policy, const EpisodeOptions& opt,
                     EpisodeResult* r)
       : s_(s), policy_(policy), opt_(opt), r_(*r), reactive_(s.mode == scenarios::EvalMode::kClosedLoopReactive) {
-    // Non-reactive: the ego is not in SUMO, so traffic runs exactly as in the recording, which
-    // is also the exact future for scoring every window.
-    if (!reactive_) recording_ = RecordTraffic(s, s.seed, 5.0);
+    // Non-reactive: the traffic of the logged drive (SUMO driving the ego, traffic reacting to
+    // it), replayed around wrft's ego; it is also the exact future for scoring every window.
+    if (!reactive_) recording_ = RecordLoggedDrive(s, s.seed, 5.0);
     WorldOptions wopt;
     wopt.ego_in_sumo = reactive_;
     world_ = World::Open(s, s.seed, wopt);
@@ -378,6 +374,7 @@ class ClosedLoopEpisode {
   // observation and the rendered views (the policy's rig and the observer's).
   void Observe(Tick* t) {
     t->snap = world_->Snapshot();
+    if (!reactive_) ReplayLoggedTraffic(&t->snap);
     const WorldSnapshot& snap = t->snap;
     scene_.ego = snap.ego;
     // NAVSIM's dynamic ego fields from the executed vehicle state.
@@ -573,10 +570,19 @@ class ClosedLoopEpisode {
       world_->Step();
       after = world_->Snapshot();
     }
+    ++k_;
+    if (!reactive_) ReplayLoggedTraffic(&after);
     if (viewer_) viewer_->CatchUp(*world_);
     r_.executed_world.push_back(after.ego.X_W_rear_axle);
     AddExecutedStep(after.ego, after.agents, index_, vehicle_, &ttc_min_, &r_);
-    ++k_;
+  }
+
+  // Non-reactive: the agents and signals of step k_ are the log's, not the live SUMO's (which runs
+  // without the ego only to keep the ego's bookkeeping).
+  void ReplayLoggedTraffic(WorldSnapshot* snap) const {
+    const size_t k = std::min<size_t>(k_, recording_.steps.size() - 1);
+    snap->agents = recording_.steps[k];
+    snap->traffic_lights = recording_.traffic_lights[k];
   }
 
   const scenarios::ScenarioSpec& s_;

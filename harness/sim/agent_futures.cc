@@ -47,20 +47,44 @@ std::vector<scoring::AgentTrack> TracksOf(const std::vector<const std::vector<Ag
 
 }  // namespace
 
+TrafficRecording RecordWorld(World& world, int steps,
+                             const std::function<void(const World&)>& after_step) {
+  TrafficRecording rec;
+  for (int k = 0; k <= steps; ++k) {
+    if (k > 0) {
+      world.Step();
+      if (after_step) after_step(world);
+    }
+    WorldSnapshot snap = world.Snapshot();
+    rec.steps.push_back(std::move(snap.agents));
+    rec.traffic_lights.push_back(std::move(snap.traffic_lights));
+    rec.ego.push_back(snap.ego);
+    rec.commands.push_back(snap.command);
+    rec.ego_present.push_back(snap.ego_present ? 1 : 0);
+  }
+  return rec;
+}
+
 TrafficRecording RecordTraffic(const scenarios::ScenarioSpec& scenario, uint64_t seed,
                                double horizon_s) {
   WorldOptions options;
   options.ego_in_sumo = false;
   std::unique_ptr<World> world = World::Open(scenario, seed, options);
-  TrafficRecording rec;
+  TrafficRecording rec = RecordWorld(
+      *world, static_cast<int>(std::lround((scenario.duration_s + horizon_s) / options.step_s)));
   rec.step_s = options.step_s;
-  const int steps = static_cast<int>(std::lround((scenario.duration_s + horizon_s) / rec.step_s));
-  for (int k = 0; k <= steps; ++k) {
-    if (k > 0) world->Step();
-    WorldSnapshot snap = world->Snapshot();
-    rec.steps.push_back(std::move(snap.agents));
-    rec.traffic_lights.push_back(std::move(snap.traffic_lights));
-  }
+  return rec;
+}
+
+TrafficRecording RecordLoggedDrive(const scenarios::ScenarioSpec& scenario, uint64_t seed,
+                                   double horizon_s) {
+  WorldOptions options;
+  options.ego_in_sumo = true;
+  options.ego_driven_by_sumo = true;
+  std::unique_ptr<World> world = World::Open(scenario, seed, options);
+  TrafficRecording rec = RecordWorld(
+      *world, static_cast<int>(std::lround((scenario.duration_s + horizon_s) / options.step_s)));
+  rec.step_s = options.step_s;
   return rec;
 }
 

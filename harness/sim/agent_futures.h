@@ -15,7 +15,21 @@ struct TrafficRecording {
   double step_s = 0.1;
   std::vector<std::vector<AgentBox>> steps;  // [k] -> agents at k * step_s after the ego appeared
   std::vector<std::vector<TrafficLightLink>> traffic_lights;  // [k]
+  std::vector<EgoState> ego;                                  // [k] the World's ego
+  std::vector<DrivingCommand> commands;                       // [k]
+  std::vector<char> ego_present;  // [k] 0 once SUMO's own ego has left at its route's end
 };
+
+// steps + 1 snapshots of an open World (now, then after each Step), calling after_step(world)
+// after every step.
+TrafficRecording RecordWorld(World& world, int steps,
+                             const std::function<void(const World&)>& after_step = {});
+
+// The log of the non-reactive mode, as nuPlan and NAVSIM record theirs: SUMO drives the ego
+// (the sumo-expert "human") for duration_s + horizon_s and the traffic reacts to it. Its agents
+// exclude the ego. Opens (and closes) the process's World.
+TrafficRecording RecordLoggedDrive(const scenarios::ScenarioSpec& scenario, uint64_t seed,
+                                   double horizon_s = 5.0);
 
 // Runs the scenario with the ego absent from SUMO for duration_s + horizon_s and records every
 // step. Opens (and closes) the process's World: call it when no World is open.

@@ -190,6 +190,7 @@ struct World::Impl {
   EgoState ego;
   double t0_s = 0.0;  // SUMO time when the ego appeared
   bool ego_inserted = false;
+  bool ego_left = false;  // SUMO's own ego (ego_driven_by_sumo) reached its route's end
   std::vector<char> events_done;
   std::vector<std::string> frozen_vehicles;  // stopped_vehicle events: held at speed 0
   DrivingCommand last_command = DrivingCommand::kStraight;
@@ -293,6 +294,10 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
                        "never",
                        "--device.rerouting.probability",
                        "0",
+                       // Lane changes move sideways over this many seconds instead of jumping a
+                       // lane in one step (agents and SUMO's own ego alike).
+                       "--lanechange.duration",
+                       Num(kLaneChangeDurationS),
                        "--begin",
                        "0"};
     if (kept) {
@@ -468,6 +473,7 @@ void World::Impl::StartSimulation(bool loaded) {
   }
   ego = start_ego;
   ego_inserted = false;
+  ego_left = false;
   events_done.assign(scenario.events.size(), 0);
   frozen_vehicles.clear();
   last_command = DrivingCommand::kStraight;
@@ -518,7 +524,16 @@ void World::ApplyEgo(const Pose2& X_W_rear_axle, double speed_mps, double accel_
 }
 
 EgoState World::Ego() const {
-  if (impl_->options.ego_driven_by_sumo && impl_->ego_inserted) {
+  if (impl_->options.ego_driven_by_sumo && impl_->ego_inserted && !impl_->ego_left) {
+    // SUMO removes its ego at the end of the route: the log then holds its last state, stopped.
+    const std::vector<std::string> ids = impl_->sumo->VehicleIds();
+    if (std::find(ids.begin(), ids.end(), kEgoId) == ids.end()) {
+      impl_->ego_left = true;
+      impl_->ego.velocity_body_mps = {0.0, 0.0};
+      impl_->ego.acceleration_body_mps2 = {0.0, 0.0};
+    }
+  }
+  if (impl_->options.ego_driven_by_sumo && impl_->ego_inserted && !impl_->ego_left) {
     // SUMO's ego: its position is the front bumper; the rear axle is front_length behind it.
     const SumoObjectState e = impl_->sumo->Vehicle(kEgoId);
     const double yaw = SumoAngleDegToYawRad(e.angle_deg);
@@ -567,7 +582,8 @@ WorldSnapshot World::Snapshot() const {
       }
     }
   }
-  if (impl_->options.ego_in_sumo && impl_->ego_inserted) {
+  snap.ego_present = !impl_->ego_left;
+  if (impl_->options.ego_in_sumo && impl_->ego_inserted && !impl_->ego_left) {
     snap.ego_edge_id = sumo.VehicleRoad(kEgoId);
     const DrivingCommand c = CommandAtNextJunction(impl_->route, snap.ego_edge_id, sumo);
     if (c != DrivingCommand::kUnknown) impl_->last_command = c;

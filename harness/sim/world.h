@@ -54,7 +54,14 @@ struct WorldSnapshot {
   std::vector<TrafficLightLink> traffic_lights;
   DrivingCommand command = DrivingCommand::kStraight;
   std::string ego_edge_id;  // SUMO's edge for the ego ("" when not in SUMO)
+  // false once SUMO's own ego (ego_driven_by_sumo) has left the network at its route's end; the
+  // ego is then its last state, stopped.
+  bool ego_present = true;
 };
+
+// SUMO's --lanechange.duration in every World: a lane change takes this long (s), moving sideways
+// continuously, instead of SUMO's default jump of a lane width in one step.
+inline constexpr double kLaneChangeDurationS = 3.0;
 
 struct WorldCounters {
   int teleports = 0;

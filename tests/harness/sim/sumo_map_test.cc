@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
+#include "harness/sim/agent_futures.h"
 #include "harness/sim/sumo_client.h"
 #include "harness/sim/sumo_map.h"
 #include "harness/sim/world.h"
@@ -195,6 +197,53 @@ TEST(SumoMap, RoundaboutConnectorsLieInsideTheirIntersection) {
   }
   EXPECT_GT(connectors, 8);
   EXPECT_GT(points_outside_shape, 0);  // the case this test is about does occur
+}
+
+// SUMO's lane changes move sideways over kLaneChangeDurationS, for agents and SUMO's own ego: on a
+// straight dense three-lane road no agent moves sideways faster than 2 m/s (a default SUMO lane
+// change jumps 3.2 m in one 0.1 s step: 32 m/s), and lane changes still happen.
+TEST(SumoLaneChanges, TakeTimeAndStillHappen) {
+  const NetDir dir;
+  const std::string net = dir.Build(
+      "straight", R"(<node id="A" x="0" y="0"/><node id="B" x="1500" y="0"/>)",
+      R"(<edge id="AB" from="A" to="B" numLanes="3" speed="30"/>)", "--no-turnarounds");
+  scenarios::ScenarioSpec s = On(net, {"AB"});
+  s.duration_s = 40.0;
+  s.warmup_s = 30.0;
+  s.ego.start_position_m = 200.0;
+  s.ego.start_speed_mps = 15.0;
+  s.flows.push_back({"AB", "AB", 3600.0, 0.0, 3600.0, "car", "random", "random"});
+  s.flows.push_back({"AB", "AB", 600.0, 0.0, 3600.0, "truck", "0", "random"});
+  for (const bool sumo_ego : {false, true}) {
+    SCOPED_TRACE(sumo_ego ? "SUMO drives the ego" : "no ego");
+    const TrafficRecording rec = sumo_ego ? RecordLoggedDrive(s, 7, 0.0) : RecordTraffic(s, 7, 0.0);
+    double fastest_mps = 0.0;
+    int lane_changes = 0;
+    std::map<std::string, std::pair<double, double>> y_range;  // per agent: min, max
+    for (size_t k = 1; k < rec.steps.size(); ++k) {
+      std::map<std::string, double> before;
+      for (const AgentBox& a : rec.steps[k - 1]) before[a.id] = a.X_W_center.y;
+      for (const AgentBox& a : rec.steps[k]) {
+        auto it = before.find(a.id);
+        if (it == before.end()) continue;
+        fastest_mps = std::max(fastest_mps, std::abs(a.X_W_center.y - it->second) / rec.step_s);
+        auto [r, fresh] = y_range.emplace(a.id, std::make_pair(a.X_W_center.y, a.X_W_center.y));
+        r->second.first = std::min(r->second.first, a.X_W_center.y);
+        r->second.second = std::max(r->second.second, a.X_W_center.y);
+      }
+    }
+    for (const auto& [id, r] : y_range) lane_changes += r.second - r.first > 3.0;
+    EXPECT_LE(fastest_mps, 2.0);
+    EXPECT_GT(lane_changes, 0);
+    if (sumo_ego) {
+      for (size_t k = 1; k < rec.ego.size(); ++k) {
+        EXPECT_LE(std::abs(rec.ego[k].X_W_rear_axle.y - rec.ego[k - 1].X_W_rear_axle.y) / 0.1, 2.0)
+            << "ego at step " << k;
+      }
+    }
+    std::cerr << (sumo_ego ? "with SUMO's ego: " : "no ego: ") << "fastest sideways "
+              << fastest_mps << " m/s, " << lane_changes << " agents changed lanes\n";
+  }
 }
 
 }  // namespace
