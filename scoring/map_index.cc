@@ -81,6 +81,54 @@ bool PolygonLayer::AnyContains(const Point2& p) const {
   return found;
 }
 
+double PolygonLayer::DistanceToNearest(const Point2& p, double max_m) const {
+  double best = max_m;
+  for (size_t i = 0; i < rings_.size(); ++i) {
+    const Box2& b = bounds_[i];
+    if (p.x < b.min_x - best || p.x > b.max_x + best || p.y < b.min_y - best ||
+        p.y > b.max_y + best) {
+      continue;
+    }
+    const std::vector<Point2>& ring = rings_[i];
+    if (PointStrictlyInside(ring, p)) return 0.0;
+    for (size_t j = 0, k = ring.size() - 1; j < ring.size(); k = j++) {
+      const double dx = ring[j].x - ring[k].x, dy = ring[j].y - ring[k].y;
+      const double len2 = dx * dx + dy * dy;
+      const double u =
+          len2 > 0.0
+              ? std::clamp(((p.x - ring[k].x) * dx + (p.y - ring[k].y) * dy) / len2, 0.0, 1.0)
+              : 0.0;
+      best = std::min(best, std::hypot(p.x - ring[k].x - u * dx, p.y - ring[k].y - u * dy));
+    }
+  }
+  return best;
+}
+
+EgoAreaFlags ClassifyEgoArea(const MapIndex& index, const Map& map,
+                             const std::array<Point2, 4>& corners) {
+  EgoAreaFlags flags;
+  std::vector<int> lanes, first_corner_lanes, here;
+  for (int c = 0; c < 4; ++c) {
+    here.clear();
+    index.lanes.Containing(corners[c], &here);
+    if (c == 0) first_corner_lanes = here;
+    for (int l : here) {
+      if (std::find(lanes.begin(), lanes.end(), l) == lanes.end()) lanes.push_back(l);
+    }
+    if (!index.drivable.AnyContains(corners[c])) flags.non_drivable = true;
+  }
+  // A single lane polygon holding all four corners.
+  bool all_in_one = false;
+  for (int l : first_corner_lanes) {
+    const std::vector<Point2>& ring = map.lanes[l].polygon.ring;
+    all_in_one = all_in_one || (PointStrictlyInside(ring, corners[1]) &&
+                                PointStrictlyInside(ring, corners[2]) &&
+                                PointStrictlyInside(ring, corners[3]));
+  }
+  flags.multiple_lanes = lanes.size() > 1 && !all_in_one;
+  return flags;
+}
+
 MapIndex BuildMapIndex(const Map& map, const Route& route) {
   MapIndex index;
   std::vector<std::vector<Point2>> rings;

@@ -4,6 +4,7 @@
 // slower; containment is exact and strict (a point on a boundary is outside, as in NAVSIM).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +23,9 @@ class PolygonLayer {
   // Appends to `out` the ids of polygons strictly containing p (each at most once).
   void Containing(const Point2& p, std::vector<int>* out) const;
   bool AnyContains(const Point2& p) const;
+  // Distance (m) from p to the nearest polygon of the layer (0 inside one), or max_m when none is
+  // nearer than max_m.
+  double DistanceToNearest(const Point2& p, double max_m) const;
   size_t size() const { return rings_.size(); }
 
  private:
@@ -44,6 +48,16 @@ struct MapIndex {
   PolygonLayer route_lanes;    // on-route lanes; id = index into map.lanes
   PolygonLayer intersections;  // junction shapes
 };
+
+// NAVSIM's ego-area flags of one ego box (corners FL, RL, RR, FR; docs/scoring.md):
+// MULTIPLE_LANES when more than one lane polygon holds a corner and no single lane holds all four,
+// NON_DRIVABLE when a corner lies in no drivable polygon.
+struct EgoAreaFlags {
+  bool multiple_lanes = false;
+  bool non_drivable = false;
+};
+EgoAreaFlags ClassifyEgoArea(const MapIndex& index, const Map& map,
+                             const std::array<Point2, 4>& corners);
 
 // `map` must have its polygons complete (CompleteMapPolygons). Route lanes unknown to the map are
 // skipped (the scene loader reports them).

@@ -209,32 +209,12 @@ ProposalScore PdmScorer::EvaluateStates(std::vector<SimState> states) const {
   std::vector<EgoBox> ego(T);
   std::vector<char> multiple_lanes(T), non_drivable(T), oncoming(T), in_intersection(T),
       center_in_intersection(T);
-  std::vector<int> lanes_scratch;
   for (int t = 0; t < T; ++t) {
     const Pose2 X{states[t].x_m, states[t].y_m, states[t].heading_rad};
     ego[t] = MakeEgoBox(X, veh);
-    lanes_scratch.clear();
-    bool all_in_one = false;
-    std::vector<int> first_corner_lanes;
-    for (int c = 0; c < 4; ++c) {
-      std::vector<int> here;
-      index_->lanes.Containing(ego[t].corners[c], &here);
-      if (c == 0) first_corner_lanes = here;
-      for (int l : here) {
-        if (std::find(lanes_scratch.begin(), lanes_scratch.end(), l) == lanes_scratch.end()) {
-          lanes_scratch.push_back(l);
-        }
-      }
-      if (!index_->drivable.AnyContains(ego[t].corners[c])) non_drivable[t] = 1;
-    }
-    // A single lane polygon holding all four corners.
-    for (int l : first_corner_lanes) {
-      const std::vector<Point2>& ring = scene_.map.lanes[l].polygon.ring;
-      all_in_one = all_in_one || (PointStrictlyInside(ring, ego[t].corners[1]) &&
-                                  PointStrictlyInside(ring, ego[t].corners[2]) &&
-                                  PointStrictlyInside(ring, ego[t].corners[3]));
-    }
-    multiple_lanes[t] = lanes_scratch.size() > 1 && !all_in_one;
+    const EgoAreaFlags flags = ClassifyEgoArea(*index_, scene_.map, ego[t].corners);
+    multiple_lanes[t] = flags.multiple_lanes;
+    non_drivable[t] = flags.non_drivable;
     const Point2 center{ego[t].X_W_center.x, ego[t].X_W_center.y};
     oncoming[t] = !index_->route_lanes.AnyContains(center);
     in_intersection[t] = index_->intersections.AnyContains({X.x, X.y});

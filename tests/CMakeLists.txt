@@ -72,6 +72,12 @@ wrft_add_test(harness_world_test
   LIBS wrft_harness wrft_scenarios wrft_scoring wrft::sumo)
 target_include_directories(harness_world_test PRIVATE ${PROJECT_SOURCE_DIR})
 
+# nuPlan's closed-loop score and collision events on a road built in the test.
+wrft_add_test(harness_eval_test
+  SOURCES harness/eval/closed_loop_score_test.cc
+  LIBS wrft_harness_eval wrft_scoring)
+target_include_directories(harness_eval_test PRIVATE ${PROJECT_SOURCE_DIR})
+
 # Map extraction on networks built by netconvert as OSM conversions make them.
 wrft_add_test(harness_sumo_map_test
   SOURCES harness/sim/sumo_map_test.cc

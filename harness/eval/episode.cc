@@ -294,6 +294,18 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
   }
   FinishEpisode(route_path, route_path.Project({start.x, start.y}), ego[steps].X_W_rear_axle,
                 ttc_min, steps, *world, r);
+  if (!policy) {
+    // SUMO drove the ego: its drive is the episode, and its own expert.
+    EpisodeTrace trace;
+    for (int k = 0; k <= steps; ++k) {
+      trace.ego.push_back(scoring::InitialSimState(ego[k]));
+      trace.agents.push_back(rec.steps[k]);
+      trace.expert.push_back(ego[k].X_W_rear_axle);
+    }
+    r->collision_events = FindCollisionEvents(trace, world->map(), index, vehicle);
+    r->cls = ScoreClosedLoop(trace, r->collision_events, world->map(), index, route_path, vehicle);
+    r->cls_name = s.mode == scenarios::EvalMode::kClosedLoopReactive ? "CLS-R" : "CLS-NR";
+  }
 }
 
 }  // namespace
@@ -325,6 +337,9 @@ class ClosedLoopEpisode {
     // Non-reactive: the traffic of the logged drive (SUMO driving the ego, traffic reacting to
     // it), replayed around wrft's ego; it is also the exact future for scoring every window.
     if (!reactive_) recording_ = RecordLoggedDrive(s, s.seed, 5.0);
+    // nuPlan compares the ego's progress with the logged drive's (the expert), in both modes.
+    for (const EgoState& e : (reactive_ ? RecordLoggedDrive(s, s.seed, 0.0) : recording_).ego)
+      trace_.expert.push_back(e.X_W_rear_axle);
     WorldOptions wopt;
     wopt.ego_in_sumo = reactive_;
     world_ = World::Open(s, s.seed, wopt);
@@ -340,6 +355,10 @@ class ClosedLoopEpisode {
     scene_.route = world_->route();
     carried_ = scoring::InitialSimState(world_->Snapshot().ego);
     r_.executed_world.push_back(start);
+    trace_.ego.push_back(carried_);
+    WorldSnapshot first = world_->Snapshot();
+    if (!reactive_) ReplayLoggedTraffic(&first);
+    trace_.agents.push_back(first.agents);
   }
 
   void Run() {
@@ -357,6 +376,9 @@ class ClosedLoopEpisode {
       Advance(executed_[(k % plan_every) + 1]);
     }
     FinishEpisode(route_path_, s_start_, r_.executed_world.back(), ttc_min_, steps, *world_, &r_);
+    r_.collision_events = FindCollisionEvents(trace_, world_->map(), index_, vehicle_);
+    r_.cls = ScoreClosedLoop(trace_, r_.collision_events, world_->map(), index_, route_path_, vehicle_);
+    r_.cls_name = reactive_ ? "CLS-R" : "CLS-NR";
     if (opt_.observer) opt_.observer->OnEpisodeEnd(r_);
   }
 
@@ -572,6 +594,8 @@ class ClosedLoopEpisode {
     }
     ++k_;
     if (!reactive_) ReplayLoggedTraffic(&after);
+    trace_.ego.push_back(next);
+    trace_.agents.push_back(after.agents);
     if (viewer_) viewer_->CatchUp(*world_);
     r_.executed_world.push_back(after.ego.X_W_rear_axle);
     AddExecutedStep(after.ego, after.agents, index_, vehicle_, &ttc_min_, &r_);
@@ -604,6 +628,7 @@ class ClosedLoopEpisode {
   double ttc_min_ = 3.0;
   int k_ = 0;  // 0.1 s steps done
   std::vector<EgoState> ego_log_;                   // the executed ego at every step so far
+  EpisodeTrace trace_;  // executed states and agents per step, the logged drive (CLS, events)
   std::vector<scoring::SimState> previous_states_;  // the last window's simulated plan (EC)
   double previous_time_s_ = 0.0;
 };

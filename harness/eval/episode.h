@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/eval/closed_loop_score.h"
 #include "harness/eval/policy.h"
 #include "harness/sim/sumo_gui_viewer.h"
 #include "scenarios/scenario.h"
@@ -37,6 +38,10 @@ struct EpisodeResult {
   // Episode metrics.
   int at_fault_collisions = 0;    // windows whose plan had an at-fault collision (NC < 1)
   int executed_collisions = 0;    // 0.1 s steps where the executed ego box overlapped an agent
+  std::vector<CollisionEvent> collision_events;  // one per agent per contact
+  // nuPlan's closed-loop score of the episode ("CLS-NR" / "CLS-R"; empty name in open loop).
+  std::string cls_name;
+  ClosedLoopScore cls;
   double off_road_s = 0.0;        // time with an ego corner outside the drivable area
   double route_completion = 0.0;  // progress along the route centerline / its length, [0, 1]
   int comfort_violations = 0;     // windows with C = 0

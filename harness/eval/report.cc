@@ -174,6 +174,19 @@ void WriteReports(const std::string& out_dir, const json& summary,
   const std::string other =
       epdms ? "PDMS (v1.1) " + Fmt(summary["mean"].value("score", json()))
             : "EPDMS (v2.2) " + Fmt(summary["mean"].value("epdms", json()));
+  std::string cls_line;
+  if (summary.contains("closed_loop_score")) {
+    const json& c = summary["closed_loop_score"];
+    cls_line = c.value("name", "CLS") + " (nuPlan's closed-loop score, mean over " +
+               std::to_string(c.value("episodes", 0)) + " episodes) " + Fmt(c.value("score", json())) +
+               ". ";
+  }
+  if (summary.contains("collisions")) {
+    const json& c = summary["collisions"];
+    cls_line += "Collisions: " + std::to_string(c.value("events", 0)) + " events (" +
+                std::to_string(c.value("at_fault_events", 0)) + " at fault), " +
+                Fmt(c.value("overlap_s", json()), 1) + " s of overlap. ";
+  }
   const std::string filter_note =
       summary.value("epdms_human_filter", false)
           ? "EPDMS applies NAVSIM's human filter (the logged drive scored alone on each window)."
@@ -186,7 +199,7 @@ void WriteReports(const std::string& out_dir, const json& summary,
      << summary.value("git_revision", "")
      << ". Scenarios finished: " << summary["scenarios_finished"] << " of "
      << summary["scenarios_planned"] << ", failed: " << summary["failures"].size() << ".\n\n";
-  md << "Headline: **" << headline << "**; " << other << ". " << filter_note << "\n\n";
+  md << "Headline: **" << headline << "**; " << other << ". " << cls_line << filter_note << "\n\n";
   md << "| |";
   for (const Column& c : columns) md << " " << c.label << " |";
   md << " windows |\n|---|";
@@ -239,6 +252,7 @@ void WriteReports(const std::string& out_dir, const json& summary,
     << Escape(summary.value("git_revision", "")) << ", " << summary["scenarios_finished"] << " of "
     << summary["scenarios_planned"] << " scenarios, " << summary["failures"].size()
     << " failed.</p><p>Headline <b>" << headline << "</b>; " << Escape(other) << ". "
+    << Escape(cls_line)
     << Escape(filter_note) << "</p><table><tr><th></th>";
   for (const Column& c : columns) h << "<th>" << c.label << "</th>";
   h << "<th>windows</th></tr><tr><td>all</td>";

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -18,6 +19,29 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
+
+// nuPlan's closed-loop score columns of an episode file's "cls".
+const char* const kClsColumns[] = {"no_at_fault_collisions", "drivable_area_compliance",
+                                   "making_progress",        "driving_direction_compliance",
+                                   "progress_along_route",   "ttc_within_bound",
+                                   "speed_limit_compliance", "comfortable"};
+
+struct EventCounts {
+  int all = 0, at_fault = 0, vehicle = 0, vru = 0, statics = 0;
+};
+
+EventCounts CountEvents(const json& episode) {
+  EventCounts c;
+  if (!episode.contains("collision_events")) return c;
+  for (const json& ev : episode["collision_events"]) {
+    ++c.all;
+    if (!ev["at_fault"].get<bool>()) continue;
+    ++c.at_fault;
+    const std::string t = ev["target"];
+    (t == "vehicle" ? c.vehicle : t == "vru" ? c.vru : c.statics)++;
+  }
+  return c;
+}
 
 // The window columns that summaries average.
 const char* const kMeanColumns[] = {"no_at_fault_collisions",
@@ -103,6 +127,32 @@ void WriteEpisode(const std::string& out_dir, int index, const EpisodeResult& e,
   j["min_ttc_s"] = e.min_ttc_s;
   j["mean_pdms"] = e.mean_pdms;
   j["mean_epdms"] = e.mean_epdms;
+  json events = json::array();
+  for (const CollisionEvent& c : e.collision_events) {
+    events.push_back({{"step", c.step},
+                      {"agent", c.agent_id},
+                      {"target", c.target == CollisionTarget::kVehicle ? "vehicle"
+                                 : c.target == CollisionTarget::kVru   ? "vru"
+                                                                       : "static"},
+                      {"at_fault", c.at_fault},
+                      {"kind", c.kind}});
+  }
+  j["collision_events"] = events;
+  if (!e.cls_name.empty()) {
+    const ClosedLoopScore& c = e.cls;
+    j["cls"] = {{"name", e.cls_name},
+                {"score", c.score},
+                {"no_at_fault_collisions", c.no_at_fault_collisions},
+                {"drivable_area_compliance", c.drivable_area_compliance},
+                {"making_progress", c.making_progress},
+                {"driving_direction_compliance", c.driving_direction_compliance},
+                {"progress_along_route", c.progress_along_route},
+                {"ttc_within_bound", c.ttc_within_bound},
+                {"speed_limit_compliance", c.speed_limit_compliance},
+                {"comfortable", c.comfortable},
+                {"ego_progress_m", c.ego_progress_m},
+                {"expert_progress_m", c.expert_progress_m}};
+  }
   j["teleports"] = e.teleports;
   j["wall_s"] = e.wall_s;
   j["timing_s"] = {{"sumo", e.sumo_s},
@@ -202,7 +252,11 @@ RunTotals Finalize(const std::string& out_dir) {
   for (const char* c : kEpdmsColumns) scores << "," << c;
   scores << "\n";
   eps << "scenario,family,tags,ok,error,windows,mean_pdms,at_fault_collisions,executed_collisions,"
-         "off_road_s,route_completion,comfort_violations,min_ttc_s,teleports,wall_s,mean_epdms\n";
+         "off_road_s,route_completion,comfort_violations,min_ttc_s,teleports,wall_s,mean_epdms,"
+         "collision_overlap_s,collision_events,at_fault_collision_events,at_fault_vehicle_events,"
+         "at_fault_vru_events,at_fault_static_events,not_at_fault_collision_events,cls_name,cls";
+  for (const char* c : kClsColumns) eps << ",cls_" << c;
+  eps << "\n";
   std::setprecision(6);
   // Column means over windows; a null (EC without a previous plan) or absent column is skipped
   // for that window, as NAVSIM skips NaN.
@@ -250,7 +304,19 @@ RunTotals Finalize(const std::string& out_dir) {
         << e["executed_collisions"].get<int>() << "," << e["off_road_s"].get<double>() << ","
         << e["route_completion"].get<double>() << "," << e["comfort_violations"].get<int>() << ","
         << e["min_ttc_s"].get<double>() << "," << e["teleports"].get<int>() << ","
-        << e["wall_s"].get<double>() << "," << e.value("mean_epdms", 0.0) << "\n";
+        << e["wall_s"].get<double>() << "," << e.value("mean_epdms", 0.0) << ","
+        << 0.1 * e["executed_collisions"].get<int>();
+    const EventCounts ev = CountEvents(e);
+    eps << "," << ev.all << "," << ev.at_fault << "," << ev.vehicle << "," << ev.vru << ","
+        << ev.statics << "," << ev.all - ev.at_fault << ",";
+    if (e.contains("cls")) {
+      eps << e["cls"]["name"].get<std::string>() << "," << e["cls"]["score"].get<double>();
+      for (const char* c : kClsColumns) eps << "," << e["cls"][c].get<double>();
+    } else {
+      eps << ",";
+      for (size_t i = 0; i < std::size(kClsColumns); ++i) eps << ",";
+    }
+    eps << "\n";
     for (const auto& t : e["tags"]) ++per_tag[t.get<std::string>()].scenarios;
     ++per_family[e["family"].get<std::string>()].scenarios;
     if (!e["ok"].get<bool>()) {
@@ -308,6 +374,37 @@ RunTotals Finalize(const std::string& out_dir) {
   for (const auto& [f, a] : per_family) fams[f] = a.Mean();
   summary["per_tag"] = tags;
   summary["per_family"] = fams;
+  // nuPlan's closed-loop score: an episode-level mean over the finished scenarios that have it.
+  {
+    std::string name;
+    std::map<std::string, std::pair<double, int>> sums, family_sums;
+    int events = 0, at_fault_events = 0;
+    double overlap_s = 0.0;
+    for (const json& e : episodes) {
+      if (!e["ok"].get<bool>()) continue;
+      const EventCounts ev = CountEvents(e);
+      events += ev.all;
+      at_fault_events += ev.at_fault;
+      overlap_s += 0.1 * e["executed_collisions"].get<int>();
+      if (!e.contains("cls")) continue;
+      name = e["cls"]["name"];
+      auto add = [](std::pair<double, int>& p, double v) { p.first += v, ++p.second; };
+      add(sums["score"], e["cls"]["score"].get<double>());
+      for (const char* c : kClsColumns) add(sums[c], e["cls"][c].get<double>());
+      add(family_sums[e["family"].get<std::string>()], e["cls"]["score"].get<double>());
+    }
+    summary["collisions"] = {{"events", events},
+                             {"at_fault_events", at_fault_events},
+                             {"overlap_s", overlap_s}};
+    if (!name.empty()) {
+      json cls = {{"name", name}, {"episodes", sums["score"].second}};
+      for (const auto& [k, v] : sums) cls[k] = v.first / v.second;
+      json fam = json::object();
+      for (const auto& [f, v] : family_sums) fam[f] = v.first / v.second;
+      cls["per_family"] = fam;
+      summary["closed_loop_score"] = cls;
+    }
+  }
   summary["per_scenario_mean_pdms"] = per_scenario;
   summary["per_scenario_mean_epdms"] = per_scenario_epdms;
   summary["metric"] = info.metric;
