@@ -70,17 +70,47 @@ double TimeToCollision(const EgoState& ego, const std::vector<AgentBox>& agents,
 }
 
 // SUMO's logged ego has no yaw rate or steering: estimated from the log as a vehicle's sensors
-// would give them (finite differences at 0.1 s; the bicycle's steering for that yaw rate).
+// would give them on the smooth road the polyline stands for. SUMO moves its vehicles along
+// piecewise-linear lane shapes, so its heading jumps at every shape point; a central difference
+// over +-0.5 s spans those kinks. Steering is the bicycle's for that yaw rate.
 void FillDynamicsFromLog(std::vector<EgoState>* log, const scoring::VehicleParams& vehicle) {
   std::vector<EgoState>& e = *log;
-  for (size_t k = 1; k < e.size(); ++k) {
-    e[k].yaw_rate_radps =
-        WrapAngle(e[k].X_W_rear_axle.yaw_rad - e[k - 1].X_W_rear_axle.yaw_rad) / 0.1;
-    e[k].yaw_accel_radps2 = k >= 2 ? (e[k].yaw_rate_radps - e[k - 1].yaw_rate_radps) / 0.1 : 0.0;
+  const int n = static_cast<int>(e.size()), half = 5;
+  if (n < 2) return;
+  auto yaw_rate = [&](int k) {
+    const int a = std::max(0, k - half), b = std::min(n - 1, k + half);
+    return b > a ? WrapAngle(e[b].X_W_rear_axle.yaw_rad - e[a].X_W_rear_axle.yaw_rad) /
+                       (0.1 * (b - a))
+                 : 0.0;
+  };
+  std::vector<double> rate(n);
+  for (int k = 0; k < n; ++k) rate[k] = yaw_rate(k);
+  for (int k = 0; k < n; ++k) {
+    const int a = std::max(0, k - half), b = std::min(n - 1, k + half);
+    e[k].yaw_rate_radps = rate[k];
+    e[k].yaw_accel_radps2 = b > a ? (rate[b] - rate[a]) / (0.1 * (b - a)) : 0.0;
     const double v = e[k].velocity_body_mps.x;
-    e[k].steering_angle_rad =
-        v > 0.5 ? std::atan(vehicle.wheel_base_m * e[k].yaw_rate_radps / v) : 0.0;
+    e[k].steering_angle_rad = v > 0.5 ? std::atan(vehicle.wheel_base_m * rate[k] / v) : 0.0;
   }
+}
+
+// Debugging aid: with WRFT_DUMP_SCENES=DIR, every window's scene and plan, ready for `wrft score`
+// (DIR is created, or one clear error: never a silent run that writes nothing).
+void DumpSceneIfAsked(const std::string& scenario, int window, const scoring::ScoringScene& scene,
+                      const Trajectory& plan) {
+  const char* dump = std::getenv("WRFT_DUMP_SCENES");
+  if (!dump) return;
+  std::error_code ec;
+  std::filesystem::create_directories(dump, ec);
+  if (!std::filesystem::is_directory(dump)) {
+    throw std::runtime_error(std::string("WRFT_DUMP_SCENES='") + dump +
+                             "': cannot create that folder");
+  }
+  const std::string stem = std::string(dump) + "/" + scenario + "_" + std::to_string(window);
+  std::ofstream(stem + ".scene.json") << scoring::SceneToJson(scene);
+  nlohmann::json pj;
+  for (const TrajectoryPoint& p : plan.points()) pj["points"].push_back({p.t_s, p.x_m, p.y_m, p.yaw_rad});
+  std::ofstream(stem + ".plan.json") << pj.dump();
 }
 
 // The lane connectors behind a red light (not yellow, not unknown) in one signal snapshot.
@@ -265,6 +295,7 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
     w.window = static_cast<int>(r->windows.size());
     w.time_s = 0.1 * k;
     w.plan_ego = policy_plan.traj_ego;
+    DumpSceneIfAsked(s.name, w.window, scene, w.plan_ego);
     w.score = scorer.ScorePlans(reference.reference, {w.plan_ego}, &reference.reference_v2).at(0);
     AddExtendedComfort(scorer, previous_states, 0.5, &w.score);
     previous_states = w.score.states;
@@ -490,7 +521,7 @@ class ClosedLoopEpisode {
     const auto scoring_t0 = std::chrono::steady_clock::now();
     const scoring::PdmScorer scorer(scene_, opt_.scorer);
     const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
-    if (const char* dump = std::getenv("WRFT_DUMP_SCENES")) DumpScene(dump, t->plan);
+    DumpSceneIfAsked(s_.name, static_cast<int>(r_.windows.size()), scene_, t->plan.traj_ego);
     WindowResult& w = t->window;
     w.window = static_cast<int>(r_.windows.size());
     w.time_s = t->snap.time_s;
@@ -505,24 +536,6 @@ class ClosedLoopEpisode {
     w.plan_ego = t->plan.traj_ego;
     w.X_W_ego = t->snap.ego.X_W_rear_axle;
     w.command = t->snap.command;
-  }
-
-  // Debugging aid: every window's scene and plan, ready for `wrft score`.
-  void DumpScene(const char* dump, const PolicyPlan& plan) {
-    // Created, or one clear error (never a silent run that writes nothing).
-    std::error_code ec;
-    std::filesystem::create_directories(dump, ec);
-    if (!std::filesystem::is_directory(dump)) {
-      throw std::runtime_error(std::string("WRFT_DUMP_SCENES='") + dump +
-                               "': cannot create that folder");
-    }
-    const std::string stem =
-        std::string(dump) + "/" + s_.name + "_" + std::to_string(r_.windows.size());
-    std::ofstream(stem + ".scene.json") << scoring::SceneToJson(scene_);
-    nlohmann::json pj;
-    for (const TrajectoryPoint& p : plan.traj_ego.points())
-      pj["points"].push_back({p.t_s, p.x_m, p.y_m, p.yaw_rad});
-    std::ofstream(stem + ".plan.json") << pj.dump();
   }
 
   // The viewer, the video frame, the observer, and the window into the episode result (with the

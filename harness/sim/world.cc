@@ -152,7 +152,11 @@ void WriteTraffic(const scenarios::ScenarioSpec& s, uint64_t seed,
   x << "<routes>\n"
     << "  <vType id=\"ego\" vClass=\"passenger\" length=\"" << ego.LengthM() << "\" width=\""
     << ego.width_m << "\" height=\"" << ego.height_m
-    << "\" minGap=\"0.5\" sigma=\"0\" speedDev=\"0\" color=\"1,0,0\"/>\n"
+    // SUMO's own ego (the sumo-expert "human") follows with IDM, whose acceleration changes
+    // smoothly, at PDM-Closed's comfortable limits; Krauss switches between full acceleration and
+    // none from one 0.1 s step to the next, which no human does and every jerk check fails.
+    << "\" minGap=\"0.5\" sigma=\"0\" speedDev=\"0\" carFollowModel=\"IDM\" accel=\"1.5\" "
+       "decel=\"3.0\" color=\"1,0,0\"/>\n"
     << "  <vType id=\"car\" vClass=\"passenger\" length=\"4.6\" width=\"1.85\" height=\"1.5\" "
        "sigma=\"0\" speedDev=\"0\"/>\n"
     << "  <vType id=\"truck\" vClass=\"truck\" length=\"9.0\" width=\"2.5\" height=\"3.2\" "
