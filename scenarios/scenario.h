@@ -61,6 +61,7 @@ struct ScenarioSpec {
   std::string name;
   std::string source;                    // the file it came from, for messages
   std::string family;                    // empty unless expanded from a family
+  int family_index = -1;                 // its instance index in the family (seed_base + index)
   std::string network_path;              // resolved path of the .net.xml
   std::vector<std::string> route_files;  // extra SUMO route files (resolved paths)
   std::vector<FlowSpec> flows;

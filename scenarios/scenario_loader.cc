@@ -362,6 +362,7 @@ std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_over
     instance["seed"] = seed;
     ScenarioSpec s = ParseScenario(instance, f);
     s.family = family;
+    s.family_index = i;
     for (const std::string& tag : f.Strings(doc["tags"], "tags")) s.tags.push_back(tag);
     out.push_back(std::move(s));
   }
@@ -387,7 +388,7 @@ SuiteSpec LoadSuiteFile(const std::string& path) {
     if (!fam.IsSequence()) f.Fail(fam, "families", "expected a list of {file, count}");
     for (size_t i = 0; i < fam.size(); ++i) {
       const std::string p = Fields::Index("families", i);
-      f.OnlyKeys(fam[i], p, {"file", "count", "first_index"});
+      f.OnlyKeys(fam[i], p, {"file", "count", "first_index", "tags"});
       const std::string file =
           f.ExistingPath(f.Required(fam[i], "file", p), Fields::Join(p, "file"), "family file");
       const int count = static_cast<int>(f.NumberOr(fam[i], "count", p, -1));
@@ -396,8 +397,13 @@ SuiteSpec LoadSuiteFile(const std::string& path) {
       const double first = f.NonNegativeOr(fam[i], "first_index", p, 0.0);
       if (first != std::floor(first) || first > 1e6)
         f.Fail(fam[i]["first_index"], Fields::Join(p, "first_index"), "must be a whole number in 0..1000000");
-      for (ScenarioSpec& s : LoadFamilyFile(file, count, static_cast<int>(first)))
+      // Extra tags for these instances (e.g. a measured difficulty), after the family's own.
+      std::vector<std::string> extra_tags;
+      if (fam[i]["tags"].IsDefined()) extra_tags = f.Strings(fam[i]["tags"], Fields::Join(p, "tags"));
+      for (ScenarioSpec& s : LoadFamilyFile(file, count, static_cast<int>(first))) {
+        s.tags.insert(s.tags.end(), extra_tags.begin(), extra_tags.end());
         suite.scenarios.push_back(std::move(s));
+      }
     }
   }
   if (doc["mode"].IsDefined()) {

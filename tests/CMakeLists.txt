@@ -118,6 +118,12 @@ wrft_add_test(model_test
   SOURCES model/model_test.cc
   LIBS wrft_model wrft_render)
 
+# Suites ranked by measured difficulty.
+wrft_add_test(harness_scenarios_rank_test
+  SOURCES harness/cli/scenarios_rank_test.cc
+  LIBS wrft_harness_cli wrft_scenarios nlohmann_json::nlohmann_json)
+target_include_directories(harness_scenarios_rank_test PRIVATE ${PROJECT_SOURCE_DIR})
+
 wrft_add_test(harness_run_test
   SOURCES harness/cli/run_test.cc
   LIBS wrft_harness wrft_scenarios wrft_model wrft_render nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -78,6 +78,16 @@ int main(int argc, char** argv) {
   scen_osm->add_option("--out", osm_options.out_dir, "Folder for the network and suite")->required();
   scen_osm->add_option("--count", osm_options.count, "Scenarios (random routes), default 10");
   scen_osm->add_option("--seed", osm_options.seed, "Route sampling seed, default 1");
+  std::vector<std::string> rank_runs;
+  int rank_hard = 100;
+  std::string rank_tagged, rank_hard_out;
+  CLI::App* scen_rank = scen->add_subcommand(
+      "rank", "Rank a suite's scenarios by the measured PDMS of reference runs; write suites");
+  scen_rank->add_option("--suite", scen_suite, "The suite the runs ran")->required();
+  scen_rank->add_option("--runs", rank_runs, "Run folders of reference policies")->required();
+  scen_rank->add_option("--hard", rank_hard, "How many of the hardest go to --out-hard");
+  scen_rank->add_option("--out-tagged", rank_tagged, "Every scenario, tagged by difficulty");
+  scen_rank->add_option("--out-hard", rank_hard_out, "The hardest scenarios");
   CLI::App* scen_show = scen->add_subcommand("show", "Print a scenario's resolved parameters");
   scen_show->add_option("--suite", scen_suite, "Suite name or file")->required();
   scen_show->add_option("scenario", scen_name, "Scenario name")->required();
@@ -191,6 +201,10 @@ int main(int argc, char** argv) {
     if (*scen_list) return wrft::harness::RunScenariosList(scen_suite, std::cout);
     if (*scen_check) {
       return wrft::harness::RunScenariosCheck(scen_suite, scen_run_s, std::cout) == 0 ? 0 : 1;
+    }
+    if (*scen_rank) {
+      return wrft::harness::RunScenariosRank(scen_suite, rank_runs, rank_hard, rank_tagged,
+                                             rank_hard_out, std::cout);
     }
     if (*scen_osm) return wrft::harness::RunImportOsm(osm_options, std::cout) == 0 ? 0 : 1;
     if (*scen_show) return wrft::harness::RunScenariosShow(scen_suite, scen_name, std::cout);

@@ -4,8 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "harness/sim/world.h"
@@ -89,6 +93,90 @@ int RunScenariosCheck(const std::string& suite, double run_s, std::ostream& out)
   out << checked << " scenarios checked" << (run_s > 0.0 ? " and run" : "") << ", " << problems
       << " problems\n";
   return problems;
+}
+
+int RunScenariosRank(const std::string& suite_name, const std::vector<std::string>& run_dirs,
+                     int hard_count, const std::string& tagged_out, const std::string& hard_out,
+                     std::ostream& out) {
+  const scenarios::SuiteSpec suite = scenarios::LoadSuite(suite_name);
+  if (run_dirs.empty()) throw std::invalid_argument("wrft scenarios rank: give --runs");
+  std::vector<std::string> policies;
+  std::vector<nlohmann::json> per_run;
+  for (const std::string& dir : run_dirs) {
+    std::ifstream in(std::filesystem::path(dir) / "summary.json");
+    if (!in) throw std::invalid_argument(dir + ": no summary.json (is it a wrft run folder?)");
+    const nlohmann::json s = nlohmann::json::parse(in);
+    policies.push_back(s.value("policy", dir) + " " + s.value("mode", ""));
+    per_run.push_back(s.value("per_scenario_mean_pdms", nlohmann::json::object()));
+  }
+  struct Ranked {
+    const scenarios::ScenarioSpec* s;
+    double difficulty;
+    std::vector<double> pdms;
+  };
+  std::vector<Ranked> ranked;
+  for (const scenarios::ScenarioSpec& s : suite.scenarios) {
+    if (s.family_index < 0) {
+      throw std::invalid_argument(suite_name + ": scenario '" + s.name +
+                                  "' is not from a family; rank ranks family instances only");
+    }
+    Ranked r{&s, 0.0, {}};
+    double sum = 0.0;
+    for (const nlohmann::json& m : per_run) {
+      const double v = m.contains(s.name) ? m[s.name].get<double>() : 0.0;
+      r.pdms.push_back(v);
+      sum += v;
+    }
+    r.difficulty = 1.0 - sum / per_run.size();
+    ranked.push_back(std::move(r));
+  }
+  std::vector<const Ranked*> order;
+  for (const Ranked& r : ranked) order.push_back(&r);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const Ranked* a, const Ranked* b) { return a->difficulty > b->difficulty; });
+  const size_t n = order.size();
+  std::map<const Ranked*, std::string> tier;
+  for (size_t i = 0; i < n; ++i) {
+    tier[order[i]] = i < n / 3 ? "difficulty_hard" : i < 2 * n / 3 ? "difficulty_medium"
+                                                                  : "difficulty_easy";
+  }
+  auto entry = [&](const Ranked& r, const std::string& suite_path) {
+    std::ostringstream e;
+    const std::string file =
+        std::filesystem::relative(r.s->source, std::filesystem::absolute(suite_path).parent_path())
+            .string();
+    e << "  - {file: " << file << ", count: 1, first_index: " << r.s->family_index
+      << ", tags: [" << tier.at(&r) << "]}  # " << r.s->name << ": difficulty " << std::fixed
+      << std::setprecision(3) << r.difficulty << " (PDMS";
+    for (double v : r.pdms) e << " " << v;
+    e << ")\n";
+    return e.str();
+  };
+  auto header = [&](const std::string& name, const std::string& what) {
+    std::ostringstream h;
+    h << "# " << what << "\n# Difficulty = 1 - mean PDMS of: ";
+    for (size_t i = 0; i < policies.size(); ++i) h << (i ? ", " : "") << policies[i];
+    h << " (written by wrft scenarios rank from " << suite.name << ").\nname: " << name
+      << "\nfamilies:\n";
+    return h.str();
+  };
+  if (!tagged_out.empty()) {
+    std::ofstream f(tagged_out);
+    f << header(suite.name, "Every scenario of " + suite.name +
+                                " tagged with its measured difficulty tercile.");
+    for (const Ranked& r : ranked) f << entry(r, tagged_out);
+    if (!f) throw std::runtime_error(tagged_out + ": cannot write");
+    out << "wrote " << tagged_out << " (" << n << " scenarios)\n";
+  }
+  if (!hard_out.empty()) {
+    std::ofstream f(hard_out);
+    f << header("hard", "The " + std::to_string(std::min<size_t>(hard_count, n)) +
+                            " hardest scenarios of " + suite.name + ", hardest first.");
+    for (size_t i = 0; i < n && static_cast<int>(i) < hard_count; ++i) f << entry(*order[i], hard_out);
+    if (!f) throw std::runtime_error(hard_out + ": cannot write");
+    out << "wrote " << hard_out << "\n";
+  }
+  return 0;
 }
 
 int RunScenariosShow(const std::string& suite, const std::string& name, std::ostream& out) {
