@@ -182,7 +182,8 @@ TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
 TEST(ShippedSuites, LoadWithTheirSizes) {
   EXPECT_EQ(LoadSuite("smoke").scenarios.size(), 5u);
   EXPECT_EQ(LoadSuite("navmini").scenarios.size(), 100u);
-  EXPECT_EQ(LoadSuite("hard").scenarios.size(), 60u);
+  EXPECT_EQ(LoadSuite("hard").scenarios.size(), 100u);
+  EXPECT_EQ(LoadSuite("navtest").scenarios.size(), 600u);
   try {
     LoadSuite("nosuch");
     FAIL();
