@@ -6,14 +6,23 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <random>
 #include <set>
+#include <sstream>
 
 namespace wrft::scenarios {
+
+namespace {
+// Limits of a scenario, with their reasons in the errors that name them.
+constexpr double kMaxDurationS = 3600.0;
+constexpr double kMaxVehiclesPerHour = 20000.0;  // a flow of an edge: 2,400/h per lane x 8 lanes
+constexpr double kMaxSpeedMps = 100.0;
+constexpr int kMaxCount = 100000;
+}  // namespace
 
 namespace fs = std::filesystem;
 
@@ -96,6 +105,29 @@ class Fields {
     if (!(v >= 0.0)) Fail(map[key], Join(path, key), "must be >= 0");
     return v;
   }
+  // A value in [lo, hi] ((lo, hi] when !lo_inclusive), finite; the error names the range.
+  double InRangeOr(const YAML::Node& map, const std::string& key, const std::string& path,
+                   double fallback, double lo, double hi, bool lo_inclusive,
+                   const char* unit_and_reason) const {
+    const double v = NumberOr(map, key, path, fallback);
+    if (!std::isfinite(v) || v > hi || v < lo || (!lo_inclusive && v == lo)) {
+      std::ostringstream range;
+      range << "must be in " << (lo_inclusive ? "[" : "(") << lo << ", " << hi << "] "
+            << unit_and_reason;
+      Fail(map[key], Join(path, key), range.str());
+    }
+    return v;
+  }
+  // A whole number in [lo, hi].
+  int WholeInRangeOr(const YAML::Node& map, const std::string& key, const std::string& path,
+                     int fallback, int lo, int hi) const {
+    const double v = NumberOr(map, key, path, fallback);
+    if (!std::isfinite(v) || v != std::floor(v) || v < lo || v > hi) {
+      Fail(map[key], Join(path, key),
+           "must be a whole number in " + std::to_string(lo) + " .. " + std::to_string(hi));
+    }
+    return static_cast<int>(v);
+  }
   std::string String(const YAML::Node& n, const std::string& path) const {
     if (!n.IsScalar()) Fail(n, path, "expected a string");
     return n.Scalar();
@@ -157,8 +189,11 @@ ScenarioSpec ParseScenario(const YAML::Node& doc, const Fields& f) {
   s.source = f.source();
   s.name = f.String(f.Required(doc, "name", ""), "name");
   s.network_path = f.ExistingPath(f.Required(doc, "network", ""), "network", "network file");
-  s.duration_s = f.PositiveOr(doc, "duration_s", "", s.duration_s);
-  s.planning_period_s = f.PositiveOr(doc, "planning_period_s", "", s.planning_period_s);
+  s.duration_s = f.InRangeOr(doc, "duration_s", "", s.duration_s, 0.0, kMaxDurationS, false,
+                             "s (an hour at most)");
+  // A plan covers 4 s: a longer period would execute past its end.
+  s.planning_period_s = f.InRangeOr(doc, "planning_period_s", "", s.planning_period_s, 0.0, 4.0,
+                                    false, "s (the plan's 4 s horizon)");
   const double seed = f.NonNegativeOr(doc, "seed", "", 0.0);
   if (seed != static_cast<double>(static_cast<uint64_t>(seed))) {
     f.Fail(doc["seed"], "seed", "must be a whole number");
@@ -175,7 +210,8 @@ ScenarioSpec ParseScenario(const YAML::Node& doc, const Fields& f) {
 
   if (const YAML::Node t = doc["traffic"]; t.IsDefined() && !t.IsNull()) {
     f.OnlyKeys(t, "traffic", {"route_files", "flows", "pedestrians", "warmup_s"});
-    s.warmup_s = f.NonNegativeOr(t, "warmup_s", "traffic", 0.0);
+    s.warmup_s = f.InRangeOr(t, "warmup_s", "traffic", 0.0, 0.0, kMaxDurationS, true,
+                             "s (an hour at most)");
     if (const YAML::Node rf = t["route_files"]; rf.IsDefined() && !rf.IsNull()) {
       if (!rf.IsSequence()) f.Fail(rf, "traffic.route_files", "expected a list of paths");
       for (size_t i = 0; i < rf.size(); ++i) {
@@ -194,7 +230,9 @@ ScenarioSpec ParseScenario(const YAML::Node& doc, const Fields& f) {
         FlowSpec fl;
         fl.from_edge = f.String(f.Required(n, "from", p), Fields::Join(p, "from"));
         fl.to_edge = f.String(f.Required(n, "to", p), Fields::Join(p, "to"));
-        fl.vehicles_per_hour = f.PositiveOr(n, "vehicles_per_hour", p, fl.vehicles_per_hour);
+        fl.vehicles_per_hour = f.InRangeOr(n, "vehicles_per_hour", p, fl.vehicles_per_hour, 0.0,
+                                           kMaxVehiclesPerHour, false,
+                                           "vehicles/h (about 2,400 per lane is a lane's capacity)");
         fl.begin_s = f.NonNegativeOr(n, "begin_s", p, fl.begin_s);
         fl.end_s = f.PositiveOr(n, "end_s", p, fl.end_s);
         fl.vehicle_type = f.StringOr(n, "type", p, fl.vehicle_type);
@@ -217,7 +255,8 @@ ScenarioSpec ParseScenario(const YAML::Node& doc, const Fields& f) {
         PedestrianFlowSpec pf;
         pf.from_edge = f.String(f.Required(n, "from", p), Fields::Join(p, "from"));
         pf.to_edge = f.String(f.Required(n, "to", p), Fields::Join(p, "to"));
-        pf.persons_per_hour = f.PositiveOr(n, "persons_per_hour", p, pf.persons_per_hour);
+        pf.persons_per_hour = f.InRangeOr(n, "persons_per_hour", p, pf.persons_per_hour, 0.0,
+                                          kMaxVehiclesPerHour, false, "persons/h");
         pf.begin_s = f.NonNegativeOr(n, "begin_s", p, pf.begin_s);
         pf.end_s = f.PositiveOr(n, "end_s", p, pf.end_s);
         s.pedestrian_flows.push_back(pf);
@@ -235,8 +274,10 @@ ScenarioSpec ParseScenario(const YAML::Node& doc, const Fields& f) {
     if (lane != static_cast<int>(lane))
       f.Fail(st["lane"], "ego.start.lane", "must be a lane index");
     s.ego.start_lane_index = static_cast<int>(lane);
-    s.ego.start_position_m = f.NonNegativeOr(st, "position_m", "ego.start", 0.0);
-    s.ego.start_speed_mps = f.NonNegativeOr(st, "speed_mps", "ego.start", 0.0);
+    s.ego.start_position_m =
+        f.InRangeOr(st, "position_m", "ego.start", 0.0, 0.0, 1e5, true, "m (along the lane)");
+    s.ego.start_speed_mps =
+        f.InRangeOr(st, "speed_mps", "ego.start", 0.0, 0.0, kMaxSpeedMps, true, "m/s");
   }
 
   if (const YAML::Node ev = doc["events"]; ev.IsDefined() && !ev.IsNull()) {
@@ -252,10 +293,12 @@ ScenarioSpec ParseScenario(const YAML::Node& doc, const Fields& f) {
                "unknown event '" + e.type +
                    "'; expected stopped_vehicle, cut_in, red_light or pedestrian_crossing");
       }
-      e.time_s = f.NonNegativeOr(n, "time_s", p, 0.0);
+      e.time_s = f.InRangeOr(n, "time_s", p, 0.0, 0.0, kMaxDurationS, true, "s");
       e.lane = f.StringOr(n, "lane", p, "");
       e.position_m = f.NonNegativeOr(n, "position_m", p, 0.0);
-      e.duration_s = f.PositiveOr(n, "duration_s", p, e.duration_s);
+      // Absent: for the rest of the scenario.
+      if (n["duration_s"].IsDefined())
+        e.duration_s = f.InRangeOr(n, "duration_s", p, e.duration_s, 0.0, kMaxDurationS, false, "s");
       e.tls = f.StringOr(n, "tls", p, "");
       e.from_edge = f.StringOr(n, "from", p, "");
       e.to_edge = f.StringOr(n, "to", p, "");
@@ -321,7 +364,7 @@ std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_over
   const std::string family = f.String(f.Required(doc, "family", ""), "family");
   const YAML::Node base = f.Required(doc, "base", "");
   const int count =
-      count_override >= 0 ? count_override : static_cast<int>(f.PositiveOr(doc, "count", "", 1.0));
+      count_override >= 0 ? count_override : f.WholeInRangeOr(doc, "count", "", 1, 1, kMaxCount);
   const uint64_t seed_base = static_cast<uint64_t>(f.NonNegativeOr(doc, "seed_base", "", 0.0));
   {
     // Validate base once where its nodes still carry their line numbers (clones do not), so an
@@ -391,7 +434,10 @@ SuiteSpec LoadSuiteFile(const std::string& path) {
       f.OnlyKeys(fam[i], p, {"file", "count", "first_index", "tags"});
       const std::string file =
           f.ExistingPath(f.Required(fam[i], "file", p), Fields::Join(p, "file"), "family file");
-      const int count = static_cast<int>(f.NumberOr(fam[i], "count", p, -1));
+      // Absent: the family's own count. Given: checked, never silently replaced.
+      const int count = fam[i]["count"].IsDefined()
+                            ? f.WholeInRangeOr(fam[i], "count", p, 1, 1, kMaxCount)
+                            : -1;
       // Instances first_index .. first_index + count - 1 (seeds seed_base + index): suites that
       // must not share scenarios (navtrain and the benchmarks) take disjoint index ranges.
       const double first = f.NonNegativeOr(fam[i], "first_index", p, 0.0);

@@ -10,7 +10,7 @@ endfunction()
 
 wrft_add_test(core_test
   SOURCES core/pose2_test.cc core/sumo_angle_test.cc core/trajectory_test.cc
-          core/camera_rig_test.cc core/agent_box_test.cc
+          core/camera_rig_test.cc core/agent_box_test.cc core/atomic_file_test.cc
   LIBS wrft_core)
 
 # The doctor proves every real dependency (libsumo, OSMesa, LibTorch, FCL, GEOS, OpenCV) works.
@@ -47,6 +47,14 @@ add_test(NAME wrft_import_osm
 set_tests_properties(wrft_import_osm PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
   "lane ':1_[01]_0' has fewer than two distinct shape points.*4 scenarios checked and run, 0 problems.*mean PDMS [0-9.]+ over 2 scenario")
 
+# A full disk while a scenario's result is written: that scenario fails with "disk full at PATH",
+# the others are written, the run exits 4; --resume once there is room redoes only that one.
+add_test(NAME wrft_run_disk_full
+         COMMAND ${CMAKE_COMMAND} -E env bash -c
+           "D=${CMAKE_BINARY_DIR}/disk-full-run && rm -rf $D && mkdir -p $D/episodes && ln -s /dev/full $D/episodes/0001_red_light_000.json.tmp && $<TARGET_FILE:wrft> run --suite smoke --policy constant-velocity --out $D; echo first-rc=$? && ls $D/episodes | grep -c 'json$' && rm -f $D/episodes/0001_red_light_000.json.tmp && $<TARGET_FILE:wrft> run --suite smoke --policy constant-velocity --out $D --resume; echo resume-rc=$?")
+set_tests_properties(wrft_run_disk_full PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+  "red_light_000 FAILED: disk full at [^\n]*0001_red_light_000.json.tmp.*first-rc=4\n4\n.*\\[2/5\\] red_light_000 +PDMS.*mean PDMS [0-9.]+ over 5 scenario.*resume-rc=0")
+
 # EPDMS columns with the previous frame's plan (EC): the same straight drive gives EC 1, a plan
 # that suddenly brakes EC 0, and EPDMS = (5 EP + 5 TTC + 2 LK + 2 HC + 2 EC) / 16 of its columns.
 add_test(NAME wrft_score_epdms
@@ -74,8 +82,8 @@ target_include_directories(harness_world_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # nuPlan's closed-loop score and collision events on a road built in the test.
 wrft_add_test(harness_eval_test
-  SOURCES harness/eval/closed_loop_score_test.cc
-  LIBS wrft_harness_eval wrft_scoring)
+  SOURCES harness/eval/closed_loop_score_test.cc harness/eval/results_test.cc
+  LIBS wrft_harness_eval wrft_scoring nlohmann_json::nlohmann_json)
 target_include_directories(harness_eval_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Map extraction on networks built by netconvert as OSM conversions make them.

@@ -113,7 +113,7 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
   const bool tty = isatty(STDOUT_FILENO);
   ShardProgress progress(dirs);
   const auto t0 = std::chrono::steady_clock::now();
-  int running = static_cast<int>(pids.size()), failed = 0, last_done = -1;
+  int running = static_cast<int>(pids.size()), failed = 0, unwritten = 0, last_done = -1;
   std::vector<bool> alive(pids.size(), true);
   while (running > 0) {
     for (size_t i = 0; i < pids.size(); ++i) {
@@ -122,7 +122,11 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
       if (waitpid(pids[i], &status, WNOHANG) == pids[i]) {
         alive[i] = false;
         --running;
-        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
+        if (WIFEXITED(status) && WEXITSTATUS(status) == kExitResultsNotWritten) {
+          ++unwritten;
+        } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+          ++failed;
+        }
       }
     }
     progress.Poll();
@@ -142,11 +146,22 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
   }
   if (tty) out << "\n";
   if (failed) out << failed << " worker process(es) exited with an error (see shards/*/worker.log); merging what finished\n";
-  const RunTotals totals = MergeRuns(dirs, o.out_dir);
+  if (unwritten) {
+    out << unwritten << " worker(s) could not write results (see shards/*/worker.log); merging "
+        << "what they wrote\n";
+  }
+  RunTotals totals;
+  try {
+    totals = MergeRuns(dirs, o.out_dir);
+  } catch (const std::runtime_error& write_error) {
+    out << "wrft run: " << write_error.what() << "; the shards' episode files are intact\n";
+    return kExitResultsNotWritten;
+  }
   const RunInfo info = ReadRunInfo(o.out_dir);
   out << "merged " << o.jobs << " workers: " << totals.Describe() << " of " << info.suite << " ("
       << info.mode << ", " << info.policy << "); results in " << o.out_dir << "\n";
   if (failed) return 1;
+  if (unwritten) return kExitResultsNotWritten;
   return totals.failed > 0 && !o.allow_failures ? kExitScenariosFailed : 0;
 }
 
@@ -211,7 +226,7 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
   const std::set<std::string> done = FinishedScenarios(o.out_dir);
   const bool tty = isatty(STDOUT_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
-  int ran = 0, k = 0;
+  int ran = 0, k = 0, write_failures = 0;
   for (size_t i = 0; i < suite.scenarios.size(); ++i) {
     if (static_cast<int>(i % shard_n) != shard_i) continue;
     ++k;
@@ -229,7 +244,16 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
     std::vector<uint8_t> bev;
     const Map* map = e.ok ? CachedSumoMap(s.network_path) : nullptr;
     if (map) bev = BevPng(*map, e);
-    WriteEpisode(o.out_dir, static_cast<int>(i), e, bev);
+    try {
+      WriteEpisode(o.out_dir, static_cast<int>(i), e, bev);
+    } catch (const std::runtime_error& write_error) {
+      // Nothing of this scenario is kept; what was written before is intact.
+      out << "[" << k << "/" << mine << "] " << s.name << " FAILED: " << write_error.what() << "\n"
+          << std::flush;
+      ++write_failures;
+      ++ran;
+      continue;
+    }
     ++ran;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -243,7 +267,18 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
     out << (tty ? "\r" : "") << line.str() << "\n" << std::flush;
   }
   if (gui) CloseParkedRemoteSumoClient();  // the suite's sumo-gui window
-  const RunTotals totals = Finalize(o.out_dir);
+  RunTotals totals;
+  try {
+    totals = Finalize(o.out_dir);
+  } catch (const std::runtime_error& write_error) {
+    out << "wrft run: " << write_error.what() << "; the episode files written so far are intact\n";
+    return kExitResultsNotWritten;
+  }
+  if (write_failures > 0) {
+    out << "wrft run: " << write_failures
+        << " result file(s) could not be written; run again with --resume to redo them\n";
+    return kExitResultsNotWritten;
+  }
   out << totals.Describe() << " of " << suite.name << " (" << info.mode << ", " << info.policy
       << "); results in " << o.out_dir << "\n";
   // Every result is written; a failed scenario still makes the run's exit code say so.

@@ -9,8 +9,11 @@ namespace wrft::harness {
 
 // `wrft run` exit codes: 0 all scenarios ran; 1 a worker process died; 2 bad input or usage
 // (nothing ran, one message says why); 3 every result is written but some scenario failed (its
-// error is in summary.json "failures" and episodes.csv); --allow-failures turns 3 into 0.
+// error is in summary.json "failures" and episodes.csv); --allow-failures turns 3 into 0; 4 some
+// result file could not be written (e.g. "disk full at PATH": the results written before are
+// intact, and --resume reruns what is missing).
 inline constexpr int kExitScenariosFailed = 3;
+inline constexpr int kExitResultsNotWritten = 4;
 
 struct RunOptions {
   std::string suite = "navmini";

@@ -9,6 +9,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "core/atomic_file.h"
+
 namespace wrft::harness {
 
 namespace fs = std::filesystem;
@@ -231,7 +233,7 @@ void WriteReports(const std::string& out_dir, const json& summary,
        << Fmt(e["off_road_s"], 1) << " | " << Fmt(e["route_completion"], 2) << " | "
        << e["comfort_violations"] << " | " << Fmt(e["min_ttc_s"], 1) << " |\n";
   }
-  std::ofstream(fs::path(out_dir) / "report.md") << md.str();
+  WriteFileAtomically((fs::path(out_dir) / "report.md").string(), md.str());
 
   std::ostringstream h;
   h << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>wrft report</title><style>"
@@ -284,7 +286,7 @@ void WriteReports(const std::string& out_dir, const json& summary,
     h << "</div>";
   }
   h << "</body></html>\n";
-  std::ofstream(fs::path(out_dir) / "report.html") << h.str();
+  WriteFileAtomically((fs::path(out_dir) / "report.html").string(), h.str());
 }
 
 }  // namespace wrft::harness

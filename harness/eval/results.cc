@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "harness/eval/report.h"
 #include "harness/eval/score_json.h"
 
@@ -81,12 +83,7 @@ std::string Base64(const std::vector<uint8_t>& data) {
 }
 
 void WriteAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-  }
-  fs::rename(tmp, path);
+  WriteFileAtomically(path.string(), text);
 }
 
 std::vector<json> LoadEpisodes(const std::string& out_dir) {
@@ -95,9 +92,18 @@ std::vector<json> LoadEpisodes(const std::string& out_dir) {
   if (!fs::exists(dir)) return {};
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".json") continue;
-    std::ifstream in(e.path());
-    json j = json::parse(in);
-    items.push_back({j.at("index").get<int>(), std::move(j)});
+    // An unreadable file (a write cut short by a crash in older versions, or damaged by hand) is
+    // reported and skipped, so --resume reruns that scenario instead of failing forever.
+    try {
+      std::ifstream in(e.path());
+      json j = json::parse(in);
+      const int index = j.at("index").get<int>();
+      j.at("scenario").get<std::string>();
+      items.push_back({index, std::move(j)});
+    } catch (const std::exception& ex) {
+      std::cerr << "wrft: skipping unreadable episode file " << e.path().string() << " ("
+                << ex.what() << "); its scenario counts as not run\n";
+    }
   }
   std::sort(items.begin(), items.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });

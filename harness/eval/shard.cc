@@ -1,9 +1,11 @@
 #include "harness/eval/shard.h"
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <stdexcept>
 #include <thread>
 
@@ -26,8 +28,12 @@ std::pair<int, int> ParseShard(const std::string& shard, const std::string& flag
 
 int SpawnProcess(const std::string& exe, std::vector<std::string> args,
                  const std::string& log_path) {
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
+    // A worker dies with its parent (a parent killed alone must not leave workers running).
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(1);  // the parent died before prctl took effect
     if (!log_path.empty()) {
       const int fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
       if (fd >= 0) {

@@ -149,6 +149,41 @@ TEST_F(ScenarioFiles, FamilyExpandsDeterministicallyWithinRanges) {
 // Training seeds never meet the benchmarks': navtrain's scenarios are disjoint from navmini's,
 // hard's and navtest's (when it exists), by seed and by name.
 // A folder named like a suite in the current directory does not shadow the shipped suite.
+TEST_F(ScenarioFiles, OutOfRangeValuesNameTheFieldAndTheRange) {
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = kValid;
+    text.replace(text.find(from), from.size(), to);
+    return ErrorOf(Write("range.yaml", text));
+  };
+  EXPECT_THAT(with("duration_s: 12", "duration_s: 1e9"),
+              HasSubstr("duration_s: must be in (0, 3600] s (an hour at most)"));
+  EXPECT_THAT(with("duration_s: 12", "duration_s: 12\nplanning_period_s: 5"),
+              HasSubstr("planning_period_s: must be in (0, 4] s (the plan's 4 s horizon)"));
+  EXPECT_THAT(with("vehicles_per_hour: 900", "vehicles_per_hour: .inf"),
+              HasSubstr("traffic.flows[0].vehicles_per_hour: must be in (0, 20000]"));
+  EXPECT_THAT(with("speed_mps: 8", "speed_mps: 1e9"),
+              HasSubstr("ego.start.speed_mps: must be in [0, 100] m/s"));
+  EXPECT_THAT(with("warmup_s: 5", "warmup_s: .nan"), HasSubstr("traffic.warmup_s: must be in"));
+}
+
+TEST_F(ScenarioFiles, SuiteCountsAreCheckedNotReplaced) {
+  std::ofstream(dir_ / "fam.yaml") << "family: fam\ncount: 3\nbase:\n  network: road.net.xml\n"
+                                      "  ego: {route: [e0]}\n";
+  for (const char* bad : {"-5", ".nan", "2.5", "1e6"}) {
+    SCOPED_TRACE(bad);
+    const std::string suite =
+        Write("suite.yaml", std::string("name: s\nfamilies:\n  - {file: fam.yaml, count: ") + bad + "}\n");
+    try {
+      LoadSuite(suite);
+      FAIL() << "no error";
+    } catch (const ScenarioError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("families[0].count: must be a whole number in 1 .. 100000"));
+    }
+  }
+  EXPECT_EQ(LoadSuite(Write("ok.yaml", "name: s\nfamilies:\n  - {file: fam.yaml}\n")).scenarios.size(),
+            3u);
+}
+
 TEST(ShippedSuites, NamesAreNotShadowedByFolders) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wrft_suite_cwd";
   std::filesystem::create_directories(dir / "smoke");
