@@ -1,5 +1,6 @@
 #include "model/checkpoint.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -18,9 +19,36 @@ std::string TensorString(const torch::Tensor& t) {
   return std::string(reinterpret_cast<const char*>(c.data_ptr<uint8_t>()), c.numel());
 }
 
+// FNV-1a over the named tensors' names and bytes (float data as stored), in name order.
+int64_t TensorChecksum(const std::vector<std::pair<std::string, torch::Tensor>>& named) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  std::vector<std::pair<std::string, torch::Tensor>> sorted = named;
+  std::sort(sorted.begin(), sorted.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [name, t] : sorted) {
+    mix(name.data(), name.size());
+    const torch::Tensor c = t.detach().contiguous().cpu();
+    mix(c.data_ptr(), c.numel() * c.element_size());
+  }
+  return static_cast<int64_t>(h & 0x7fffffffffffffffull);
+}
+
+std::vector<std::pair<std::string, torch::Tensor>> ModelTensors(WorldRft& model) {
+  std::vector<std::pair<std::string, torch::Tensor>> out;
+  for (const auto& p : model->named_parameters()) out.push_back({"param." + p.key(), p.value()});
+  for (const auto& b : model->named_buffers()) out.push_back({"buffer." + b.key(), b.value()});
+  return out;
+}
+
 torch::serialize::InputArchive OpenArchive(const std::string& path) {
   if (!std::filesystem::exists(path))
     throw CheckpointError(path + ": checkpoint file does not exist");
+  if (!std::filesystem::is_regular_file(path))
+    throw CheckpointError(path + ": not a regular file (a folder, FIFO or device)");
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path);
@@ -67,6 +95,7 @@ void SaveCheckpoint(const std::string& path, WorldRft& model, torch::optim::Opti
   for (const auto& p : model->named_parameters())
     archive.write("param." + p.key(), p.value().detach());
   for (const auto& b : model->named_buffers()) archive.write("buffer." + b.key(), b.value());
+  archive.write("tensor_checksum", torch::tensor(TensorChecksum(ModelTensors(model))));
   const std::string tmp = path + ".tmp";
   archive.save_to(tmp);
   std::filesystem::rename(tmp, path);  // never leave a half-written checkpoint under `path`
@@ -111,6 +140,14 @@ void LoadCheckpointInto(const std::string& path, WorldRft& model) {
     if (!archive.try_read("buffer." + b.key(), t))
       throw CheckpointError(path + ": missing buffer " + b.key());
     b.value().copy_(t);
+  }
+  // Checkpoints written since the checksum exists carry it; older ones load unchecked.
+  torch::Tensor checksum;
+  if (archive.try_read("tensor_checksum", checksum) &&
+      checksum.item<int64_t>() != TensorChecksum(ModelTensors(model))) {
+    throw CheckpointError(path +
+                          ": the weights do not match their checksum (the file was modified or "
+                          "damaged after it was saved)");
   }
 }
 

@@ -3,6 +3,7 @@
 #include <torch/script.h>
 #include <torch/torch.h>
 
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,6 +22,11 @@ std::unique_ptr<TorchScriptPolicy> TorchScriptPolicy::Load(const std::string& pa
   if (num_threads > 0) torch::set_num_threads(num_threads);
   auto impl = std::make_unique<Impl>();
   impl->path = path;
+  if (!std::filesystem::is_regular_file(path)) {
+    throw std::runtime_error(path + (std::filesystem::exists(path)
+                                         ? ": not a regular file (a folder, FIFO or device)"
+                                         : ": TorchScript file does not exist"));
+  }
   try {
     impl->module = torch::jit::load(path);
   } catch (const c10::Error& e) {

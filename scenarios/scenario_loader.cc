@@ -149,6 +149,9 @@ class Fields {
     const std::string rel = String(n, path);
     const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(base_dir_) / rel;
     if (!fs::exists(p)) Fail(n, path, std::string(what) + " '" + p.string() + "' does not exist");
+    // A folder, FIFO or device would be read as garbage or block forever.
+    if (!fs::is_regular_file(p))
+      Fail(n, path, std::string(what) + " '" + p.string() + "' is not a regular file");
     return fs::weakly_canonical(p).string();
   }
   static std::string Join(const std::string& path, const std::string& key) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,8 @@
 namespace wrft::scoring {
 
 namespace {
+
+constexpr double kMaxAbsValue = 1e7;
 
 using nlohmann::json;
 
@@ -40,6 +43,8 @@ class Reader {
     if (!j.is_number()) Fail(path, std::string("expected a number, got ") + TypeName(j));
     const double v = j.get<double>();
     if (!std::isfinite(v)) Fail(path, "expected a finite number");
+    // Coordinates are metres in a local frame; beyond this, geometry loses every digit that matters.
+    if (std::abs(v) > kMaxAbsValue) Fail(path, "must be within +-1e7 (metres in a local frame)");
     return v;
   }
   double Number(const json& obj, const std::string& key, const std::string& path) const {
@@ -105,6 +110,8 @@ class Reader {
 json Parse(const std::string& text, const std::string& source) {
   try {
     return json::parse(text);
+  } catch (const json::out_of_range& e) {  // e.g. a number too large for a double: 1e400
+    throw SceneFormatError(source + ": not valid JSON: " + e.what());
   } catch (const json::parse_error& e) {
     std::string hint;
     if (text.find("NaN") != std::string::npos || text.find("Infinity") != std::string::npos) {
@@ -306,6 +313,8 @@ ScoringScene ParseSceneJson(const std::string& text, const std::string& source) 
 }
 
 ScoringScene LoadSceneFile(const std::string& path) {
+  if (std::filesystem::exists(path) && !std::filesystem::is_regular_file(path))
+    throw SceneFormatError(path + ": not a regular file (a folder, FIFO or device)");
   std::ifstream in(path);
   if (!in) throw SceneFormatError(path + ": cannot open scene file");
   std::stringstream buf;

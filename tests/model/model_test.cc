@@ -273,6 +273,28 @@ TEST(Checkpoint, RoundTripBitForBitAndClearErrors) {
   } catch (const CheckpointError& e) {
     EXPECT_THAT(e.what(), HasSubstr("truncated or corrupt"));
   }
+  // 64 flipped bytes inside the weights: the archive still reads, the checksum does not match.
+  const std::string flipped = path + ".flipped";
+  {
+    std::ifstream src(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(src)), {});
+    const size_t at = bytes.size() * 6 / 10;
+    for (size_t i = at; i < at + 64; ++i) bytes[i] = static_cast<char>(~bytes[i]);
+    std::ofstream(flipped, std::ios::binary) << bytes;
+  }
+  try {
+    LoadCheckpoint(flipped, layout);
+    FAIL() << "flipped weights loaded";
+  } catch (const CheckpointError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("do not match their checksum"));
+  }
+  // Not a regular file: one clear error instead of a read that blocks (a FIFO) or fails oddly.
+  try {
+    LoadCheckpoint(std::filesystem::temp_directory_path().string(), layout);
+    FAIL();
+  } catch (const CheckpointError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("not a regular file"));
+  }
   EXPECT_THROW(LoadCheckpoint("/nonexistent.ckpt", layout), CheckpointError);
   // The same config rendered at another scale: the layout check names the cause.
   WorldRft wider(cfg, NavsimLayout(cfg.rig_scale * 2));

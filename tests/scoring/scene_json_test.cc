@@ -69,6 +69,15 @@ TEST(SceneJson, MalformedJsonNamesTheFile) {
   EXPECT_THAT(ErrorOf("{\"map\": "), HasSubstr("bad.json: not valid JSON"));
 }
 
+TEST(SceneJson, HugeCoordinatesAndNumberOverflowAreClearErrors) {
+  // 1.797e308 used to reach GEOS's buffer and crash; 1e400 does not fit a double at all.
+  EXPECT_THAT(ErrorOf(Mutated([](nlohmann::json& j) { j["map"]["lanes"][0]["centerline"][0][0] = 1.797e308; })),
+              HasSubstr("map.lanes[0].centerline[0][0]: must be within +-1e7"));
+  EXPECT_THAT(ErrorOf(Mutated([](nlohmann::json& j) { j["ego"]["x"] = -2e7; })),
+              HasSubstr("ego.x: must be within +-1e7"));
+  EXPECT_THAT(ErrorOf("{\"token\": 1e400}"), HasSubstr("bad.json: not valid JSON"));
+}
+
 TEST(SceneJson, MissingFieldNamesThePath) {
   EXPECT_THAT(ErrorOf(Mutated([](nlohmann::json& j) { j["map"]["lanes"][1].erase("centerline"); })),
               HasSubstr("bad.json: map.lanes[1].centerline: missing"));
