@@ -5,6 +5,9 @@ project(wrft VERSION 0.1.0 LANGUAGES C CXX)
 
 option(WRFT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WRFT_BUILD_BENCH "Build the Google Benchmark programs under bench/" OFF)
+# e.g. -DWRFT_SANITIZE=address,undefined: every target compiled and linked with those sanitizers
+# (docs/hostile-input.md says which tests run under them and what it costs).
+set(WRFT_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -25,6 +28,10 @@ include(cmake/WrftDependencies.cmake)
 include(cmake/WrftGitRevision.cmake)
 
 add_compile_options(-Wall -Wextra)
+if(WRFT_SANITIZE)
+  add_compile_options(-fsanitize=${WRFT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${WRFT_SANITIZE})
+endif()
 
 add_subdirectory(core)
 add_subdirectory(scoring)

@@ -66,7 +66,17 @@ double Number(const std::string& src, const YAML::Node& map, const std::string& 
 
 }  // namespace
 
+RigSpec LoadRigUnchecked(const std::string& name_or_path, double scale_override);
+
 RigSpec LoadRig(const std::string& name_or_path, double scale_override) {
+  try {
+    return LoadRigUnchecked(name_or_path, scale_override);
+  } catch (const YAML::Exception& e) {  // a conversion the checks below did not foresee
+    throw RigError(name_or_path + ": " + e.what());
+  }
+}
+
+RigSpec LoadRigUnchecked(const std::string& name_or_path, double scale_override) {
   const bool is_path = LooksLikePath(name_or_path);
   const std::string path =
       is_path ? name_or_path : (fs::path(RigsDir()) / (name_or_path + ".yaml")).string();

@@ -66,6 +66,7 @@ class Fields {
                 const std::set<std::string>& allowed) const {
     if (!map.IsMap()) Fail(map, path, "expected a mapping");
     for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) Fail(kv.first, path, "expected a field name, got a list or mapping");
       const std::string key = kv.first.as<std::string>();
       if (!allowed.count(key)) {
         std::string choices;
@@ -353,14 +354,40 @@ void SetPath(YAML::Node root, const std::string& dotted, double value, const Fie
   }
 }
 
+// yaml-cpp's own errors (a conversion the checks above did not foresee) still name the file.
+template <typename F>
+auto NamingTheFile(const std::string& path, F&& parse) -> decltype(parse()) {
+  try {
+    return parse();
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ": " + e.what());
+  }
+}
+
+std::vector<ScenarioSpec> LoadFamilyFileUnchecked(const std::string& path, int count_override,
+                                                  int first_index);
+SuiteSpec LoadSuiteFileUnchecked(const std::string& path);
+
 }  // namespace
 
 ScenarioSpec LoadScenarioFile(const std::string& path) {
-  return ParseScenario(LoadYaml(path), FieldsFor(path));
+  return NamingTheFile(path, [&] { return ParseScenario(LoadYaml(path), FieldsFor(path)); });
 }
 
 std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_override,
                                          int first_index) {
+  return NamingTheFile(path,
+                       [&] { return LoadFamilyFileUnchecked(path, count_override, first_index); });
+}
+
+SuiteSpec LoadSuiteFile(const std::string& path) {
+  return NamingTheFile(path, [&] { return LoadSuiteFileUnchecked(path); });
+}
+
+namespace {
+
+std::vector<ScenarioSpec> LoadFamilyFileUnchecked(const std::string& path, int count_override,
+                                                  int first_index) {
   const YAML::Node doc = LoadYaml(path);
   const Fields f = FieldsFor(path);
   f.OnlyKeys(doc, "", {"family", "base", "vary", "count", "seed_base", "tags"});
@@ -415,7 +442,7 @@ std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_over
   return out;
 }
 
-SuiteSpec LoadSuiteFile(const std::string& path) {
+SuiteSpec LoadSuiteFileUnchecked(const std::string& path) {
   const YAML::Node doc = LoadYaml(path);
   const Fields f = FieldsFor(path);
   f.OnlyKeys(doc, "", {"name", "scenarios", "families", "mode"});
@@ -473,6 +500,8 @@ SuiteSpec LoadSuiteFile(const std::string& path) {
   if (suite.scenarios.empty()) throw ScenarioError(path + ": the suite lists no scenarios");
   return suite;
 }
+
+}  // namespace
 
 std::string ScenariosDir() {
   if (const char* env = std::getenv("WRFT_SCENARIOS_DIR")) return env;

@@ -86,6 +86,14 @@ wrft_add_test(harness_eval_test
   LIBS wrft_harness_eval wrft_scoring nlohmann_json::nlohmann_json)
 target_include_directories(harness_eval_test PRIVATE ${PROJECT_SOURCE_DIR})
 
+# Every parser under a fixed-seed mutation run of 10,000 inputs per target (no crash, no hang,
+# success or a clear error naming the file).
+wrft_add_test(fuzz_test
+  SOURCES fuzz/parsers_fuzz_test.cc
+  LIBS wrft_scoring wrft_scenarios wrft_render)
+target_include_directories(fuzz_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(fuzz_test PRIVATE WRFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Map extraction on networks built by netconvert as OSM conversions make them.
 wrft_add_test(harness_sumo_map_test
   SOURCES harness/sim/sumo_map_test.cc
