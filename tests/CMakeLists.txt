@@ -55,6 +55,14 @@ add_test(NAME wrft_run_disk_full
 set_tests_properties(wrft_run_disk_full PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
   "red_light_000 FAILED: disk full at [^\n]*0001_red_light_000.json.tmp.*first-rc=4\n4\n.*\\[2/5\\] red_light_000 +PDMS.*mean PDMS [0-9.]+ over 5 scenario.*resume-rc=0")
 
+# The Slurm array script's command lines with the scheduler's variables set by hand (2 shards):
+# the merged run's scores equal one run's, byte for byte.
+add_test(NAME slurm_array_shards_merge_to_one_run
+         COMMAND ${CMAKE_COMMAND} -E env bash -c
+           "D=${CMAKE_BINARY_DIR}/slurm-array && rm -rf $D && for i in 0 1; do SLURM_ARRAY_TASK_ID=$i SLURM_ARRAY_TASK_COUNT=2 SUITE=smoke POLICY=constant-velocity OUT=$D WRFT=$<TARGET_FILE:wrft> bash ${PROJECT_SOURCE_DIR}/scripts/slurm/wrft-array.sbatch > /dev/null || exit 1; done && $<TARGET_FILE:wrft> merge $D/shard-0 $D/shard-1 --out $D/merged && $<TARGET_FILE:wrft> run --suite smoke --policy constant-velocity --out $D/single > /dev/null && cmp $D/merged/scores.csv $D/single/scores.csv && echo merged-equals-single")
+set_tests_properties(slurm_array_shards_merge_to_one_run PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "merged-equals-single")
+
 # EPDMS columns with the previous frame's plan (EC): the same straight drive gives EC 1, a plan
 # that suddenly brakes EC 0, and EPDMS = (5 EP + 5 TTC + 2 LK + 2 HC + 2 EC) / 16 of its columns.
 add_test(NAME wrft_score_epdms

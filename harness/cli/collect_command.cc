@@ -22,7 +22,7 @@ std::function<int()> AddCollectCommand(CLI::App& app, const std::string& self_ex
   c->add_option("--config", o->config, "Model config whose rig and resolution are recorded (tiny)");
   c->add_option("--out", o->out_dir, "Dataset folder")->required();
   c->add_option("--jobs", o->jobs, "Worker processes");
-  c->add_option("--shard", o->shard, "i/n: every n-th scenario from i");
+  c->add_option("--shard", o->shard, "i/n: every n-th scenario from i, or auto (docs/scale-out.md)");
   c->add_flag("--resume", o->resume, "Continue an interrupted collection in --out");
   c->add_option("--limit", o->limit, "Only the first N scenarios");
   c->add_option("--seed", o->seed, "Seed of the DAgger mixing coin");

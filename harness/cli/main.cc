@@ -115,7 +115,8 @@ int main(int argc, char** argv) {
       ->required();
   run->add_option("--jobs", run_options.jobs, "Worker processes (libsumo and GL are per process)");
   run->add_option("--shard", run_options.shard,
-                  "i/n: run every n-th scenario from i (merge with wrft merge)");
+                  "i/n: run every n-th scenario from i, or auto: from Slurm / Kubernetes / "
+                  "WRFT_SHARD (docs/scale-out.md); join the shards with wrft merge");
   run->add_flag("--resume", run_options.resume, "Continue an interrupted run in --out");
   run->add_flag("--allow-failures", run_options.allow_failures,
                 "Exit 0 even when a scenario failed (default: exit 3 after writing all results)");
