@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -71,6 +72,21 @@ std::map<std::string, std::vector<int>> NetworkEdges(const std::string& net_path
     e->second.push_back(std::stoi((*it)[2]));
   }
   return edges;
+}
+
+// The traffic-light ids of a .net.xml.
+std::set<std::string> NetworkTrafficLights(const std::string& net_path) {
+  std::ifstream in(net_path);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  std::set<std::string> ids;
+  static const std::regex tls_re("<tlLogic id=\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), tls_re);
+       it != std::sregex_iterator(); ++it) {
+    ids.insert((*it)[1]);
+  }
+  return ids;
 }
 
 void CheckEdge(const std::map<std::string, std::vector<int>>& edges, const std::string& edge,
@@ -260,7 +276,43 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
       throw std::runtime_error(s.source + ": network: file '" + s.network_path +
                                "' does not exist");
     }
+    if (!fs::is_regular_file(s.network_path)) {
+      throw std::runtime_error(s.source + ": network: '" + s.network_path +
+                               "' is not a regular file");
+    }
     const std::map<std::string, std::vector<int>> edges = NetworkEdges(s.network_path);
+    if (edges.empty()) {
+      throw std::runtime_error(s.source + ": network: '" + s.network_path +
+                               "' holds no edges (is it a SUMO .net.xml written by netconvert?)");
+    }
+    // Every id an event names, before SUMO sees it (SUMO's own message names neither the file
+    // nor the field).
+    const std::set<std::string> lights = NetworkTrafficLights(s.network_path);
+    for (size_t i = 0; i < s.events.size(); ++i) {
+      const scenarios::EventSpec& e = s.events[i];
+      const std::string where = s.source + ": events[" + std::to_string(i) + "]";
+      if (e.type == "stopped_vehicle") {
+        const size_t us = e.lane.rfind('_');
+        const std::string edge = us == std::string::npos ? e.lane : e.lane.substr(0, us);
+        CheckEdge(edges, edge, where + ".lane '" + e.lane + "'");
+        const std::string index = us == std::string::npos ? "" : e.lane.substr(us + 1);
+        const std::vector<int>& car_lanes = edges.at(edge);
+        if (index.empty() || index.size() > 4 ||
+            index.find_first_not_of("0123456789") != std::string::npos ||
+            std::find(car_lanes.begin(), car_lanes.end(), std::stoi(index)) == car_lanes.end()) {
+          throw std::runtime_error(where + ".lane: '" + e.lane + "' is not a car lane of edge '" +
+                                   edge + "' (lanes are <edge>_<index>)");
+        }
+      } else if (e.type == "pedestrian_crossing") {
+        CheckEdge(edges, e.from_edge, where + ".from");
+        CheckEdge(edges, e.to_edge, where + ".to");
+      } else if (e.type == "red_light" && !lights.count(e.tls)) {
+        std::string known;
+        for (const std::string& id : lights) known += (known.empty() ? "" : ", ") + id;
+        throw std::runtime_error(where + ".tls: unknown traffic light '" + e.tls +
+                                 "'; the network's: " + (known.empty() ? "none" : known));
+      }
+    }
     for (size_t i = 0; i < s.ego.route_edges.size(); ++i) {
       CheckEdge(edges, s.ego.route_edges[i], s.source + ": ego.route[" + std::to_string(i) + "]");
     }

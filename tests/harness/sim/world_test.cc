@@ -277,6 +277,23 @@ TEST(World, BadInputErrorsNameFileAndField) {
   scenarios::ScenarioSpec missing = Simple("tjunction", {"w_in"});
   missing.network_path = "/nonexistent/x.net.xml";
   EXPECT_THAT(OpenError(missing), HasSubstr("does not exist"));
+  // Event ids are checked before SUMO sees them (its own message names no file or field).
+  scenarios::ScenarioSpec stopped = Simple("tjunction", {"w_in", "e_out"});
+  stopped.events.push_back({"stopped_vehicle", 1.0, "nowhere_0", 10.0, 1e9, "", "", ""});
+  EXPECT_THAT(OpenError(stopped), HasSubstr("test.yaml: events[0].lane 'nowhere_0': unknown edge"));
+  stopped.events[0].lane = "w_in_7";
+  EXPECT_THAT(OpenError(stopped), HasSubstr("events[0].lane: 'w_in_7' is not a car lane of edge"));
+  scenarios::ScenarioSpec light = Simple("tjunction", {"w_in", "e_out"});
+  light.events.push_back({"red_light", 1.0, "", 0.0, 5.0, "no_such_tls", "", ""});
+  EXPECT_THAT(OpenError(light), HasSubstr("events[0].tls: unknown traffic light 'no_such_tls'"));
+  // An empty XML file and a folder as the network.
+  const fs::path empty = fs::temp_directory_path() / "wrft_empty.net.xml";
+  std::ofstream(empty) << "<net/>";
+  scenarios::ScenarioSpec hollow = Simple("tjunction", {"w_in"});
+  hollow.network_path = empty.string();
+  EXPECT_THAT(OpenError(hollow), HasSubstr("holds no edges"));
+  hollow.network_path = fs::temp_directory_path().string();
+  EXPECT_THAT(OpenError(hollow), HasSubstr("is not a regular file"));
   // After all those failures a World still opens.
   EXPECT_NO_THROW(World::Open(Simple("tjunction", {"w_in", "e_out"}), 1));
 }
