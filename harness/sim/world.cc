@@ -3,10 +3,12 @@
 // save/restore.
 #include "harness/sim/world.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -87,6 +89,25 @@ std::set<std::string> NetworkTrafficLights(const std::string& net_path) {
     ids.insert((*it)[1]);
   }
   return ids;
+}
+
+// Work folders ("wrft-world-<pid>-<n>") of processes that no longer exist: a worker killed with
+// -9 cannot remove its own. Removed once per process, at its first World.
+void RemoveStaleWorkFolders() {
+  static bool done = false;
+  if (done) return;
+  done = true;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("wrft-world-", 0) != 0) continue;
+    const std::string rest = name.substr(11);
+    const std::string pid_text = rest.substr(0, rest.find('-'));
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+    if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive, or not ours
+    fs::remove_all(e.path(), ec);
+  }
 }
 
 void CheckEdge(const std::map<std::string, std::vector<int>>& edges, const std::string& edge,
@@ -267,6 +288,7 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
   impl->options = options;
   impl->events_done.assign(s.events.size(), 0);
   static std::atomic<int> counter{0};
+  RemoveStaleWorkFolders();
   impl->work_dir = fs::temp_directory_path() /
                    ("wrft-world-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   try {

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <libsumo/libsumo.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -252,6 +254,35 @@ std::string OpenError(const scenarios::ScenarioSpec& s) {
     return e.what();
   }
   return "no error";
+}
+
+// A worker killed with -9 leaves its work folder; the next process's first World removes it (and
+// leaves those of live processes alone).
+TEST(World, WorkFoldersOfDeadProcessesAreRemoved) {
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  int status = 0;
+  waitpid(child, &status, 0);  // a pid that no longer exists
+  const fs::path stale = fs::temp_directory_path() / ("wrft-world-" + std::to_string(child) + "-0");
+  const fs::path live = fs::temp_directory_path() / ("wrft-world-" + std::to_string(getppid()) + "-99");
+  fs::create_directories(stale);
+  fs::create_directories(live);
+  // This process may have opened Worlds already (the sweep runs once per process): run it in a
+  // fresh child.
+  const pid_t sweeper = fork();
+  if (sweeper == 0) {
+    try {
+      World::Open(Simple("tjunction", {"w_in", "e_out"}), 1);
+    } catch (...) {
+      _exit(2);
+    }
+    _exit(0);
+  }
+  waitpid(sweeper, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(live));
+  fs::remove_all(live);
 }
 
 TEST(World, BadInputErrorsNameFileAndField) {
