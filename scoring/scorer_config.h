@@ -49,6 +49,10 @@ struct ScorerConfig {
   double ec_accel_rms_mps2 = 0.7, ec_jerk_rms_mps3 = 0.5, ec_yaw_rate_rms_radps = 0.1,
          ec_yaw_accel_rms_radps2 = 0.1;
   double ec_max_frame_gap_s = 0.55;  // NAVSIM asserts 0 < gap < 0.55 s
+  // The score PDM-Closed drives by when it is the policy: v1.1's PDMS (false) or, as NAVSIM
+  // v2.2's PDM-Closed, the EPDMS without EC (true; `wrft run --metric epdms`). Its EP reference
+  // inside the scorer always uses both choices, one per metric.
+  bool pdm_closed_drives_by_epdms = false;
 
   // Throws std::invalid_argument naming the bad field and its valid range.
   void ValidateOrThrow() const;

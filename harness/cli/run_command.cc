@@ -207,6 +207,8 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
                                 "' is not a metric (pdms | epdms)");
   }
   info.metric = o.metric;
+  // NAVSIM v2.2's PDM-Closed chooses its proposal by EPDMS: so does ours when EPDMS is the headline.
+  scorer_config.pdm_closed_drives_by_epdms = o.metric == "epdms";
   for (const ComponentVersion& v : CollectVersions()) info.versions[v.name] = v.version;
   const auto [shard_i, shard_n] = ParseShard(o.shard);
   int mine = 0;

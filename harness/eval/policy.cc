@@ -44,7 +44,9 @@ class PdmClosedPolicy final : public Policy {
   PolicyPlan Plan(const Observation& o) override {
     const scoring::PdmScorer scorer(*o.scene,
                                     o.scorer_config ? *o.scorer_config : scoring::ScorerConfig());
-    return {scoring::PlanPdmClosed(scorer).traj_ego, std::nullopt, std::nullopt, {}};
+    scoring::PdmClosedPlan plan = scoring::PlanPdmClosed(scorer);
+    const bool by_epdms = scorer.config().epdms && scorer.config().pdm_closed_drives_by_epdms;
+    return {by_epdms ? plan.traj_ego_v2 : plan.traj_ego, std::nullopt, std::nullopt, {}};
   }
 };
 
