@@ -2,6 +2,7 @@
 #include "scoring/geometry2.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace wrft::scoring {
 
@@ -31,6 +32,12 @@ bool SegmentIntersectsQuad(const Point2& a, const Point2& b, const std::array<Po
   // No edge crossing: the segment is either wholly inside or wholly outside.
   const std::vector<Point2> ring(quad.begin(), quad.end());
   return PointStrictlyInside(ring, a);
+}
+
+double BearingDeg(const Pose2& from, const Point2& to) {
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  if (dx == 0.0 && dy == 0.0) return 0.0;
+  return std::abs(WrapAngle(std::atan2(dy, dx) - from.yaw_rad)) * 180.0 / kPi;
 }
 
 bool QuadTouchesRing(const std::array<Point2, 4>& quad, const std::vector<Point2>& ring) {

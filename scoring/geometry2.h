@@ -23,6 +23,9 @@ bool SegmentIntersectsQuad(const Point2& a, const Point2& b, const std::array<Po
 bool QuadsOverlap(const std::array<Point2, 4>& a, const std::array<Point2, 4>& b);
 // The convex quadrilateral and a simple polygon (any winding) share a point, touching included.
 bool QuadTouchesRing(const std::array<Point2, 4>& quad, const std::vector<Point2>& ring);
+// Angle in degrees, [0, 180], between the heading of `from` and the direction from it to `to`
+// (0 when the points coincide): NAVSIM's and nuPlan's ahead / behind tests.
+double BearingDeg(const Pose2& from, const Point2& to);
 // Corners of a box centered at X_W_center, order FL, RL, RR, FR.
 std::array<Point2, 4> BoxCorners(const Pose2& X_W_center, double half_length_m,
                                  double half_width_m);

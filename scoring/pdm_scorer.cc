@@ -18,7 +18,6 @@ namespace {
 
 constexpr double kBoxHeightM = 2.0;  // collision boxes are extruded to this common height
 
-double Deg(double rad) { return rad * 180.0 / kPi; }
 
 struct EgoBox {
   Pose2 X_W_center;
@@ -37,12 +36,6 @@ fcl::Transform3d PlanarTransform(const Pose2& X) {
   return T;
 }
 
-// Angle in degrees, [0, 180], between the heading and the direction from `from` to `to`.
-double BearingDeg(const Pose2& from, const Point2& to) {
-  const double dx = to.x - from.x, dy = to.y - from.y;
-  if (dx == 0.0 && dy == 0.0) return 0.0;
-  return Deg(std::abs(WrapAngle(std::atan2(dy, dx) - from.yaw_rad)));
-}
 
 }  // namespace
 

@@ -26,11 +26,6 @@ constexpr double kDirectionFullM = 2.0, kDirectionHalfM = 6.0;
 
 Pose2 PoseOf(const scoring::SimState& s) { return {s.x_m, s.y_m, s.heading_rad}; }
 
-double BearingDeg(const Pose2& from, const Point2& to) {
-  const double dx = to.x - from.x, dy = to.y - from.y;
-  if (dx == 0.0 && dy == 0.0) return 0.0;
-  return std::abs(WrapAngle(std::atan2(dy, dx) - from.yaw_rad)) * 180.0 / kPi;
-}
 
 CollisionTarget TargetOf(AgentClass cls) {
   if (cls == AgentClass::kPedestrian || cls == AgentClass::kBicycle) return CollisionTarget::kVru;
@@ -79,7 +74,7 @@ std::vector<CollisionEvent> FindCollisionEvents(const EpisodeTrace& trace, const
       } else if (IsStaticClass(a.cls) || agent_speed <= kStoppedMps) {
         e.kind = "stopped_track";
         e.at_fault = true;
-      } else if (BearingDeg(X, {a.X_W_center.x, a.X_W_center.y}) > kBehindDeg) {
+      } else if (scoring::BearingDeg(X, {a.X_W_center.x, a.X_W_center.y}) > kBehindDeg) {
         e.kind = "rear";
       } else if (scoring::SegmentIntersectsQuad(ego[0], ego[3], box)) {
         e.kind = "front";
@@ -143,6 +138,14 @@ ClosedLoopScore ScoreClosedLoop(const EpisodeTrace& trace, const std::vector<Col
   }
   s.making_progress = s.progress_along_route >= kMinProgressRatio ? 1.0 : 0.0;
 
+  // The box center and the lane under it at every step (driving direction, speed limit).
+  std::vector<Point2> centers(n);
+  std::vector<int> lane_at(n);
+  for (size_t k = 0; k < n; ++k) {
+    centers[k] = CenterOf(PoseOf(trace.ego[k]), vehicle);
+    lane_at[k] = LaneAt(index, centers[k]);
+  }
+
   // Driving direction: progress along the lane under the box center, summed over 1 s; the worst
   // backwards sum decides.
   {
@@ -151,8 +154,8 @@ ClosedLoopScore ScoreClosedLoop(const EpisodeTrace& trace, const std::vector<Col
     int previous_lane = -1;
     double previous_s = 0.0, worst = 0.0;
     for (size_t k = 0; k < n; ++k) {
-      const Point2 c = CenterOf(PoseOf(trace.ego[k]), vehicle);
-      const int lane = LaneAt(index, c);
+      const Point2& c = centers[k];
+      const int lane = lane_at[k];
       double along = 0.0;
       if (lane >= 0) along = scoring::Path(map.lanes[lane].centerline).Project(c);
       if (lane >= 0 && lane == previous_lane) step_m[k] = along - previous_s;
@@ -196,7 +199,7 @@ ClosedLoopScore ScoreClosedLoop(const EpisodeTrace& trace, const std::vector<Col
       bool lateral_relevant = false;
       for (const AgentBox& a : trace.agents[k]) {
         if (collided.count(a.id)) continue;
-        const double bearing = BearingDeg(X, {a.X_W_center.x, a.X_W_center.y});
+        const double bearing = scoring::BearingDeg(X, {a.X_W_center.x, a.X_W_center.y});
         if (bearing >= kAheadDeg) {
           if (bearing > kBehindDeg) continue;
           if (!flags_known) {
@@ -228,8 +231,7 @@ ClosedLoopScore ScoreClosedLoop(const EpisodeTrace& trace, const std::vector<Col
   {
     double overspeed_integral = 0.0;
     for (size_t k = 0; k < n; ++k) {
-      const Point2 c = CenterOf(PoseOf(trace.ego[k]), vehicle);
-      const int lane = LaneAt(index, c);
+      const int lane = lane_at[k];
       if (lane < 0) continue;
       const Lane& l = map.lanes[lane];
       double limit = l.speed_limit_mps;

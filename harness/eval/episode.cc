@@ -376,7 +376,8 @@ class ClosedLoopEpisode {
     world_ = World::Open(s, s.seed, wopt);
     viewer_ = opt.sumo_gui ? SumoGuiViewer::OpenUnlessLost(s, s.seed, wopt, *opt.sumo_gui) : nullptr;
     index_ = scoring::BuildMapIndex(world_->map(), world_->route());
-    const Pose2 start = world_->Snapshot().ego.X_W_rear_axle;
+    WorldSnapshot first = world_->Snapshot();  // the start, once (a snapshot queries every agent)
+    const Pose2 start = first.ego.X_W_rear_axle;
     route_path_ =
         scoring::FindCenterline(world_->map(), world_->route(), start, index_, vehicle_, 1000).path;
     s_start_ = route_path_.Project({start.x, start.y});
@@ -384,10 +385,9 @@ class ClosedLoopEpisode {
     scene_.map = world_->map();
     scene_.map.IndexLanes();
     scene_.route = world_->route();
-    carried_ = scoring::InitialSimState(world_->Snapshot().ego);
+    carried_ = scoring::InitialSimState(first.ego);
     r_.executed_world.push_back(start);
     trace_.ego.push_back(carried_);
-    WorldSnapshot first = world_->Snapshot();
     if (!reactive_) ReplayLoggedTraffic(&first);
     trace_.agents.push_back(first.agents);
   }

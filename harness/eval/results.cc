@@ -45,24 +45,14 @@ EventCounts CountEvents(const json& episode) {
   return c;
 }
 
-// The window columns that summaries average.
-const char* const kMeanColumns[] = {"no_at_fault_collisions",
-                                    "drivable_area_compliance",
-                                    "ego_progress",
-                                    "time_to_collision_within_bound",
-                                    "comfort",
-                                    "driving_direction_compliance",
-                                    "score",
-                                    "v2_no_at_fault_collisions",
-                                    "v2_drivable_area_compliance",
-                                    "v2_driving_direction_compliance",
-                                    "traffic_light_compliance",
-                                    "v2_ego_progress",
-                                    "v2_time_to_collision_within_bound",
-                                    "lane_keeping",
-                                    "history_comfort",
-                                    "two_frame_extended_comfort",
-                                    "epdms"};
+// The window columns that summaries average: NAVSIM v1.1's, then kEpdmsColumns (score_json.h).
+const char* const kPdmsMeanColumns[] = {"no_at_fault_collisions",
+                                        "drivable_area_compliance",
+                                        "ego_progress",
+                                        "time_to_collision_within_bound",
+                                        "comfort",
+                                        "driving_direction_compliance",
+                                        "score"};
 
 std::string Base64(const std::vector<uint8_t>& data) {
   static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -272,13 +262,15 @@ RunTotals Finalize(const std::string& out_dir) {
     int scenarios = 0, failed = 0;
     double pdms = 0;
     void Add(const json& w) {
-      for (const char* c : kMeanColumns) {
+      auto add = [&](const char* c) {
         const auto it = w.find(c);
-        if (it == w.end() || !it->is_number()) continue;
+        if (it == w.end() || !it->is_number()) return;
         auto& [sum, count] = sums[c];
         sum += it->get<double>();
         ++count;
-      }
+      };
+      for (const char* c : kPdmsMeanColumns) add(c);
+      for (const char* c : kEpdmsColumns) add(c);
       pdms += w["score"].get<double>();
       ++n;
     }

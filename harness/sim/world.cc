@@ -51,13 +51,16 @@ std::string Num(double v) {
   return os.str();
 }
 
-// Edges of a .net.xml (non-internal) with the indices of their car lanes, by scanning the file:
+// Edges of a .net.xml's text (non-internal) with the indices of their car lanes, by scanning it:
 // lets us name a bad edge before SUMO and pick departure lanes ourselves.
-std::map<std::string, std::vector<int>> NetworkEdges(const std::string& net_path) {
+std::string ReadNetworkText(const std::string& net_path) {
   std::ifstream in(net_path);
   std::stringstream buf;
   buf << in.rdbuf();
-  const std::string text = buf.str();
+  return buf.str();
+}
+
+std::map<std::string, std::vector<int>> NetworkEdges(const std::string& text) {
   std::map<std::string, std::vector<int>> edges;
   static const std::regex edge_re("<edge id=\"([^\"]+)\"");
   for (auto it = std::sregex_iterator(text.begin(), text.end(), edge_re);
@@ -76,12 +79,8 @@ std::map<std::string, std::vector<int>> NetworkEdges(const std::string& net_path
   return edges;
 }
 
-// The traffic-light ids of a .net.xml.
-std::set<std::string> NetworkTrafficLights(const std::string& net_path) {
-  std::ifstream in(net_path);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+// The traffic-light ids of a .net.xml's text.
+std::set<std::string> NetworkTrafficLights(const std::string& text) {
   std::set<std::string> ids;
   static const std::regex tls_re("<tlLogic id=\"([^\"]+)\"");
   for (auto it = std::sregex_iterator(text.begin(), text.end(), tls_re);
@@ -302,14 +301,15 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
       throw std::runtime_error(s.source + ": network: '" + s.network_path +
                                "' is not a regular file");
     }
-    const std::map<std::string, std::vector<int>> edges = NetworkEdges(s.network_path);
+    const std::string network_text = ReadNetworkText(s.network_path);
+    const std::map<std::string, std::vector<int>> edges = NetworkEdges(network_text);
     if (edges.empty()) {
       throw std::runtime_error(s.source + ": network: '" + s.network_path +
                                "' holds no edges (is it a SUMO .net.xml written by netconvert?)");
     }
     // Every id an event names, before SUMO sees it (SUMO's own message names neither the file
     // nor the field).
-    const std::set<std::string> lights = NetworkTrafficLights(s.network_path);
+    const std::set<std::string> lights = NetworkTrafficLights(network_text);
     for (size_t i = 0; i < s.events.size(); ++i) {
       const scenarios::EventSpec& e = s.events[i];
       const std::string where = s.source + ": events[" + std::to_string(i) + "]";
