@@ -39,6 +39,7 @@ add_subdirectory(render)
 add_subdirectory(scenarios)
 add_subdirectory(model)
 add_subdirectory(harness)
+add_subdirectory(python)
 
 if(WRFT_BUILD_TESTS)
   enable_testing()

@@ -15,6 +15,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium
   xvfb xauth
+  python3-dev pybind11-dev python3-numpy
 )
 
 missing=()

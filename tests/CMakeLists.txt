@@ -175,3 +175,13 @@ wrft_add_test(harness_train_test
   SOURCES harness/train/train_test.cc
   LIBS wrft_harness_train wrft_model)
 target_include_directories(harness_train_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The Python API (python/): wrft.score against `wrft score`, an Env episode against `wrft run`,
+# Python policies in `wrft run` (two workers equal one; a raising policy fails its scenario).
+# Registered when the module was built (Debian's python3 with pybind11 and numpy).
+if(WRFT_PYTHON_EXECUTABLE)
+  add_test(NAME python_api_test
+           COMMAND ${WRFT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_wrft.py)
+  set_tests_properties(python_api_test PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WRFT_EXECUTABLE=$<TARGET_FILE:wrft>;WRFT_SOURCE_DIR=${PROJECT_SOURCE_DIR};WRFT_TORCH_THREADS=1;OMP_NUM_THREADS=1")
+endif()

@@ -17,12 +17,18 @@
 #include "harness/cli/scenarios_command.h"
 #include "harness/cli/score_command.h"
 #include "harness/cli/train_command.h"
+#ifdef WRFT_HAVE_PYTHON
+#include "python/python_policy.h"
+#endif
 
 int main(int argc, char** argv) {
   // LibTorch's big per-step tensors: keep freed memory in the heap instead of returning it to the
   // OS every step (measured by a reviewer: a batch-8 training step 181 -> 126 ms).
   mallopt(M_MMAP_THRESHOLD, 512 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#ifdef WRFT_HAVE_PYTHON
+  wrft::python::RegisterPythonPolicies();  // --policy python:FILE.py:CLASS
+#endif
   CLI::App app{
       "wrft: closed-loop driving benchmark (SUMO traffic, OSMesa cameras, NAVSIM PDMS, "
       "WorldRFT)"};

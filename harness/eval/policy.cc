@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 #include "model/torchscript_policy.h"
@@ -161,7 +163,44 @@ std::string ShippedWorldRftCheckpoint() {
   return "";
 }
 
+namespace {
+
+std::mutex& FactoryMutex() {
+  static std::mutex m;
+  return m;
+}
+std::map<std::string, PolicyFactory>& Factories() {
+  static std::map<std::string, PolicyFactory> factories;
+  return factories;
+}
+
+}  // namespace
+
+void RegisterPolicyFactory(const std::string& prefix, PolicyFactory factory) {
+  const std::lock_guard<std::mutex> lock(FactoryMutex());
+  Factories()[prefix] = std::move(factory);
+}
+
 std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
+  {
+    PolicyFactory factory;
+    std::string rest;
+    {
+      const std::lock_guard<std::mutex> lock(FactoryMutex());
+      for (const auto& [prefix, f] : Factories()) {
+        if (spec.rfind(prefix, 0) == 0) {
+          factory = f;
+          rest = spec.substr(prefix.size());
+        }
+      }
+    }
+    if (factory) return factory(rest);
+  }
+  if (spec.rfind("python:", 0) == 0) {
+    throw std::invalid_argument("policy '" + spec +
+                                "': this wrft was built without Python (install python3-dev, "
+                                "pybind11-dev and python3-numpy, then rebuild)");
+  }
   if (spec == "constant-velocity") return std::make_unique<ConstantVelocityPolicy>();
   if (spec == "pdm-closed") return std::make_unique<PdmClosedPolicy>();
   if (spec == "sumo-expert") return std::make_unique<SumoExpertPolicy>();
@@ -204,7 +243,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
   }
   throw std::invalid_argument("unknown policy '" + spec +
                               "'; expected constant-velocity, pdm-closed, sumo-expert, worldrft, "
-                              "worldrft:<checkpoint> or torchscript:<file>[@rig[:scale]]");
+                              "worldrft:<checkpoint>, torchscript:<file>[@rig[:scale]] or "
+                              "python:<file.py>:<class>");
 }
 
 }  // namespace wrft::harness

@@ -3,6 +3,7 @@
 // Plans are in the ego frame at planning time, 8 x 0.5 s by default.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -50,7 +51,13 @@ class Policy {
 // "worldrft-il" (the shipped imitation checkpoint, before RFT),
 // "worldrft:<checkpoint>" or "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md).
 // Throws std::invalid_argument listing the choices.
+// A spec "<prefix><rest>" whose prefix was registered goes to that factory with <rest> (the
+// Python policies of python/ register "python:" in the wrft executable and the module).
 std::unique_ptr<Policy> MakePolicy(const std::string& spec);
+
+using PolicyFactory = std::function<std::unique_ptr<Policy>(const std::string& rest)>;
+// Registers (or replaces) the factory of specs starting with `prefix`, e.g. "python:".
+void RegisterPolicyFactory(const std::string& prefix, PolicyFactory factory);
 // The shipped WorldRFT checkpoint, or "" when none has been trained and committed yet.
 std::string ShippedWorldRftCheckpoint();
 
