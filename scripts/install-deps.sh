@@ -6,7 +6,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config git ccache
   sumo sumo-tools
-  libtorch-dev
+  libtorch-dev libgloo-dev
   libfcl-dev libgeos-dev libccd-dev
   libosmesa6-dev libegl-dev libgl-dev
   libopencv-dev

@@ -175,6 +175,8 @@ wrft_add_test(harness_train_test
   SOURCES harness/train/train_test.cc
   LIBS wrft_harness_train wrft_model)
 target_include_directories(harness_train_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(harness_train_test PRIVATE WRFT_EXECUTABLE="$<TARGET_FILE:wrft>")
+add_dependencies(harness_train_test wrft)
 
 # The Python API (python/): wrft.score against `wrft score`, an Env episode against `wrft run`,
 # Python policies in `wrft run` (two workers equal one; a raising policy fails its scenario).

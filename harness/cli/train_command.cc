@@ -10,6 +10,20 @@
 
 namespace wrft::harness {
 
+namespace {
+
+// torchrun's conventions as flags (the environment is read when they are not given).
+void AddDistributedFlags(CLI::App* c, train::DistributedOptions* d) {
+  c->add_option("--rank", d->rank, "This process's rank (default: RANK, else 0)");
+  c->add_option("--world-size", d->world_size, "Processes in the job (default: WORLD_SIZE, else 1)");
+  c->add_option("--master", d->master,
+                "Rank 0's ADDR:PORT (default: MASTER_ADDR:MASTER_PORT, else 127.0.0.1:29500)");
+  c->add_option("--dist-timeout", d->timeout_s,
+                "Seconds a rank waits for the others before failing (120)");
+}
+
+}  // namespace
+
 std::function<int()> AddTrainCommand(CLI::App& app) {
   auto o = std::make_shared<train::TrainOptions>();
   CLI::App* c = app.add_subcommand("train", "Imitation training of WorldRFT on a collected dataset");
@@ -29,6 +43,9 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
   c->add_flag("--resume", o->resume, "Continue from --out's checkpoint (same result as uninterrupted)");
   c->add_option("--stop-after", o->stop_after,
                 "Stop after this step, the schedule still spanning --steps (resume later)");
+  c->add_option("--micro-batches", o->micro_batches,
+                "Forward / backward passes per rank per step, the batch split evenly (1)");
+  AddDistributedFlags(c, &o->distributed);
   return [c, o]() -> int { return *c ? train::RunTrain(*o, std::cout) : -1; };
 }
 
@@ -63,6 +80,9 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_option("--checkpoint-every", o->checkpoint_every, "Iterations between checkpoints (10)");
   c->add_option("--limit", o->limit, "Only the first N scenarios of the suite");
   c->add_flag("--resume", o->resume, "Continue from --out's checkpoint");
+  AddDistributedFlags(c, &o->distributed);
+  c->add_flag("--rank-checkpoints", o->rank_checkpoints,
+              "Ranks > 0 also write <out>.rank<r>.ckpt (to check that replicas agree)");
   return [c, o]() -> int { return *c ? train::RunRft(*o, std::cout) : -1; };
 }
 

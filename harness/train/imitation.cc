@@ -4,12 +4,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <filesystem>
 #include <iomanip>
 #include <ostream>
 #include <random>
 
 #include "harness/train/curves.h"
+#include "harness/train/data_parallel.h"
 #include "harness/train/tensor_dataset.h"
 #include "model/camera_layout.h"
 #include "model/checkpoint.h"
@@ -75,9 +77,20 @@ void LoadGeometry(const std::string& path, model::GeometryEncoder& g) {
 
 }  // namespace
 
-int RunTrain(const TrainOptions& o, std::ostream& out) {
+int RunTrain(const TrainOptions& o, std::ostream& root_out) {
   if (o.out_path.empty()) throw std::invalid_argument("wrft train: --out is required");
   if (o.steps < 1 || o.batch < 1) throw std::invalid_argument("wrft train: --steps and --batch must be >= 1");
+  const ResolvedDistributed where = ResolveDistributed(o.distributed);
+  if (o.micro_batches < 1) throw std::invalid_argument("wrft train: --micro-batches must be >= 1");
+  const int slices = where.world_size * o.micro_batches;
+  if (o.batch % slices != 0) {
+    throw std::invalid_argument("wrft train: --batch " + std::to_string(o.batch) +
+                                " must be a multiple of world size x --micro-batches (" +
+                                std::to_string(slices) + ")");
+  }
+  const int slice_size = o.batch / slices;
+  std::ostream null_out(nullptr);
+  std::ostream& out = where.rank == 0 ? root_out : null_out;  // rank 0 alone logs and writes
   torch::set_num_threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
   torch::manual_seed(o.seed);
   const model::WorldRftConfig cfg = model::LoadConfig(o.config);
@@ -95,6 +108,7 @@ int RunTrain(const TrainOptions& o, std::ostream& out) {
     LoadGeometry(o.geometry_path, net->geometry);
   }
   net->FreezeGeometry();
+  DataParallel dp(where);
   // The geometry prior stays frozen: no parameter of it may train.
   std::vector<torch::Tensor> backbone, rest;
   for (auto& p : net->named_parameters()) {
@@ -121,16 +135,31 @@ int RunTrain(const TrainOptions& o, std::ostream& out) {
     throw std::invalid_argument("wrft train: '" + o.out_path +
                                 "' exists; add --resume to continue it, or choose another --out");
   }
+  {
+    // Every rank starts from rank 0's parameters and buffers.
+    std::vector<torch::Tensor> state;
+    for (const auto& p : net->parameters()) state.push_back(p);
+    for (const auto& b : net->buffers()) state.push_back(b);
+    dp.Broadcast(state);
+  }
   if (!o.out_path.empty() && fs::path(o.out_path).has_parent_path())
     fs::create_directories(fs::path(o.out_path).parent_path());
   const std::string stem = fs::path(o.out_path).replace_extension("").string();
-  CurveLog log(stem + ".train.csv",
-               {"lr", "total", "trajectory", "path", "target", "semantic", "reconstruction",
-                "val_trajectory", "samples_per_s"},
-               o.resume, step);
+  std::optional<CurveLog> log;
+  if (dp.is_root()) {
+    log.emplace(stem + ".train.csv",
+                std::vector<std::string>{"lr", "total", "trajectory", "path", "target", "semantic",
+                                         "reconstruction", "val_trajectory", "samples_per_s"},
+                o.resume, step);
+  }
   out << "wrft train: " << data.train_ids.size() << " training and " << data.val_ids.size()
       << " validation samples, " << model::CountParameters(*net, true) << " trainable parameters, "
-      << o.steps << " steps of batch " << o.batch << "\n";
+      << o.steps << " steps of batch " << o.batch;
+  if (slices > 1) {
+    out << " (" << where.world_size << " rank(s) x " << o.micro_batches << " micro-batch(es) of "
+        << slice_size << ")";
+  }
+  out << "\n";
   const auto t0 = std::chrono::steady_clock::now();
   const int64_t first = step;
   int64_t last_good = step;
@@ -162,30 +191,40 @@ int RunTrain(const TrainOptions& o, std::ostream& out) {
     const double lr = LearningRate(o.lr, step, o.warmup_steps, o.steps);
     optimizer.param_groups()[0].options().set_lr(lr * o.backbone_lr_multiplier);
     optimizer.param_groups()[1].options().set_lr(lr);
-    const torch::Tensor ids = DrawBatch(data.train_ids, o.batch, o.seed, step);
-    model::PlanInputs in = BatchInputs(data, ids);
-    model::PlanTargets tg = BatchTargets(data, ids);
-    if (cfg.use_world_model) {
-      torch::NoGradGuard no_grad;
-      tg.next_latent = net->EncodeLatent(BatchInputs(data, NextIds(data, ids)).images);
+    const torch::Tensor batch_ids = DrawBatch(data.train_ids, o.batch, o.seed, step);
+    optimizer.zero_grad();
+    std::map<std::string, double> losses;
+    for (int m = 0; m < o.micro_batches; ++m) {
+      const int slice = where.rank * o.micro_batches + m;
+      const torch::Tensor ids = batch_ids.narrow(0, slice * slice_size, slice_size);
+      model::PlanInputs in = BatchInputs(data, ids);
+      model::PlanTargets tg = BatchTargets(data, ids);
+      if (cfg.use_world_model) {
+        torch::NoGradGuard no_grad;
+        tg.next_latent = net->EncodeLatent(BatchInputs(data, NextIds(data, ids)).images);
+      }
+      const model::PlanOutputs po = net->forward(in);
+      const auto terms = model::Losses(po, tg, cfg);
+      const torch::Tensor total = terms.at("total");
+      if (std::isfinite(total.item<double>())) {
+        (o.micro_batches > 1 ? total / o.micro_batches : total).backward();
+      }
+      for (const auto& [k, v] : terms) losses[k] += v.item<double>() / o.micro_batches;
     }
-    const model::PlanOutputs po = net->forward(in);
-    const auto losses = model::Losses(po, tg, cfg);
-    const torch::Tensor total = losses.at("total");
-    if (!std::isfinite(total.item<double>())) {
+    dp.Average(losses);  // every rank sees the same (mean) terms, so all stop together
+    if (!std::isfinite(losses.at("total"))) {
       std::string terms;
-      for (const auto& [k, v] : losses) terms += " " + k + "=" + std::to_string(v.item<double>());
+      for (const auto& [k, v] : losses) terms += " " + k + "=" + std::to_string(v);
       throw std::runtime_error("wrft train: non-finite loss at step " + std::to_string(step) +
                                " (terms:" + terms + "; batch seed " + std::to_string(o.seed) +
                                "); the last good checkpoint is " + o.out_path + " at step " +
                                std::to_string(last_good));
     }
-    optimizer.zero_grad();
-    total.backward();
+    dp.AverageGradients(net->parameters());
     torch::nn::utils::clip_grad_norm_(net->parameters(), o.grad_clip);
     optimizer.step();
     ++step;
-    for (const auto& [k, v] : losses) acc[k] += v.item<double>();
+    for (const auto& [k, v] : losses) acc[k] += v;
     ++acc_n;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const bool save = step % o.checkpoint_every == 0 || step == o.steps;
@@ -194,8 +233,8 @@ int RunTrain(const TrainOptions& o, std::ostream& out) {
       for (const auto& [k, v] : acc) row[k] = v / acc_n;
       row["lr"] = lr;
       row["samples_per_s"] = (step - first) * o.batch / std::max(1e-9, elapsed);
-      if (save) row["val_trajectory"] = validate();
-      log.Add(step, row);
+      if (save && dp.is_root()) row["val_trajectory"] = validate();
+      if (log) log->Add(step, row);
       out << "step " << step << "/" << o.steps << "  loss " << std::fixed << std::setprecision(4)
           << row["total"] << "  traj " << row["trajectory"] << "  path " << row["path"] << "  sem "
           << row["semantic"] << "  rec " << row["reconstruction"];
@@ -207,15 +246,21 @@ int RunTrain(const TrainOptions& o, std::ostream& out) {
       acc_n = 0;
     }
     if (save) {
-      model::SaveCheckpoint(o.out_path, net, &optimizer, step);
+      if (dp.is_root()) {
+        model::SaveCheckpoint(o.out_path, net, &optimizer, step);
+        log->Plot(stem + ".train.png", "wrft train " + fs::path(o.out_path).filename().string());
+      }
       last_good = step;
-      log.Plot(stem + ".train.png", "wrft train " + fs::path(o.out_path).filename().string());
     }
     if (o.stop_after > 0 && step >= o.stop_after) {
-      if (!save) model::SaveCheckpoint(o.out_path, net, &optimizer, step);
+      if (!save && dp.is_root()) model::SaveCheckpoint(o.out_path, net, &optimizer, step);
       out << "stopped after step " << step << " (--stop-after); --resume continues\n";
       return 0;
     }
+  }
+  if (where.world_size > 1 && step > first) {
+    out << "gradient all-reduce: " << std::setprecision(2)
+        << 1000.0 * dp.allreduce_s() / static_cast<double>(step - first) << " ms per step (rank 0)\n";
   }
   out << "wrote " << o.out_path << "\n";
   return 0;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/train/distributed_options.h"
+
 namespace wrft::train {
 
 struct TrainOptions {
@@ -31,6 +33,13 @@ struct TrainOptions {
   int val_every_scenario = 20;  // every 20th scenario is held out
   bool resume = false;
   int stop_after = 0;  // > 0: stop after this step (the schedule still spans `steps`)
+  // Data parallel (docs/scale-out.md): `batch` is the global batch, split into world_size x
+  // micro_batches equal slices; rank r runs slices r * micro_batches .. (r + 1) * micro_batches - 1
+  // (one forward / backward each) and the gradients are averaged over all slices. BatchNorm
+  // statistics are per slice (PyTorch DDP without SyncBatchNorm), so one process with
+  // micro_batches = W trains as W ranks with 1 do.
+  int micro_batches = 1;
+  DistributedOptions distributed;
 };
 
 int RunTrain(const TrainOptions& options, std::ostream& out);

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <filesystem>
 #include <iomanip>
 #include <ostream>
@@ -12,6 +13,7 @@
 #include "harness/eval/policy.h"
 #include "harness/train/collision_reward.h"
 #include "harness/train/curves.h"
+#include "harness/train/data_parallel.h"
 #include "harness/train/tick_sample.h"
 #include "model/camera_layout.h"
 #include "model/checkpoint.h"
@@ -83,7 +85,10 @@ class StateRecorder final : public harness::EpisodeObserver {
 
 }  // namespace
 
-int RunRft(const RftOptions& o, std::ostream& out) {
+int RunRft(const RftOptions& o, std::ostream& root_out) {
+  const ResolvedDistributed where = ResolveDistributed(o.distributed);
+  std::ostream null_out(nullptr);
+  std::ostream& out = where.rank == 0 ? root_out : null_out;  // rank 0 alone logs and writes
   if (o.out_path.empty() || o.init_path.empty())
     throw std::invalid_argument("wrft rft: --init and --out are required");
   if (o.iterations < 1 || o.states_per_iteration < 1 || o.epochs < 1)
@@ -102,6 +107,13 @@ int RunRft(const RftOptions& o, std::ostream& out) {
   for (auto& s : suite.scenarios) {
     if (s.mode != scenarios::EvalMode::kClosedLoopNonReactive) s.mode = scenarios::EvalMode::kClosedLoopNonReactive;
   }
+  if (o.states_per_iteration % where.world_size != 0) {
+    throw std::invalid_argument("wrft rft: --states " + std::to_string(o.states_per_iteration) +
+                                " must be a multiple of the world size " +
+                                std::to_string(where.world_size));
+  }
+  const int local_states = o.states_per_iteration / where.world_size;
+  DataParallel dp(where);
   std::vector<torch::Tensor> params;
   for (auto& p : net->parameters())
     if (p.requires_grad()) params.push_back(p);
@@ -116,11 +128,20 @@ int RunRft(const RftOptions& o, std::ostream& out) {
                                 "' exists; add --resume to continue it, or choose another --out");
   }
   if (fs::path(o.out_path).has_parent_path()) fs::create_directories(fs::path(o.out_path).parent_path());
+  {
+    std::vector<torch::Tensor> state(params.begin(), params.end());
+    dp.Broadcast(state);  // every rank starts from rank 0's parameters
+  }
   const std::string stem = fs::path(o.out_path).replace_extension("").string();
-  CurveLog log(stem + ".rft.csv",
-               {"mean_reward", "sample_collision_rate", "mean_collision_rate", "kl", "entropy",
-                "reference_l2", "clip_fraction", "mean_log_std", "episode_pdms", "groups_per_s"},
-               o.resume, iteration + 1);
+  std::optional<CurveLog> log;
+  if (dp.is_root()) {
+    log.emplace(stem + ".rft.csv",
+                std::vector<std::string>{"mean_reward", "sample_collision_rate",
+                                         "mean_collision_rate", "kl", "entropy", "reference_l2",
+                                         "clip_fraction", "mean_log_std", "episode_pdms",
+                                         "groups_per_s"},
+                o.resume, iteration + 1);
+  }
   const int G = cfg.group_size, T = cfg.traj_points;
   const model::GrpoCoefficients coef{cfg.grpo_clip_eps, cfg.kl_coef, cfg.reference_coef,
                                      cfg.entropy_coef};
@@ -131,13 +152,15 @@ int RunRft(const RftOptions& o, std::ostream& out) {
   reference->eval();
   while (iteration < o.iterations) {
     // States from closed-loop episodes of the current policy (scenarios drawn by (seed, iteration)).
-    std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(iteration));
+    // Each rank its own draw: rank 0's is the single-process draw.
+    std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(iteration) +
+                        0xD1B54A32D192ED03ULL * static_cast<uint64_t>(where.rank));
     std::uniform_int_distribution<size_t> pick(0, suite.scenarios.size() - 1);
     std::vector<RftState> states;
     double pdms_sum = 0.0;
     int episodes = 0;
     LivePolicy live(net, rig, layout);
-    while (static_cast<int>(states.size()) < o.states_per_iteration) {
+    while (static_cast<int>(states.size()) < local_states) {
       const scenarios::ScenarioSpec& s = suite.scenarios[pick(rng)];
       StateRecorder recorder(rig, layout, &states);
       harness::EpisodeOptions eo;
@@ -149,7 +172,7 @@ int RunRft(const RftOptions& o, std::ostream& out) {
       pdms_sum += e.mean_pdms;
       ++episodes;
     }
-    states.resize(o.states_per_iteration);
+    states.resize(local_states);
     const auto t_update = std::chrono::steady_clock::now();
     const int64_t S = static_cast<int64_t>(states.size());
     const int64_t V = layout.num_views, H = layout.view_height_px, W = layout.view_width_px;
@@ -174,7 +197,8 @@ int RunRft(const RftOptions& o, std::ostream& out) {
       const model::PlanOutputs po = net->forward(in);
       const torch::Tensor mu = po.traj.narrow(-1, 0, 2).unsqueeze(1).expand({S, G, T, 2});
       const torch::Tensor log_std = po.traj_log_std.unsqueeze(1).expand({S, G, T, 2});
-      auto gen = at::detail::createCPUGenerator(o.seed * 1000003ULL + static_cast<uint64_t>(iteration));
+      auto gen = at::detail::createCPUGenerator(o.seed * 1000003ULL + static_cast<uint64_t>(iteration) +
+                                                0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(where.rank));
       samples = (mu + torch::exp(log_std) * torch::randn({S, G, T, 2}, gen)).contiguous();
       old_log_prob = model::GaussianLogProb(samples, mu, log_std);
     }
@@ -215,13 +239,16 @@ int RunRft(const RftOptions& o, std::ostream& out) {
             torch::exp(model::GaussianLogProb(samples[i], mu_g, ls_g) - old_log_prob[i]);
         clip += ((ratio - 1.0).abs() > coef.clip_eps).to(torch::kFloat).mean().item<double>();
       }
-      if (!std::isfinite(loss.item<double>())) {
+      torch::Tensor loss_value = loss.detach().reshape({1}).to(torch::kDouble).clone();
+      dp.Average(loss_value);  // all ranks agree on stopping
+      if (!std::isfinite(loss_value.item<double>())) {
         throw std::runtime_error("wrft rft: non-finite GRPO loss at iteration " +
                                  std::to_string(iteration) + "; the last good checkpoint is " +
                                  o.out_path);
       }
       optimizer.zero_grad();
       loss.backward();
+      dp.AverageGradients(params);
       torch::nn::utils::clip_grad_norm_(params, o.grad_clip);
       optimizer.step();
       if (epoch == 0) {
@@ -240,7 +267,9 @@ int RunRft(const RftOptions& o, std::ostream& out) {
     row["mean_collision_rate"] = static_cast<double>(mean_collided) / S;
     row["episode_pdms"] = pdms_sum / episodes;
     row["groups_per_s"] = S / std::max(1e-9, update_s);
-    log.Add(iteration, row);
+    dp.Average(row);  // the job's means (groups/s: the job's total)
+    row["groups_per_s"] *= where.world_size;
+    if (log) log->Add(iteration, row);
     out << "iteration " << iteration << "/" << o.iterations << "  reward " << std::fixed
         << std::setprecision(4) << row["mean_reward"] << "  collided samples "
         << row["sample_collision_rate"] << "  KL " << row["kl"] << "  entropy " << row["entropy"]
@@ -249,8 +278,13 @@ int RunRft(const RftOptions& o, std::ostream& out) {
         << row["groups_per_s"] << " groups/s\n"
         << std::flush;
     if (iteration % o.checkpoint_every == 0 || iteration == o.iterations) {
-      model::SaveCheckpoint(o.out_path, net, &optimizer, iteration);
-      log.Plot(stem + ".rft.png", "wrft rft " + fs::path(o.out_path).filename().string());
+      if (dp.is_root()) {
+        model::SaveCheckpoint(o.out_path, net, &optimizer, iteration);
+        log->Plot(stem + ".rft.png", "wrft rft " + fs::path(o.out_path).filename().string());
+      } else if (o.rank_checkpoints) {
+        model::SaveCheckpoint(stem + ".rank" + std::to_string(where.rank) + ".ckpt", net,
+                              &optimizer, iteration);
+      }
     }
   }
   out << "wrote " << o.out_path << "\n";

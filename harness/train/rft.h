@@ -10,6 +10,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "harness/train/distributed_options.h"
+
 namespace wrft::train {
 
 struct RftOptions {
@@ -26,6 +28,10 @@ struct RftOptions {
   int checkpoint_every = 10;
   int limit = 0;  // only the first N scenarios of the suite
   bool resume = false;
+  // Data parallel (docs/scale-out.md): each rank rolls out states_per_iteration / world_size
+  // states of its own scenario draw; the GRPO gradients are averaged over the ranks.
+  DistributedOptions distributed;
+  bool rank_checkpoints = false;  // ranks > 0 also write <out>.rank<r>.ckpt (replica checks)
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

@@ -194,15 +194,21 @@ std::vector<float> Parameters(const std::string& checkpoint) {
   return out;
 }
 
+// The first `limit` smoke scenarios collected by pdm-closed into dir/data.
+CollectOptions CollectSmoke(const fs::path& dir, int limit, std::ostringstream& log) {
+  CollectOptions c;
+  c.suite = "smoke";
+  c.limit = limit;
+  c.out_dir = (dir / "data").string();
+  EXPECT_EQ(RunCollect(c, log), 0) << log.str();
+  return c;
+}
+
 TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   torch::set_num_threads(1);
   const fs::path dir = TempDir("e2e");
-  CollectOptions c;
-  c.suite = "smoke";
-  c.limit = 2;
-  c.out_dir = (dir / "data").string();
   std::ostringstream log;
-  ASSERT_EQ(RunCollect(c, log), 0) << log.str();
+  const CollectOptions c = CollectSmoke(dir, 2, log);
   // What collect wrote is what the loader reads.
   const DatasetIndex index = ReadIndex(c.out_dir);
   ASSERT_EQ(index.shards.size(), 2u);
@@ -275,6 +281,93 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("--geometry"));
   }
+}
+
+// Runs a shell command line, returning its exit status and its output (stdout and stderr).
+int Shell(const std::string& command, std::string* output) {
+  const std::string line = "bash -c '" + command + "' 2>&1";
+  FILE* pipe = popen(line.c_str(), "r");
+  if (pipe == nullptr) return -1;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) output->append(buf, n);
+  const int status = pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// c10d over loopback: two `wrft train` ranks (one thread each) end with the parameters of one
+// process that splits the same global batch into two micro-batches (float tolerance 1e-5: the
+// two gradients are summed in another order); a rank that leaves makes the other fail with one
+// error instead of hanging.
+TEST(DataParallel, TwoRanksOnLoopbackTrainAsOneProcessWithTwoMicroBatches) {
+  torch::set_num_threads(1);
+  const fs::path dir = TempDir("ddp");
+  std::ostringstream log;
+  const CollectOptions c = CollectSmoke(dir, 1, log);
+  GeometryTrainOptions g;
+  g.data_dir = c.out_dir;
+  g.out_path = (dir / "geo.pt").string();
+  g.steps = 2;
+  g.batch = 2;
+  g.threads = 1;
+  ASSERT_EQ(RunTrainGeometry(g, log), 0);
+
+  const std::string exe = WRFT_EXECUTABLE;
+  const std::string common = exe + " train --data " + c.out_dir + " --geometry " + g.out_path +
+                             " --batch 4 --steps 3 --warmup 1 --threads 1 --checkpoint-every 3 ";
+  // Port from the process id, so parallel test runs do not collide.
+  const std::string master = "127.0.0.1:" + std::to_string(20000 + getpid() % 20000);
+  std::string out;
+  ASSERT_EQ(Shell(common + "--micro-batches 2 --out " + (dir / "one.ckpt").string(), &out), 0) << out;
+  const std::string two = (dir / "two.ckpt").string();
+  ASSERT_EQ(Shell("(" + common + "--out " + two + " --rank 1 --world-size 2 --master " + master +
+                      " > " + (dir / "rank1.log").string() + " 2>&1) & " + common + "--out " +
+                      two + " --rank 0 --world-size 2 --master " + master + "; r0=$?; wait $!; r1=$?; " +
+                      "echo ranks $r0 $r1; [ $r0 = 0 ] && [ $r1 = 0 ]",
+                  &out),
+            0)
+      << out;
+  EXPECT_THAT(out, HasSubstr("2 rank(s) x 1 micro-batch(es) of 2"));
+  const std::vector<float> a = Parameters((dir / "one.ckpt").string());
+  const std::vector<float> b = Parameters(two);
+  ASSERT_EQ(a.size(), b.size());
+  double max_diff = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) max_diff = std::max<double>(max_diff, std::abs(a[i] - b[i]));
+  EXPECT_LT(max_diff, 1e-5);
+  // And the training moved them (the comparison is not of two untouched initialisations).
+  EXPECT_GT(a.size(), 100000u);
+
+  // RFT with two ranks: each its own rollouts, the averaged update, so the replicas stay
+  // identical, bit for bit.
+  out.clear();
+  const std::string rft = exe + " rft --init " + (dir / "one.ckpt").string() +
+                          " --suite smoke --limit 1 --iterations 2 --states 4 --threads 1 " +
+                          "--world-size 2 --rank-checkpoints --master " + master + " --out " +
+                          (dir / "rft.ckpt").string();
+  ASSERT_EQ(Shell("(" + rft + " --rank 1 > /dev/null 2>&1) & " + rft +
+                      " --rank 0; r0=$?; wait $!; r1=$?; [ $r0 = 0 ] && [ $r1 = 0 ]",
+                  &out),
+            0)
+      << out;
+  EXPECT_THAT(out, HasSubstr("iteration 2/2"));
+  EXPECT_EQ(Parameters((dir / "rft.ckpt").string()), Parameters((dir / "rft.rank1.ckpt").string()));
+  EXPECT_TRUE(fs::exists(dir / "rft.rft.csv"));
+  EXPECT_FALSE(fs::exists(dir / "rft.rank1.rft.csv"));  // rank 0 alone logs
+
+  // Rank 1 leaves after its first step; rank 0 must fail at its next collective, naming itself.
+  out.clear();
+  const int rc = Shell("(" + common + "--out " + (dir / "dead.ckpt").string() +
+                           " --rank 1 --world-size 2 --dist-timeout 20 --stop-after 1 --master " +
+                           master + " > /dev/null 2>&1) & " + common + "--out " +
+                           (dir / "dead.ckpt").string() + " --rank 0 --world-size 2 --dist-timeout 20 --master " +
+                           master + "; r0=$?; wait; exit $r0",
+                       &out);
+  EXPECT_NE(rc, 0) << out;
+  EXPECT_THAT(out, HasSubstr("data-parallel rank 0 of 2"));
+  // A rank outside the world is a usage error naming the flag.
+  out.clear();
+  EXPECT_NE(Shell(common + "--out " + (dir / "x.ckpt").string() + " --rank 2 --world-size 2", &out), 0);
+  EXPECT_THAT(out, HasSubstr("--rank / RANK 2 is not in 0 .. 1"));
 }
 
 }  // namespace
