@@ -31,23 +31,26 @@ T Get(const py::dict& d, const char* key, T fallback, const std::string& who) {
   }
 }
 
+// One view's field as [H, W, C] (C = 0: [H, W]).
+template <typename T, typename Field>
+py::array_t<T> ViewArray(const render::CameraFrame& c, Field field, int channels) {
+  std::vector<py::ssize_t> shape = {c.height, c.width};
+  if (channels > 0) shape.push_back(channels);
+  py::array_t<T> a(shape);
+  const auto& src = field(c);
+  std::memcpy(a.mutable_data(), src.data(), src.size() * sizeof(T));
+  return a;
+}
+
 // Same-sized views stacked as [V, H, W, C] (C = 0: [V, H, W]); otherwise a list of arrays.
 template <typename T, typename Field>
 py::object StackViews(const std::vector<render::CameraFrame>& cams, Field field, int channels) {
   bool same = !cams.empty();
   for (const auto& c : cams)
     same = same && c.width == cams[0].width && c.height == cams[0].height;
-  auto one = [&](const render::CameraFrame& c) {
-    std::vector<py::ssize_t> shape = {c.height, c.width};
-    if (channels > 0) shape.push_back(channels);
-    py::array_t<T> a(shape);
-    const auto& src = field(c);
-    std::memcpy(a.mutable_data(), src.data(), src.size() * sizeof(T));
-    return a;
-  };
   if (!same) {
     py::list views;
-    for (const auto& c : cams) views.append(one(c));
+    for (const auto& c : cams) views.append(ViewArray<T>(c, field, channels));
     return std::move(views);
   }
   std::vector<py::ssize_t> shape = {static_cast<py::ssize_t>(cams.size()), cams[0].height,
@@ -122,9 +125,8 @@ py::dict ObservationToDict(const harness::Observation& o, const SensorConfig& se
     if (sensors.images) {
       d["images"] = StackViews<uint8_t>(cams, [](const render::CameraFrame& c) -> const auto& { return c.rgb; }, 3);
       if (!o.frames->stitched.rgb.empty()) {
-        d["stitched"] = StackViews<uint8_t>(
-            {o.frames->stitched}, [](const render::CameraFrame& c) -> const auto& { return c.rgb; }, 3)
-                            .attr("__getitem__")(0);
+        d["stitched"] = ViewArray<uint8_t>(
+            o.frames->stitched, [](const render::CameraFrame& c) -> const auto& { return c.rgb; }, 3);
       }
     }
     if (sensors.depth) {

@@ -155,7 +155,7 @@ class Env {
       throw std::invalid_argument("metric: expected 'pdms' or 'epdms', got '" + metric + "'");
     try {
       scenarios_ = scenarios::LoadSuite(scenario_or_suite).scenarios;
-    } catch (const std::exception& suite_error) {
+    } catch (const std::exception&) {
       if (!std::filesystem::is_regular_file(scenario_or_suite)) throw;
       scenarios_ = {scenarios::LoadScenarioFile(scenario_or_suite)};
     }
@@ -318,7 +318,6 @@ py::dict Run(const std::string& suite, const py::object& policy, const std::stri
   std::string error;
   {
     py::gil_scoped_release nogil;
-    std::ostringstream log;
     RunOnSimThread([&] {
       try {
         code = harness::RunSuiteCommand(options, std::cout);

@@ -101,9 +101,13 @@ void DataParallel::Fail(const std::string& what, const std::exception& e) const 
                            std::to_string(static_cast<int>(where_.timeout_s)) + " s): " + message);
 }
 
-void DataParallel::Broadcast(const std::vector<torch::Tensor>& tensors) {
+std::ostream& DataParallel::RootOnly(std::ostream& out) { return is_root() ? out : discard_; }
+
+void DataParallel::BroadcastModule(const torch::nn::Module& module) {
   if (!impl_) return;
   torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> tensors = module.parameters();
+  for (const torch::Tensor& b : module.buffers()) tensors.push_back(b);
   try {
     for (const torch::Tensor& t : tensors) {
       std::vector<at::Tensor> one{t.detach()};

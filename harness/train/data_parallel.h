@@ -9,6 +9,7 @@
 
 #include <map>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,10 @@ class DataParallel {
   int world_size() const { return where_.world_size; }
   bool is_root() const { return where_.rank == 0; }
 
-  // Rank 0's values into every rank's tensors (parameters at the start).
-  void Broadcast(const std::vector<torch::Tensor>& tensors);
+  // Rank 0's parameters and buffers into every rank's module (at the start).
+  void BroadcastModule(const torch::nn::Module& module);
+  // `out` on rank 0; a stream that discards everything on the others (rank 0 alone logs).
+  std::ostream& RootOnly(std::ostream& out);
   // Every tensor's grad averaged over the ranks, flattened into buckets of about bucket_bytes.
   void AverageGradients(const std::vector<torch::Tensor>& parameters, size_t bucket_bytes = 1 << 22);
   // Mean over the ranks, in place (every rank must pass the same keys).
@@ -39,6 +42,7 @@ class DataParallel {
   [[noreturn]] void Fail(const std::string& what, const std::exception& e) const;
   ResolvedDistributed where_;
   std::unique_ptr<Impl> impl_;
+  std::ostream discard_{nullptr};
   double allreduce_s_ = 0.0;
 };
 

@@ -4,9 +4,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <random>
 
@@ -89,8 +89,6 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
                                 std::to_string(slices) + ")");
   }
   const int slice_size = o.batch / slices;
-  std::ostream null_out(nullptr);
-  std::ostream& out = where.rank == 0 ? root_out : null_out;  // rank 0 alone logs and writes
   torch::set_num_threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
   torch::manual_seed(o.seed);
   const model::WorldRftConfig cfg = model::LoadConfig(o.config);
@@ -109,6 +107,7 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
   }
   net->FreezeGeometry();
   DataParallel dp(where);
+  std::ostream& out = dp.RootOnly(root_out);  // rank 0 alone logs and writes
   // The geometry prior stays frozen: no parameter of it may train.
   std::vector<torch::Tensor> backbone, rest;
   for (auto& p : net->named_parameters()) {
@@ -135,13 +134,7 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
     throw std::invalid_argument("wrft train: '" + o.out_path +
                                 "' exists; add --resume to continue it, or choose another --out");
   }
-  {
-    // Every rank starts from rank 0's parameters and buffers.
-    std::vector<torch::Tensor> state;
-    for (const auto& p : net->parameters()) state.push_back(p);
-    for (const auto& b : net->buffers()) state.push_back(b);
-    dp.Broadcast(state);
-  }
+  dp.BroadcastModule(*net);  // every rank starts from rank 0's parameters and buffers
   if (!o.out_path.empty() && fs::path(o.out_path).has_parent_path())
     fs::create_directories(fs::path(o.out_path).parent_path());
   const std::string stem = fs::path(o.out_path).replace_extension("").string();

@@ -3,9 +3,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <random>
 
@@ -87,8 +87,6 @@ class StateRecorder final : public harness::EpisodeObserver {
 
 int RunRft(const RftOptions& o, std::ostream& root_out) {
   const ResolvedDistributed where = ResolveDistributed(o.distributed);
-  std::ostream null_out(nullptr);
-  std::ostream& out = where.rank == 0 ? root_out : null_out;  // rank 0 alone logs and writes
   if (o.out_path.empty() || o.init_path.empty())
     throw std::invalid_argument("wrft rft: --init and --out are required");
   if (o.iterations < 1 || o.states_per_iteration < 1 || o.epochs < 1)
@@ -114,6 +112,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   }
   const int local_states = o.states_per_iteration / where.world_size;
   DataParallel dp(where);
+  std::ostream& out = dp.RootOnly(root_out);  // rank 0 alone logs and writes
   std::vector<torch::Tensor> params;
   for (auto& p : net->parameters())
     if (p.requires_grad()) params.push_back(p);
@@ -128,10 +127,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                 "' exists; add --resume to continue it, or choose another --out");
   }
   if (fs::path(o.out_path).has_parent_path()) fs::create_directories(fs::path(o.out_path).parent_path());
-  {
-    std::vector<torch::Tensor> state(params.begin(), params.end());
-    dp.Broadcast(state);  // every rank starts from rank 0's parameters
-  }
+  dp.BroadcastModule(*net);  // every rank starts from rank 0's parameters and buffers
   const std::string stem = fs::path(o.out_path).replace_extension("").string();
   std::optional<CurveLog> log;
   if (dp.is_root()) {
