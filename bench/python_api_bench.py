@@ -55,6 +55,27 @@ def env_steps_per_s(images, episodes):
     return steps / step_s, steps
 
 
+def fork_plans_per_s(mode, group, windows):
+    """Env.fork of a group of noisy constant-velocity plans at each of the first windows."""
+    env = wrft.Env("navmini", mode=mode, images=False)
+    policy = policies.ConstantVelocity()
+    rng = np.random.default_rng(0)
+    obs, _ = env.reset(0)
+    plans, fork_s = 0, 0.0
+    for _ in range(windows):
+        mu = policy.plan(obs)
+        noisy = mu + rng.normal(0.0, 0.3, size=(group,) + mu.shape)
+        t0 = time.perf_counter()
+        env.fork(noisy)
+        fork_s += time.perf_counter() - t0
+        plans += group
+        obs, _, terminated, truncated, _ = env.step(mu)
+        if terminated or truncated:
+            obs, _ = env.reset()
+    env.close()
+    return plans / fork_s, plans
+
+
 def main():
     suite, limit = "navmini", 10
     for images, cpp, py in ((False, "constant-velocity", "ConstantVelocity"),
@@ -67,6 +88,9 @@ def main():
     for images in (False, True):
         rate, n = env_steps_per_s(images, 4)
         print(f"wrft.Env steps/s (navmini first 4 episodes, images={images}): {rate:.1f} over {n} steps")
+    for mode in ("closed-loop-nonreactive", "closed-loop-reactive"):
+        rate, n = fork_plans_per_s(mode, 8, 20)
+        print(f"Env.fork, groups of 8 at 20 windows, {mode}: {rate:.1f} plans/s over {n} plans")
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "harness/eval/what_if.h"
 #include "python/sim_thread.h"
 
 namespace wrft::python {
@@ -29,12 +30,32 @@ class EnvSession::Channel final : public harness::Policy, public harness::Episod
       owned->observation.scene = &owned->scene;
     }
     owned->observation.scorer_config = nullptr;
+    owned->observation.forker = nullptr;
     std::unique_lock<std::mutex> lock(mutex_);
     observation_ = std::move(owned);
     plan_.reset();
     state_changed_.notify_all();
-    state_changed_.wait(lock, [this] { return plan_.has_value() || abandoned_; });
-    if (abandoned_) throw std::runtime_error("the Env episode was abandoned (reset or closed)");
+    for (;;) {
+      state_changed_.wait(lock, [this] {
+        return plan_.has_value() || abandoned_ || fork_request_.has_value();
+      });
+      if (abandoned_) throw std::runtime_error("the Env episode was abandoned (reset or closed)");
+      if (plan_) break;
+      // A what-if asked for by the caller: run here, on the simulation thread, at this window.
+      std::vector<Trajectory> plans = std::move(*fork_request_);
+      fork_request_.reset();
+      lock.unlock();
+      ForkReply reply;
+      try {
+        if (!o.forker) throw std::logic_error("this episode offers no what-ifs");
+        reply.what_ifs = o.forker->Fork(plans);
+      } catch (const std::exception& e) {
+        reply.error = e.what();
+      }
+      lock.lock();
+      fork_reply_ = std::move(reply);
+      state_changed_.notify_all();
+    }
     harness::PolicyPlan plan;
     plan.traj_ego = std::move(*plan_);
     plan_.reset();
@@ -67,6 +88,22 @@ class EnvSession::Channel final : public harness::Policy, public harness::Episod
     abandoned_ = true;
     state_changed_.notify_all();
   }
+  // What-ifs at the window the episode waits in (its observation is out, no plan given yet).
+  std::vector<harness::WhatIf> Fork(std::vector<Trajectory> plans) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!observation_ || result_) {
+      throw std::logic_error("Env.fork(): no window is waiting for a plan; call reset() first");
+    }
+    fork_reply_.reset();
+    fork_request_ = std::move(plans);
+    state_changed_.notify_all();
+    state_changed_.wait(lock, [this] { return fork_reply_.has_value() || result_.has_value(); });
+    if (!fork_reply_) throw std::runtime_error("Env.fork(): the episode ended during the fork");
+    ForkReply reply = std::move(*fork_reply_);
+    fork_reply_.reset();
+    if (!reply.error.empty()) throw std::runtime_error("Env.fork(): " + reply.error);
+    return std::move(reply.what_ifs);
+  }
   EnvStep Wait() {
     std::unique_lock<std::mutex> lock(mutex_);
     state_changed_.wait(lock, [this] { return observation_ != nullptr || result_.has_value(); });
@@ -97,6 +134,12 @@ class EnvSession::Channel final : public harness::Policy, public harness::Episod
   std::optional<scoring::ProposalScore> score_;
   std::optional<harness::EpisodeResult> result_;
   bool abandoned_ = false;
+  struct ForkReply {
+    std::vector<harness::WhatIf> what_ifs;
+    std::string error;
+  };
+  std::optional<std::vector<Trajectory>> fork_request_;
+  std::optional<ForkReply> fork_reply_;
 };
 
 EnvSession::EnvSession(EnvSensors sensors, harness::EpisodeOptions options)
@@ -130,6 +173,12 @@ EnvStep EnvSession::Reset(const scenarios::ScenarioSpec& scenario) {
     channel->Finish(std::move(result));
   });
   return channel_->Wait();
+}
+
+std::vector<harness::WhatIf> EnvSession::Fork(const std::vector<Trajectory>& plans_ego) {
+  if (!channel_ || channel_->finished())
+    throw std::logic_error("Env.fork(): no episode is running; call reset() first");
+  return channel_->Fork(plans_ego);
 }
 
 EnvStep EnvSession::Step(const Trajectory& plan_ego) {

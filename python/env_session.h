@@ -12,6 +12,7 @@
 #include <string>
 
 #include "harness/eval/episode.h"
+#include "harness/eval/what_if.h"
 #include "render/rig.h"
 #include "scenarios/scenario.h"
 
@@ -50,6 +51,10 @@ class EnvSession {
   // Gives the current window's plan (ego frame) and waits for the next observation or the end.
   // Throws std::logic_error when no episode is running.
   EnvStep Step(const Trajectory& plan_ego);
+  // What-ifs of `plans_ego` at the current window (harness/eval/what_if.h): each scored exactly
+  // as Step() would score it, the episode left as it was. Throws std::logic_error when no episode
+  // is running.
+  std::vector<harness::WhatIf> Fork(const std::vector<Trajectory>& plans_ego);
   bool running() const;
 
  private:

@@ -144,6 +144,58 @@ py::dict SubScores(const scoring::ProposalScore& s) {
   return d;
 }
 
+// SimStates as [N, 11] (scoring::kSimStateFieldNames).
+py::array_t<double> StatesArray(const std::vector<scoring::SimState>& states) {
+  py::array_t<double> a({static_cast<py::ssize_t>(states.size()), py::ssize_t{11}});
+  double* out = a.mutable_data();
+  for (size_t k = 0; k < states.size(); ++k) {
+    const auto fields = scoring::SimStateFields(states[k]);
+    std::copy(fields.begin(), fields.end(), out + k * 11);
+  }
+  return a;
+}
+
+// Agent tracks as arrays: ids, classes, sizes, and per 0.1 s step the box centre pose (x, y,
+// heading; world frame) and velocity (world frame), NaN where an agent is absent.
+py::dict FuturesToDict(const std::vector<scoring::AgentTrack>& tracks) {
+  size_t steps = 0;
+  for (const auto& t : tracks) steps = std::max(steps, t.steps.size());
+  const auto A = static_cast<py::ssize_t>(tracks.size()), K = static_cast<py::ssize_t>(steps);
+  py::array_t<double> poses({A, K, py::ssize_t{3}}), velocities({A, K, py::ssize_t{2}});
+  py::array_t<double> sizes({A, py::ssize_t{2}});
+  double* P = poses.mutable_data();
+  double* V = velocities.mutable_data();
+  std::fill(P, P + poses.size(), std::nan(""));
+  std::fill(V, V + velocities.size(), std::nan(""));
+  py::list ids, classes;
+  for (py::ssize_t a = 0; a < A; ++a) {
+    const scoring::AgentTrack& t = tracks[a];
+    ids.append(t.id);
+    classes.append(AgentClassName(t.cls));
+    sizes.mutable_at(a, 0) = t.length_m;
+    sizes.mutable_at(a, 1) = t.width_m;
+    for (size_t k = 0; k < t.steps.size(); ++k) {
+      if (!t.steps[k]) continue;
+      const scoring::AgentSample& s = *t.steps[k];
+      double* p = P + (a * K + static_cast<py::ssize_t>(k)) * 3;
+      p[0] = s.X_W_center.x;
+      p[1] = s.X_W_center.y;
+      p[2] = s.X_W_center.yaw_rad;
+      double* v = V + (a * K + static_cast<py::ssize_t>(k)) * 2;
+      v[0] = s.velocity_world_mps.x;
+      v[1] = s.velocity_world_mps.y;
+    }
+  }
+  py::dict d;
+  d["ids"] = ids;
+  d["classes"] = classes;
+  d["size_m"] = sizes;
+  d["poses"] = poses;
+  d["velocities"] = velocities;
+  d["step_s"] = 0.1;
+  return d;
+}
+
 // The Python-facing Env: scenario selection, sensors, the gym calling convention.
 class Env {
  public:
@@ -228,6 +280,42 @@ class Env {
       last_obs_ = ObservationToDict(step.observation->observation, sensors_);
     }
     return py::make_tuple(last_obs_, reward, terminated, truncated, info);
+  }
+
+  // What-ifs of plans [P, T, 3] at the current window: per plan its reward and sub-scores exactly
+  // as step(plan) would give them, the simulated scoring states, the executed motion and the
+  // agents' futures it is scored against (a SUMO fork per plan in reactive mode).
+  py::list Fork(const py::object& plans, double interval_s) {
+    if (!session_) throw std::logic_error("Env.fork(): the Env is closed");
+    py::array arr = py::array::ensure(plans);
+    if (!arr) throw std::invalid_argument("Env.fork(plans): expected a numpy array [P, T, 3]");
+    if (arr.ndim() == 2) arr = arr.attr("reshape")(1, arr.shape(0), arr.shape(1));
+    if (arr.ndim() != 3) {
+      throw std::invalid_argument("Env.fork(plans): expected shape [P, T, 3] (x, y, heading in the "
+                                  "ego frame; m, rad), got " + std::to_string(arr.ndim()) +
+                                  " dimensions");
+    }
+    std::vector<Trajectory> trajs;
+    for (py::ssize_t p = 0; p < arr.shape(0); ++p) {
+      trajs.push_back(PlanFromArray(arr.attr("__getitem__")(p), interval_s,
+                                    "Env.fork(plans[" + std::to_string(p) + "])"));
+    }
+    std::vector<harness::WhatIf> what_ifs;
+    {
+      py::gil_scoped_release nogil;
+      what_ifs = session_->Fork(trajs);
+    }
+    py::list out;
+    for (const harness::WhatIf& w : what_ifs) {
+      py::dict d;
+      d["reward"] = metric_ == "epdms" ? w.score.v2.epdms : w.score.pdms;
+      d["scores"] = SubScores(w.score);
+      d["states"] = StatesArray(w.score.states);
+      d["executed"] = StatesArray(w.executed);
+      d["futures"] = FuturesToDict(w.futures);
+      out.append(d);
+    }
+    return out;
   }
 
   void Close() { session_.reset(); }
@@ -376,6 +464,11 @@ PYBIND11_MODULE(wrft, m) {
            "Starts the next scenario (or `index`): (obs, info).")
       .def("step", &Env::Step, py::arg("plan"), py::arg("interval_s") = 0.5,
            "Plans the current window: (obs, reward, terminated, truncated, info).")
+      .def("fork", &Env::Fork, py::arg("plans"), py::arg("interval_s") = 0.5,
+           "What-ifs of plans [P, T, 3] at the current window, the episode left as it was: per "
+           "plan a dict with 'reward' and 'scores' (exactly what step(plan) would give), "
+           "'states' [41, 11], 'executed' [41, 11] and the agents' 'futures' it is scored "
+           "against (a SUMO fork per plan in reactive mode).")
       .def("close", &Env::Close)
       .def("__len__", &Env::size)
       .def_property_readonly("scenarios", &Env::names);

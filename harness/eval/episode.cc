@@ -17,6 +17,7 @@
 #include "harness/sim/agent_futures.h"
 #include "harness/eval/frame_images.h"
 #include "harness/eval/report.h"
+#include "harness/eval/what_if.h"
 #include "harness/sim/world.h"
 #include "scoring/centerline.h"
 #include "scoring/epdms.h"
@@ -360,7 +361,7 @@ namespace {
 
 // The state of one closed-loop episode and its named steps: every planning tick is Observe ->
 // Plan -> Execute -> Score -> Record, and every 0.1 s step Advance.
-class ClosedLoopEpisode {
+class ClosedLoopEpisode final : public PlanForker {
  public:
   ClosedLoopEpisode(const scenarios::ScenarioSpec& s, Policy& policy, const EpisodeOptions& opt,
                     EpisodeResult* r)
@@ -485,49 +486,34 @@ class ClosedLoopEpisode {
     }
   }
 
+  // The policy's plan; it may ask for what-ifs (Fork) meanwhile.
   void PlanWindow(Tick* t) {
     ScopedTimer timer(&r_.policy_s);
+    t->obs.forker = this;
+    planning_snap_ = &t->snap;
+    struct EndPlanning {
+      const WorldSnapshot*& snap;
+      Observation& obs;
+      ~EndPlanning() { snap = nullptr; obs.forker = nullptr; }
+    } end{planning_snap_, t->obs};
     t->plan = policy_.Plan(t->obs);
   }
 
   // The executed motion: the plan through the LQR tracker and bicycle model (an invalid plan is
   // recorded as such and the ego brakes); in reactive mode the fork's futures with the ego on it.
   void Execute(Tick* t) {
-    const WorldSnapshot& snap = t->snap;
-    const std::string why = t->plan.traj_ego.Validate(2);
-    // Execution continues the vehicle's own state (steering angle and rates carry over between
-    // windows); only the scoring simulation restarts from NAVSIM's zero-steering state.
-    const std::vector<Pose2> executed_reference = scoring::BuildReferencePoses(
-        snap.ego, why.empty() ? t->plan.traj_ego : BrakingPlan(snap.ego.velocity_body_mps.x), 41,
-        0.1);
-    executed_ = scoring::TrackReference(carried_, executed_reference, 0.1, vehicle_,
-                                        opt_.scorer.lqr);
-    if (reactive_) {
-      scene_.agents = ReactiveFutures(
-          *world_,
-          [&](double time) {
-            const auto& st = executed_[std::min<size_t>(executed_.size() - 1, std::lround(time / 0.1))];
-            return Pose2{st.x_m, st.y_m, st.heading_rad};
-          },
-          [&](double time) {
-            return executed_[std::min<size_t>(executed_.size() - 1, std::lround(time / 0.1))].vx_mps;
-          },
-          50);
-    }
+    executed_ = ExecutedMotion(t->snap, t->plan.traj_ego);
+    if (reactive_) scene_.agents = ForkedFutures(executed_);
   }
 
   // PDMS of the plan against PDM-Closed's reference, from the scene's futures.
   void Score(Tick* t) {
     const auto scoring_t0 = std::chrono::steady_clock::now();
-    const scoring::PdmScorer scorer(scene_, opt_.scorer);
-    const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
     DumpSceneIfAsked(s_.name, static_cast<int>(r_.windows.size()), scene_, t->plan.traj_ego);
     WindowResult& w = t->window;
     w.window = static_cast<int>(r_.windows.size());
     w.time_s = t->snap.time_s;
-    w.score =
-        scorer.ScorePlans(reference.reference, {t->plan.traj_ego}, &reference.reference_v2).at(0);
-    AddExtendedComfort(scorer, previous_states_, t->snap.time_s - previous_time_s_, &w.score);
+    w.score = ScoreAgainstScene(t->plan.traj_ego, t->snap.time_s);
     previous_states_ = w.score.states;
     previous_time_s_ = t->snap.time_s;
     r_.scoring_s +=
@@ -536,6 +522,68 @@ class ClosedLoopEpisode {
     w.plan_ego = t->plan.traj_ego;
     w.X_W_ego = t->snap.ego.X_W_rear_axle;
     w.command = t->snap.command;
+  }
+
+  // What the ego executes from its current state on `plan_ego` (ego frame at planning time):
+  // 41 states, 0.1 s apart, through the LQR tracker and bicycle model; it brakes on an invalid
+  // plan. Execution continues the vehicle's own state (steering angle and rates carry over between
+  // windows); only the scoring simulation restarts from NAVSIM's zero-steering state.
+  std::vector<scoring::SimState> ExecutedMotion(const WorldSnapshot& snap,
+                                                const Trajectory& plan_ego) const {
+    const std::string why = plan_ego.Validate(2);
+    const std::vector<Pose2> executed_reference = scoring::BuildReferencePoses(
+        snap.ego, why.empty() ? plan_ego : BrakingPlan(snap.ego.velocity_body_mps.x), 41, 0.1);
+    return scoring::TrackReference(carried_, executed_reference, 0.1, vehicle_, opt_.scorer.lqr);
+  }
+
+  // Reactive mode: a fork of SUMO with the ego on `executed` for the 5 s horizon.
+  std::vector<scoring::AgentTrack> ForkedFutures(const std::vector<scoring::SimState>& executed) {
+    return ReactiveFutures(
+        *world_,
+        [&](double time) {
+          const auto& st = executed[std::min<size_t>(executed.size() - 1, std::lround(time / 0.1))];
+          return Pose2{st.x_m, st.y_m, st.heading_rad};
+        },
+        [&](double time) {
+          return executed[std::min<size_t>(executed.size() - 1, std::lround(time / 0.1))].vx_mps;
+        },
+        50);
+  }
+
+  // The window score of a plan against scene_ as it is (its agents the futures), with EPDMS's
+  // extended comfort against the previous window's plan; the simulated states kept.
+  scoring::ProposalScore ScoreAgainstScene(const Trajectory& plan_ego, double time_s) const {
+    const scoring::PdmScorer scorer(scene_, opt_.scorer);
+    const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
+    scoring::ProposalScore score =
+        scorer.ScorePlans(reference.reference, {plan_ego}, &reference.reference_v2).at(0);
+    AddExtendedComfort(scorer, previous_states_, time_s - previous_time_s_, &score);
+    return score;
+  }
+
+  // PlanForker: during Plan(), each plan through ExecutedMotion, (reactive) ForkedFutures and
+  // ScoreAgainstScene, exactly the path of the plan the policy returns; scene_ restored after.
+  std::vector<WhatIf> Fork(const std::vector<Trajectory>& plans_ego) override {
+    if (!planning_snap_) {
+      throw std::logic_error("a what-if (fork) is possible only while the policy plans a window");
+    }
+    const WorldSnapshot& snap = *planning_snap_;
+    struct RestoreAgents {
+      scoring::ScoringScene& scene;
+      std::vector<scoring::AgentTrack> agents;
+      ~RestoreAgents() { scene.agents = std::move(agents); }
+    } restore{scene_, scene_.agents};
+    std::vector<WhatIf> out;
+    for (const Trajectory& plan : plans_ego) {
+      WhatIf w;
+      w.executed = ExecutedMotion(snap, plan);
+      if (reactive_) scene_.agents = ForkedFutures(w.executed);
+      w.futures = scene_.agents;
+      w.score = ScoreAgainstScene(plan, snap.time_s);
+      out.push_back(std::move(w));
+      scene_.agents = restore.agents;
+    }
+    return out;
   }
 
   // The viewer, the video frame, the observer, and the window into the episode result (with the
@@ -644,6 +692,7 @@ class ClosedLoopEpisode {
   EpisodeTrace trace_;  // executed states and agents per step, the logged drive (CLS, events)
   std::vector<scoring::SimState> previous_states_;  // the last window's simulated plan (EC)
   double previous_time_s_ = 0.0;
+  const WorldSnapshot* planning_snap_ = nullptr;  // during PlanWindow: what-ifs start here
 };
 
 }  // namespace

@@ -18,6 +18,8 @@
 
 namespace wrft::harness {
 
+class PlanForker;  // harness/eval/what_if.h
+
 struct Observation {
   double time_s = 0.0;
   EgoState ego;
@@ -25,6 +27,8 @@ struct Observation {
   const render::Frames* frames = nullptr;        // when the policy needs images
   const scoring::ScoringScene* scene = nullptr;  // when the policy is privileged
   const scoring::ScorerConfig* scorer_config = nullptr;  // with scene: the run's scorer settings
+  // Closed-loop episodes: what-ifs of other plans at this window (valid only during Plan()).
+  PlanForker* forker = nullptr;
 };
 
 struct PolicyPlan {

@@ -141,6 +141,68 @@ class EnvTest(unittest.TestCase):
         env.reset(1)  # the abandoned episode does not block the next one
 
 
+class ForkTest(unittest.TestCase):
+    """Env.fork: what-ifs at a window score exactly what step() records, and change nothing."""
+
+    def episode(self, mode, fork):
+        env = wrft.Env("smoke", scenario="cut_in_000", mode=mode, images=False)
+        obs, _ = env.reset()
+        policy = policies.ConstantVelocity()
+        rewards, what_ifs = [], []
+        while True:
+            plan = policy.plan(obs)
+            if fork:
+                slow = plan.copy()
+                slow[:, :2] *= 0.5
+                what_ifs.append(env.fork(np.stack([plan, slow])))
+            obs, reward, terminated, truncated, info = env.step(plan)
+            rewards.append(reward)
+            if terminated or truncated:
+                break
+        with self.assertRaisesRegex(RuntimeError, "no episode is running"):
+            env.fork(plan)
+        env.close()
+        return rewards, what_ifs
+
+    def check(self, mode):
+        rewards, what_ifs = self.episode(mode, fork=True)
+        plain, _ = self.episode(mode, fork=False)
+        self.assertEqual(rewards, plain)  # forking changed nothing, bit for bit
+        self.assertEqual([w[0]["reward"] for w in what_ifs], rewards)
+        first = what_ifs[0]
+        self.assertEqual(len(first), 2)
+        self.assertEqual(first[0]["states"].shape, (41, 11))
+        self.assertEqual(first[0]["executed"].shape, (41, 11))
+        futures = first[0]["futures"]
+        self.assertEqual(futures["poses"].shape[0], len(futures["ids"]))
+        self.assertEqual(futures["poses"].shape[2], 3)
+        self.assertGreater(len(futures["ids"]), 0)
+        # The slower plan progresses less.
+        def travelled_m(what_if):
+            xy = what_if["executed"][:, :2]
+            return float(np.hypot(*(xy[-1] - xy[0])))
+        self.assertLess(travelled_m(first[1]), travelled_m(first[0]))
+        return what_ifs
+
+    def test_non_reactive_forks_share_the_logged_future(self):
+        what_ifs = self.check("closed-loop-nonreactive")
+        for w in what_ifs:
+            np.testing.assert_array_equal(w[0]["futures"]["poses"], w[1]["futures"]["poses"])
+
+    def test_reactive_forks_score_what_the_window_records(self):
+        what_ifs = self.check("closed-loop-reactive")
+        differ = sum(not np.array_equal(w[0]["futures"]["poses"], w[1]["futures"]["poses"],
+                                        equal_nan=True) for w in what_ifs)
+        self.assertGreater(differ, 0)  # traffic reacts to the slower ego in its fork
+
+    def test_a_wrong_fork_plan_is_named(self):
+        env = wrft.Env("smoke", images=False)
+        env.reset(0)
+        with self.assertRaisesRegex(ValueError, r"plans\[1\]"):
+            env.fork(np.stack([np.zeros((8, 3)), np.full((8, 3), np.nan)]))
+        env.close()
+
+
 class RunTest(unittest.TestCase):
     def test_a_python_object_runs_as_the_cpp_policy(self):
         with tempfile.TemporaryDirectory() as a, tempfile.TemporaryDirectory() as b:
