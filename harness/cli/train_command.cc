@@ -41,6 +41,7 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
   c->add_option("--threads", o->threads, "Torch intra-op threads (0: every core)");
   c->add_option("--checkpoint-every", o->checkpoint_every, "Steps between checkpoints (250)");
   c->add_flag("--resume", o->resume, "Continue from --out's checkpoint (same result as uninterrupted)");
+  c->add_option("--log-every", o->log_every, "Steps between progress lines and curve rows (10)");
   c->add_option("--stop-after", o->stop_after,
                 "Stop after this step, the schedule still spanning --steps (resume later)");
   c->add_option("--micro-batches", o->micro_batches,
@@ -73,6 +74,8 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_option("--out", o->out_path, "Checkpoint to write (curves beside it)")->required();
   c->add_option("--iterations", o->iterations, "GRPO updates (100)");
   c->add_option("--states", o->states_per_iteration, "Closed-loop states per update (64)");
+  c->add_option("--states-per-episode", o->states_per_episode,
+                "States kept per episode, evenly spaced over its windows (16)");
   c->add_option("--epochs", o->epochs, "Passes over each update's groups (2)");
   c->add_option("--lr", o->lr, "Learning rate (3e-6, the paper's)");
   c->add_option("--seed", o->seed, "Seed of the scenario draw and the samples");

@@ -83,6 +83,13 @@ class StateRecorder final : public harness::EpisodeObserver {
   std::vector<RftState>* states_;
 };
 
+// The seed of one state's group noise: the job's seed, the iteration and the state's index in the
+// job (episode * states_per_episode + slot), so it does not depend on which rank holds it.
+uint64_t StateNoiseSeed(uint64_t seed, int64_t iteration, int64_t state_in_job) {
+  return seed * 1000003ULL + static_cast<uint64_t>(iteration) +
+         0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(state_in_job + 1);
+}
+
 }  // namespace
 
 int RunRft(const RftOptions& o, std::ostream& root_out) {
@@ -105,12 +112,14 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   for (auto& s : suite.scenarios) {
     if (s.mode != scenarios::EvalMode::kClosedLoopNonReactive) s.mode = scenarios::EvalMode::kClosedLoopNonReactive;
   }
-  if (o.states_per_iteration % where.world_size != 0) {
-    throw std::invalid_argument("wrft rft: --states " + std::to_string(o.states_per_iteration) +
-                                " must be a multiple of the world size " +
-                                std::to_string(where.world_size));
+  if (o.states_per_episode < 1 ||
+      o.states_per_iteration % (o.states_per_episode * where.world_size) != 0) {
+    throw std::invalid_argument(
+        "wrft rft: --states " + std::to_string(o.states_per_iteration) +
+        " must be a multiple of --states-per-episode " + std::to_string(o.states_per_episode) +
+        " x the world size " + std::to_string(where.world_size));
   }
-  const int local_states = o.states_per_iteration / where.world_size;
+  const int episodes_per_iteration = o.states_per_iteration / o.states_per_episode;
   DataParallel dp(where);
   std::ostream& out = dp.RootOnly(root_out);  // rank 0 alone logs and writes
   std::vector<torch::Tensor> params;
@@ -147,28 +156,35 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   net->eval();  // BatchNorm statistics stay those of imitation; gradients still flow
   reference->eval();
   while (iteration < o.iterations) {
-    // States from closed-loop episodes of the current policy (scenarios drawn by (seed, iteration)).
-    // Each rank its own draw: rank 0's is the single-process draw.
-    std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(iteration) +
-                        0xD1B54A32D192ED03ULL * static_cast<uint64_t>(where.rank));
+    // States from closed-loop episodes of the current policy: the job draws the iteration's
+    // scenarios from (seed, iteration); rank r drives episodes r, r + W, ... and keeps
+    // states_per_episode of each episode's windows, evenly spaced.
+    std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(iteration));
     std::uniform_int_distribution<size_t> pick(0, suite.scenarios.size() - 1);
     std::vector<RftState> states;
+    std::vector<int64_t> state_in_job;
     double pdms_sum = 0.0;
     int episodes = 0;
     LivePolicy live(net, rig, layout);
-    while (static_cast<int>(states.size()) < local_states) {
+    for (int e = 0; e < episodes_per_iteration; ++e) {
       const scenarios::ScenarioSpec& s = suite.scenarios[pick(rng)];
-      StateRecorder recorder(rig, layout, &states);
+      if (e % where.world_size != where.rank) continue;
+      std::vector<RftState> ticks;
+      StateRecorder recorder(rig, layout, &ticks);
       harness::EpisodeOptions eo;
       eo.planning_period_s = s.planning_period_s;
       eo.keep_mosaic = false;
       eo.observer = &recorder;
-      const harness::EpisodeResult e = harness::RunEpisode(s, live, eo);
-      if (!e.ok) throw std::runtime_error("wrft rft: episode " + s.name + " failed: " + e.error);
-      pdms_sum += e.mean_pdms;
+      const harness::EpisodeResult r = harness::RunEpisode(s, live, eo);
+      if (!r.ok) throw std::runtime_error("wrft rft: episode " + s.name + " failed: " + r.error);
+      if (ticks.empty()) throw std::runtime_error("wrft rft: episode " + s.name + " has no window");
+      for (int j = 0; j < o.states_per_episode; ++j) {
+        states.push_back(ticks[static_cast<size_t>(j) * ticks.size() / o.states_per_episode]);
+        state_in_job.push_back(static_cast<int64_t>(e) * o.states_per_episode + j);
+      }
+      pdms_sum += r.mean_pdms;
       ++episodes;
     }
-    states.resize(local_states);
     const auto t_update = std::chrono::steady_clock::now();
     const int64_t S = static_cast<int64_t>(states.size());
     const int64_t V = layout.num_views, H = layout.view_height_px, W = layout.view_width_px;
@@ -193,9 +209,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       const model::PlanOutputs po = net->forward(in);
       const torch::Tensor mu = po.traj.narrow(-1, 0, 2).unsqueeze(1).expand({S, G, T, 2});
       const torch::Tensor log_std = po.traj_log_std.unsqueeze(1).expand({S, G, T, 2});
-      auto gen = at::detail::createCPUGenerator(o.seed * 1000003ULL + static_cast<uint64_t>(iteration) +
-                                                0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(where.rank));
-      samples = (mu + torch::exp(log_std) * torch::randn({S, G, T, 2}, gen)).contiguous();
+      std::vector<torch::Tensor> noise;
+      for (int64_t i = 0; i < S; ++i) {
+        auto gen = at::detail::createCPUGenerator(StateNoiseSeed(o.seed, iteration, state_in_job[i]));
+        noise.push_back(torch::randn({G, T, 2}, gen));
+      }
+      samples = (mu + torch::exp(log_std) * torch::stack(noise)).contiguous();
       old_log_prob = model::GaussianLogProb(samples, mu, log_std);
     }
     int collided = 0, mean_collided = 0;

@@ -20,6 +20,9 @@ struct RftOptions {
   std::string out_path;
   int iterations = 100;
   int states_per_iteration = 64;  // closed-loop states gathered per update
+  // States kept per episode, evenly spaced over its windows (repeated when it has fewer), so an
+  // iteration drives states_per_iteration / states_per_episode episodes.
+  int states_per_episode = 16;
   int epochs = 2;                 // GRPO passes over one iteration's groups (ratio != 1 after 1)
   double lr = 3e-6;               // the paper's
   double grad_clip = 35.0;
@@ -28,8 +31,10 @@ struct RftOptions {
   int checkpoint_every = 10;
   int limit = 0;  // only the first N scenarios of the suite
   bool resume = false;
-  // Data parallel (docs/scale-out.md): each rank rolls out states_per_iteration / world_size
-  // states of its own scenario draw; the GRPO gradients are averaged over the ranks.
+  // Data parallel (docs/scale-out.md): the job draws one sequence of episodes per iteration and
+  // rank r drives episodes r, r + W, ...; each state's group noise is seeded by its index in the
+  // job, so W ranks update as one process does on the same states (tested); the GRPO gradients
+  // are averaged over the ranks.
   DistributedOptions distributed;
   bool rank_checkpoints = false;  // ranks > 0 also write <out>.rank<r>.ckpt (replica checks)
 };

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <unistd.h>
@@ -262,6 +263,7 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   r.out_path = (dir / "rft.ckpt").string();
   r.iterations = 2;
   r.states_per_iteration = 4;
+  r.states_per_episode = 4;
   r.threads = 1;
   r.checkpoint_every = 1;
   ASSERT_EQ(RunRft(r, log), 0) << log.str();
@@ -281,6 +283,28 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("--geometry"));
   }
+}
+
+// A curve CSV (step, then one column per figure) as rows of column -> value.
+using CurveRows = std::vector<std::map<std::string, double>>;
+CurveRows ReadCurve(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::vector<std::string> header;
+  CurveRows rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    std::map<std::string, double> row;
+    for (size_t i = 0; i < cells.size() && i < header.size(); ++i) row[header[i]] = std::stod(cells[i]);
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 // Runs a shell command line, returning its exit status and its output (stdout and stderr).
@@ -337,14 +361,21 @@ TEST(DataParallel, TwoRanksOnLoopbackTrainAsOneProcessWithTwoMicroBatches) {
   // And the training moved them (the comparison is not of two untouched initialisations).
   EXPECT_GT(a.size(), 100000u);
 
-  // RFT with two ranks: each its own rollouts, the averaged update, so the replicas stay
-  // identical, bit for bit.
-  out.clear();
+  // RFT with two ranks: rank r drives the job's episodes r, r + 2 and the group noise is seeded
+  // per state in the job, so two ranks update as one process does on the same states: the same
+  // reward curve (relative tolerance 1e-5) and the same update (below), and the replicas
+  // identical bit for bit. The barely trained
+  // policy collides on smoke, so the rewards (and the GRPO objective) are not 0: with zero rewards
+  // the update is exactly 0 (at mu = mu_ref the KL and entropy gradients cancel).
   const std::string rft = exe + " rft --init " + (dir / "one.ckpt").string() +
-                          " --suite smoke --limit 1 --iterations 2 --states 4 --threads 1 " +
-                          "--world-size 2 --rank-checkpoints --master " + master + " --out " +
-                          (dir / "rft.ckpt").string();
-  ASSERT_EQ(Shell("(" + rft + " --rank 1 > /dev/null 2>&1) & " + rft +
+                          " --suite smoke --iterations 2 --states 4 --states-per-episode 2 " +
+                          "--lr 1e-3 --seed 1 --threads 1 --checkpoint-every 2 ";
+  out.clear();
+  ASSERT_EQ(Shell(rft + "--out " + (dir / "rft1.ckpt").string(), &out), 0) << out;
+  out.clear();
+  const std::string rft2 = rft + "--world-size 2 --rank-checkpoints --master " + master +
+                           " --out " + (dir / "rft.ckpt").string();
+  ASSERT_EQ(Shell("(" + rft2 + " --rank 1 > /dev/null 2>&1) & " + rft2 +
                       " --rank 0; r0=$?; wait $!; r1=$?; [ $r0 = 0 ] && [ $r1 = 0 ]",
                   &out),
             0)
@@ -353,6 +384,62 @@ TEST(DataParallel, TwoRanksOnLoopbackTrainAsOneProcessWithTwoMicroBatches) {
   EXPECT_EQ(Parameters((dir / "rft.ckpt").string()), Parameters((dir / "rft.rank1.ckpt").string()));
   EXPECT_TRUE(fs::exists(dir / "rft.rft.csv"));
   EXPECT_FALSE(fs::exists(dir / "rft.rank1.rft.csv"));  // rank 0 alone logs
+  const std::vector<float> init = Parameters((dir / "one.ckpt").string());
+  const std::vector<float> single = Parameters((dir / "rft1.ckpt").string());
+  const std::vector<float> ranks = Parameters((dir / "rft.ckpt").string());
+  ASSERT_EQ(single.size(), ranks.size());
+  // Adam divides by the gradient's own scale, so a component whose gradient is nearly 0 moves by
+  // about lr in the direction of its rounding: compare the displacements as vectors instead.
+  double diff2 = 0.0, moved2 = 0.0;
+  size_t differ = 0, moved_n = 0;
+  for (size_t i = 0; i < single.size(); ++i) {
+    differ += std::abs(single[i] - ranks[i]) > 1e-5;
+    moved_n += std::abs(single[i] - init[i]) > 1e-5;
+    diff2 += std::pow(static_cast<double>(single[i]) - ranks[i], 2);
+    moved2 += std::pow(static_cast<double>(single[i]) - init[i], 2);
+  }
+  EXPECT_GT(std::sqrt(moved2), 0.1);  // the update moved the network (lr 1e-3, 4 Adam steps)
+  // Measured: the displacements differ by 0.7 % of their length, and 1,160 of the 688,428 moved
+  // parameters (0.17 %) by more than 1e-5; a wrong average (a sum, one rank's gradient, a rank's
+  // own states in the other's noise) moves most parameters elsewhere.
+  EXPECT_LT(std::sqrt(diff2), 0.02 * std::sqrt(moved2))
+      << std::sqrt(diff2) << " of " << std::sqrt(moved2);
+  EXPECT_LT(differ, moved_n / 100) << differ << " of " << moved_n << " moved parameters differ";
+  const CurveRows one_curve = ReadCurve(dir / "rft1.rft.csv");
+  const CurveRows two_curve = ReadCurve(dir / "rft.rft.csv");
+  ASSERT_EQ(one_curve.size(), 2u);
+  ASSERT_EQ(two_curve.size(), 2u);
+  double reward_sum = 0.0;
+  for (size_t k = 0; k < 2; ++k) {
+    for (const char* column : {"mean_reward", "sample_collision_rate", "episode_pdms", "kl"}) {
+      EXPECT_NEAR(one_curve[k].at(column), two_curve[k].at(column),
+                  1e-5 * std::max(1.0, std::abs(one_curve[k].at(column))))
+          << column << " " << k;
+    }
+    reward_sum += one_curve[k].at("mean_reward");
+  }
+  EXPECT_LT(reward_sum, 0.0);  // some samples collided: a real GRPO signal
+
+  // A rank killed (SIGKILL) while training: the other fails within the timeout, naming itself.
+  out.clear();
+  const std::string killed = (dir / "killed.ckpt").string();
+  const std::string r0_log = (dir / "killed.rank0.log").string();
+  const std::string long_run = exe + " train --data " + c.out_dir + " --geometry " + g.out_path +
+                               " --batch 4 --steps 400 --warmup 1 --threads 1 --log-every 1 " +
+                               "--checkpoint-every 1000 --out " + killed + " ";
+  const int rc_killed = Shell(
+      "(" + long_run + "--rank 1 --world-size 2 " +
+          "--dist-timeout 20 --master " + master + " > /dev/null 2>&1) & r1=$!; " +
+          "(" + long_run + "--rank 0 --world-size 2 " +
+          "--dist-timeout 20 --master " + master + " > " + r0_log + " 2>&1) & r0=$!; " +
+          "for i in $(seq 600); do grep -q \"step 2/\" " + r0_log + " && break; sleep 0.1; done; " +
+          "kill -9 $r1; start=$(date +%s); wait $r0; rc=$?; echo rank0-exit $rc after " +
+          "$(( $(date +%s) - start )) s; cat " + r0_log + "; exit $rc",
+      &out);
+  EXPECT_NE(rc_killed, 0) << out;
+  EXPECT_THAT(out, HasSubstr("step 2/400"));  // killed while training, not before
+  EXPECT_THAT(out, HasSubstr("data-parallel rank 0 of 2"));
+  EXPECT_THAT(out, ::testing::Not(HasSubstr("step 400/400")));
 
   // Rank 1 leaves after its first step; rank 0 must fail at its next collective, naming itself.
   out.clear();
