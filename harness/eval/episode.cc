@@ -437,8 +437,8 @@ class ClosedLoopEpisode final : public PlanForker {
     scene_.ego.steering_angle_rad = carried_.steering_angle_rad;
     t->obs.ego = scene_.ego;
     scene_.red_light_lane_ids = RedLanes(snap.traffic_lights);
-    // Non-reactive: the recording's signals are the future's (no ego in SUMO in either); reactive:
-    // the current signals are held over the horizon.
+    // Non-reactive: the log's signals are the future's; reactive: the fork's (ForkedFutures, in
+    // Execute), the current ones until then.
     scene_.red_light_lane_ids_per_frame.clear();
     if (!reactive_) scene_.red_light_lane_ids_per_frame = RedLanesPerFrame(recording_.traffic_lights, k_);
     ego_log_.resize(k_ + 1);
@@ -536,9 +536,11 @@ class ClosedLoopEpisode final : public PlanForker {
     return scoring::TrackReference(carried_, executed_reference, 0.1, vehicle_, opt_.scorer.lqr);
   }
 
-  // Reactive mode: a fork of SUMO with the ego on `executed` for the 5 s horizon.
+  // Reactive mode: a fork of SUMO with the ego on `executed` for the 5 s horizon: the agents'
+  // futures, and the fork's signals as the scene's red lights per frame (EPDMS's TLC).
   std::vector<scoring::AgentTrack> ForkedFutures(const std::vector<scoring::SimState>& executed) {
-    return ReactiveFutures(
+    std::vector<std::vector<TrafficLightLink>> lights;
+    std::vector<scoring::AgentTrack> tracks = ReactiveFutures(
         *world_,
         [&](double time) {
           const auto& st = executed[std::min<size_t>(executed.size() - 1, std::lround(time / 0.1))];
@@ -547,7 +549,9 @@ class ClosedLoopEpisode final : public PlanForker {
         [&](double time) {
           return executed[std::min<size_t>(executed.size() - 1, std::lround(time / 0.1))].vx_mps;
         },
-        50);
+        50, ForkMethod::kProcess, nullptr, &lights);
+    scene_.red_light_lane_ids_per_frame = RedLanesPerFrame(lights, 0);
+    return tracks;
   }
 
   // The window score of a plan against scene_ as it is (its agents the futures), with EPDMS's
@@ -568,11 +572,15 @@ class ClosedLoopEpisode final : public PlanForker {
       throw std::logic_error("a what-if (fork) is possible only while the policy plans a window");
     }
     const WorldSnapshot& snap = *planning_snap_;
-    struct RestoreAgents {
+    struct RestoreFutures {
       scoring::ScoringScene& scene;
       std::vector<scoring::AgentTrack> agents;
-      ~RestoreAgents() { scene.agents = std::move(agents); }
-    } restore{scene_, scene_.agents};
+      std::vector<std::vector<std::string>> red_per_frame;
+      ~RestoreFutures() {
+        scene.agents = std::move(agents);
+        scene.red_light_lane_ids_per_frame = std::move(red_per_frame);
+      }
+    } restore{scene_, scene_.agents, scene_.red_light_lane_ids_per_frame};
     std::vector<WhatIf> out;
     for (const Trajectory& plan : plans_ego) {
       WhatIf w;
@@ -582,6 +590,7 @@ class ClosedLoopEpisode final : public PlanForker {
       w.score = ScoreAgainstScene(plan, snap.time_s);
       out.push_back(std::move(w));
       scene_.agents = restore.agents;
+      scene_.red_light_lane_ids_per_frame = restore.red_per_frame;
     }
     return out;
   }

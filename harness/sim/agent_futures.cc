@@ -116,10 +116,16 @@ T Take(const std::string& in, size_t* at) {
 }
 
 // The agents of every step, as the child process sends them to its parent.
-std::string Serialize(const std::vector<std::vector<AgentBox>>& snaps) {
+// What a what-if records after each of its steps.
+struct WhatIfLog {
+  std::vector<std::vector<AgentBox>> agents;
+  std::vector<std::vector<TrafficLightLink>> traffic_lights;
+};
+
+std::string Serialize(const WhatIfLog& log) {
   std::string out;
-  Put(&out, static_cast<uint64_t>(snaps.size()));
-  for (const std::vector<AgentBox>& agents : snaps) {
+  Put(&out, static_cast<uint64_t>(log.agents.size()));
+  for (const std::vector<AgentBox>& agents : log.agents) {
     Put(&out, static_cast<uint64_t>(agents.size()));
     for (const AgentBox& a : agents) {
       Put(&out, static_cast<uint64_t>(a.id.size()));
@@ -131,19 +137,34 @@ std::string Serialize(const std::vector<std::vector<AgentBox>>& snaps) {
       }
     }
   }
+  Put(&out, static_cast<uint64_t>(log.traffic_lights.size()));
+  for (const std::vector<TrafficLightLink>& links : log.traffic_lights) {
+    Put(&out, static_cast<uint64_t>(links.size()));
+    for (const TrafficLightLink& l : links) {
+      Put(&out, static_cast<uint64_t>(l.connector_lane_id.size()));
+      out += l.connector_lane_id;
+      Put(&out, l.state);
+    }
+  }
   return out;
 }
 
-std::vector<std::vector<AgentBox>> Deserialize(const std::string& in) {
+std::string TakeString(const std::string& in, size_t* at) {
+  const uint64_t n = Take<uint64_t>(in, at);
+  if (*at + n > in.size()) throw std::runtime_error("reactive fork: truncated result");
+  std::string s = in.substr(*at, n);
+  *at += n;
+  return s;
+}
+
+WhatIfLog Deserialize(const std::string& in) {
   size_t at = 0;
-  std::vector<std::vector<AgentBox>> snaps(Take<uint64_t>(in, &at));
-  for (std::vector<AgentBox>& agents : snaps) {
+  WhatIfLog log;
+  log.agents.resize(Take<uint64_t>(in, &at));
+  for (std::vector<AgentBox>& agents : log.agents) {
     agents.resize(Take<uint64_t>(in, &at));
     for (AgentBox& a : agents) {
-      const uint64_t n = Take<uint64_t>(in, &at);
-      if (at + n > in.size()) throw std::runtime_error("reactive fork: truncated result");
-      a.id = in.substr(at, n);
-      at += n;
+      a.id = TakeString(in, &at);
       a.cls = static_cast<AgentClass>(Take<int32_t>(in, &at));
       for (double* v : {&a.length_m, &a.width_m, &a.height_m, &a.X_W_center.x, &a.X_W_center.y,
                         &a.X_W_center.yaw_rad, &a.velocity_world_mps.x, &a.velocity_world_mps.y}) {
@@ -151,18 +172,28 @@ std::vector<std::vector<AgentBox>> Deserialize(const std::string& in) {
       }
     }
   }
-  return snaps;
+  log.traffic_lights.resize(Take<uint64_t>(in, &at));
+  for (std::vector<TrafficLightLink>& links : log.traffic_lights) {
+    links.resize(Take<uint64_t>(in, &at));
+    for (TrafficLightLink& l : links) {
+      l.connector_lane_id = TakeString(in, &at);
+      l.state = Take<char>(in, &at);
+    }
+  }
+  return log;
 }
 
 // The what-if steps on the World, recording the agents after each.
 void SimulateWhatIf(World& world, const std::function<Pose2(double)>& ego_pose_at,
                     const std::function<double(double)>& ego_speed_at, int horizon_steps,
-                    std::vector<std::vector<AgentBox>>* snaps) {
+                    WhatIfLog* log) {
   const double step_s = 0.1;
   for (int k = 1; k <= horizon_steps; ++k) {
     world.ApplyEgo(ego_pose_at(k * step_s), ego_speed_at(k * step_s));
     world.Step();
-    snaps->push_back(world.Snapshot().agents);
+    WorldSnapshot snap = world.Snapshot();
+    log->agents.push_back(std::move(snap.agents));
+    log->traffic_lights.push_back(std::move(snap.traffic_lights));
   }
 }
 
@@ -171,7 +202,7 @@ void SimulateWhatIf(World& world, const std::function<Pose2(double)>& ego_pose_a
 // the horizon, not Restore's replay of everything since the start). The child only steps SUMO,
 // writes the agents to a pipe and leaves with _exit (no destructors, no atexit handlers, no GL
 // or torch calls). nullopt when the process cannot fork or the child fails.
-std::optional<std::vector<std::vector<AgentBox>>> WhatIfInChildProcess(
+std::optional<WhatIfLog> WhatIfInChildProcess(
     World& world, const std::function<Pose2(double)>& ego_pose_at,
     const std::function<double(double)>& ego_speed_at, int horizon_steps) {
   int fds[2];
@@ -188,9 +219,9 @@ std::optional<std::vector<std::vector<AgentBox>>> WhatIfInChildProcess(
     ::close(fds[0]);
     int status = 1;
     try {
-      std::vector<std::vector<AgentBox>> snaps;
-      SimulateWhatIf(world, ego_pose_at, ego_speed_at, horizon_steps, &snaps);
-      const std::string bytes = Serialize(snaps);
+      WhatIfLog log;
+      SimulateWhatIf(world, ego_pose_at, ego_speed_at, horizon_steps, &log);
+      const std::string bytes = Serialize(log);
       size_t written = 0;
       while (written < bytes.size()) {
         const ssize_t n = ::write(fds[1], bytes.data() + written, bytes.size() - written);
@@ -227,26 +258,33 @@ std::vector<scoring::AgentTrack> ReactiveFutures(World& world,
                                                  const std::function<Pose2(double)>& ego_pose_at,
                                                  const std::function<double(double)>& ego_speed_at,
                                                  int horizon_steps, ForkMethod method,
-                                                 ForkMethod* method_used) {
-  std::vector<std::vector<AgentBox>> snaps{world.Snapshot().agents};
-  const bool log = world.log_sumo_incidents();
+                                                 ForkMethod* method_used,
+                                                 std::vector<std::vector<TrafficLightLink>>* traffic_lights) {
+  const WorldSnapshot now = world.Snapshot();
+  WhatIfLog log;
+  log.agents.push_back(now.agents);
+  log.traffic_lights.push_back(now.traffic_lights);
+  const bool log_incidents = world.log_sumo_incidents();
   world.set_log_sumo_incidents(false);  // a what-if: its incidents are not the episode's
-  std::optional<std::vector<std::vector<AgentBox>>> child;
+  std::optional<WhatIfLog> child;
   if (method == ForkMethod::kProcess && world.sumo().Name() == "libsumo") {
     child = WhatIfInChildProcess(world, ego_pose_at, ego_speed_at, horizon_steps);
   }
   if (method_used) *method_used = child ? ForkMethod::kProcess : ForkMethod::kReplay;
   if (child) {
-    snaps.insert(snaps.end(), child->begin(), child->end());
+    log.agents.insert(log.agents.end(), child->agents.begin(), child->agents.end());
+    log.traffic_lights.insert(log.traffic_lights.end(), child->traffic_lights.begin(),
+                              child->traffic_lights.end());
   } else {
     // Over libtraci (the simulation is another process) or when fork() is not possible.
     const auto saved = world.Save();
-    SimulateWhatIf(world, ego_pose_at, ego_speed_at, horizon_steps, &snaps);
+    SimulateWhatIf(world, ego_pose_at, ego_speed_at, horizon_steps, &log);
     world.Restore(saved);
   }
-  world.set_log_sumo_incidents(log);
+  world.set_log_sumo_incidents(log_incidents);
+  if (traffic_lights) *traffic_lights = std::move(log.traffic_lights);
   std::vector<const std::vector<AgentBox>*> steps;
-  for (const auto& s : snaps) steps.push_back(&s);
+  for (const auto& s : log.agents) steps.push_back(&s);
   return TracksOf(steps);
 }
 

@@ -49,12 +49,14 @@ enum class ForkMethod { kProcess, kReplay };
 
 // Forks the World: horizon_steps steps with the ego at ego_pose_at(t) (t after now, s) and speed
 // ego_speed_at(t), recording the agents present now. The World is left as it was. method_used, when
-// given, says which method ran.
+// given, says which method ran; traffic_lights, when given, receives the signals of steps
+// 0 .. horizon_steps of the fork (now first).
 std::vector<scoring::AgentTrack> ReactiveFutures(World& world,
                                                  const std::function<Pose2(double)>& ego_pose_at,
                                                  const std::function<double(double)>& ego_speed_at,
                                                  int horizon_steps = 50,
                                                  ForkMethod method = ForkMethod::kProcess,
-                                                 ForkMethod* method_used = nullptr);
+                                                 ForkMethod* method_used = nullptr,
+                                                 std::vector<std::vector<TrafficLightLink>>* traffic_lights = nullptr);
 
 }  // namespace wrft::harness

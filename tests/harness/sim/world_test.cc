@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "harness/sim/agent_futures.h"
 #include "harness/sim/route_follower.h"
@@ -368,6 +369,7 @@ TEST(AgentFutures, RecordingMatchesAnEgoFreeRunAndSlicesIntoTracks) {
 // A fork in a child process and a fork by save / replay / restore give the same futures, bit for
 // bit, and both leave the World exactly as it was (every smoke scenario, forks 2 s and 6 s in).
 TEST(AgentFutures, ProcessForkEqualsReplayFork) {
+  size_t signals_compared = 0;
   for (const scenarios::ScenarioSpec& s : scenarios::LoadSuite("smoke").scenarios) {
     SCOPED_TRACE(s.name);
     std::unique_ptr<World> world = World::Open(s, s.seed);
@@ -383,11 +385,24 @@ TEST(AgentFutures, ProcessForkEqualsReplayFork) {
       auto speed = [&](double) { return v; };
       const std::vector<double> before = Flatten(world->Snapshot());
       ForkMethod used = ForkMethod::kReplay;
-      const auto by_process = ReactiveFutures(*world, pose, speed, 50, ForkMethod::kProcess, &used);
+      std::vector<std::vector<TrafficLightLink>> lights_process, lights_replay;
+      const auto by_process = ReactiveFutures(*world, pose, speed, 50, ForkMethod::kProcess, &used,
+                                              &lights_process);
       EXPECT_EQ(used, ForkMethod::kProcess) << "fell back to replay";
       EXPECT_EQ(Flatten(world->Snapshot()), before);
-      const auto by_replay = ReactiveFutures(*world, pose, speed, 50, ForkMethod::kReplay);
+      const auto by_replay =
+          ReactiveFutures(*world, pose, speed, 50, ForkMethod::kReplay, nullptr, &lights_replay);
       EXPECT_EQ(Flatten(world->Snapshot()), before);
+      ASSERT_EQ(lights_process.size(), 51u);
+      ASSERT_EQ(lights_replay.size(), 51u);
+      for (size_t k = 0; k < 51; ++k) {
+        ASSERT_EQ(lights_process[k].size(), lights_replay[k].size()) << k;
+        for (size_t l = 0; l < lights_process[k].size(); ++l) {
+          EXPECT_EQ(lights_process[k][l].connector_lane_id, lights_replay[k][l].connector_lane_id);
+          EXPECT_EQ(lights_process[k][l].state, lights_replay[k][l].state) << k;
+          ++signals_compared;
+        }
+      }
       ASSERT_EQ(by_process.size(), by_replay.size());
       for (size_t a = 0; a < by_process.size(); ++a) {
         ASSERT_EQ(by_process[a].id, by_replay[a].id);
@@ -404,6 +419,7 @@ TEST(AgentFutures, ProcessForkEqualsReplayFork) {
     }
     EXPECT_GT(compared, 50u);  // real traffic was compared
   }
+  EXPECT_GT(signals_compared, 100u);  // the red-light scenario's signals went through the fork
 }
 
 TEST(AgentFutures, ReactiveForkLeavesTheWorldAsItWas) {
@@ -530,6 +546,60 @@ TEST(AgentFutures, ReactiveFutureEqualsWhatThenHappens) {
     ++compared;
   }
   EXPECT_GT(compared, 5);
+}
+
+// The fork's signals are the signals that then show (reactive mode's red lights per frame).
+TEST(AgentFutures, ReactiveForkSignalsEqualWhatThenShows) {
+  scenarios::ScenarioSpec s;
+  for (const scenarios::ScenarioSpec& c : scenarios::LoadSuite("smoke").scenarios)
+    if (c.family == "red_light") s = c;
+  ASSERT_EQ(s.family, "red_light");
+  // The first signal change (with the ego waiting at its start), so that the fork spans one.
+  auto signal_string = [](const World& w) {
+    std::string states;
+    for (const TrafficLightLink& l : w.Snapshot().traffic_lights) states += l.state;
+    return states;
+  };
+  int change = -1;
+  {
+    std::unique_ptr<World> probe = World::Open(s, s.seed);
+    const Pose2 X0 = probe->Snapshot().ego.X_W_rear_axle;
+    const std::string first = signal_string(*probe);
+    for (int k = 1; k <= 900 && change < 0; ++k) {
+      probe->ApplyEgo(X0, 0.0);
+      probe->Step();
+      if (signal_string(*probe) != first) change = k;
+    }
+  }
+  ASSERT_GT(change, 0) << "no signal change in 90 s";
+  std::unique_ptr<World> world = World::Open(s, s.seed);
+  const Pose2 X = world->Snapshot().ego.X_W_rear_axle;
+  for (int k = 0; k < std::max(0, change - 25); ++k) {
+    world->ApplyEgo(X, 0.0);
+    world->Step();
+  }
+  auto pose_at = [&](double) { return X; };  // the ego waits where it is
+  std::vector<std::vector<TrafficLightLink>> forked;
+  ReactiveFutures(*world, pose_at, [](double) { return 0.0; }, 50, ForkMethod::kProcess, nullptr,
+                  &forked);
+  ASSERT_EQ(forked.size(), 51u);
+  std::set<std::string> states_seen;
+  for (int k = 0; k <= 50; ++k) {
+    if (k > 0) {
+      world->ApplyEgo(X, 0.0);
+      world->Step();
+    }
+    const std::vector<TrafficLightLink> now = world->Snapshot().traffic_lights;
+    ASSERT_EQ(now.size(), forked[k].size()) << k;
+    std::string states;
+    for (size_t l = 0; l < now.size(); ++l) {
+      EXPECT_EQ(now[l].connector_lane_id, forked[k][l].connector_lane_id);
+      EXPECT_EQ(now[l].state, forked[k][l].state) << "step " << k;
+      states += now[l].state;
+    }
+    states_seen.insert(states);
+  }
+  EXPECT_GE(states_seen.size(), 2u);  // the signals changed inside the fork's horizon
 }
 
 }  // namespace
