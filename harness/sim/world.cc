@@ -190,8 +190,10 @@ void WriteTraffic(const scenarios::ScenarioSpec& s, uint64_t seed,
     << ego.width_m << "\" height=\"" << ego.height_m
     // SUMO's own ego (the sumo-expert "human") follows with IDM, whose acceleration changes
     // smoothly, at PDM-Closed's comfortable limits; Krauss switches between full acceleration and
-    // none from one 0.1 s step to the next, which no human does and every jerk check fails.
-    << "\" minGap=\"0.5\" sigma=\"0\" speedDev=\"0\" carFollowModel=\"IDM\" accel=\"1.5\" "
+    // none from one 0.1 s step to the next, which no human does and every jerk check fails. It
+    // stops 2.5 m behind a standing car (SUMO's default minGap, a human's gap): at 0.5 m, the
+    // LQR-tracked replay of its 4 s plan ran into the car it had stopped behind (NC 0).
+    << "\" minGap=\"2.5\" sigma=\"0\" speedDev=\"0\" carFollowModel=\"IDM\" accel=\"1.5\" "
        "decel=\"3.0\" color=\"1,0,0\"/>\n"
     << "  <vType id=\"car\" vClass=\"passenger\" length=\"4.6\" width=\"1.85\" height=\"1.5\" "
        "sigma=\"0\" speedDev=\"0\"/>\n"
