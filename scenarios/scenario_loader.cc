@@ -21,7 +21,7 @@ namespace {
 constexpr double kMaxDurationS = 3600.0;
 constexpr double kMaxVehiclesPerHour = 20000.0;  // a flow of an edge: 2,400/h per lane x 8 lanes
 constexpr double kMaxSpeedMps = 100.0;
-constexpr int kMaxCount = 100000;
+constexpr int kMaxCount = 100000;  // scenarios of one family, and of one suite in all
 }  // namespace
 
 namespace fs = std::filesystem;
@@ -366,7 +366,7 @@ auto NamingTheFile(const std::string& path, F&& parse) -> decltype(parse()) {
 
 std::vector<ScenarioSpec> LoadFamilyFileUnchecked(const std::string& path, int count_override,
                                                   int first_index);
-SuiteSpec LoadSuiteFileUnchecked(const std::string& path);
+SuiteSpec LoadSuiteFileUnchecked(const std::string& path, int limit);
 
 }  // namespace
 
@@ -380,8 +380,8 @@ std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_over
                        [&] { return LoadFamilyFileUnchecked(path, count_override, first_index); });
 }
 
-SuiteSpec LoadSuiteFile(const std::string& path) {
-  return NamingTheFile(path, [&] { return LoadSuiteFileUnchecked(path); });
+SuiteSpec LoadSuiteFile(const std::string& path, int limit) {
+  return NamingTheFile(path, [&] { return LoadSuiteFileUnchecked(path, limit); });
 }
 
 namespace {
@@ -442,44 +442,75 @@ std::vector<ScenarioSpec> LoadFamilyFileUnchecked(const std::string& path, int c
   return out;
 }
 
-SuiteSpec LoadSuiteFileUnchecked(const std::string& path) {
+// A family file's own `count` (validated as LoadFamilyFile does), without building it.
+int FamilyCount(const std::string& path) {
+  return NamingTheFile(path, [&] {
+    return FieldsFor(path).WholeInRangeOr(LoadYaml(path), "count", "", 1, 1, kMaxCount);
+  });
+}
+
+SuiteSpec LoadSuiteFileUnchecked(const std::string& path, int limit) {
   const YAML::Node doc = LoadYaml(path);
   const Fields f = FieldsFor(path);
   f.OnlyKeys(doc, "", {"name", "scenarios", "families", "mode"});
   SuiteSpec suite;
   suite.source = path;
   suite.name = f.String(f.Required(doc, "name", ""), "name");
-  for (const YAML::Node& n : {doc["scenarios"]}) {
-    if (!n.IsDefined() || n.IsNull()) continue;
+  // Every entry is checked and counted before anything is built, so a suite too large is refused
+  // up front and a limit stops the building, not only the running.
+  std::vector<std::string> scenario_files;
+  if (const YAML::Node n = doc["scenarios"]; n.IsDefined() && !n.IsNull()) {
     if (!n.IsSequence()) f.Fail(n, "scenarios", "expected a list of scenario files");
     for (size_t i = 0; i < n.size(); ++i) {
-      suite.scenarios.push_back(
-          LoadScenarioFile(f.ExistingPath(n[i], Fields::Index("scenarios", i), "scenario file")));
+      scenario_files.push_back(f.ExistingPath(n[i], Fields::Index("scenarios", i), "scenario file"));
     }
   }
+  struct FamilyEntry {
+    std::string file;
+    int count = 0, first_index = 0;
+    std::vector<std::string> extra_tags;
+  };
+  std::vector<FamilyEntry> families;
+  int64_t planned = static_cast<int64_t>(scenario_files.size());
   if (const YAML::Node fam = doc["families"]; fam.IsDefined() && !fam.IsNull()) {
     if (!fam.IsSequence()) f.Fail(fam, "families", "expected a list of {file, count}");
     for (size_t i = 0; i < fam.size(); ++i) {
       const std::string p = Fields::Index("families", i);
       f.OnlyKeys(fam[i], p, {"file", "count", "first_index", "tags"});
-      const std::string file =
-          f.ExistingPath(f.Required(fam[i], "file", p), Fields::Join(p, "file"), "family file");
+      FamilyEntry e;
+      e.file = f.ExistingPath(f.Required(fam[i], "file", p), Fields::Join(p, "file"), "family file");
       // Absent: the family's own count. Given: checked, never silently replaced.
-      const int count = fam[i]["count"].IsDefined()
-                            ? f.WholeInRangeOr(fam[i], "count", p, 1, 1, kMaxCount)
-                            : -1;
+      e.count = fam[i]["count"].IsDefined() ? f.WholeInRangeOr(fam[i], "count", p, 1, 1, kMaxCount)
+                                            : FamilyCount(e.file);
       // Instances first_index .. first_index + count - 1 (seeds seed_base + index): suites that
       // must not share scenarios (navtrain and the benchmarks) take disjoint index ranges.
       const double first = f.NonNegativeOr(fam[i], "first_index", p, 0.0);
       if (first != std::floor(first) || first > 1e6)
         f.Fail(fam[i]["first_index"], Fields::Join(p, "first_index"), "must be a whole number in 0..1000000");
+      e.first_index = static_cast<int>(first);
       // Extra tags for these instances (e.g. a measured difficulty), after the family's own.
-      std::vector<std::string> extra_tags;
-      if (fam[i]["tags"].IsDefined()) extra_tags = f.Strings(fam[i]["tags"], Fields::Join(p, "tags"));
-      for (ScenarioSpec& s : LoadFamilyFile(file, count, static_cast<int>(first))) {
-        s.tags.insert(s.tags.end(), extra_tags.begin(), extra_tags.end());
-        suite.scenarios.push_back(std::move(s));
-      }
+      if (fam[i]["tags"].IsDefined()) e.extra_tags = f.Strings(fam[i]["tags"], Fields::Join(p, "tags"));
+      planned += e.count;
+      families.push_back(std::move(e));
+    }
+  }
+  if (planned > kMaxCount) {
+    throw ScenarioError(path + ": the suite lists " + std::to_string(planned) +
+                        " scenarios in all; at most " + std::to_string(kMaxCount) +
+                        " (split it into several suites)");
+  }
+  const auto room = [&] {
+    return limit > 0 ? limit - static_cast<int>(suite.scenarios.size()) : kMaxCount;
+  };
+  for (const std::string& file : scenario_files) {
+    if (room() <= 0) break;
+    suite.scenarios.push_back(LoadScenarioFile(file));
+  }
+  for (const FamilyEntry& e : families) {
+    if (room() <= 0) break;
+    for (ScenarioSpec& s : LoadFamilyFile(e.file, std::min(e.count, room()), e.first_index)) {
+      s.tags.insert(s.tags.end(), e.extra_tags.begin(), e.extra_tags.end());
+      suite.scenarios.push_back(std::move(s));
     }
   }
   if (doc["mode"].IsDefined()) {
@@ -508,14 +539,14 @@ std::string ScenariosDir() {
   return WRFT_SCENARIOS_DIR;
 }
 
-SuiteSpec LoadSuite(const std::string& name_or_path) {
+SuiteSpec LoadSuite(const std::string& name_or_path, int limit) {
   if (LooksLikePath(name_or_path)) {
     if (!fs::is_regular_file(name_or_path))
       throw ScenarioError(name_or_path + ": suite file does not exist or is not a file");
-    return LoadSuiteFile(name_or_path);
+    return LoadSuiteFile(name_or_path, limit);
   }
   const fs::path shipped = fs::path(ScenariosDir()) / "suites" / (name_or_path + ".yaml");
-  if (fs::exists(shipped)) return LoadSuiteFile(shipped.string());
+  if (fs::exists(shipped)) return LoadSuiteFile(shipped.string(), limit);
   std::string known;
   for (const auto& e : fs::directory_iterator(fs::path(ScenariosDir()) / "suites")) {
     if (e.path().extension() == ".yaml") known += " " + e.path().stem().string();

@@ -22,9 +22,11 @@ ScenarioSpec LoadScenarioFile(const std::string& path);
 // takes instances first_index .. first_index + count - 1 (named <family>_<i>).
 std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_override = -1,
                                          int first_index = 0);
-SuiteSpec LoadSuiteFile(const std::string& path);
+// limit > 0: only the first `limit` scenarios are built (entries are still all checked). A suite
+// listing more than 100,000 scenarios in all is refused before any is built.
+SuiteSpec LoadSuiteFile(const std::string& path, int limit = 0);
 // A suite by name from the shipped folder (smoke, navmini, hard), or a path to a suite file.
-SuiteSpec LoadSuite(const std::string& name_or_path);
+SuiteSpec LoadSuite(const std::string& name_or_path, int limit = 0);
 // The shipped scenarios/ folder (compiled in; WRFT_SCENARIOS_DIR overrides).
 std::string ScenariosDir();
 

@@ -169,13 +169,11 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
 
 int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
   if (o.out_dir.empty()) throw std::invalid_argument("wrft run: --out is required");
-  scenarios::SuiteSpec suite = scenarios::LoadSuite(o.suite);
+  scenarios::SuiteSpec suite = scenarios::LoadSuite(o.suite, o.limit);  // builds only the limit
   if (!o.mode.empty()) {
     const scenarios::EvalMode mode = scenarios::EvalModeFromString(o.mode);
     for (auto& s : suite.scenarios) s.mode = mode;
   }
-  if (o.limit > 0 && static_cast<int>(suite.scenarios.size()) > o.limit)
-    suite.scenarios.resize(o.limit);
   if (fs::exists(fs::path(o.out_dir) / "episodes") && !o.resume &&
       !FinishedScenarios(o.out_dir).empty()) {
     throw std::invalid_argument(

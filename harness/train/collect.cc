@@ -291,9 +291,7 @@ int RunCollect(const CollectOptions& o, std::ostream& out) {
   shape.path_points = cfg.path_points;
   shape.path_spacing_m = cfg.path_spacing_m;
 
-  scenarios::SuiteSpec suite = scenarios::LoadSuite(o.suite);
-  if (o.limit > 0 && static_cast<int>(suite.scenarios.size()) > o.limit)
-    suite.scenarios.resize(o.limit);
+  scenarios::SuiteSpec suite = scenarios::LoadSuite(o.suite, o.limit);
   fs::create_directories(o.out_dir);
   if (!o.resume && fs::exists(fs::path(o.out_dir) / "index.json")) {
     throw std::invalid_argument("wrft collect: '" + o.out_dir +

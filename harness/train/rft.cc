@@ -107,8 +107,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   model::WorldRft net = model::LoadCheckpoint(o.init_path, layout);
   model::WorldRft reference = model::LoadCheckpoint(o.init_path, layout);  // frozen
   for (auto& p : reference->parameters()) p.set_requires_grad(false);
-  scenarios::SuiteSpec suite = scenarios::LoadSuite(o.suite);
-  if (o.limit > 0 && static_cast<int>(suite.scenarios.size()) > o.limit) suite.scenarios.resize(o.limit);
+  scenarios::SuiteSpec suite = scenarios::LoadSuite(o.suite, o.limit);
   for (auto& s : suite.scenarios) {
     if (s.mode != scenarios::EvalMode::kClosedLoopNonReactive) s.mode = scenarios::EvalMode::kClosedLoopNonReactive;
   }

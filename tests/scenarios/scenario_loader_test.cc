@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 namespace wrft::scenarios {
 namespace {
 
@@ -212,6 +214,42 @@ TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
       EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << bench << " " << s.name;
     }
   }
+}
+
+// --limit builds only the first N scenarios, every entry still checked; a suite of more than
+// 100,000 scenarios in all is refused before any is built (building 200,000 would take minutes).
+TEST(ShippedSuites, ALimitBuildsOnlyItsScenariosAndAHugeSuiteIsRefusedUpFront) {
+  const SuiteSpec all = LoadSuite("navmini"), first = LoadSuite("navmini", 12);
+  ASSERT_EQ(first.scenarios.size(), 12u);
+  for (size_t i = 0; i < first.scenarios.size(); ++i) {
+    EXPECT_EQ(first.scenarios[i].name, all.scenarios[i].name);
+    EXPECT_EQ(first.scenarios[i].seed, all.scenarios[i].seed);
+    EXPECT_EQ(first.scenarios[i].tags, all.scenarios[i].tags);
+  }
+  const fs::path dir = fs::temp_directory_path() / ("wrft_scen_limit_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string family = ScenariosDir() + "/families/lane_follow_dense.yaml";
+  std::ofstream(dir / "huge.suite.yaml")
+      << "name: huge\nfamilies:\n  - {file: " << family << ", count: 100000}\n"
+      << "  - {file: " << family << ", count: 100000, first_index: 100000}\n";
+  try {
+    LoadSuite((dir / "huge.suite.yaml").string(), 5);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("huge.suite.yaml: the suite lists 200000 scenarios in all; "
+                                    "at most 100000"));
+  }
+  // A broken later entry is an error even when the limit stops before it.
+  std::ofstream(dir / "broken.suite.yaml")
+      << "name: broken\nfamilies:\n  - {file: " << family << ", count: 2}\n"
+      << "  - {file: nowhere.yaml, count: 2}\n";
+  try {
+    LoadSuite((dir / "broken.suite.yaml").string(), 1);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("families[1].file"));
+  }
+  fs::remove_all(dir);
 }
 
 TEST(ShippedSuites, LoadWithTheirSizes) {
