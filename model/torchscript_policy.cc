@@ -1,5 +1,7 @@
 #include "model/torchscript_policy.h"
 
+#include "core/policy_contract_error.h"
+
 #include <torch/script.h>
 #include <torch/torch.h>
 
@@ -54,17 +56,25 @@ Trajectory TorchScriptPolicy::Plan(const std::vector<const uint8_t*>& views, int
   status[0][3] = ego.speed_mps;
   status[0][4] = ego.accel_mps2;
   torch::Tensor out;
+  const std::string contract =
+      " (docs/torchscript-policy.md: forward(images [1, V, 3, H, W], ego_status [1, 5]) -> "
+      "[1, 8, 3])";
   try {
     out = impl_->module.forward({torch::stack(images).unsqueeze(0), status}).toTensor();
+  } catch (const c10::Error& e) {
+    // LibTorch's own errors carry a C++ backtrace: the user needs the message.
+    throw PolicyContractError("torchscript policy '" + impl_->path + "': forward failed: " +
+                              e.what_without_backtrace() + contract);
   } catch (const std::exception& e) {
-    throw std::runtime_error("torchscript policy '" + impl_->path +
-                             "': forward failed: " + e.what());
+    // TorchScript's own exceptions carry the script's traceback, which the user wants.
+    throw PolicyContractError("torchscript policy '" + impl_->path + "': forward failed: " +
+                              e.what() + contract);
   }
   if (out.dim() != 3 || out.size(0) != 1 || out.size(2) != 3 || out.size(1) < 2) {
     std::ostringstream shape;
     shape << out.sizes();
-    throw std::runtime_error("torchscript policy '" + impl_->path + "': returned shape " +
-                             shape.str() + ", expected [1, 8, 3] (x, y, yaw per 0.5 s)");
+    throw PolicyContractError("torchscript policy '" + impl_->path + "': returned shape " +
+                              shape.str() + ", expected [1, 8, 3] (x, y, yaw per 0.5 s)");
   }
   const torch::Tensor poses = out[0].to(torch::kDouble).contiguous();
   std::vector<TrajectoryPoint> pts;

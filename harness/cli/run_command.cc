@@ -113,7 +113,7 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
   const bool tty = isatty(STDOUT_FILENO);
   ShardProgress progress(dirs);
   const auto t0 = std::chrono::steady_clock::now();
-  int running = static_cast<int>(pids.size()), failed = 0, unwritten = 0, last_done = -1;
+  int running = static_cast<int>(pids.size()), failed = 0, unwritten = 0, broken = 0, last_done = -1;
   std::vector<bool> alive(pids.size(), true);
   while (running > 0) {
     for (size_t i = 0; i < pids.size(); ++i) {
@@ -124,6 +124,8 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
         --running;
         if (WIFEXITED(status) && WEXITSTATUS(status) == kExitResultsNotWritten) {
           ++unwritten;
+        } else if (WIFEXITED(status) && WEXITSTATUS(status) == kExitPolicyBroken) {
+          ++broken;
         } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
           ++failed;
         }
@@ -160,6 +162,11 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
   const RunInfo info = ReadRunInfo(o.out_dir);
   out << "merged " << o.jobs << " workers: " << totals.Describe() << " of " << info.suite << " ("
       << info.mode << ", " << info.policy << "); results in " << o.out_dir << "\n";
+  if (broken) {
+    out << "wrft run: stopped: the policy breaks its contract (its error is in summary.json "
+        << "\"failures\" and shards/*/worker.log); fix it and --resume\n";
+    return kExitPolicyBroken;
+  }
   if (failed) return 1;
   if (unwritten) return kExitResultsNotWritten;
   return totals.failed > 0 && !o.allow_failures ? kExitScenariosFailed : 0;
@@ -227,6 +234,7 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
   const bool tty = isatty(STDOUT_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   int ran = 0, k = 0, write_failures = 0;
+  bool policy_broken = false;
   for (size_t i = 0; i < suite.scenarios.size(); ++i) {
     if (static_cast<int>(i % shard_n) != shard_i) continue;
     ++k;
@@ -265,6 +273,10 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
          << Duration(elapsed / ran * left);
     if (!e.ok) line << "  (" << e.error << ")";
     out << (tty ? "\r" : "") << line.str() << "\n" << std::flush;
+    if (e.policy_broken) {
+      policy_broken = true;
+      break;
+    }
   }
   if (gui) CloseParkedRemoteSumoClient();  // the suite's sumo-gui window
   RunTotals totals;
@@ -278,6 +290,11 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
     out << "wrft run: " << write_failures
         << " result file(s) could not be written; run again with --resume to redo them\n";
     return kExitResultsNotWritten;
+  }
+  if (policy_broken) {
+    out << "wrft run: stopped: the policy breaks its contract, so every scenario would fail alike; "
+        << "fix it and run again with --resume\n";
+    return kExitPolicyBroken;
   }
   out << totals.Describe() << " of " << suite.name << " (" << info.mode << ", " << info.policy
       << "); results in " << o.out_dir << "\n";

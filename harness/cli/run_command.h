@@ -11,9 +11,12 @@ namespace wrft::harness {
 // (nothing ran, one message says why); 3 every result is written but some scenario failed (its
 // error is in summary.json "failures" and episodes.csv); --allow-failures turns 3 into 0; 4 some
 // result file could not be written (e.g. "disk full at PATH": the results written before are
-// intact, and --resume reruns what is missing).
+// intact, and --resume reruns what is missing); 5 the policy broke its contract (e.g. a TorchScript
+// model returning the wrong shape): the run stopped after recording that scenario as failed
+// (--allow-failures does not change this; fix the model and --resume).
 inline constexpr int kExitScenariosFailed = 3;
 inline constexpr int kExitResultsNotWritten = 4;
+inline constexpr int kExitPolicyBroken = 5;
 
 struct RunOptions {
   std::string suite = "navmini";

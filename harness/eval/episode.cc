@@ -1,6 +1,8 @@
 // The episode loop, per-window scoring and the episode metrics.
 #include "harness/eval/episode.h"
 
+#include "core/policy_contract_error.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -722,6 +724,10 @@ EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
     } else {
       ClosedLoopEpisode(s, policy, opt, &r).Run();
     }
+  } catch (const PolicyContractError& e) {
+    r.ok = false;
+    r.error = e.what();
+    r.policy_broken = true;
   } catch (const std::exception& e) {
     r.ok = false;
     r.error = e.what();

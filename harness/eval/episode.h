@@ -33,6 +33,8 @@ struct EpisodeResult {
   std::string policy;
   bool ok = true;
   std::string error;  // when !ok: why the scenario failed (recorded, the suite goes on)
+  // The policy broke its contract (PolicyContractError): the suite runner stops after this one.
+  bool policy_broken = false;
   std::vector<WindowResult> windows;
   std::vector<Pose2> executed_world;  // ego rear-axle poses at 10 Hz
   // Episode metrics.

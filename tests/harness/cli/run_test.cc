@@ -193,6 +193,54 @@ def forward(self, images, status):
   EXPECT_GT(e["mean"]["score"].get<double>(), 0.5);
 }
 
+// A TorchScript model that breaks the contract stops the run after its first scenario, with
+// exit code 5, the scenario recorded as failed with the returned shape, no C++ backtrace.
+TEST(RunSuite, TorchScriptOfTheWrongShapeStopsTheRun) {
+  const fs::path dir = Fresh("ts_bad");
+  fs::create_directories(dir);
+  torch::jit::Module wrong("TwoColumns");
+  wrong.define(R"(
+def forward(self, images, status):
+    return torch.zeros(1, 8, 2)
+)");
+  wrong.save((dir / "wrong.pt").string());
+  torch::jit::Module one_arg("OneArgument");
+  one_arg.define(R"(
+def forward(self, images):
+    return torch.zeros(1, 8, 3)
+)");
+  one_arg.save((dir / "one_arg.pt").string());
+  for (int jobs : {1, 2}) {
+    const fs::path out = Fresh("ts_bad_out_" + std::to_string(jobs));
+    RunOptions o;
+    o.suite = "smoke";
+    o.policy = "torchscript:" + (dir / "wrong.pt").string();
+    o.out_dir = out.string();
+    o.jobs = jobs;
+    o.allow_failures = true;  // does not hide a broken policy
+    o.self_exe = WRFT_EXE;
+    std::ostringstream log;
+    EXPECT_EQ(RunSuiteCommand(o, log), kExitPolicyBroken) << log.str();
+    EXPECT_THAT(log.str(), HasSubstr("stopped: the policy breaks its contract"));
+    const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
+    ASSERT_GE(summary["failures"].size(), 1u);
+    // One scenario per process ran: the run stopped instead of failing all five.
+    EXPECT_LE(summary["failures"].size(), static_cast<size_t>(jobs));
+    const std::string error = summary["failures"][0]["error"].get<std::string>();
+    EXPECT_THAT(error, HasSubstr("returned shape [1, 8, 2], expected [1, 8, 3]"));
+  }
+  const fs::path out = Fresh("ts_one_arg_out");
+  EXPECT_EQ(RunSuiteIn("smoke", "torchscript:" + (dir / "one_arg.pt").string(), out),
+            kExitPolicyBroken);
+  const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
+  ASSERT_EQ(summary["failures"].size(), 1u);
+  const std::string error = summary["failures"][0]["error"].get<std::string>();
+  EXPECT_THAT(error, HasSubstr("forward failed"));
+  EXPECT_THAT(error, HasSubstr("docs/torchscript-policy.md"));
+  EXPECT_THAT(error, ::testing::Not(HasSubstr("Exception raised from")));  // c10's backtrace
+  EXPECT_THAT(error, ::testing::Not(HasSubstr("frame #")));
+}
+
 }  // namespace
 }  // namespace wrft::harness
 
