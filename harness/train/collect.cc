@@ -198,9 +198,41 @@ std::string ShardName(int index) {
   return name;
 }
 
-// Runs `jobs` copies of this binary on shards k/jobs into the same folder.
-int RunCollectWorkers(const CollectOptions& o, std::ostream& out) {
+// The episodes of a collect folder so far, from the side files the workers write when an
+// episode is recorded (ep_N.json) or has failed (ep_N.failed).
+struct CollectProgress {
+  int recorded = 0, failed = 0;
+  int64_t samples = 0;
+  double pdms_sum = 0.0;
+};
+
+CollectProgress ReadCollectProgress(const std::string& dir, int scenarios) {
+  CollectProgress p;
+  for (int i = 0; i < scenarios; ++i) {
+    const std::string stem = (fs::path(dir) / ShardName(i)).string();
+    std::error_code ec;
+    if (fs::exists(stem + ".json", ec)) {
+      try {
+        const nlohmann::json side = nlohmann::json::parse(std::ifstream(stem + ".json"));
+        ++p.recorded;
+        p.samples += side.at("samples").get<int64_t>();
+        p.pdms_sum += side.at("mean_pdms").get<double>();
+      } catch (const std::exception&) {
+        // renamed into place only when complete: unreadable means another writer's problem,
+        // reported when the index is built
+      }
+    } else if (fs::exists(stem + ".failed", ec)) {
+      ++p.failed;
+    }
+  }
+  return p;
+}
+
+// Runs `jobs` copies of this binary on shards k/jobs into the same folder, their own lines in
+// out/workers/collect-k.log, and prints one progress line for the whole suite.
+int RunCollectWorkers(const CollectOptions& o, int scenarios, std::ostream& out) {
   setenv("WRFT_TORCH_THREADS", std::to_string(harness::ThreadsPerWorker(o.jobs)).c_str(), 1);
+  fs::create_directories(fs::path(o.out_dir) / "workers");
   std::vector<pid_t> pids;
   for (int k = 0; k < o.jobs; ++k) {
     std::vector<std::string> args = {o.self_exe, "collect", "--suite", o.suite, "--policy",
@@ -210,15 +242,46 @@ int RunCollectWorkers(const CollectOptions& o, std::ostream& out) {
                                      std::to_string(k) + "/" + std::to_string(o.jobs)};
     if (!o.label.empty()) args.insert(args.end(), {"--label", o.label});
     if (o.limit > 0) args.insert(args.end(), {"--limit", std::to_string(o.limit)});
-    pids.push_back(harness::SpawnProcess(o.self_exe, args));
+    out.flush();
+    pids.push_back(harness::SpawnProcess(
+        o.self_exe, args,
+        (fs::path(o.out_dir) / "workers" / ("collect-" + std::to_string(k) + ".log")).string()));
   }
-  int failed = 0;
-  for (pid_t pid : pids) {
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
+  const auto t0 = std::chrono::steady_clock::now();
+  const CollectProgress before = ReadCollectProgress(o.out_dir, scenarios);  // resumed episodes
+  int failed = 0, running = static_cast<int>(pids.size()), last = -1;
+  std::vector<bool> alive(pids.size(), true);
+  while (running > 0) {
+    for (size_t k = 0; k < pids.size(); ++k) {
+      int status = 0;
+      if (alive[k] && waitpid(pids[k], &status, WNOHANG) == pids[k]) {
+        alive[k] = false;
+        --running;
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
+      }
+    }
+    const CollectProgress now = ReadCollectProgress(o.out_dir, scenarios);
+    const int done = now.recorded + now.failed;
+    if (done != last || running == 0) {
+      last = done;
+      const int fresh = done - before.recorded - before.failed;
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out << "[" << done << "/" << scenarios << "] " << now.samples << " samples  mean PDMS "
+          << std::fixed << std::setprecision(3)
+          << (now.recorded ? now.pdms_sum / now.recorded : 0.0);
+      if (now.failed) out << "  " << now.failed << " failed";
+      if (fresh > 0) {
+        out << "  ETA " << std::setprecision(0) << elapsed / fresh * (scenarios - done) << " s";
+      }
+      out << "\n" << std::flush;
+    }
+    if (running > 0) usleep(500000);
   }
-  if (failed) out << failed << " collect worker(s) exited with an error\n";
+  if (failed) {
+    out << failed << " collect worker(s) exited with an error (see " << o.out_dir
+        << "/workers/collect-*.log)\n";
+  }
   return failed ? 1 : 0;
 }
 
@@ -319,7 +382,7 @@ int RunCollect(const CollectOptions& o, std::ostream& out) {
   }
 
   if (o.jobs > 1 && o.shard.empty()) {
-    const int rc = RunCollectWorkers(o, out);
+    const int rc = RunCollectWorkers(o, static_cast<int>(suite.scenarios.size()), out);
     if (rc != 0) return rc;
   } else {
     const auto [shard_i, shard_n] = harness::ParseShard(o.shard);
@@ -343,8 +406,10 @@ int RunCollect(const CollectOptions& o, std::ostream& out) {
       if (!e.ok || !recorder.finished()) {
         ++failed;
         out << "[" << k << "/" << mine << "] " << s.name << " FAILED: " << e.error << "\n";
+        std::ofstream(stem + ".failed") << s.name << ": " << e.error << "\n";  // for the progress
         continue;
       }
+      fs::remove(stem + ".failed");
       const uint64_t checksum = WriteShard(stem + ".bin", shape, recorder.samples());
       nlohmann::json side = {{"file", ShardName(static_cast<int>(i)) + ".bin"},
                              {"scenario_index", i},

@@ -205,6 +205,32 @@ CollectOptions CollectSmoke(const fs::path& dir, int limit, std::ostringstream& 
   return c;
 }
 
+// collect --jobs 2: one progress line for the whole suite (the workers' own lines go to
+// workers/collect-k.log), and the same dataset as one process.
+TEST(Collect, WorkersPrintOneProgressLineAndRecordWhatOneProcessRecords) {
+  const fs::path dir = TempDir("collect_jobs");
+  std::ostringstream one_log, two_log;
+  CollectOptions c;
+  c.suite = "smoke";
+  c.limit = 3;
+  c.out_dir = (dir / "one").string();
+  ASSERT_EQ(RunCollect(c, one_log), 0) << one_log.str();
+  c.out_dir = (dir / "two").string();
+  c.jobs = 2;
+  c.self_exe = WRFT_EXECUTABLE;
+  ASSERT_EQ(RunCollect(c, two_log), 0) << two_log.str();
+  EXPECT_THAT(two_log.str(), HasSubstr("[3/3] "));
+  EXPECT_THAT(two_log.str(), ::testing::Not(HasSubstr("[1/2]")));  // no per-worker counters
+  EXPECT_TRUE(fs::exists(dir / "two" / "workers" / "collect-1.log"));
+  const DatasetIndex a = ReadIndex((dir / "one").string()), b = ReadIndex((dir / "two").string());
+  ASSERT_EQ(a.shards.size(), 3u);
+  ASSERT_EQ(b.shards.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(a.shards[i].scenario, b.shards[i].scenario);
+    EXPECT_EQ(a.shards[i].checksum, b.shards[i].checksum) << a.shards[i].scenario;
+  }
+}
+
 TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   torch::set_num_threads(1);
   const fs::path dir = TempDir("e2e");
