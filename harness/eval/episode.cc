@@ -219,6 +219,67 @@ void FinishEpisode(const scoring::Path& route_path, double s_start, const Pose2&
   r->mean_epdms = r->windows.empty() ? 0.0 : sum_v2 / r->windows.size();
 }
 
+// The steps both episode kinds share.
+
+// The scoring scene of an episode's World, before any window: map (lane index built), route.
+scoring::ScoringScene EpisodeScene(const std::string& token, const World& world) {
+  scoring::ScoringScene scene;
+  scene.token = token;
+  scene.map = world.map();
+  scene.map.IndexLanes();
+  scene.route = world.route();
+  return scene;
+}
+
+// The camera views of `rig` at the ego's pose, with these agents and signals.
+render::Frames RenderViews(const World& world, const scenarios::ScenarioSpec& s,
+                           const std::vector<AgentBox>& agents,
+                           const std::vector<TrafficLightLink>& traffic_lights,
+                           const Pose2& X_W_ego, const render::RigSpec& rig) {
+  std::vector<render::TrafficLightState> lights;
+  for (const TrafficLightLink& l : traffic_lights) lights.push_back({l.connector_lane_id, l.state});
+  render::Renderer& renderer = ProcessRenderer(world.map(), s.network_path, s.seed);
+  return renderer.Render(render::BuildDynamicMesh(agents, lights, world.map()), X_W_ego, rig,
+                         render::RenderOptions{});
+}
+
+// Scores a window's plans against the scene as it is now (its agents the futures): PDM-Closed's
+// reference once, then each plan's PDMS, with EPDMS's extended comfort against the previous
+// window's simulated plan; the simulated states kept.
+class WindowScoring {
+ public:
+  WindowScoring(const scoring::ScoringScene& scene, const scoring::ScorerConfig& config)
+      : scorer_(scene, config), reference_(scoring::PlanPdmClosed(scorer_)) {}
+  scoring::ProposalScore Score(const Trajectory& plan_ego,
+                               const std::vector<scoring::SimState>& previous_states,
+                               double gap_s) const {
+    scoring::ProposalScore score =
+        scorer_.ScorePlans(reference_.reference, {plan_ego}, &reference_.reference_v2).at(0);
+    AddExtendedComfort(scorer_, previous_states, gap_s, &score);
+    return score;
+  }
+  const scoring::PdmScorer& scorer() const { return scorer_; }
+
+ private:
+  scoring::PdmScorer scorer_;
+  scoring::PdmClosedPlan reference_;
+};
+
+// Adds a scored window to the result; when it is the worst so far, keeps its picture inputs (the
+// agents, the plan, and the camera mosaic when views were rendered and keep_mosaic).
+void RecordWindow(WindowResult&& w, const std::vector<AgentBox>& agents, const PolicyPlan& plan,
+                  const render::Frames* frames, bool keep_mosaic, EpisodeResult* r) {
+  if (!AddWindow(std::move(w), r)) return;
+  r->worst_agents = agents;
+  r->worst_plan = plan;
+  r->worst_mosaic_png.clear();
+  if (keep_mosaic && frames && !frames->cameras.empty()) {
+    std::vector<const render::CameraFrame*> views;
+    for (const auto& f : frames->cameras) views.push_back(&f);
+    cv::imencode(".png", Mosaic(views), r->worst_mosaic_png);
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -250,11 +311,7 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
   const Pose2 start = ego.front().X_W_rear_axle;
   const scoring::Path route_path =
       scoring::FindCenterline(world->map(), world->route(), start, index, vehicle, 1000).path;
-  scoring::ScoringScene scene;
-  scene.token = s.name;
-  scene.map = world->map();
-  scene.map.IndexLanes();
-  scene.route = world->route();
+  scoring::ScoringScene scene = EpisodeScene(s.name, *world);
   double ttc_min = 3.0;
   std::vector<scoring::SimState> previous_states;  // the last window's simulated plan (EC)
   for (int k = 0; k < steps; k += 5) {
@@ -272,18 +329,15 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
       pts.push_back({0.5 * i, X_E.x, X_E.y, X_E.yaw_rad});
     }
     PolicyPlan policy_plan{Trajectory(pts), std::nullopt, std::nullopt, {}};
+    render::Frames frames;
     if (policy) {
       Observation obs;
       obs.time_s = 0.1 * k;
       obs.ego = ego[k];
       obs.command = commands[k];
-      render::Frames frames;
       if (policy->NeedsImages()) {
-        std::vector<render::TrafficLightState> ls;
-        for (const TrafficLightLink& l : lights[k]) ls.push_back({l.connector_lane_id, l.state});
-        render::Renderer& renderer = ProcessRenderer(world->map(), s.network_path, s.seed);
-        frames = renderer.Render(render::BuildDynamicMesh(rec.steps[k], ls, world->map()),
-                                 ego[k].X_W_rear_axle, *policy->Rig(), render::RenderOptions{});
+        frames = RenderViews(*world, s, rec.steps[k], lights[k], ego[k].X_W_rear_axle,
+                             *policy->Rig());
         obs.frames = &frames;
       }
       if (policy->Privileged()) {
@@ -292,31 +346,26 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
       }
       policy_plan = policy->Plan(obs);
     }
-    const scoring::PdmScorer scorer(scene, opt.scorer);
-    const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
+    const WindowScoring scoring(scene, opt.scorer);
     WindowResult w;
     w.window = static_cast<int>(r->windows.size());
     w.time_s = 0.1 * k;
     w.plan_ego = policy_plan.traj_ego;
     DumpSceneIfAsked(s.name, w.window, scene, w.plan_ego);
-    w.score = scorer.ScorePlans(reference.reference, {w.plan_ego}, &reference.reference_v2).at(0);
-    AddExtendedComfort(scorer, previous_states, 0.5, &w.score);
+    w.score = scoring.Score(w.plan_ego, previous_states, 0.5);
     previous_states = w.score.states;
     if (policy && opt.scorer.epdms) {
       // Open loop: NAVSIM's human filter. The logged drive is the human, scored alone (one
       // proposal, so its EP is 1; no history, so its HC is 1).
-      scoring::ProposalScore human = scorer.EvaluatePlan(Trajectory(pts));
+      scoring::ProposalScore human = scoring.scorer().EvaluatePlan(Trajectory(pts));
       human.v2.ep = 1.0;
       human.v2.hc = 1.0;
       scoring::ApplyHumanFilter(human, &w.score);
-      w.score.v2.epdms = scorer.CombineEpdms(w.score);
+      w.score.v2.epdms = scoring.scorer().CombineEpdms(w.score);
     }
     w.score.states.clear();
     w.X_W_ego = ego[k].X_W_rear_axle;
-    if (AddWindow(std::move(w), r)) {
-      r->worst_agents = rec.steps[k];
-      r->worst_plan = policy_plan;
-    }
+    RecordWindow(std::move(w), rec.steps[k], policy_plan, policy && policy->NeedsImages() ? &frames : nullptr, opt.keep_mosaic, r);
   }
   for (int k = 0; k <= steps; ++k) {
     r->executed_world.push_back(ego[k].X_W_rear_axle);
@@ -384,10 +433,7 @@ class ClosedLoopEpisode final : public PlanForker {
     route_path_ =
         scoring::FindCenterline(world_->map(), world_->route(), start, index_, vehicle_, 1000).path;
     s_start_ = route_path_.Project({start.x, start.y});
-    scene_.token = s.name;
-    scene_.map = world_->map();
-    scene_.map.IndexLanes();
-    scene_.route = world_->route();
+    scene_ = EpisodeScene(s.name, *world_);
     carried_ = scoring::InitialSimState(first.ego);
     r_.executed_world.push_back(start);
     trace_.ego.push_back(carried_);
@@ -453,23 +499,18 @@ class ClosedLoopEpisode final : public PlanForker {
     t->obs.command = snap.command;
     const render::RigSpec* observer_rig = opt_.observer ? opt_.observer->Rig() : nullptr;
     if (policy_.NeedsImages() || observer_rig) {
-      std::vector<render::TrafficLightState> lights;
-      for (const TrafficLightLink& l : snap.traffic_lights)
-        lights.push_back({l.connector_lane_id, l.state});
       ScopedTimer timer(&r_.render_s);
-      render::Renderer& renderer = ProcessRenderer(world_->map(), s_.network_path, s_.seed);
-      const render::Mesh dynamic = render::BuildDynamicMesh(snap.agents, lights, world_->map());
       if (policy_.NeedsImages()) {
-        t->frames = renderer.Render(dynamic, snap.ego.X_W_rear_axle, *policy_.Rig(),
-                                    render::RenderOptions{});
+        t->frames = RenderViews(*world_, s_, snap.agents, snap.traffic_lights,
+                                snap.ego.X_W_rear_axle, *policy_.Rig());
         t->obs.frames = &t->frames;
       }
       // The observer's rig, unless the policy's frames are already those.
       if (observer_rig && (!policy_.NeedsImages() || policy_.Rig()->source != observer_rig->source ||
                            policy_.Rig()->rig.cameras.front().width_px !=
                                observer_rig->rig.cameras.front().width_px)) {
-        t->observer_frames = renderer.Render(dynamic, snap.ego.X_W_rear_axle, *observer_rig,
-                                             render::RenderOptions{});
+        t->observer_frames = RenderViews(*world_, s_, snap.agents, snap.traffic_lights,
+                                         snap.ego.X_W_rear_axle, *observer_rig);
       }
     }
     if (reactive_) {
@@ -559,12 +600,8 @@ class ClosedLoopEpisode final : public PlanForker {
   // The window score of a plan against scene_ as it is (its agents the futures), with EPDMS's
   // extended comfort against the previous window's plan; the simulated states kept.
   scoring::ProposalScore ScoreAgainstScene(const Trajectory& plan_ego, double time_s) const {
-    const scoring::PdmScorer scorer(scene_, opt_.scorer);
-    const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
-    scoring::ProposalScore score =
-        scorer.ScorePlans(reference.reference, {plan_ego}, &reference.reference_v2).at(0);
-    AddExtendedComfort(scorer, previous_states_, time_s - previous_time_s_, &score);
-    return score;
+    return WindowScoring(scene_, opt_.scorer)
+        .Score(plan_ego, previous_states_, time_s - previous_time_s_);
   }
 
   // PlanForker: during Plan(), each plan through ExecutedMotion, (reactive) ForkedFutures and
@@ -617,16 +654,8 @@ class ClosedLoopEpisode final : public PlanForker {
       tick.route_path = &route_path_;
       opt_.observer->OnTick(tick);
     }
-    if (AddWindow(std::move(w), &r_)) {
-      r_.worst_agents = snap.agents;
-      r_.worst_plan = t->plan;
-      r_.worst_mosaic_png.clear();
-      if (opt_.keep_mosaic && t->obs.frames) {
-        std::vector<const render::CameraFrame*> views;
-        for (const auto& f : t->frames.cameras) views.push_back(&f);
-        cv::imencode(".png", Mosaic(views), r_.worst_mosaic_png);
-      }
-    }
+    RecordWindow(std::move(w), snap.agents, t->plan, t->obs.frames ? &t->frames : nullptr,
+                 opt_.keep_mosaic, &r_);
   }
 
   void WriteVideoFrame(const Tick& t) {
