@@ -74,6 +74,8 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_option("--out", o->out_path, "Checkpoint to write (curves beside it)")->required();
   c->add_option("--iterations", o->iterations, "GRPO updates (100)");
   c->add_option("--states", o->states_per_iteration, "Closed-loop states per update (64)");
+  c->add_flag("--reactive", o->reactive,
+              "Reactive traffic; each sample rewarded against its own SUMO fork (G + 1 forks per state)");
   c->add_option("--states-per-episode", o->states_per_episode,
                 "States kept per episode, evenly spaced over its windows (16)");
   c->add_option("--epochs", o->epochs, "Passes over each update's groups (2)");

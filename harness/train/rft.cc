@@ -11,6 +11,7 @@
 
 #include "harness/eval/episode.h"
 #include "harness/eval/policy.h"
+#include "harness/eval/what_if.h"
 #include "harness/train/collision_reward.h"
 #include "harness/train/curves.h"
 #include "harness/train/data_parallel.h"
@@ -32,14 +33,69 @@ namespace {
 struct RftState {
   std::vector<uint8_t> rgb;  // [V, H, W, 3]
   model::EgoStatusInput ego;
-  std::vector<AgentFuture> agents;
+  std::vector<AgentFuture> agents;  // the log's futures (non-reactive reward)
+  // --reactive: the group drawn while the episode ran, each sample rewarded against its own SUMO
+  // fork with the ego on it, and whether the mean plan collided in its fork.
+  std::vector<float> samples_xy;  // [G, T, 2]
+  std::vector<float> rewards;     // [G, T]
+  bool mean_collided = false;
 };
 
-// The network being fine-tuned, driving (mean plan, no gradient, BN statistics frozen).
+// The seed of one state's group noise: the job's seed, the iteration and the state's index in the
+// job (episode * states_per_episode + slot), so it does not depend on which rank holds it.
+uint64_t StateNoiseSeed(uint64_t seed, int64_t iteration, int64_t state_in_job) {
+  return seed * 1000003ULL + static_cast<uint64_t>(iteration) +
+         0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(state_in_job + 1);
+}
+
+// The windows an episode of `s` plans (every planning period of its duration).
+int EpisodeWindows(const scenarios::ScenarioSpec& s) {
+  const int steps = static_cast<int>(std::lround(s.duration_s / 0.1));
+  const int every = std::max(1, static_cast<int>(std::lround(s.planning_period_s / 0.1)));
+  return (steps + every - 1) / every;
+}
+
+// The window of slot j of `per_episode` evenly spaced slots over `windows` windows.
+int SlotWindow(int j, int per_episode, int windows) {
+  return static_cast<int>(static_cast<int64_t>(j) * windows / per_episode);
+}
+
+// A sampled trajectory as a plan the episode can execute: poses at (i + 1) * interval_s, the
+// heading the direction from the previous point (the origin for the first), kept while it moves
+// less than 5 cm (the collision reward's rule).
+Trajectory SampleAsPlan(const float* xy, int T, double interval_s) {
+  std::vector<TrajectoryPoint> pts;
+  double px = 0.0, py = 0.0, yaw = 0.0;
+  for (int i = 0; i < T; ++i) {
+    const double x = xy[2 * i], y = xy[2 * i + 1];
+    if (std::hypot(x - px, y - py) >= 0.05) yaw = std::atan2(y - py, x - px);
+    pts.push_back({(i + 1) * interval_s, x, y, yaw});
+    px = x;
+    py = y;
+  }
+  return Trajectory(std::move(pts));
+}
+
+// Where --reactive draws its groups: the windows of the episode's states, their ids in the job.
+struct ReactiveGroups {
+  std::vector<int> windows;        // per state slot, the episode window it is drawn at
+  std::vector<int64_t> state_ids;  // per slot, its index in the job (the noise seed)
+  uint64_t seed = 0;
+  int64_t iteration = 0;
+  int G = 10, T = 8;
+  double interval_s = 0.5;
+  std::vector<RftState>* out = nullptr;
+  int64_t forks = 0;  // plans forked (G + 1 per state: the samples and the mean)
+};
+
+// The network being fine-tuned, driving (mean plan, no gradient, BN statistics frozen). With
+// `groups`, at each state's window it also draws the state's group and forks SUMO once per sample
+// (and once for the mean plan) through the episode's PlanForker: the reactive reward.
 class LivePolicy final : public harness::Policy {
  public:
-  LivePolicy(model::WorldRft& net, const render::RigSpec& rig, const model::CameraLayout& layout)
-      : net_(net), rig_(rig), layout_(layout) {}
+  LivePolicy(model::WorldRft& net, const render::RigSpec& rig, const model::CameraLayout& layout,
+             ReactiveGroups* groups = nullptr)
+      : net_(net), rig_(rig), layout_(layout), groups_(groups) {}
   std::string Name() const override { return "worldrft:rft"; }
   bool NeedsImages() const override { return true; }
   const render::RigSpec* Rig() const override { return &rig_; }
@@ -47,19 +103,66 @@ class LivePolicy final : public harness::Policy {
     std::vector<uint8_t> rgb;
     AppendViewsRgb(*o.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &rgb);
     std::vector<const uint8_t*> views;
-    const size_t view_bytes = static_cast<size_t>(layout_.view_height_px) * layout_.view_width_px * 3;
+    const size_t view_bytes =
+        static_cast<size_t>(layout_.view_height_px) * layout_.view_width_px * 3;
     for (int v = 0; v < layout_.num_views; ++v) views.push_back(rgb.data() + v * view_bytes);
     torch::NoGradGuard no_grad;
     const model::PlanOutputs out = net_->forward(model::MakePlanInputs(
         layout_, views, {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x}));
     const model::WorldRftPlan p = model::PlanFromOutputs(out, net_->config);
+    if (groups_) {
+      for (size_t slot = 0; slot < groups_->windows.size(); ++slot) {
+        if (groups_->windows[slot] == window_) DrawGroup(o, out, rgb, slot, p.traj_ego);
+      }
+    }
+    ++window_;
     return {p.traj_ego, p.target_mu_m, p.target_b_m, p.path_ego};
   }
 
  private:
+  void DrawGroup(const harness::Observation& o, const model::PlanOutputs& out,
+                 const std::vector<uint8_t>& rgb, size_t slot, const Trajectory& mean_plan) {
+    if (!o.forker) throw std::logic_error("wrft rft --reactive: the episode offers no forks");
+    const int G = groups_->G, T = groups_->T;
+    const torch::Tensor mu = out.traj[0].narrow(-1, 0, 2).unsqueeze(0).expand({G, T, 2});
+    const torch::Tensor log_std = out.traj_log_std[0].unsqueeze(0).expand({G, T, 2});
+    auto gen = at::detail::createCPUGenerator(
+        StateNoiseSeed(groups_->seed, groups_->iteration, groups_->state_ids[slot]));
+    const torch::Tensor samples =
+        (mu + torch::exp(log_std) * torch::randn({G, T, 2}, gen)).contiguous();
+    RftState s;
+    s.rgb = rgb;
+    s.ego = {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x};
+    s.samples_xy.assign(samples.data_ptr<float>(), samples.data_ptr<float>() + G * T * 2);
+    std::vector<Trajectory> plans;
+    for (int g = 0; g < G; ++g) {
+      plans.push_back(SampleAsPlan(s.samples_xy.data() + g * T * 2, T, groups_->interval_s));
+    }
+    plans.push_back(mean_plan);
+    const std::vector<harness::WhatIf> what_ifs = o.forker->Fork(plans);
+    groups_->forks += static_cast<int64_t>(plans.size());
+    for (int g = 0; g < G; ++g) {
+      const std::vector<float> r =
+          CollisionRewards(s.samples_xy.data() + g * T * 2, 1, T, groups_->interval_s,
+                           FuturesInEgoFrame(what_ifs[g].futures, o.ego.X_W_rear_axle));
+      s.rewards.insert(s.rewards.end(), r.begin(), r.end());
+    }
+    std::vector<float> mean_xy;
+    for (const TrajectoryPoint& pt : mean_plan.points()) {
+      mean_xy.push_back(static_cast<float>(pt.x_m));
+      mean_xy.push_back(static_cast<float>(pt.y_m));
+    }
+    s.mean_collided = CollisionRewards(mean_xy.data(), 1, T, groups_->interval_s,
+                                       FuturesInEgoFrame(what_ifs[G].futures, o.ego.X_W_rear_axle))
+                          .back() < 0;
+    groups_->out->push_back(std::move(s));
+  }
+
   model::WorldRft& net_;
   const render::RigSpec& rig_;
   const model::CameraLayout& layout_;
+  ReactiveGroups* groups_;
+  int window_ = 0;
 };
 
 // Keeps every tick's views, ego status and futures.
@@ -83,13 +186,6 @@ class StateRecorder final : public harness::EpisodeObserver {
   std::vector<RftState>* states_;
 };
 
-// The seed of one state's group noise: the job's seed, the iteration and the state's index in the
-// job (episode * states_per_episode + slot), so it does not depend on which rank holds it.
-uint64_t StateNoiseSeed(uint64_t seed, int64_t iteration, int64_t state_in_job) {
-  return seed * 1000003ULL + static_cast<uint64_t>(iteration) +
-         0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(state_in_job + 1);
-}
-
 }  // namespace
 
 int RunRft(const RftOptions& o, std::ostream& root_out) {
@@ -98,7 +194,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument("wrft rft: --init and --out are required");
   if (o.iterations < 1 || o.states_per_iteration < 1 || o.epochs < 1)
     throw std::invalid_argument("wrft rft: --iterations, --states and --epochs must be >= 1");
-  torch::set_num_threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
+  torch::set_num_threads(o.threads > 0 ? o.threads
+                                       : std::max(1u, std::thread::hardware_concurrency()));
   const model::WorldRftConfig cfg = model::ReadCheckpointConfig(o.init_path);
   const render::RigSpec rig = render::LoadRig(cfg.rig, cfg.rig_scale);
   const model::CameraLayout layout =
@@ -108,15 +205,18 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   model::WorldRft reference = model::LoadCheckpoint(o.init_path, layout);  // frozen
   for (auto& p : reference->parameters()) p.set_requires_grad(false);
   scenarios::SuiteSpec suite = scenarios::LoadSuite(o.suite, o.limit);
+  // States from closed-loop episodes with the reward's traffic: the log (non-reactive), or SUMO
+  // reacting to the ego (--reactive, whose rewards come from forks of that traffic).
   for (auto& s : suite.scenarios) {
-    if (s.mode != scenarios::EvalMode::kClosedLoopNonReactive) s.mode = scenarios::EvalMode::kClosedLoopNonReactive;
+    s.mode = o.reactive ? scenarios::EvalMode::kClosedLoopReactive
+                        : scenarios::EvalMode::kClosedLoopNonReactive;
   }
   if (o.states_per_episode < 1 ||
       o.states_per_iteration % (o.states_per_episode * where.world_size) != 0) {
-    throw std::invalid_argument(
-        "wrft rft: --states " + std::to_string(o.states_per_iteration) +
-        " must be a multiple of --states-per-episode " + std::to_string(o.states_per_episode) +
-        " x the world size " + std::to_string(where.world_size));
+    throw std::invalid_argument("wrft rft: --states " + std::to_string(o.states_per_iteration) +
+                                " must be a multiple of --states-per-episode " +
+                                std::to_string(o.states_per_episode) + " x the world size " +
+                                std::to_string(where.world_size));
   }
   const int episodes_per_iteration = o.states_per_iteration / o.states_per_episode;
   DataParallel dp(where);
@@ -134,17 +234,18 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument("wrft rft: '" + o.out_path +
                                 "' exists; add --resume to continue it, or choose another --out");
   }
-  if (fs::path(o.out_path).has_parent_path()) fs::create_directories(fs::path(o.out_path).parent_path());
+  if (fs::path(o.out_path).has_parent_path())
+    fs::create_directories(fs::path(o.out_path).parent_path());
   dp.BroadcastModule(*net);  // every rank starts from rank 0's parameters and buffers
   const std::string stem = fs::path(o.out_path).replace_extension("").string();
   std::optional<CurveLog> log;
   if (dp.is_root()) {
-    log.emplace(stem + ".rft.csv",
-                std::vector<std::string>{"mean_reward", "sample_collision_rate",
-                                         "mean_collision_rate", "kl", "entropy", "reference_l2",
-                                         "clip_fraction", "mean_log_std", "episode_pdms",
-                                         "groups_per_s"},
-                o.resume, iteration + 1);
+    log.emplace(
+        stem + ".rft.csv",
+        std::vector<std::string>{"mean_reward", "sample_collision_rate", "mean_collision_rate",
+                                 "kl", "entropy", "reference_l2", "clip_fraction", "mean_log_std",
+                                 "episode_pdms", "groups_per_s"},
+        o.resume, iteration + 1);
   }
   const int G = cfg.group_size, T = cfg.traj_points;
   const model::GrpoCoefficients coef{cfg.grpo_clip_eps, cfg.kl_coef, cfg.reference_coef,
@@ -164,23 +265,46 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     std::vector<int64_t> state_in_job;
     double pdms_sum = 0.0;
     int episodes = 0;
-    LivePolicy live(net, rig, layout);
+    int64_t forks = 0;
     for (int e = 0; e < episodes_per_iteration; ++e) {
       const scenarios::ScenarioSpec& s = suite.scenarios[pick(rng)];
       if (e % where.world_size != where.rank) continue;
       std::vector<RftState> ticks;
       StateRecorder recorder(rig, layout, &ticks);
+      ReactiveGroups groups;
+      groups.seed = o.seed;
+      groups.iteration = iteration;
+      groups.G = G;
+      groups.T = T;
+      groups.interval_s = cfg.traj_interval_s;
+      groups.out = &states;
+      for (int j = 0; j < o.states_per_episode; ++j) {
+        groups.windows.push_back(SlotWindow(j, o.states_per_episode, EpisodeWindows(s)));
+        groups.state_ids.push_back(static_cast<int64_t>(e) * o.states_per_episode + j);
+      }
+      LivePolicy live(net, rig, layout, o.reactive ? &groups : nullptr);
       harness::EpisodeOptions eo;
       eo.planning_period_s = s.planning_period_s;
       eo.keep_mosaic = false;
-      eo.observer = &recorder;
+      if (!o.reactive) eo.observer = &recorder;
+      const size_t before = states.size();
       const harness::EpisodeResult r = harness::RunEpisode(s, live, eo);
       if (!r.ok) throw std::runtime_error("wrft rft: episode " + s.name + " failed: " + r.error);
-      if (ticks.empty()) throw std::runtime_error("wrft rft: episode " + s.name + " has no window");
-      for (int j = 0; j < o.states_per_episode; ++j) {
-        states.push_back(ticks[static_cast<size_t>(j) * ticks.size() / o.states_per_episode]);
-        state_in_job.push_back(static_cast<int64_t>(e) * o.states_per_episode + j);
+      if (o.reactive) {
+        if (states.size() - before != static_cast<size_t>(o.states_per_episode)) {
+          throw std::runtime_error("wrft rft: episode " + s.name + " planned fewer windows than " +
+                                   "its duration gives");
+        }
+        forks += groups.forks;
+      } else {
+        if (ticks.empty())
+          throw std::runtime_error("wrft rft: episode " + s.name + " has no window");
+        for (int j = 0; j < o.states_per_episode; ++j) {
+          states.push_back(ticks[static_cast<size_t>(j) * ticks.size() / o.states_per_episode]);
+        }
       }
+      for (int j = 0; j < o.states_per_episode; ++j)
+        state_in_job.push_back(static_cast<int64_t>(e) * o.states_per_episode + j);
       pdms_sum += r.mean_pdms;
       ++episodes;
     }
@@ -208,30 +332,49 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       const model::PlanOutputs po = net->forward(in);
       const torch::Tensor mu = po.traj.narrow(-1, 0, 2).unsqueeze(1).expand({S, G, T, 2});
       const torch::Tensor log_std = po.traj_log_std.unsqueeze(1).expand({S, G, T, 2});
-      std::vector<torch::Tensor> noise;
-      for (int64_t i = 0; i < S; ++i) {
-        auto gen = at::detail::createCPUGenerator(StateNoiseSeed(o.seed, iteration, state_in_job[i]));
-        noise.push_back(torch::randn({G, T, 2}, gen));
+      if (o.reactive) {
+        // Drawn (with the same seeds) and rewarded in the episode, against their own forks.
+        samples = torch::empty({S, G, T, 2});
+        for (int64_t i = 0; i < S; ++i) {
+          std::memcpy(samples[i].data_ptr<float>(), states[i].samples_xy.data(),
+                      states[i].samples_xy.size() * sizeof(float));
+        }
+      } else {
+        std::vector<torch::Tensor> noise;
+        for (int64_t i = 0; i < S; ++i) {
+          auto gen =
+              at::detail::createCPUGenerator(StateNoiseSeed(o.seed, iteration, state_in_job[i]));
+          noise.push_back(torch::randn({G, T, 2}, gen));
+        }
+        samples = (mu + torch::exp(log_std) * torch::stack(noise)).contiguous();
       }
-      samples = (mu + torch::exp(log_std) * torch::stack(noise)).contiguous();
       old_log_prob = model::GaussianLogProb(samples, mu, log_std);
     }
     int collided = 0, mean_collided = 0;
-    {
-      // The mean plan (what the policy executes) against the same futures.
-      torch::NoGradGuard no_grad;
-      const torch::Tensor mu = net->forward(in).traj.narrow(-1, 0, 2).contiguous();
+    if (o.reactive) {
       for (int64_t i = 0; i < S; ++i) {
-        const std::vector<float> r = CollisionRewards(mu[i].data_ptr<float>(), 1, T,
-                                                      cfg.traj_interval_s, states[i].agents);
-        mean_collided += r[T - 1] < 0;
+        mean_collided += states[i].mean_collided;
+        std::memcpy(rewards[i].data_ptr<float>(), states[i].rewards.data(),
+                    states[i].rewards.size() * sizeof(float));
+        for (int g = 0; g < G; ++g) collided += states[i].rewards[g * T + T - 1] < 0;
       }
-    }
-    for (int64_t i = 0; i < S; ++i) {
-      const std::vector<float> r = CollisionRewards(samples[i].data_ptr<float>(), G, T,
-                                                    cfg.traj_interval_s, states[i].agents);
-      std::memcpy(rewards[i].data_ptr<float>(), r.data(), r.size() * sizeof(float));
-      for (int g = 0; g < G; ++g) collided += r[g * T + T - 1] < 0;
+    } else {
+      {
+        // The mean plan (what the policy executes) against the same futures.
+        torch::NoGradGuard no_grad;
+        const torch::Tensor mu = net->forward(in).traj.narrow(-1, 0, 2).contiguous();
+        for (int64_t i = 0; i < S; ++i) {
+          const std::vector<float> r = CollisionRewards(mu[i].data_ptr<float>(), 1, T,
+                                                        cfg.traj_interval_s, states[i].agents);
+          mean_collided += r[T - 1] < 0;
+        }
+      }
+      for (int64_t i = 0; i < S; ++i) {
+        const std::vector<float> r = CollisionRewards(samples[i].data_ptr<float>(), G, T,
+                                                      cfg.traj_interval_s, states[i].agents);
+        std::memcpy(rewards[i].data_ptr<float>(), r.data(), r.size() * sizeof(float));
+        for (int g = 0; g < G; ++g) collided += r[g * T + T - 1] < 0;
+      }
     }
     std::map<std::string, double> row;
     for (int epoch = 0; epoch < o.epochs; ++epoch) {
@@ -289,8 +432,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         << row["sample_collision_rate"] << "  KL " << row["kl"] << "  entropy " << row["entropy"]
         << "  log_std " << row["mean_log_std"] << "  clip " << row["clip_fraction"]
         << "  episode PDMS " << row["episode_pdms"] << "  " << std::setprecision(1)
-        << row["groups_per_s"] << " groups/s\n"
-        << std::flush;
+        << row["groups_per_s"] << " groups/s";
+    if (o.reactive) out << "  " << forks << " forks (rank 0)";
+    out << "\n" << std::flush;
     if (iteration % o.checkpoint_every == 0 || iteration == o.iterations) {
       if (dp.is_root()) {
         model::SaveCheckpoint(o.out_path, net, &optimizer, iteration);

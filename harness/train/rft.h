@@ -1,7 +1,8 @@
 // `wrft rft`: GRPO fine-tuning of WorldRFT inside the simulator (docs/worldrft.md). Each iteration
 // drives closed-loop episodes of the current policy in SUMO to gather states; per state a group of
 // G trajectories is sampled from the Gaussian head and rewarded -1 per point in collision with the
-// agent futures (the non-reactive recording); group-relative rewards, reverse cumulative
+// agent futures (the non-reactive recording; with `reactive`, a SUMO fork per sample with the ego
+// on it, drawn while the episode runs in reactive traffic); group-relative rewards, reverse cumulative
 // advantages, the clipped objective, KL to the frozen imitation policy, the reference loss and the
 // entropy bonus with the paper's coefficients.
 #pragma once
@@ -37,6 +38,9 @@ struct RftOptions {
   // are averaged over the ranks.
   DistributedOptions distributed;
   bool rank_checkpoints = false;  // ranks > 0 also write <out>.rank<r>.ckpt (replica checks)
+  // Episodes in reactive traffic, and each sample rewarded against its own fork of it (the
+  // episode's PlanForker, harness/eval/what_if.h): G + 1 forks per state (the mean plan too).
+  bool reactive = false;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

@@ -24,8 +24,13 @@ void AppendViewsRgb(const render::Frames& frames, bool stitched, int H, int W,
 }
 
 std::vector<AgentFuture> FuturesInEgoFrame(const scoring::ScoringScene& scene, const Pose2& X_WE) {
+  return FuturesInEgoFrame(scene.agents, X_WE);
+}
+
+std::vector<AgentFuture> FuturesInEgoFrame(const std::vector<scoring::AgentTrack>& tracks,
+                                           const Pose2& X_WE) {
   std::vector<AgentFuture> out;
-  for (const scoring::AgentTrack& a : scene.agents) {
+  for (const scoring::AgentTrack& a : tracks) {
     AgentFuture f;
     f.cls = static_cast<uint8_t>(a.cls);
     f.length_m = static_cast<float>(a.length_m);

@@ -18,5 +18,8 @@ void AppendViewsRgb(const render::Frames& frames, bool stitched, int height_px, 
                     std::vector<uint8_t>* rgb);
 // The scene's agent tracks over 0 .. 4 s (kFutureSteps at 0.1 s) in the ego frame X_W_ego.
 std::vector<AgentFuture> FuturesInEgoFrame(const scoring::ScoringScene& scene, const Pose2& X_W_ego);
+// The same for tracks (e.g. a what-if's futures).
+std::vector<AgentFuture> FuturesInEgoFrame(const std::vector<scoring::AgentTrack>& tracks,
+                                           const Pose2& X_W_ego);
 
 }  // namespace wrft::train

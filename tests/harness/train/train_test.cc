@@ -296,6 +296,22 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   EXPECT_THAT(log.str(), HasSubstr("iteration 2/2"));
   EXPECT_TRUE(fs::exists(dir / "rft.rft.csv"));
   EXPECT_TRUE(fs::exists(dir / "rft.rft.png"));
+  // --reactive: states in reactive traffic, each sample rewarded against its own SUMO fork
+  // (G + 1 = 11 forks per state); the same seed gives the same checkpoint, bit for bit.
+  RftOptions reactive = r;
+  reactive.reactive = true;
+  reactive.iterations = 1;
+  reactive.states_per_iteration = 2;
+  reactive.states_per_episode = 2;
+  std::vector<std::vector<float>> runs;
+  for (const char* name : {"rft_reactive_a.ckpt", "rft_reactive_b.ckpt"}) {
+    std::ostringstream reactive_log;
+    reactive.out_path = (dir / name).string();
+    ASSERT_EQ(RunRft(reactive, reactive_log), 0) << reactive_log.str();
+    EXPECT_THAT(reactive_log.str(), HasSubstr("22 forks"));
+    runs.push_back(Parameters(reactive.out_path));
+  }
+  EXPECT_EQ(runs[0], runs[1]);
   // Bad input: a dataset with no index, an imitation run without its geometry prior.
   TrainOptions bad = t;
   bad.data_dirs = {(dir / "nowhere").string()};
