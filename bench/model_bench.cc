@@ -3,9 +3,14 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
+#include <malloc.h>
+#include <torch/csrc/autograd/profiler_legacy.h>
+
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <string>
+#include <unordered_map>
 
 #include "model/losses.h"
 #include "model/networks.h"
@@ -27,6 +32,14 @@ long RssKiB() {
   }
   return v;
 }
+
+// The allocator settings of the wrft executable (harness/cli/main.cc): big tensors stay in the
+// process between steps instead of going back to the OS and faulting in again.
+const bool kMallocTuned = [] {
+  mallopt(M_MMAP_THRESHOLD, 512 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  return true;
+}();
 
 int Threads() {
   const char* env = std::getenv("WRFT_BENCH_THREADS");
@@ -70,26 +83,40 @@ BENCHMARK(BM_Inference)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-void BM_TrainStep(benchmark::State& state) {
-  torch::set_num_threads(Threads());
-  torch::manual_seed(0);
-  const WorldRftConfig cfg = LoadConfig(state.range(0) == 0 ? "tiny" : "paper");
-  const CameraLayout layout = StitchedLayout(wrft::render::LoadRig("navsim", cfg.rig_scale).rig);
-  WorldRft model(cfg, layout);
-  model->FreezeGeometry();
-  const int B = static_cast<int>(state.range(1));
-  const PlanInputs in = Inputs(layout, B);
-  PlanTargets tg;
-  tg.traj = torch::rand({B, cfg.traj_points, 3});
-  tg.path = torch::rand({B, cfg.path_points, 2});
-  tg.path_mask = torch::ones({B, cfg.path_points});
-  tg.semantic = torch::randint(0, cfg.num_semantic_classes,
-                               {B, layout.view_height_px, layout.view_width_px}, torch::kLong);
-  {
+// A model of `config` with random inputs and targets of batch B, and its optimizer.
+struct TrainFixture {
+  TrainFixture(const std::string& config, int batch)
+      : cfg(LoadConfig(config)),
+        layout(StitchedLayout(wrft::render::LoadRig("navsim", cfg.rig_scale).rig)),
+        model(cfg, layout),
+        B(batch),
+        in(Inputs(layout, batch)),
+        opt(model->parameters(), torch::optim::AdamWOptions(5e-5)) {
+    model->FreezeGeometry();
+    tg.traj = torch::rand({B, cfg.traj_points, 3});
+    tg.path = torch::rand({B, cfg.path_points, 2});
+    tg.path_mask = torch::ones({B, cfg.path_points});
+    // L_sem is decoded at 1/4 resolution: so are its labels.
+    tg.semantic = torch::randint(
+        0, cfg.num_semantic_classes,
+        {B, (layout.view_height_px + 3) / 4, (layout.view_width_px + 3) / 4}, torch::kLong);
     torch::NoGradGuard no_grad;
     tg.next_latent = model->EncodeLatent(in.images);
   }
-  torch::optim::AdamW opt(model->parameters(), torch::optim::AdamWOptions(5e-5));
+  WorldRftConfig cfg;
+  CameraLayout layout;
+  WorldRft model;
+  int B;
+  PlanInputs in;
+  PlanTargets tg;
+  torch::optim::AdamW opt;
+};
+
+void BM_TrainStep(benchmark::State& state) {
+  torch::set_num_threads(Threads());
+  torch::manual_seed(0);
+  TrainFixture f(state.range(0) == 0 ? "tiny" : "paper", static_cast<int>(state.range(1)));
+  auto& [cfg, layout, model, B, in, tg, opt] = f;
   const long rss0 = RssKiB();
   for (auto _ : state) {
     opt.zero_grad();
@@ -102,5 +129,105 @@ void BM_TrainStep(benchmark::State& state) {
   state.counters["trainable_M"] = CountParameters(*model, true) / 1e6;
 }
 BENCHMARK(BM_TrainStep)->Args({0, 8})->Args({1, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// Where a training step's time goes: each iteration runs one step under LibTorch's (legacy CPU)
+// profiler. Forward time per range of the model (model/networks.cc's ProfileRange: backbone,
+// geometry and fusion, semantic head, latent attention, planner heads, refinement, world decoder);
+// each backward op is charged to the range its forward op ran in (autograd's sequence numbers);
+// the losses and the optimizer step are ranges of their own here. Counters: ms per step.
+// The profiler's own overhead inflates the step (compare with BM_TrainStep).
+void BM_TrainStepBreakdown(benchmark::State& state) {
+  namespace prof = torch::autograd::profiler;
+  torch::set_num_threads(Threads());
+  torch::manual_seed(0);
+  TrainFixture f("tiny", static_cast<int>(state.range(0)));
+  auto& [cfg, layout, model, B, in, tg, opt] = f;
+  auto step = [&] {
+    opt.zero_grad();
+    PlanOutputs out;
+    torch::Tensor loss;
+    {
+      RECORD_USER_SCOPE("wrft::forward");
+      out = model->forward(in);
+    }
+    {
+      RECORD_USER_SCOPE("wrft::losses");
+      loss = Losses(out, tg, cfg).at("total");
+    }
+    {
+      RECORD_USER_SCOPE("wrft::backward");
+      loss.backward();
+    }
+    {
+      RECORD_USER_SCOPE("wrft::optimizer");
+      opt.step();
+    }
+  };
+  step();  // warm-up
+  std::map<std::string, double> forward_us, backward_us;
+  for (auto _ : state) {
+    prof::enableProfilerLegacy(prof::ProfilerConfig(prof::ProfilerState::CPU));
+    step();
+    const prof::thread_event_lists lists = prof::disableProfilerLegacy();
+    // Pass 1: ranges and the innermost wrft:: range of every forward op (by sequence number).
+    std::unordered_map<int64_t, std::string> range_of_sequence;
+    for (const auto& events : lists) {
+      std::vector<const prof::LegacyEvent*> open;  // push events
+      std::vector<std::string> ranges;             // open wrft:: ranges, innermost last
+      for (const prof::LegacyEvent& e : events) {
+        if (e.kind() == prof::EventKind::PushRange) {
+          open.push_back(&e);
+          const std::string name = e.name();
+          if (name.rfind("wrft::", 0) == 0) ranges.push_back(name.substr(6));
+          if (e.sequenceNr() >= 0 && !ranges.empty() && name.rfind("autograd::", 0) != 0)
+            range_of_sequence.emplace(e.sequenceNr(), ranges.back());
+        } else if (e.kind() == prof::EventKind::PopRange && !open.empty()) {
+          const prof::LegacyEvent& push = *open.back();
+          open.pop_back();
+          const std::string name = push.name();
+          if (name.rfind("wrft::", 0) == 0) {
+            ranges.pop_back();
+            const std::string range = name.substr(6);
+            if (range == "forward" || range == "backward" || range == "losses" ||
+                range == "optimizer") {
+              forward_us["total_" + range] += push.cpuElapsedUs(e);
+            } else {
+              forward_us[range] += push.cpuElapsedUs(e);
+            }
+          }
+        }
+      }
+    }
+    // Pass 2: backward nodes (ranges named like "ConvolutionBackward0", carrying their forward
+    // op's sequence number), outermost only, charged to that op's range.
+    for (const auto& events : lists) {
+      std::vector<std::pair<const prof::LegacyEvent*, bool>> open;  // push, is a backward node
+      int nodes_open = 0;
+      for (const prof::LegacyEvent& e : events) {
+        if (e.kind() == prof::EventKind::PushRange) {
+          const std::string name = e.name();
+          const bool node = name.find("Backward") != std::string::npos &&
+                            name.rfind("autograd::", 0) != 0 && e.sequenceNr() >= 0;
+          open.push_back({&e, node});
+          nodes_open += node;
+        } else if (e.kind() == prof::EventKind::PopRange && !open.empty()) {
+          const auto [push, node] = open.back();
+          open.pop_back();
+          if (!node) continue;
+          --nodes_open;
+          if (nodes_open > 0) continue;  // inside another node: counted there
+          const auto it = range_of_sequence.find(push->sequenceNr());
+          backward_us[it == range_of_sequence.end() ? "unranged" : it->second] +=
+              push->cpuElapsedUs(e);
+        }
+      }
+    }
+  }
+  const double n = static_cast<double>(state.iterations());
+  for (const auto& [k, v] : forward_us) state.counters["fwd_" + k + "_ms"] = v / n / 1000.0;
+  for (const auto& [k, v] : backward_us) state.counters["bwd_" + k + "_ms"] = v / n / 1000.0;
+  state.SetItemsProcessed(state.iterations() * B);
+}
+BENCHMARK(BM_TrainStepBreakdown)->Arg(8)->Iterations(5)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

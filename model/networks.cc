@@ -1,10 +1,31 @@
 // WorldRFT modules. Shapes are commented as [B, ...]; ego frame is x forward, y left, m.
 #include "model/networks.h"
 
+#include <ATen/record_function.h>
+
 #include <cmath>
 #include <stdexcept>
 
 namespace wrft::model {
+
+namespace {
+// A named range of the forward pass for LibTorch's profiler (bench/model_bench.cc's step
+// breakdown: backward ops are attributed to the range of their forward op). Costs a branch when no
+// profiler runs.
+class ProfileRange {
+ public:
+  explicit ProfileRange(const char* name) : range_(at::RecordScope::USER_SCOPE) {
+    if (range_.isActive()) range_.before(name);
+  }
+  void End() {
+    if (range_.isActive()) range_.end();
+  }
+
+ private:
+  at::RecordFunction range_;
+};
+}  // namespace
+
 
 namespace F = torch::nn::functional;
 using torch::indexing::Slice;
@@ -322,6 +343,7 @@ torch::Tensor WorldRftImpl::Encode(torch::Tensor images, torch::Tensor* local_ma
                                    torch::Tensor* semantic_logits) {
   const int64_t B = images.size(0), V = images.size(1);
   torch::Tensor flat = images.flatten(0, 1);  // [B * V, 3, H, W]
+  ProfileRange backbone_range("wrft::backbone");
   const std::vector<torch::Tensor> stages = backbone->ForwardStages(flat);
   torch::Tensor fmap = neck->forward(stages.back());  // [B * V, D, h, w]
   const int64_t D = fmap.size(1), h = fmap.size(2), w = fmap.size(3);
@@ -337,7 +359,9 @@ torch::Tensor WorldRftImpl::Encode(torch::Tensor images, torch::Tensor* local_ma
   }
   torch::Tensor tokens =
       fmap.flatten(2).transpose(1, 2).reshape({B, V * h * w, D}) + position_embedding;
+  backbone_range.End();
   if (config.geometry_encoder != "none") {
+    ProfileRange geometry_range("wrft::geometry_and_fusion");
     torch::Tensor geo;
     if (has_geometry_script) {
       torch::NoGradGuard no_grad;
@@ -351,6 +375,7 @@ torch::Tensor WorldRftImpl::Encode(torch::Tensor images, torch::Tensor* local_ma
     tokens = fusion_norm->forward(tokens + attn.transpose(0, 1));
   }
   if (semantic_logits) {
+    ProfileRange semantic_range("wrft::semantic_head");
     // L_sem is decoded from the fused tokens (so it shapes the latent), at 1/4 resolution.
     torch::Tensor grid = tokens.view({B, V, h, w, D}).permute({0, 1, 4, 2, 3}).reshape({B * V, D, h, w});
     *semantic_logits = F::interpolate(
@@ -361,6 +386,7 @@ torch::Tensor WorldRftImpl::Encode(torch::Tensor images, torch::Tensor* local_ma
             .align_corners(false));
   }
   if (config.latent_mode == "all_tokens") return tokens;
+  ProfileRange latent_range("wrft::latent_attention");
   // LAW-style: each camera's queries attend only to that camera's tokens.
   const int C = static_cast<int>(layout.rig.cameras.size()), q = config.queries_per_view;
   torch::Tensor mask = torch::full({C * q, V * h * w}, -1e9, tokens.options());
@@ -433,6 +459,7 @@ PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
   const int64_t B = in.images.size(0);
   const int N = config.path_points, T = config.traj_points, D = config.dim;
 
+  ProfileRange planner_range("wrft::planner_heads");
   torch::Tensor q = task_queries.unsqueeze(0).expand({B, 3, D}) +
                     ego_embedding->forward(ScaledEgoStatus(in.ego_status)).unsqueeze(1);
   auto [cross, w1] = task_cross->forward(q.transpose(0, 1), out.latent.transpose(0, 1),
@@ -474,6 +501,8 @@ PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
   out.path_iterations.push_back(path);
   out.traj_iterations.push_back(traj);
 
+  planner_range.End();
+  ProfileRange refinement_range("wrft::refinement");
   const double alpha = config.refinement_alpha;
   for (int k = 0; k < config.refinement_iterations; ++k) {
     torch::Tensor state_in =
@@ -504,6 +533,7 @@ PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
     out.path_iterations.push_back(path);
     out.traj_iterations.push_back(traj);
   }
+  refinement_range.End();
   out.target_mu = mu;
   out.target_b = b;
   out.path = path;
@@ -512,6 +542,7 @@ PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
                      (config.log_std_max - config.log_std_min) *
                          torch::sigmoid(variance_head->forward(q.select(1, 2)).view({B, T, 2}));
   if (config.use_world_model) {
+    ProfileRange world_range("wrft::world_decoder");
     torch::Tensor plan =
         (traj.flatten(1) / kPositionScaleM).unsqueeze(1).expand({B, out.latent.size(1), T * 3});
     torch::Tensor x = world_input->forward(torch::cat({out.latent, plan}, -1));

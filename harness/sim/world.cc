@@ -17,6 +17,7 @@
 #include <random>
 #include <regex>
 #include <set>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -48,6 +49,13 @@ std::string Num(double v) {
   std::ostringstream os;
   os.precision(17);
   os << v;
+  return os.str();
+}
+
+// A length for a message: centimetres, no float noise (237.52, not 237.52000000000001).
+std::string Metres(double v) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(2) << v;
   return os.str();
 }
 
@@ -433,10 +441,11 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
     const double lane_length = impl->sumo->LaneLength(lane_id);
     const scoring::VehicleParams vehicle;
     if (s.ego.start_position_m + vehicle.front_length_m > lane_length) {
-      throw std::runtime_error(s.source + ": ego.start.position_m: " + Num(s.ego.start_position_m) +
-                               " m puts the ego's front beyond lane '" + lane_id + "' (" +
-                               Num(lane_length) + " m long; the rear axle can be at most " +
-                               Num(lane_length - vehicle.front_length_m) + " m)");
+      throw std::runtime_error(s.source + ": ego.start.position_m: " +
+                               Metres(s.ego.start_position_m) + " m puts the ego's front beyond lane '" +
+                               lane_id + "' (" + Metres(lane_length) +
+                               " m long; the rear axle can be at most " +
+                               Metres(lane_length - vehicle.front_length_m) + " m)");
     }
     impl->warmup_steps = static_cast<int>(std::lround(s.warmup_s / options.step_s));
     impl->ego_depart_lane = std::to_string(s.ego.start_lane_index);
