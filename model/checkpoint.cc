@@ -101,14 +101,52 @@ void SaveCheckpoint(const std::string& path, WorldRft& model, torch::optim::Opti
   std::filesystem::rename(tmp, path);  // never leave a half-written checkpoint under `path`
 }
 
+namespace {
+// Runs a read of `path`; whatever a damaged file makes LibTorch or the parsers throw becomes one
+// CheckpointError naming the file (found by mutating checkpoints: a bare "Argument passed to at()
+// was not in the map" reached the user).
+WorldRftConfig ReadCheckpointConfigUnchecked(const std::string& path);
+void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model);
+int64_t LoadOptimizerStateUnchecked(const std::string& path, torch::optim::Optimizer& optimizer);
+
+template <typename F>
+auto NamingTheCheckpoint(const std::string& path, F&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const c10::Error& e) {
+    throw CheckpointError(path + ": not a readable wrft checkpoint (truncated or corrupt?): " +
+                          e.what_without_backtrace());
+  } catch (const std::exception& e) {
+    throw CheckpointError(path + ": not a readable wrft checkpoint (truncated or corrupt?): " +
+                          e.what());
+  }
+}
+}  // namespace
+
 WorldRftConfig ReadCheckpointConfig(const std::string& path) {
+  return NamingTheCheckpoint(path, [&] { return ReadCheckpointConfigUnchecked(path); });
+}
+
+void LoadCheckpointInto(const std::string& path, WorldRft& model) {
+  NamingTheCheckpoint(path, [&] { LoadCheckpointIntoUnchecked(path, model); });
+}
+
+int64_t LoadOptimizerState(const std::string& path, torch::optim::Optimizer& optimizer) {
+  return NamingTheCheckpoint(path, [&] { return LoadOptimizerStateUnchecked(path, optimizer); });
+}
+
+namespace {
+
+WorldRftConfig ReadCheckpointConfigUnchecked(const std::string& path) {
   torch::serialize::InputArchive archive = OpenArchive(path);
   torch::Tensor yaml;
   if (!archive.try_read("config_yaml", yaml)) throw CheckpointError(path + ": no config stored");
   return ParseConfigYaml(TensorString(yaml), path + " (embedded config)");
 }
 
-void LoadCheckpointInto(const std::string& path, WorldRft& model) {
+void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model) {
   torch::serialize::InputArchive archive = OpenArchive(path);
   torch::Tensor yaml;
   if (!archive.try_read("config_yaml", yaml)) throw CheckpointError(path + ": no config stored");
@@ -151,7 +189,7 @@ void LoadCheckpointInto(const std::string& path, WorldRft& model) {
   }
 }
 
-int64_t LoadOptimizerState(const std::string& path, torch::optim::Optimizer& optimizer) {
+int64_t LoadOptimizerStateUnchecked(const std::string& path, torch::optim::Optimizer& optimizer) {
   torch::serialize::InputArchive archive = OpenArchive(path);
   torch::serialize::InputArchive optim;
   if (!archive.try_read("optimizer", optim))
@@ -165,6 +203,8 @@ int64_t LoadOptimizerState(const std::string& path, torch::optim::Optimizer& opt
   torch::Tensor step;
   return archive.try_read("train_step", step) ? step.item<int64_t>() : 0;
 }
+
+}  // namespace
 
 WorldRft LoadCheckpoint(const std::string& path, const CameraLayout& layout) {
   WorldRft model(ReadCheckpointConfig(path), layout);

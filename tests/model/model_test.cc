@@ -7,6 +7,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
+#include <chrono>
+#include <unistd.h>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 
@@ -304,6 +308,71 @@ TEST(Checkpoint, RoundTripBitForBitAndClearErrors) {
   } catch (const CheckpointError& e) {
     EXPECT_THAT(e.what(), HasSubstr("this rig layout gives"));
   }
+}
+
+// Hostile checkpoints: a fixed-seed run of mutated copies (bit flips, random bytes, truncation,
+// spliced ranges anywhere in the file). Each load ends in CheckpointError naming the file, or
+// loads weights bit-equal to the original (a mutation in bytes no tensor reads); never another
+// exception, a crash, different weights, or a hang. WRFT_FUZZ_CHECKPOINTS overrides the count.
+TEST(Checkpoint, MutatedFilesLoadTheSameWeightsOrFailNamingTheFile) {
+  torch::manual_seed(9);
+  const WorldRftConfig cfg = LoadConfig("tiny");
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  WorldRft model(cfg, layout);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("wrft_ckpt_fuzz_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string original = (dir / "original.ckpt").string();
+  SaveCheckpoint(original, model);
+  std::string bytes;
+  {
+    std::ifstream src(original, std::ios::binary);
+    bytes.assign((std::istreambuf_iterator<char>(src)), {});
+  }
+  std::vector<torch::Tensor> want;
+  for (const auto& p : model->parameters()) want.push_back(p.detach().clone());
+  const char* env = std::getenv("WRFT_FUZZ_CHECKPOINTS");
+  const int count = env ? std::max(1, std::atoi(env)) : 150;
+  std::mt19937_64 rng(20261217);
+  int rejected = 0, loaded = 0;
+  for (int i = 0; i < count; ++i) {
+    std::string m = bytes;
+    const int ops = 1 + static_cast<int>(rng() % 3);
+    for (int o = 0; o < ops && !m.empty(); ++o) {
+      const size_t at = rng() % m.size();
+      switch (rng() % 4) {
+        case 0: m[at] = static_cast<char>(m[at] ^ (1 << (rng() % 8))); break;
+        case 1: m[at] = static_cast<char>(rng() % 256); break;
+        case 2: m.resize(at); break;
+        default: {
+          const size_t len = 1 + rng() % std::min<size_t>(m.size() - at, 4096);
+          m.insert(rng() % (m.size() + 1), m.substr(at, len));
+        }
+      }
+    }
+    const std::string path = (dir / ("mutant_" + std::to_string(i) + ".ckpt")).string();
+    std::ofstream(path, std::ios::binary) << m;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      WorldRft got = LoadCheckpoint(path, layout);
+      const auto params = got->parameters();
+      ASSERT_EQ(params.size(), want.size());
+      for (size_t k = 0; k < want.size(); ++k)
+        ASSERT_TRUE(torch::equal(params[k], want[k])) << "mutant " << i << " loaded other weights";
+      ++loaded;
+    } catch (const CheckpointError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(path)) << "mutant " << i;
+      ++rejected;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "mutant " << i << ": not a CheckpointError: " << e.what();
+    }
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
+    std::filesystem::remove(path);
+  }
+  std::cerr << "checkpoint fuzz: " << count << " mutants, " << rejected << " rejected, " << loaded
+            << " loaded the original weights\n";
+  EXPECT_GT(rejected, count / 2);
+  std::filesystem::remove_all(dir);
 }
 
 // Imitation weights load into an RFT config whose loss and GRPO coefficients differ, and the
