@@ -52,11 +52,15 @@ std::string Num(double v) {
   return os.str();
 }
 
-// A length for a message: centimetres, no float noise (237.52, not 237.52000000000001).
+// A length for a message: to the centimetre, no float noise and no trailing zeros (237.52, not
+// 237.52000000000001; 500, not 500.00).
 std::string Metres(double v) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(2) << v;
-  return os.str();
+  std::string text = os.str();
+  text.erase(text.find_last_not_of('0') + 1);
+  if (!text.empty() && text.back() == '.') text.pop_back();
+  return text;
 }
 
 // Edges of a .net.xml's text (non-internal) with the indices of their car lanes, by scanning it:

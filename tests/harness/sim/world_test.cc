@@ -291,8 +291,10 @@ TEST(World, BadInputErrorsNameFileAndField) {
               HasSubstr("test.yaml: ego.route[1]: unknown edge 'nowhere'"));
   EXPECT_THAT(OpenError(Simple("tjunction", {"w_in", "w_out"})),
               HasSubstr("test.yaml: ego.route: no connection from edge 'w_in' to edge 'w_out'"));
-  EXPECT_THAT(OpenError(Simple("tjunction", {"w_in", "e_out"}, 500.0)),
+  const std::string beyond = OpenError(Simple("tjunction", {"w_in", "e_out"}, 500.0));
+  EXPECT_THAT(beyond,
               HasSubstr("ego.start.position_m: 500 m puts the ego's front beyond lane 'w_in_0'"));
+  EXPECT_THAT(beyond, ::testing::ContainsRegex("lane 'w_in_0' \\([0-9]+(\\.[0-9]{1,2})? m long"));
   scenarios::ScenarioSpec lanes = Simple("tjunction", {"w_in", "e_out"});
   lanes.ego.start_lane_index = 3;
   EXPECT_THAT(OpenError(lanes), HasSubstr("ego.start.lane: edge 'w_in' has 1 lanes"));
