@@ -430,19 +430,33 @@ torch::Tensor WorldRftImpl::SampleLocal(int task, torch::Tensor points_ego, torc
       offset_mlp[task]->as<torch::nn::Sequential>()->forward(per_point_in).view({B, P, S, 2});
   torch::Tensor scale = torch::tensor({2.0 / local_w, 2.0 / local_h}, points.options());
   const Projection proj = ProjectToCameras(layout, points);
-  torch::Tensor sum = torch::zeros({B, P, config.dim}, points.options());
-  torch::Tensor count = torch::zeros({B, P, 1}, points.options());
-  for (int c = 0; c < C; ++c) {
-    torch::Tensor fmap = local_maps.select(1, layout.view_of_camera[c]);             // [B, D, h, w]
-    torch::Tensor grid = proj.grid.select(2, c).unsqueeze(2) + offsets * scale;  // [B, P, S, 2]
-    torch::Tensor sampled = F::grid_sample(fmap, grid,
+  // One grid_sample per view for all the cameras it holds (NAVSIM's three cameras share the one
+  // stitched view): every sampled location is computed independently, so this equals one call per
+  // camera, bit for bit, at a third of the calls.
+  std::vector<torch::Tensor> per_camera(C);  // [B, P, D]
+  for (int v = 0; v < static_cast<int>(local_maps.size(1)); ++v) {
+    std::vector<int> cams;
+    std::vector<torch::Tensor> grids;
+    for (int c = 0; c < C; ++c) {
+      if (layout.view_of_camera[c] != v) continue;
+      cams.push_back(c);
+      grids.push_back(proj.grid.select(2, c).unsqueeze(2) + offsets * scale);  // [B, P, S, 2]
+    }
+    if (cams.empty()) continue;
+    torch::Tensor sampled = F::grid_sample(local_maps.select(1, v), torch::cat(grids, 1),
                                            F::GridSampleFuncOptions()
                                                .mode(torch::kBilinear)
                                                .padding_mode(torch::kZeros)
-                                               .align_corners(false));
-    torch::Tensor per_point = sampled.mean(-1).transpose(1, 2);  // [B, P, D]
+                                               .align_corners(false));  // [B, D, cams * P, S]
+    const torch::Tensor per_point = sampled.mean(-1).transpose(1, 2);  // [B, cams * P, D]
+    for (size_t i = 0; i < cams.size(); ++i)
+      per_camera[cams[i]] = per_point.narrow(1, static_cast<int64_t>(i) * P, P);
+  }
+  torch::Tensor sum = torch::zeros({B, P, config.dim}, points.options());
+  torch::Tensor count = torch::zeros({B, P, 1}, points.options());
+  for (int c = 0; c < C; ++c) {
     torch::Tensor valid = proj.valid.select(2, c).unsqueeze(-1).to(points.dtype());
-    sum = sum + per_point * valid;
+    sum = sum + per_camera[c] * valid;
     count = count + valid;
   }
   // Mean over the cameras that see a point, then over the points that some camera sees; a plan
