@@ -443,6 +443,21 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
                                first_edge + "'");
     }
     const double lane_length = impl->sumo->LaneLength(lane_id);
+    // Where events put their vehicle or person: along the lane they name (SUMO's own message,
+    // "Invalid departure position.", names neither the file nor the event).
+    for (size_t i = 0; i < s.events.size(); ++i) {
+      const scenarios::EventSpec& e = s.events[i];
+      std::string lane;
+      if (e.type == "stopped_vehicle") lane = e.lane;
+      if (e.type == "pedestrian_crossing") lane = e.from_edge + "_0";
+      if (lane.empty()) continue;
+      const double length = impl->sumo->LaneLength(lane);
+      if (!(e.position_m >= 0.0 && e.position_m <= length)) {
+        throw std::runtime_error(s.source + ": events[" + std::to_string(i) + "].position_m: " +
+                                 Metres(e.position_m) + " m is not on lane '" + lane + "' (0 .. " +
+                                 Metres(length) + " m)");
+      }
+    }
     const scoring::VehicleParams vehicle;
     if (s.ego.start_position_m + vehicle.front_length_m > lane_length) {
       throw std::runtime_error(s.source + ": ego.start.position_m: " +
@@ -507,44 +522,50 @@ void World::Impl::RunEvents() {
     const scenarios::EventSpec& e = scenario.events[i];
     if (events_done[i] == 2 || e.time_s > t + 1e-9) continue;
     const std::string id = "event" + std::to_string(i);
-    if (e.type == "stopped_vehicle" && events_done[i] == 0) {
-      const std::string edge = sumo->LaneEdge(e.lane);
-      const int index = std::stoi(e.lane.substr(e.lane.rfind('_') + 1));
-      sumo->AddRoute(id + "_route", {edge});
-      sumo->AddVehicle(id, id + "_route", "car", "now", std::to_string(index), Num(e.position_m),
-                       "0");
-      frozen_vehicles.push_back(id);
-      events_done[i] = 2;
-    } else if (e.type == "cut_in" && events_done[i] == 0) {
-      events_done[i] = 2;
-      if (!ego_inserted) continue;
-      const std::string ego_edge = sumo->VehicleRoad(kEgoId);
-      const int ego_index = sumo->VehicleLaneIndex(kEgoId);
-      const double ego_pos = sumo->VehicleLanePosition(kEgoId);
-      std::string best;
-      double best_gap = 30.0;
-      for (const std::string& v : sumo->VehicleIds()) {
-        if (v == kEgoId || sumo->VehicleRoad(v) != ego_edge) continue;
-        if (std::abs(sumo->VehicleLaneIndex(v) - ego_index) != 1) continue;
-        const double gap = sumo->VehicleLanePosition(v) - ego_pos;
-        if (gap > 0.0 && gap < best_gap) best_gap = gap, best = v;
-      }
-      if (!best.empty()) {
-        sumo->SetLaneChangeMode(best, 0);
-        sumo->ChangeLane(best, ego_index, 5.0);
-      }
-    } else if (e.type == "red_light") {
-      if (events_done[i] == 0) {
-        const std::string state = sumo->TrafficLightState(e.tls);
-        sumo->SetTrafficLightState(e.tls, std::string(state.size(), 'r'));
-        events_done[i] = 1;
-      } else if (t >= e.time_s + e.duration_s) {
-        sumo->SetTrafficLightProgram(e.tls, "0");
+    try {
+      if (e.type == "stopped_vehicle" && events_done[i] == 0) {
+        const std::string edge = sumo->LaneEdge(e.lane);
+        const int index = std::stoi(e.lane.substr(e.lane.rfind('_') + 1));
+        sumo->AddRoute(id + "_route", {edge});
+        sumo->AddVehicle(id, id + "_route", "car", "now", std::to_string(index), Num(e.position_m),
+                         "0");
+        frozen_vehicles.push_back(id);
+        events_done[i] = 2;
+      } else if (e.type == "cut_in" && events_done[i] == 0) {
+        events_done[i] = 2;
+        if (!ego_inserted) continue;
+        const std::string ego_edge = sumo->VehicleRoad(kEgoId);
+        const int ego_index = sumo->VehicleLaneIndex(kEgoId);
+        const double ego_pos = sumo->VehicleLanePosition(kEgoId);
+        std::string best;
+        double best_gap = 30.0;
+        for (const std::string& v : sumo->VehicleIds()) {
+          if (v == kEgoId || sumo->VehicleRoad(v) != ego_edge) continue;
+          if (std::abs(sumo->VehicleLaneIndex(v) - ego_index) != 1) continue;
+          const double gap = sumo->VehicleLanePosition(v) - ego_pos;
+          if (gap > 0.0 && gap < best_gap) best_gap = gap, best = v;
+        }
+        if (!best.empty()) {
+          sumo->SetLaneChangeMode(best, 0);
+          sumo->ChangeLane(best, ego_index, 5.0);
+        }
+      } else if (e.type == "red_light") {
+        if (events_done[i] == 0) {
+          const std::string state = sumo->TrafficLightState(e.tls);
+          sumo->SetTrafficLightState(e.tls, std::string(state.size(), 'r'));
+          events_done[i] = 1;
+        } else if (t >= e.time_s + e.duration_s) {
+          sumo->SetTrafficLightProgram(e.tls, "0");
+          events_done[i] = 2;
+        }
+      } else if (e.type == "pedestrian_crossing" && events_done[i] == 0) {
+        sumo->AddPersonWalking(id, e.from_edge, e.position_m, e.to_edge, "ped");
         events_done[i] = 2;
       }
-    } else if (e.type == "pedestrian_crossing" && events_done[i] == 0) {
-      sumo->AddPersonWalking(id, e.from_edge, e.position_m, e.to_edge, "ped");
-      events_done[i] = 2;
+    } catch (const std::exception& error) {
+      // What SUMO refuses of an event, with the event it belongs to.
+      throw std::runtime_error(scenario.source + ": events[" + std::to_string(i) + "] (" + e.type +
+                               " at " + Metres(e.time_s) + " s): SUMO refused it: " + error.what());
     }
   }
   if (frozen_vehicles.empty()) return;

@@ -317,6 +317,11 @@ TEST(World, BadInputErrorsNameFileAndField) {
   EXPECT_THAT(OpenError(stopped), HasSubstr("test.yaml: events[0].lane 'nowhere_0': unknown edge"));
   stopped.events[0].lane = "w_in_7";
   EXPECT_THAT(OpenError(stopped), HasSubstr("events[0].lane: 'w_in_7' is not a car lane of edge"));
+  // A position off the event's lane (SUMO's own "Invalid departure position." names nothing).
+  stopped.events[0].lane = "w_in_0";
+  stopped.events[0].position_m = 2000.0;
+  EXPECT_THAT(OpenError(stopped),
+              HasSubstr("test.yaml: events[0].position_m: 2000 m is not on lane 'w_in_0' (0 .. "));
   scenarios::ScenarioSpec light = Simple("tjunction", {"w_in", "e_out"});
   light.events.push_back({"red_light", 1.0, "", 0.0, 5.0, "no_such_tls", "", ""});
   EXPECT_THAT(OpenError(light), HasSubstr("events[0].tls: unknown traffic light 'no_such_tls'"));
