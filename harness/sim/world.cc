@@ -416,10 +416,16 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
                                  "' and load network '" + s.network_path +
                                  "' over TraCI: " + e.what());
       }
-      throw std::runtime_error(s.source + ": SUMO 1.15 could not load network '" + s.network_path +
-                               "' with its traffic: " + e.what() +
-                               " (a network written by a SUMO newer than 1.15 can fail to load; "
-                               "rebuild it from its sources with this SUMO)");
+      // With route files, their content is as likely the cause as the network: name them.
+      std::string route_files;
+      for (const std::string& f : s.route_files) route_files += (route_files.empty() ? "" : ", ") + f;
+      throw std::runtime_error(
+          s.source + ": SUMO 1.15 could not load network '" + s.network_path + "' with its traffic" +
+          (route_files.empty() ? "" : " (traffic.route_files: " + route_files + ")") + ": " +
+          e.what() +
+          (route_files.empty() ? " (a network written by a SUMO newer than 1.15 can fail to load; "
+                                 "rebuild it from its sources with this SUMO)"
+                               : ""));
     }
     impl->map = &ExtractSumoMap(s.network_path, *impl->sumo);
     try {

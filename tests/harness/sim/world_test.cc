@@ -308,6 +308,15 @@ TEST(World, BadInputErrorsNameFileAndField) {
   const std::string why = OpenError(broken);
   EXPECT_THAT(why, HasSubstr("could not load network"));
   EXPECT_THAT(why, HasSubstr("newer than 1.15"));
+  // A route file SUMO refuses: the message names the field and the file.
+  const fs::path routes = fs::temp_directory_path() / "wrft_bad.rou.xml";
+  std::ofstream(routes) << "<routes><vehicle id=\"v\" depart=\"0\"><route edges=\"w_in nowhere\"/>"
+                           "</vehicle></routes>";
+  scenarios::ScenarioSpec routed = Simple("tjunction", {"w_in", "e_out"});
+  routed.route_files = {routes.string()};
+  const std::string routed_why = OpenError(routed);
+  EXPECT_THAT(routed_why, HasSubstr("traffic.route_files: " + routes.string()));
+  EXPECT_THAT(routed_why, HasSubstr("'nowhere'"));
   scenarios::ScenarioSpec missing = Simple("tjunction", {"w_in"});
   missing.network_path = "/nonexistent/x.net.xml";
   EXPECT_THAT(OpenError(missing), HasSubstr("does not exist"));
