@@ -50,12 +50,7 @@ torch::serialize::InputArchive OpenArchive(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
     throw CheckpointError(path + ": not a regular file (a folder, FIFO or device)");
   torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(path);
-  } catch (const c10::Error& e) {
-    throw CheckpointError(path + ": not a readable wrft checkpoint (truncated or corrupt?): " +
-                          e.what_without_backtrace());
-  }
+  archive.load_from(path);  // LibTorch's errors: NamingTheCheckpoint, around every read
   torch::Tensor version;
   if (!archive.try_read("wrft_format_version", version)) {
     throw CheckpointError(path + ": not a wrft checkpoint (no format version)");
@@ -99,42 +94,6 @@ void SaveCheckpoint(const std::string& path, WorldRft& model, torch::optim::Opti
   const std::string tmp = path + ".tmp";
   archive.save_to(tmp);
   std::filesystem::rename(tmp, path);  // never leave a half-written checkpoint under `path`
-}
-
-namespace {
-// Runs a read of `path`; whatever a damaged file makes LibTorch or the parsers throw becomes one
-// CheckpointError naming the file (found by mutating checkpoints: a bare "Argument passed to at()
-// was not in the map" reached the user).
-WorldRftConfig ReadCheckpointConfigUnchecked(const std::string& path);
-void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model);
-int64_t LoadOptimizerStateUnchecked(const std::string& path, torch::optim::Optimizer& optimizer);
-
-template <typename F>
-auto NamingTheCheckpoint(const std::string& path, F&& read) -> decltype(read()) {
-  try {
-    return read();
-  } catch (const CheckpointError&) {
-    throw;
-  } catch (const c10::Error& e) {
-    throw CheckpointError(path + ": not a readable wrft checkpoint (truncated or corrupt?): " +
-                          e.what_without_backtrace());
-  } catch (const std::exception& e) {
-    throw CheckpointError(path + ": not a readable wrft checkpoint (truncated or corrupt?): " +
-                          e.what());
-  }
-}
-}  // namespace
-
-WorldRftConfig ReadCheckpointConfig(const std::string& path) {
-  return NamingTheCheckpoint(path, [&] { return ReadCheckpointConfigUnchecked(path); });
-}
-
-void LoadCheckpointInto(const std::string& path, WorldRft& model) {
-  NamingTheCheckpoint(path, [&] { LoadCheckpointIntoUnchecked(path, model); });
-}
-
-int64_t LoadOptimizerState(const std::string& path, torch::optim::Optimizer& optimizer) {
-  return NamingTheCheckpoint(path, [&] { return LoadOptimizerStateUnchecked(path, optimizer); });
 }
 
 namespace {
@@ -204,7 +163,36 @@ int64_t LoadOptimizerStateUnchecked(const std::string& path, torch::optim::Optim
   return archive.try_read("train_step", step) ? step.item<int64_t>() : 0;
 }
 
+// Runs a read of `path`; whatever a damaged file makes LibTorch or the parsers throw becomes one
+// CheckpointError naming the file (found by mutating checkpoints: a bare "Argument passed to at()
+// was not in the map" reached the user).
+template <typename F>
+auto NamingTheCheckpoint(const std::string& path, F&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const c10::Error& e) {
+    throw CheckpointError(path + ": not a readable wrft checkpoint (truncated or corrupt?): " +
+                          e.what_without_backtrace());
+  } catch (const std::exception& e) {
+    throw CheckpointError(path + ": not a readable wrft checkpoint (truncated or corrupt?): " +
+                          e.what());
+  }
+}
 }  // namespace
+
+WorldRftConfig ReadCheckpointConfig(const std::string& path) {
+  return NamingTheCheckpoint(path, [&] { return ReadCheckpointConfigUnchecked(path); });
+}
+
+void LoadCheckpointInto(const std::string& path, WorldRft& model) {
+  NamingTheCheckpoint(path, [&] { LoadCheckpointIntoUnchecked(path, model); });
+}
+
+int64_t LoadOptimizerState(const std::string& path, torch::optim::Optimizer& optimizer) {
+  return NamingTheCheckpoint(path, [&] { return LoadOptimizerStateUnchecked(path, optimizer); });
+}
 
 WorldRft LoadCheckpoint(const std::string& path, const CameraLayout& layout) {
   WorldRft model(ReadCheckpointConfig(path), layout);

@@ -41,18 +41,23 @@ scoring::ScoringScene SceneFromArg(const py::handle& scene) {
   throw std::invalid_argument("scene: expected a scene file path or the scene JSON as a dict");
 }
 
-std::vector<Trajectory> PlansFromArg(const py::handle& plans, double interval_s) {
+// Plans [P, T, 3] (or one [T, 3]); `who` names the argument in errors ("plans" for wrft.score,
+// "Env.fork(plans" for Env.fork); validate as PlanFromArray.
+std::vector<Trajectory> PlansFromArg(const py::handle& plans, double interval_s,
+                                     const std::string& who, const std::string& closing,
+                                     bool validate) {
   py::array arr = py::array::ensure(plans);
-  if (!arr) throw std::invalid_argument("plans: expected a numpy array [P, T, 3]");
+  if (!arr) throw std::invalid_argument(who + closing + ": expected a numpy array [P, T, 3]");
   if (arr.ndim() == 2) arr = arr.attr("reshape")(1, arr.shape(0), arr.shape(1));
   if (arr.ndim() != 3) {
-    throw std::invalid_argument("plans: expected shape [P, T, 3] (x, y, heading in the ego frame; "
+    throw std::invalid_argument(who + closing +
+                                ": expected shape [P, T, 3] (x, y, heading in the ego frame; "
                                 "m, rad), got " + std::to_string(arr.ndim()) + " dimensions");
   }
   std::vector<Trajectory> out;
   for (py::ssize_t p = 0; p < arr.shape(0); ++p) {
     out.push_back(PlanFromArray(arr.attr("__getitem__")(p), interval_s,
-                                "plans[" + std::to_string(p) + "]", /*validate=*/false));
+                                who + "[" + std::to_string(p) + "]" + closing, validate));
   }
   return out;
 }
@@ -103,7 +108,8 @@ py::dict ScoresToDict(const std::vector<scoring::ProposalScore>& scores) {
 py::dict Score(const py::object& scene_arg, const py::object& plans_arg, bool epdms,
                double interval_s, const std::string& lqr_velocity_fit) {
   const scoring::ScoringScene scene = SceneFromArg(scene_arg);
-  const std::vector<Trajectory> plans = PlansFromArg(plans_arg, interval_s);
+  const std::vector<Trajectory> plans =
+      PlansFromArg(plans_arg, interval_s, "plans", "", /*validate=*/false);
   scoring::ScorerConfig config;
   config.lqr.velocity_fit = scoring::ParseVelocityFit(lqr_velocity_fit, "lqr_velocity_fit");
   std::vector<scoring::ProposalScore> scores;
@@ -270,7 +276,7 @@ class Env {
     }
     ++window_;
     double reward = 0.0;
-    if (step.has_score) reward = metric_ == "epdms" ? step.score.v2.epdms : step.score.pdms;
+    if (step.has_score) reward = Reward(step.score);
     py::dict info = Info(step);
     bool terminated = false, truncated = false;
     if (step.done) {
@@ -287,19 +293,8 @@ class Env {
   // agents' futures it is scored against (a SUMO fork per plan in reactive mode).
   py::list Fork(const py::object& plans, double interval_s) {
     if (!session_) throw std::logic_error("Env.fork(): the Env is closed");
-    py::array arr = py::array::ensure(plans);
-    if (!arr) throw std::invalid_argument("Env.fork(plans): expected a numpy array [P, T, 3]");
-    if (arr.ndim() == 2) arr = arr.attr("reshape")(1, arr.shape(0), arr.shape(1));
-    if (arr.ndim() != 3) {
-      throw std::invalid_argument("Env.fork(plans): expected shape [P, T, 3] (x, y, heading in the "
-                                  "ego frame; m, rad), got " + std::to_string(arr.ndim()) +
-                                  " dimensions");
-    }
-    std::vector<Trajectory> trajs;
-    for (py::ssize_t p = 0; p < arr.shape(0); ++p) {
-      trajs.push_back(PlanFromArray(arr.attr("__getitem__")(p), interval_s,
-                                    "Env.fork(plans[" + std::to_string(p) + "])"));
-    }
+    const std::vector<Trajectory> trajs =
+        PlansFromArg(plans, interval_s, "Env.fork(plans", ")", /*validate=*/true);
     std::vector<harness::WhatIf> what_ifs;
     {
       py::gil_scoped_release nogil;
@@ -308,7 +303,7 @@ class Env {
     py::list out;
     for (const harness::WhatIf& w : what_ifs) {
       py::dict d;
-      d["reward"] = metric_ == "epdms" ? w.score.v2.epdms : w.score.pdms;
+      d["reward"] = Reward(w.score);
       d["scores"] = SubScores(w.score);
       d["states"] = StatesArray(w.score.states);
       d["executed"] = StatesArray(w.executed);
@@ -327,6 +322,11 @@ class Env {
   }
 
  private:
+  // A window's reward under the Env's metric.
+  double Reward(const scoring::ProposalScore& score) const {
+    return metric_ == "epdms" ? score.v2.epdms : score.pdms;
+  }
+
   py::dict Info(const EnvStep& step) const {
     py::dict info;
     const auto& s = scenarios_[current_];

@@ -299,7 +299,7 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
       opt.sumo_gui ? SumoGuiViewer::OpenUnlessLost(s, s.seed, wopt, *opt.sumo_gui) : nullptr;
   const scoring::VehicleParams vehicle;
   const scoring::MapIndex index = scoring::BuildMapIndex(world->map(), world->route());
-  const int steps = static_cast<int>(std::lround(s.duration_s / 0.1));
+  const int steps = EpisodeSteps(s.duration_s);
   if (viewer) viewer->CatchUp(*world);
   TrafficRecording rec = RecordWorld(*world, steps + 50, [&](const World& w) {
     if (viewer) viewer->CatchUp(w);
@@ -365,7 +365,8 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
     }
     w.score.states.clear();
     w.X_W_ego = ego[k].X_W_rear_axle;
-    RecordWindow(std::move(w), rec.steps[k], policy_plan, policy && policy->NeedsImages() ? &frames : nullptr, opt.keep_mosaic, r);
+    const render::Frames* rendered = policy && policy->NeedsImages() ? &frames : nullptr;
+    RecordWindow(std::move(w), rec.steps[k], policy_plan, rendered, opt.keep_mosaic, r);
   }
   for (int k = 0; k <= steps; ++k) {
     r->executed_world.push_back(ego[k].X_W_rear_axle);
@@ -442,8 +443,8 @@ class ClosedLoopEpisode final : public PlanForker {
   }
 
   void Run() {
-    const int steps = static_cast<int>(std::lround(s_.duration_s / 0.1));
-    const int plan_every = std::max(1, static_cast<int>(std::lround(opt_.planning_period_s / 0.1)));
+    const int steps = EpisodeSteps(s_.duration_s);
+    const int plan_every = StepsPerWindow(opt_.planning_period_s);
     for (int k = 0; k < steps; ++k) {
       if (k % plan_every == 0) {
         Tick tick;
@@ -736,6 +737,17 @@ class ClosedLoopEpisode final : public PlanForker {
 };
 
 }  // namespace
+
+int EpisodeSteps(double duration_s) { return static_cast<int>(std::lround(duration_s / 0.1)); }
+
+int StepsPerWindow(double planning_period_s) {
+  return std::max(1, static_cast<int>(std::lround(planning_period_s / 0.1)));
+}
+
+int PlanningWindows(double duration_s, double planning_period_s) {
+  const int steps = EpisodeSteps(duration_s), every = StepsPerWindow(planning_period_s);
+  return (steps + every - 1) / every;
+}
 
 EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
                          const EpisodeOptions& opt) {

@@ -98,6 +98,12 @@ struct EpisodeOptions {
   scoring::ScorerConfig scorer;
 };
 
+// The 0.1 s steps of an episode of duration_s, the steps between its planning windows, and the
+// windows it plans (one every steps_per_window steps from the first).
+int EpisodeSteps(double duration_s);
+int StepsPerWindow(double planning_period_s);
+int PlanningWindows(double duration_s, double planning_period_s);
+
 // Never throws for a bad scenario: the error is recorded in the result.
 EpisodeResult RunEpisode(const scenarios::ScenarioSpec& scenario, Policy& policy,
                          const EpisodeOptions& options = {});

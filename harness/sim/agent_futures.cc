@@ -115,8 +115,21 @@ T Take(const std::string& in, size_t* at) {
   return v;
 }
 
-// The agents of every step, as the child process sends them to its parent.
-// What a what-if records after each of its steps.
+// A length-prefixed string, and back.
+void PutString(std::string* out, const std::string& s) {
+  Put(out, static_cast<uint64_t>(s.size()));
+  *out += s;
+}
+
+std::string TakeString(const std::string& in, size_t* at) {
+  const uint64_t n = Take<uint64_t>(in, at);
+  if (*at + n > in.size()) throw std::runtime_error("reactive fork: truncated result");
+  std::string s = in.substr(*at, n);
+  *at += n;
+  return s;
+}
+
+// What a what-if records after each of its steps, as the child process sends it to its parent.
 struct WhatIfLog {
   std::vector<std::vector<AgentBox>> agents;
   std::vector<std::vector<TrafficLightLink>> traffic_lights;
@@ -128,8 +141,7 @@ std::string Serialize(const WhatIfLog& log) {
   for (const std::vector<AgentBox>& agents : log.agents) {
     Put(&out, static_cast<uint64_t>(agents.size()));
     for (const AgentBox& a : agents) {
-      Put(&out, static_cast<uint64_t>(a.id.size()));
-      out += a.id;
+      PutString(&out, a.id);
       Put(&out, static_cast<int32_t>(a.cls));
       for (double v : {a.length_m, a.width_m, a.height_m, a.X_W_center.x, a.X_W_center.y,
                        a.X_W_center.yaw_rad, a.velocity_world_mps.x, a.velocity_world_mps.y}) {
@@ -141,20 +153,11 @@ std::string Serialize(const WhatIfLog& log) {
   for (const std::vector<TrafficLightLink>& links : log.traffic_lights) {
     Put(&out, static_cast<uint64_t>(links.size()));
     for (const TrafficLightLink& l : links) {
-      Put(&out, static_cast<uint64_t>(l.connector_lane_id.size()));
-      out += l.connector_lane_id;
+      PutString(&out, l.connector_lane_id);
       Put(&out, l.state);
     }
   }
   return out;
-}
-
-std::string TakeString(const std::string& in, size_t* at) {
-  const uint64_t n = Take<uint64_t>(in, at);
-  if (*at + n > in.size()) throw std::runtime_error("reactive fork: truncated result");
-  std::string s = in.substr(*at, n);
-  *at += n;
-  return s;
 }
 
 WhatIfLog Deserialize(const std::string& in) {

@@ -199,34 +199,49 @@ std::string ShardName(int index) {
 }
 
 // The episodes of a collect folder so far, from the side files the workers write when an
-// episode is recorded (ep_N.json) or has failed (ep_N.failed).
-struct CollectProgress {
-  int recorded = 0, failed = 0;
-  int64_t samples = 0;
-  double pdms_sum = 0.0;
-};
-
-CollectProgress ReadCollectProgress(const std::string& dir, int scenarios) {
-  CollectProgress p;
-  for (int i = 0; i < scenarios; ++i) {
-    const std::string stem = (fs::path(dir) / ShardName(i)).string();
-    std::error_code ec;
-    if (fs::exists(stem + ".json", ec)) {
-      try {
-        const nlohmann::json side = nlohmann::json::parse(std::ifstream(stem + ".json"));
-        ++p.recorded;
-        p.samples += side.at("samples").get<int64_t>();
-        p.pdms_sum += side.at("mean_pdms").get<double>();
-      } catch (const std::exception&) {
-        // renamed into place only when complete: unreadable means another writer's problem,
-        // reported when the index is built
+// episode is recorded (ep_N.json) or has failed (ep_N.failed). Each recorded side file is read
+// once; a failed episode is looked at again (a resume may record it).
+class CollectProgress {
+ public:
+  CollectProgress(std::string dir, int scenarios)
+      : dir_(std::move(dir)), state_(static_cast<size_t>(scenarios), kNone) {}
+  void Poll() {
+    failed_ = 0;
+    for (size_t i = 0; i < state_.size(); ++i) {
+      if (state_[i] == kRecorded) continue;
+      const std::string stem = (fs::path(dir_) / ShardName(static_cast<int>(i))).string();
+      std::error_code ec;
+      if (fs::exists(stem + ".json", ec)) {
+        try {
+          const nlohmann::json side = nlohmann::json::parse(std::ifstream(stem + ".json"));
+          samples_ += side.at("samples").get<int64_t>();
+          pdms_sum_ += side.at("mean_pdms").get<double>();
+          ++recorded_;
+          state_[i] = kRecorded;
+          continue;
+        } catch (const std::exception&) {
+          // renamed into place only when complete: unreadable means another writer's problem,
+          // reported when the index is built
+        }
       }
-    } else if (fs::exists(stem + ".failed", ec)) {
-      ++p.failed;
+      state_[i] = fs::exists(stem + ".failed", ec) ? kFailed : kNone;
+      failed_ += state_[i] == kFailed;
     }
   }
-  return p;
-}
+  int recorded() const { return recorded_; }
+  int failed() const { return failed_; }
+  int done() const { return recorded_ + failed_; }
+  int64_t samples() const { return samples_; }
+  double mean_pdms() const { return recorded_ ? pdms_sum_ / recorded_ : 0.0; }
+
+ private:
+  enum State : uint8_t { kNone, kFailed, kRecorded };
+  std::string dir_;
+  std::vector<State> state_;
+  int recorded_ = 0, failed_ = 0;
+  int64_t samples_ = 0;
+  double pdms_sum_ = 0.0;
+};
 
 // Runs `jobs` copies of this binary on shards k/jobs into the same folder, their own lines in
 // out/workers/collect-k.log, and prints one progress line for the whole suite.
@@ -248,7 +263,9 @@ int RunCollectWorkers(const CollectOptions& o, int scenarios, std::ostream& out)
         (fs::path(o.out_dir) / "workers" / ("collect-" + std::to_string(k) + ".log")).string()));
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const CollectProgress before = ReadCollectProgress(o.out_dir, scenarios);  // resumed episodes
+  CollectProgress progress(o.out_dir, scenarios);
+  progress.Poll();
+  const int before = progress.done();  // resumed episodes
   int failed = 0, running = static_cast<int>(pids.size()), last = -1;
   std::vector<bool> alive(pids.size(), true);
   while (running > 0) {
@@ -260,17 +277,16 @@ int RunCollectWorkers(const CollectOptions& o, int scenarios, std::ostream& out)
         if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
       }
     }
-    const CollectProgress now = ReadCollectProgress(o.out_dir, scenarios);
-    const int done = now.recorded + now.failed;
+    progress.Poll();
+    const int done = progress.done();
     if (done != last || running == 0) {
       last = done;
-      const int fresh = done - before.recorded - before.failed;
+      const int fresh = done - before;
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      out << "[" << done << "/" << scenarios << "] " << now.samples << " samples  mean PDMS "
-          << std::fixed << std::setprecision(3)
-          << (now.recorded ? now.pdms_sum / now.recorded : 0.0);
-      if (now.failed) out << "  " << now.failed << " failed";
+      out << "[" << done << "/" << scenarios << "] " << progress.samples() << " samples  mean PDMS "
+          << std::fixed << std::setprecision(3) << progress.mean_pdms();
+      if (progress.failed()) out << "  " << progress.failed() << " failed";
       if (fresh > 0) {
         out << "  ETA " << std::setprecision(0) << elapsed / fresh * (scenarios - done) << " s";
       }

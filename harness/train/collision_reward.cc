@@ -18,6 +18,19 @@ fcl::Transform3d BoxPose(double x, double y, double yaw) {
 
 }  // namespace
 
+std::vector<double> PointHeadings(const float* xy, int T) {
+  std::vector<double> yaws(T);
+  double prev_x = 0.0, prev_y = 0.0, yaw = 0.0;
+  for (int j = 0; j < T; ++j) {
+    const double x = xy[2 * j], y = xy[2 * j + 1];
+    if (std::hypot(x - prev_x, y - prev_y) >= 0.05) yaw = std::atan2(y - prev_y, x - prev_x);
+    prev_x = x;
+    prev_y = y;
+    yaws[j] = yaw;
+  }
+  return yaws;
+}
+
 std::vector<float> CollisionRewards(const float* xy, int G, int T, double interval_s,
                                     const std::vector<AgentFuture>& agents,
                                     const scoring::VehicleParams& v) {
@@ -28,13 +41,10 @@ std::vector<float> CollisionRewards(const float* xy, int G, int T, double interv
     boxes.push_back(std::make_shared<fcl::Boxd>(std::max(0.1f, a.length_m), std::max(0.1f, a.width_m), 2.0));
   const double ego_radius = std::hypot(v.HalfLengthM(), v.HalfWidthM());
   for (int g = 0; g < G; ++g) {
-    double prev_x = 0.0, prev_y = 0.0, yaw = 0.0;
+    const std::vector<double> yaws = PointHeadings(xy + g * T * 2, T);
     bool crashed = false;
     for (int j = 0; j < T; ++j) {
-      const double x = xy[(g * T + j) * 2], y = xy[(g * T + j) * 2 + 1];
-      if (std::hypot(x - prev_x, y - prev_y) >= 0.05) yaw = std::atan2(y - prev_y, x - prev_x);
-      prev_x = x;
-      prev_y = y;
+      const double x = xy[(g * T + j) * 2], y = xy[(g * T + j) * 2 + 1], yaw = yaws[j];
       if (!crashed) {
         const int step = static_cast<int>(std::lround((j + 1) * interval_s / 0.1));
         const double cx = x + v.RearAxleToCenterM() * std::cos(yaw),

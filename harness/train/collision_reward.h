@@ -14,6 +14,10 @@ namespace wrft::train {
 // agents' futures at 0.1 s from the same planning time. The ego's heading at a point is the
 // direction from the previous point (the origin for the first), kept while it moves < 5 cm.
 // Returns G x T rewards.
+// The ego's heading (rad) at each of T points xy [T, 2] (ego frame): the direction from the
+// previous point (the origin for the first), kept while it moves < 5 cm.
+std::vector<double> PointHeadings(const float* xy, int T);
+
 std::vector<float> CollisionRewards(const float* samples_xy, int G, int T, double interval_s,
                                     const std::vector<AgentFuture>& agents,
                                     const scoring::VehicleParams& vehicle = {});

@@ -48,31 +48,17 @@ uint64_t StateNoiseSeed(uint64_t seed, int64_t iteration, int64_t state_in_job) 
          0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(state_in_job + 1);
 }
 
-// The windows an episode of `s` plans (every planning period of its duration).
-int EpisodeWindows(const scenarios::ScenarioSpec& s) {
-  const int steps = static_cast<int>(std::lround(s.duration_s / 0.1));
-  const int every = std::max(1, static_cast<int>(std::lround(s.planning_period_s / 0.1)));
-  return (steps + every - 1) / every;
-}
-
 // The window of slot j of `per_episode` evenly spaced slots over `windows` windows.
 int SlotWindow(int j, int per_episode, int windows) {
   return static_cast<int>(static_cast<int64_t>(j) * windows / per_episode);
 }
 
-// A sampled trajectory as a plan the episode can execute: poses at (i + 1) * interval_s, the
-// heading the direction from the previous point (the origin for the first), kept while it moves
-// less than 5 cm (the collision reward's rule).
+// A sampled trajectory as a plan the episode can execute: poses at (i + 1) * interval_s with the
+// collision reward's headings (PointHeadings).
 Trajectory SampleAsPlan(const float* xy, int T, double interval_s) {
+  const std::vector<double> yaws = PointHeadings(xy, T);
   std::vector<TrajectoryPoint> pts;
-  double px = 0.0, py = 0.0, yaw = 0.0;
-  for (int i = 0; i < T; ++i) {
-    const double x = xy[2 * i], y = xy[2 * i + 1];
-    if (std::hypot(x - px, y - py) >= 0.05) yaw = std::atan2(y - py, x - px);
-    pts.push_back({(i + 1) * interval_s, x, y, yaw});
-    px = x;
-    py = y;
-  }
+  for (int i = 0; i < T; ++i) pts.push_back({(i + 1) * interval_s, xy[2 * i], xy[2 * i + 1], yaws[i]});
   return Trajectory(std::move(pts));
 }
 
@@ -279,7 +265,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       groups.interval_s = cfg.traj_interval_s;
       groups.out = &states;
       for (int j = 0; j < o.states_per_episode; ++j) {
-        groups.windows.push_back(SlotWindow(j, o.states_per_episode, EpisodeWindows(s)));
+        groups.windows.push_back(SlotWindow(
+            j, o.states_per_episode, harness::PlanningWindows(s.duration_s, s.planning_period_s)));
         groups.state_ids.push_back(static_cast<int64_t>(e) * o.states_per_episode + j);
       }
       LivePolicy live(net, rig, layout, o.reactive ? &groups : nullptr);
@@ -300,7 +287,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         if (ticks.empty())
           throw std::runtime_error("wrft rft: episode " + s.name + " has no window");
         for (int j = 0; j < o.states_per_episode; ++j) {
-          states.push_back(ticks[static_cast<size_t>(j) * ticks.size() / o.states_per_episode]);
+          states.push_back(
+              ticks[SlotWindow(j, o.states_per_episode, static_cast<int>(ticks.size()))]);
         }
       }
       for (int j = 0; j < o.states_per_episode; ++j)
