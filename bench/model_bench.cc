@@ -3,7 +3,6 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
-#include <malloc.h>
 #include <torch/csrc/autograd/profiler_legacy.h>
 
 #include <cstdlib>
@@ -12,6 +11,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "core/heap_tuning.h"
 #include "model/losses.h"
 #include "model/networks.h"
 #include "render/rig.h"
@@ -36,8 +36,7 @@ long RssKiB() {
 // The allocator settings of the wrft executable (harness/cli/main.cc): big tensors stay in the
 // process between steps instead of going back to the OS and faulting in again.
 const bool kMallocTuned = [] {
-  mallopt(M_MMAP_THRESHOLD, 512 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  wrft::KeepFreedMemoryInProcess();
   return true;
 }();
 

@@ -5,11 +5,19 @@
 
 #include <random>
 
+#include "core/heap_tuning.h"
 #include "harness/sim/world.h"
 #include "render/renderer.h"
 #include "scenarios/scenario_loader.h"
 
 namespace {
+
+// The allocator settings of the wrft executable (harness/cli/main.cc), so frames are timed as
+// `wrft collect` makes them.
+const bool kMallocTuned = [] {
+  wrft::KeepFreedMemoryInProcess();
+  return true;
+}();
 
 struct Fixture {
   wrft::Map map;

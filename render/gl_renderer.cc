@@ -288,54 +288,75 @@ class GlRenderer final : public Renderer {
     }
     glFinish();
 
-    // Read back the whole strip once per attachment, top row first.
-    std::vector<uint8_t> rgba(static_cast<size_t>(total_w) * body_h * 4);
-    std::vector<float> depth;
-    std::vector<uint8_t> semantic;
-    std::vector<uint32_t> instance;
+    // Read back the whole strip once per attachment into buffers kept between frames (fresh
+    // multi-MiB vectors every frame cost more in page faults than the read-back itself).
+    const size_t strip_px = static_cast<size_t>(total_w) * body_h;
+    readback_rgba_.resize(strip_px * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, total_w, body_h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glReadPixels(0, 0, total_w, body_h, GL_RGBA, GL_UNSIGNED_BYTE, readback_rgba_.data());
     if (options.depth) {
-      depth.resize(static_cast<size_t>(total_w) * body_h);
+      readback_depth_.resize(strip_px);
       glReadBuffer(GL_COLOR_ATTACHMENT1);
-      glReadPixels(0, 0, total_w, body_h, GL_RED, GL_FLOAT, depth.data());
+      glReadPixels(0, 0, total_w, body_h, GL_RED, GL_FLOAT, readback_depth_.data());
     }
     if (options.semantic) {
-      semantic.resize(static_cast<size_t>(total_w) * body_h);
-      instance.resize(static_cast<size_t>(total_w) * body_h);
+      readback_semantic_.resize(strip_px);
+      readback_instance_.resize(strip_px);
       glReadBuffer(GL_COLOR_ATTACHMENT2);
-      glReadPixels(0, 0, total_w, body_h, GL_RED_INTEGER, GL_UNSIGNED_BYTE, semantic.data());
+      glReadPixels(0, 0, total_w, body_h, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
+                   readback_semantic_.data());
       glReadBuffer(GL_COLOR_ATTACHMENT3);
-      glReadPixels(0, 0, total_w, body_h, GL_RED_INTEGER, GL_UNSIGNED_INT, instance.data());
+      glReadPixels(0, 0, total_w, body_h, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                   readback_instance_.data());
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     Frames frames;
     const int pad_t = rig.pad_top_px, pad_b = rig.pad_bottom_px;
+    // Copies columns [col0, col0 + width) of the strip into a padded frame, row by row; only the
+    // padding rows get the fill values (black, +inf, sky, 0).
     auto extract = [&](const std::string& name, int col0, int width, int height) {
       CameraFrame f;
       f.name = name;
       f.width = width;
       f.height = height + pad_t + pad_b;
       const size_t n = static_cast<size_t>(f.width) * f.height;
-      f.rgb.assign(n * 3, 0);
-      if (options.depth) f.depth_m.assign(n, std::numeric_limits<float>::infinity());
+      const size_t body_begin = static_cast<size_t>(pad_t) * width;
+      const size_t body_end = body_begin + static_cast<size_t>(height) * width;
+      auto fill_pads = [&](auto& v, auto value) {
+        std::fill(v.begin(), v.begin() + body_begin, value);
+        std::fill(v.begin() + body_end, v.end(), value);
+      };
+      f.rgb.resize(n * 3);
+      std::fill(f.rgb.begin(), f.rgb.begin() + body_begin * 3, uint8_t{0});
+      std::fill(f.rgb.begin() + body_end * 3, f.rgb.end(), uint8_t{0});
+      if (options.depth) {
+        f.depth_m.resize(n);
+        fill_pads(f.depth_m, std::numeric_limits<float>::infinity());
+      }
       if (options.semantic) {
-        f.semantic.assign(n, static_cast<uint8_t>(SemanticClass::kSky));
-        f.instance.assign(n, 0);
+        f.semantic.resize(n);
+        f.instance.resize(n);
+        fill_pads(f.semantic, static_cast<uint8_t>(SemanticClass::kSky));
+        fill_pads(f.instance, uint32_t{0});
       }
       for (int v = 0; v < height; ++v) {
-        const int src_row = body_h - 1 - v;  // GL rows are bottom-up
+        const size_t src = static_cast<size_t>(body_h - 1 - v) * total_w + col0;  // GL: bottom-up
+        const size_t dst = static_cast<size_t>(v + pad_t) * width;
+        const uint8_t* rgba = &readback_rgba_[src * 4];
+        uint8_t* rgb = &f.rgb[dst * 3];
         for (int u = 0; u < width; ++u) {
-          const size_t src = static_cast<size_t>(src_row) * total_w + col0 + u;
-          const size_t dst = static_cast<size_t>(v + pad_t) * f.width + u;
-          std::memcpy(&f.rgb[dst * 3], &rgba[src * 4], 3);
-          if (options.depth) f.depth_m[dst] = depth[src];
-          if (options.semantic) {
-            f.semantic[dst] = semantic[src];
-            f.instance[dst] = instance[src];
-          }
+          rgb[3 * u] = rgba[4 * u];
+          rgb[3 * u + 1] = rgba[4 * u + 1];
+          rgb[3 * u + 2] = rgba[4 * u + 2];
+        }
+        if (options.depth) {
+          std::memcpy(&f.depth_m[dst], &readback_depth_[src], width * sizeof(float));
+        }
+        if (options.semantic) {
+          std::memcpy(&f.semantic[dst], &readback_semantic_[src], width);
+          std::memcpy(&f.instance[dst], &readback_instance_[src], width * sizeof(uint32_t));
         }
       }
       return f;
@@ -428,6 +449,10 @@ class GlRenderer final : public Renderer {
   std::vector<Chunk> dynamic_chunks_;
   std::vector<GLint> firsts_;
   std::vector<GLsizei> counts_;
+  std::vector<uint8_t> readback_rgba_;  // the strip as GL returns it, bottom row first
+  std::vector<float> readback_depth_;
+  std::vector<uint8_t> readback_semantic_;
+  std::vector<uint32_t> readback_instance_;
   GLuint program_ = 0;
   GLuint vao_[2] = {0, 0}, vbo_[2] = {0, 0};
   GLsizei static_count_ = 0;

@@ -1,11 +1,11 @@
 // The `wrft` command line: one subcommand per job (see DESIGN.md, "CLI").
-#include <malloc.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
 
+#include "core/heap_tuning.h"
 #include "harness/cli/collect_command.h"
 #include "harness/cli/doctor.h"
 #include "harness/eval/compare.h"
@@ -22,10 +22,7 @@
 #endif
 
 int main(int argc, char** argv) {
-  // LibTorch's big per-step tensors: keep freed memory in the heap instead of returning it to the
-  // OS every step (measured by a reviewer: a batch-8 training step 181 -> 126 ms).
-  mallopt(M_MMAP_THRESHOLD, 512 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  wrft::KeepFreedMemoryInProcess();
 #ifdef WRFT_HAVE_PYTHON
   wrft::python::RegisterPythonPolicies();  // --policy python:FILE.py:CLASS
 #endif
