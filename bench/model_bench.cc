@@ -54,7 +54,8 @@ PlanInputs Inputs(const CameraLayout& layout, int batch) {
   return in;
 }
 
-// range(0): 0 tiny, 1 paper; range(1): batch.
+// range(0): 0 tiny, 1 paper; range(1): batch; range(2): 1 the plan alone (kPlanOnly, what the
+// policy and GRPO run), 0 every output (imitation's).
 void BM_Inference(benchmark::State& state) {
   torch::set_num_threads(Threads());
   torch::manual_seed(0);
@@ -65,20 +66,23 @@ void BM_Inference(benchmark::State& state) {
   model->eval();
   torch::NoGradGuard no_grad;
   const PlanInputs in = Inputs(layout, static_cast<int>(state.range(1)));
-  model->forward(in);  // warm-up
-  for (auto _ : state) benchmark::DoNotOptimize(model->forward(in).traj);
+  const ForwardParts parts = state.range(2) ? kPlanOnly : ForwardParts{};
+  model->forward(in, parts);  // warm-up
+  for (auto _ : state) benchmark::DoNotOptimize(model->forward(in, parts).traj);
   state.SetItemsProcessed(state.iterations() * state.range(1));
   state.counters["params_M"] = CountParameters(*model, false) / 1e6;
   state.counters["rss_delta_MiB"] = (RssKiB() - rss0) / 1024.0;
   state.SetLabel(std::string(state.range(0) == 0 ? "tiny " : "paper ") +
                  std::to_string(layout.view_height_px) + "x" +
                  std::to_string(layout.view_width_px) + ", " + std::to_string(Threads()) +
-                 " threads");
+                 " threads" + (state.range(2) ? ", plan only" : ", every output"));
 }
 BENCHMARK(BM_Inference)
-    ->Args({0, 1})
-    ->Args({0, 8})
-    ->Args({1, 1})
+    ->Args({0, 1, 1})
+    ->Args({0, 1, 0})
+    ->Args({0, 8, 1})
+    ->Args({0, 8, 0})
+    ->Args({1, 1, 1})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

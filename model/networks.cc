@@ -4,6 +4,7 @@
 #include <ATen/record_function.h>
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 namespace wrft::model {
@@ -466,16 +467,43 @@ torch::Tensor WorldRftImpl::SampleLocal(int task, torch::Tensor points_ego, torc
   return (per_point * point_valid).sum(1) / point_valid.sum(1).clamp_min(1.0);  // [B, D]
 }
 
-PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
+EncodedScene WorldRftImpl::EncodeScene(const torch::Tensor& images, bool semantic) {
+  EncodedScene scene;
+  scene.latent =
+      Encode(images, &scene.local_maps, semantic ? &scene.semantic_logits : nullptr);
+  return scene;
+}
+
+std::vector<torch::Tensor> WorldRftImpl::EncoderParameters() {
+  // Top-level names of the perception half's modules and parameters.
+  static const std::set<std::string> kEncoder = {
+      "backbone", "neck",         "local_neck",  "position_embedding", "geometry",
+      "geometry_projection",      "fusion",      "fusion_norm",        "view_queries",
+      "latent_attention",         "semantic_head"};
+  std::vector<torch::Tensor> out;
+  for (const auto& item : named_parameters()) {
+    const std::string head = item.key().substr(0, item.key().find('.'));
+    if (kEncoder.count(head)) out.push_back(item.value());
+  }
+  return out;
+}
+
+PlanOutputs WorldRftImpl::forward(const PlanInputs& in, ForwardParts parts) {
+  return PlanFromScene(EncodeScene(in.images, parts.semantic), in.ego_status, parts);
+}
+
+PlanOutputs WorldRftImpl::PlanFromScene(const EncodedScene& scene,
+                                        const torch::Tensor& ego_status, ForwardParts parts) {
   PlanOutputs out;
-  torch::Tensor local_maps;
-  out.latent = Encode(in.images, &local_maps, &out.semantic_logits);
-  const int64_t B = in.images.size(0);
+  out.latent = scene.latent;
+  out.semantic_logits = scene.semantic_logits;
+  const torch::Tensor& local_maps = scene.local_maps;
+  const int64_t B = ego_status.size(0);
   const int N = config.path_points, T = config.traj_points, D = config.dim;
 
   ProfileRange planner_range("wrft::planner_heads");
   torch::Tensor q = task_queries.unsqueeze(0).expand({B, 3, D}) +
-                    ego_embedding->forward(ScaledEgoStatus(in.ego_status)).unsqueeze(1);
+                    ego_embedding->forward(ScaledEgoStatus(ego_status)).unsqueeze(1);
   auto [cross, w1] = task_cross->forward(q.transpose(0, 1), out.latent.transpose(0, 1),
                                          out.latent.transpose(0, 1));
   q = task_norm1->forward(q + cross.transpose(0, 1));
@@ -485,13 +513,13 @@ PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
   // The heads predict residuals over a kinematic prior: constant speed straight ahead for the
   // trajectory and target, a straight path at path_spacing_m. It puts the first projections in
   // front of the cameras, so local features (and their gradients) exist from the first step.
-  const torch::Tensor speed = in.ego_status.select(1, 3).unsqueeze(1);  // [B, 1] m/s
+  const torch::Tensor speed = ego_status.select(1, 3).unsqueeze(1);  // [B, 1] m/s
   const torch::Tensor times =
-      torch::arange(1, T + 1, in.ego_status.options()) * config.traj_interval_s;
-  torch::Tensor traj_prior = torch::zeros({B, T, 3}, in.ego_status.options());
+      torch::arange(1, T + 1, ego_status.options()) * config.traj_interval_s;
+  torch::Tensor traj_prior = torch::zeros({B, T, 3}, ego_status.options());
   traj_prior.select(2, 0).copy_(speed * times.unsqueeze(0));
-  torch::Tensor path_prior = torch::zeros({B, N, 2}, in.ego_status.options());
-  path_prior.select(2, 0).copy_((torch::arange(1, N + 1, in.ego_status.options()) * config.path_spacing_m)
+  torch::Tensor path_prior = torch::zeros({B, N, 2}, ego_status.options());
+  path_prior.select(2, 0).copy_((torch::arange(1, N + 1, ego_status.options()) * config.path_spacing_m)
                                     .unsqueeze(0)
                                     .expand({B, N}));
   torch::Tensor target_prior = traj_prior.select(1, T - 1).narrow(-1, 0, 2);
@@ -499,7 +527,7 @@ PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
   // Residuals in units of kResidualScaleM (yaw in rad), so that unit-size outputs of the heads
   // reach the metres a plan departs from the prior by.
   const torch::Tensor pose_scale =
-      torch::tensor({kResidualScaleM, kResidualScaleM, 1.0}, in.ego_status.options());
+      torch::tensor({kResidualScaleM, kResidualScaleM, 1.0}, ego_status.options());
   torch::Tensor target_raw = target_head->forward(q.select(1, 0));
   torch::Tensor mu = target_prior + kResidualScaleM * target_raw.index({Slice(), Slice(0, 2)});
   torch::Tensor b = LaplaceScale(target_raw.index({Slice(), Slice(2, 4)}));
@@ -555,7 +583,7 @@ PlanOutputs WorldRftImpl::forward(const PlanInputs& in) {
   out.traj_log_std = config.log_std_min +
                      (config.log_std_max - config.log_std_min) *
                          torch::sigmoid(variance_head->forward(q.select(1, 2)).view({B, T, 2}));
-  if (config.use_world_model) {
+  if (config.use_world_model && parts.world_model) {
     ProfileRange world_range("wrft::world_decoder");
     torch::Tensor plan =
         (traj.flatten(1) / kPositionScaleM).unsqueeze(1).expand({B, out.latent.size(1), T * 3});

@@ -63,11 +63,36 @@ struct PlanInputs {
                              // m/s^2 (raw SI; the model scales them)
 };
 
+// What a forward computes beside the plan (target, path, trajectory and its std): the outputs
+// only imitation's losses read. Leaving them out changes no plan value.
+struct ForwardParts {
+  bool semantic = true;     // semantic_logits (L_sem)
+  bool world_model = true;  // next_latent (L_rec), where the config has a world model
+};
+inline constexpr ForwardParts kPlanOnly{false, false};  // driving and GRPO
+
+// What the perception half (cameras -> latent) gives the planner.
+struct EncodedScene {
+  torch::Tensor latent;           // [B, L, D]
+  torch::Tensor local_maps;       // [B, V, D, H / 8, W / 8], sampled by the refinement
+  torch::Tensor semantic_logits;  // as PlanOutputs'; undefined unless asked for
+};
+
 // ---- The model ----------------------------------------------------------------------------
 struct WorldRftImpl : torch::nn::Module {
   WorldRftImpl(const WorldRftConfig& config, const CameraLayout& layout);
 
-  PlanOutputs forward(const PlanInputs& inputs);
+  // Outputs left out by `parts` stay undefined tensors. Equals
+  // PlanFromScene(EncodeScene(images, parts.semantic), ego_status, parts).
+  PlanOutputs forward(const PlanInputs& inputs, ForwardParts parts = {});
+  // The perception half: backbone, necks, geometry fusion, latent (and the semantic head).
+  EncodedScene EncodeScene(const torch::Tensor& images, bool semantic);
+  // The planning half: task queries, target / path / trajectory heads, refinement, variance
+  // head (and the world decoder); ego_status [B, 5] as PlanInputs'.
+  PlanOutputs PlanFromScene(const EncodedScene& scene, const torch::Tensor& ego_status,
+                            ForwardParts parts = {});
+  // The parameters of the perception half (what EncodeScene reads), in registration order.
+  std::vector<torch::Tensor> EncoderParameters();
   // The encoder's latent alone (targets for L_rec come from the next frame, without gradient).
   torch::Tensor EncodeLatent(torch::Tensor images);
 

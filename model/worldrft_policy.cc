@@ -81,7 +81,7 @@ WorldRftPlan WorldRftPolicy::Plan(const std::vector<const uint8_t*>& views,
                                 " views, the layout has " + std::to_string(l.num_views));
   }
   torch::NoGradGuard no_grad;
-  const PlanOutputs out = impl_->model->forward(MakePlanInputs(l, views, ego));
+  const PlanOutputs out = impl_->model->forward(MakePlanInputs(l, views, ego), kPlanOnly);
   return PlanFromOutputs(out, impl_->model->config);
 }
 

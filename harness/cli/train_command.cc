@@ -79,6 +79,8 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_option("--states-per-episode", o->states_per_episode,
                 "States kept per episode, evenly spaced over its windows (16)");
   c->add_option("--epochs", o->epochs, "Passes over each update's groups (2)");
+  c->add_flag("--tune-encoder", o->tune_encoder,
+              "Fine-tune the perception encoder too (default: GRPO moves the planner only)");
   c->add_option("--lr", o->lr, "Learning rate (3e-6, the paper's)");
   c->add_option("--seed", o->seed, "Seed of the scenario draw and the samples");
   c->add_option("--threads", o->threads, "Torch intra-op threads (0: every core)");

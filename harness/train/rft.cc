@@ -94,7 +94,8 @@ class LivePolicy final : public harness::Policy {
     for (int v = 0; v < layout_.num_views; ++v) views.push_back(rgb.data() + v * view_bytes);
     torch::NoGradGuard no_grad;
     const model::PlanOutputs out = net_->forward(model::MakePlanInputs(
-        layout_, views, {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x}));
+        layout_, views, {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x}),
+        model::kPlanOnly);
     const model::WorldRftPlan p = model::PlanFromOutputs(out, net_->config);
     if (groups_) {
       for (size_t slot = 0; slot < groups_->windows.size(); ++slot) {
@@ -207,6 +208,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   const int episodes_per_iteration = o.states_per_iteration / o.states_per_episode;
   DataParallel dp(where);
   std::ostream& out = dp.RootOnly(root_out);  // rank 0 alone logs and writes
+  if (!o.tune_encoder) {
+    for (auto& p : net->EncoderParameters()) p.set_requires_grad(false);
+  }
   std::vector<torch::Tensor> params;
   for (auto& p : net->parameters())
     if (p.requires_grad()) params.push_back(p);
@@ -214,6 +218,17 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   int64_t iteration = 0;
   if (o.resume && fs::exists(o.out_path)) {
     model::LoadCheckpointInto(o.out_path, net);
+    if (!o.tune_encoder) {  // the policy and the reference share one encoding of the states
+      const std::vector<torch::Tensor> mine = net->EncoderParameters();
+      const std::vector<torch::Tensor> theirs = reference->EncoderParameters();
+      for (size_t i = 0; i < mine.size(); ++i) {
+        if (!torch::equal(mine[i], theirs[i])) {
+          throw std::invalid_argument(
+              "wrft rft: the encoder of '" + o.out_path + "' differs from --init's ('" +
+              o.init_path + "'); it was fine-tuned with --tune-encoder: resume it with that flag");
+        }
+      }
+    }
     iteration = model::LoadOptimizerState(o.out_path, optimizer);
     out << "resuming " << o.out_path << " at iteration " << iteration << "\n";
   } else if (fs::exists(o.out_path)) {
@@ -308,18 +323,36 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     model::PlanInputs in;
     in.images = rgb.permute({0, 1, 4, 2, 3}).to(torch::kFloat).div_(255.0);
     in.ego_status = model::EgoStatusTensor(egos);
+    // With the encoder frozen, the policy and the reference (the same checkpoint's encoder,
+    // checked at start) plan from one encoding of the states, computed once.
+    model::EncodedScene scene;
+    if (!o.tune_encoder) {
+      torch::NoGradGuard no_grad;
+      scene = net->EncodeScene(in.images, /*semantic=*/false);
+    }
+    auto policy_pass = [&] {
+      return o.tune_encoder ? net->forward(in, model::kPlanOnly)
+                            : net->PlanFromScene(scene, in.ego_status, model::kPlanOnly);
+    };
     torch::Tensor mu_ref;
     {
       torch::NoGradGuard no_grad;
-      mu_ref = reference->forward(in).traj.narrow(-1, 0, 2);  // [S, T, 2]
+      const model::PlanOutputs ref =
+          o.tune_encoder ? reference->forward(in, model::kPlanOnly)
+                         : reference->PlanFromScene(scene, in.ego_status, model::kPlanOnly);
+      mu_ref = ref.traj.narrow(-1, 0, 2);  // [S, T, 2]
     }
+    // The first epoch's forward (with its graph) is also the sampling policy: detached, it gives
+    // the groups' samples, their old log-probabilities and the mean plan, so no extra forward.
+    const model::PlanOutputs first_pass = policy_pass();
+    const torch::Tensor mean_plan = first_pass.traj.narrow(-1, 0, 2).detach().contiguous();
     // Sample groups from the current policy; the rewards from the futures (FCL).
     torch::Tensor samples, old_log_prob, rewards = torch::zeros({S, G, T});
     {
       torch::NoGradGuard no_grad;
-      const model::PlanOutputs po = net->forward(in);
-      const torch::Tensor mu = po.traj.narrow(-1, 0, 2).unsqueeze(1).expand({S, G, T, 2});
-      const torch::Tensor log_std = po.traj_log_std.unsqueeze(1).expand({S, G, T, 2});
+      const torch::Tensor mu = mean_plan.unsqueeze(1).expand({S, G, T, 2});
+      const torch::Tensor log_std =
+          first_pass.traj_log_std.detach().unsqueeze(1).expand({S, G, T, 2});
       if (o.reactive) {
         // Drawn (with the same seeds) and rewarded in the episode, against their own forks.
         samples = torch::empty({S, G, T, 2});
@@ -347,15 +380,11 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         for (int g = 0; g < G; ++g) collided += states[i].rewards[g * T + T - 1] < 0;
       }
     } else {
-      {
-        // The mean plan (what the policy executes) against the same futures.
-        torch::NoGradGuard no_grad;
-        const torch::Tensor mu = net->forward(in).traj.narrow(-1, 0, 2).contiguous();
-        for (int64_t i = 0; i < S; ++i) {
-          const std::vector<float> r = CollisionRewards(mu[i].data_ptr<float>(), 1, T,
-                                                        cfg.traj_interval_s, states[i].agents);
-          mean_collided += r[T - 1] < 0;
-        }
+      // The mean plan (what the policy executes) against the same futures.
+      for (int64_t i = 0; i < S; ++i) {
+        const std::vector<float> r = CollisionRewards(mean_plan[i].data_ptr<float>(), 1, T,
+                                                      cfg.traj_interval_s, states[i].agents);
+        mean_collided += r[T - 1] < 0;
       }
       for (int64_t i = 0; i < S; ++i) {
         const std::vector<float> r = CollisionRewards(samples[i].data_ptr<float>(), G, T,
@@ -366,7 +395,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     }
     std::map<std::string, double> row;
     for (int epoch = 0; epoch < o.epochs; ++epoch) {
-      const model::PlanOutputs po = net->forward(in);
+      const model::PlanOutputs po = epoch == 0 ? first_pass : policy_pass();
       const torch::Tensor mu = po.traj.narrow(-1, 0, 2);
       torch::Tensor loss = torch::zeros({});
       double kl = 0, entropy = 0, ref = 0, clip = 0;

@@ -41,6 +41,10 @@ struct RftOptions {
   // Episodes in reactive traffic, and each sample rewarded against its own fork of it (the
   // episode's PlanForker, harness/eval/what_if.h): G + 1 forks per state (the mean plan too).
   bool reactive = false;
+  // GRPO updates the planning half only (task queries, heads, refinement, variance head): the
+  // perception half stays the imitation checkpoint's, so the policy, the reference and every
+  // epoch share one encoder pass per state. true: every trainable parameter moves.
+  bool tune_encoder = false;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

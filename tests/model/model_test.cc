@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -29,6 +30,15 @@ using torch::indexing::Slice;
 
 CameraLayout NavsimLayout(double scale) {
   return StitchedLayout(render::LoadRig("navsim", scale).rig);
+}
+
+// The tiny config on the NAVSIM rig, seeded, in eval mode.
+WorldRft TinyInEval(uint64_t seed) {
+  torch::manual_seed(seed);
+  const WorldRftConfig cfg = LoadConfig("tiny");
+  WorldRft model(cfg, NavsimLayout(cfg.rig_scale));
+  model->eval();
+  return model;
 }
 
 PlanInputs RandomInputs(const CameraLayout& layout, int batch) {
@@ -516,11 +526,8 @@ TEST(WorldRft, FrozenGeometryIsBitEqualAfterTrainingSteps) {
 // Local-aware refinement sees local features: a bright box drawn where the plan projects (in front
 // of the ego) changes the refinement's step, with everything else equal.
 TEST(WorldRft, ObstacleInFrontChangesTheRefinedTrajectory) {
-  torch::manual_seed(8);
-  const WorldRftConfig cfg = LoadConfig("tiny");
-  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
-  WorldRft model(cfg, layout);
-  model->eval();
+  WorldRft model = TinyInEval(8);
+  const CameraLayout& layout = model->layout;
   torch::NoGradGuard no_grad;
   PlanInputs in = RandomInputs(layout, 1);
   in.images.fill_(0.3);
@@ -540,6 +547,53 @@ TEST(WorldRft, ObstacleInFrontChangesTheRefinedTrajectory) {
   const double step_a = (a.traj_iterations.back() - a.traj_iterations[0]).abs().sum().item<double>();
   const double step_b = (b.traj_iterations.back() - b.traj_iterations[0]).abs().sum().item<double>();
   EXPECT_GT(std::abs(step_a - step_b), 1e-5) << step_a << " vs " << step_b;
+}
+
+// The two halves compose to the forward, and a plan-only forward (driving, GRPO) gives the same
+// plan bit for bit without the heads only imitation's losses read.
+TEST(WorldRft, EncoderThenPlannerIsTheForwardAndPlanOnlyChangesNoPlan) {
+  WorldRft model = TinyInEval(9);
+  const CameraLayout& layout = model->layout;
+  torch::NoGradGuard no_grad;
+  const PlanInputs in = RandomInputs(layout, 3);
+  const PlanOutputs full = model->forward(in);
+  const PlanOutputs halves =
+      model->PlanFromScene(model->EncodeScene(in.images, true), in.ego_status);
+  const PlanOutputs plan_only = model->forward(in, kPlanOnly);
+  for (const PlanOutputs* o : {&halves, &plan_only}) {
+    EXPECT_TRUE(torch::equal(o->traj, full.traj));
+    EXPECT_TRUE(torch::equal(o->traj_log_std, full.traj_log_std));
+    EXPECT_TRUE(torch::equal(o->path, full.path));
+    EXPECT_TRUE(torch::equal(o->target_mu, full.target_mu));
+  }
+  EXPECT_TRUE(torch::equal(halves.next_latent, full.next_latent));
+  EXPECT_TRUE(torch::equal(halves.semantic_logits, full.semantic_logits));
+  EXPECT_FALSE(plan_only.next_latent.defined());
+  EXPECT_FALSE(plan_only.semantic_logits.defined());
+  // EncoderParameters() is the perception half: every parameter the scene's outputs have a
+  // gradient for is in it, and most parameters outside it (the planner's) are not reached.
+  torch::AutoGradMode grad_mode(true);
+  const std::vector<torch::Tensor> encoder = model->EncoderParameters();
+  auto in_encoder = [&](const torch::Tensor& t) {
+    return std::any_of(encoder.begin(), encoder.end(),
+                       [&](const torch::Tensor& e) { return e.is_same(t); });
+  };
+  const EncodedScene scene = model->EncodeScene(in.images, true);
+  (scene.latent.sum() + scene.local_maps.sum() + scene.semantic_logits.sum()).backward();
+  int reached = 0, planner = 0;
+  for (const auto& p : model->parameters()) {
+    const bool has_grad = p.grad().defined() && p.grad().abs().sum().item<double>() > 0;
+    if (has_grad) {
+      ++reached;
+      EXPECT_TRUE(in_encoder(p)) << "a parameter of shape " << p.sizes()
+                                 << " feeds the scene but is not an encoder parameter";
+    }
+    planner += !in_encoder(p);
+  }
+  EXPECT_GT(reached, 20);
+  EXPECT_GT(planner, 20);
+  EXPECT_TRUE(in_encoder(model->position_embedding));
+  EXPECT_FALSE(in_encoder(model->task_queries));
 }
 
 TEST(WorldRft, AblationSwitchesRun) {
