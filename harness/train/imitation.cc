@@ -169,7 +169,7 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
       std::vector<int64_t> v(data.val_ids.begin() + i,
                              data.val_ids.begin() + std::min(count, i + 32));
       const torch::Tensor ids = torch::tensor(v, torch::kLong);
-      const model::PlanOutputs po = net->forward(BatchInputs(data, ids));
+      const model::PlanOutputs po = net->forward(BatchInputs(data, ids), model::kPlanOnly);
       const model::PlanTargets tg = BatchTargets(data, ids);
       sum += (po.traj - tg.traj).abs().mean().item<double>() * v.size();
       n += static_cast<int>(v.size());
