@@ -178,6 +178,7 @@ int main(int argc, char** argv) {
   verbs.push_back(wrft::harness::AddCollectCommand(app, self_exe));
   verbs.push_back(wrft::harness::AddTrainCommand(app));
   verbs.push_back(wrft::harness::AddTrainGeometryCommand(app));
+  verbs.push_back(wrft::harness::AddTrainVarianceCommand(app));
   verbs.push_back(wrft::harness::AddRftCommand(app));
 
   try {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <ostream>
 #include <random>
+#include <thread>
 
 #include "harness/train/curves.h"
 #include "harness/train/data_parallel.h"
@@ -16,6 +17,7 @@
 #include "model/camera_layout.h"
 #include "model/checkpoint.h"
 #include "model/config.h"
+#include "model/grpo.h"
 #include "model/losses.h"
 #include "model/networks.h"
 #include "render/rig.h"
@@ -255,6 +257,89 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
     out << "gradient all-reduce: " << std::setprecision(2)
         << 1000.0 * dp.allreduce_s() / static_cast<double>(step - first) << " ms per step (rank 0)\n";
   }
+  out << "wrote " << o.out_path << "\n";
+  return 0;
+}
+
+int RunTrainVariance(const VarianceFitOptions& o, std::ostream& out) {
+  if (o.init_path.empty() || o.out_path.empty())
+    throw std::invalid_argument("wrft train-variance: --init and --out are required");
+  if (o.steps < 1 || o.batch < 1)
+    throw std::invalid_argument("wrft train-variance: --steps and --batch must be >= 1");
+  if (fs::exists(o.out_path)) {
+    throw std::invalid_argument("wrft train-variance: '" + o.out_path +
+                                "' exists; choose another --out");
+  }
+  torch::set_num_threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
+  torch::manual_seed(o.seed);
+  const model::WorldRftConfig cfg = model::ReadCheckpointConfig(o.init_path);
+  const TensorDataset data = LoadTensorDatasets(o.data_dirs, 20);
+  CheckDatasetFitsConfig(data, cfg, o.data_dirs.front());
+  model::WorldRft net = model::LoadCheckpoint(o.init_path, LayoutFor(cfg));
+  net->eval();  // BatchNorm statistics stay the imitation run's
+  for (auto& p : net->parameters()) p.set_requires_grad(false);
+  for (auto& p : net->variance_head->parameters()) p.set_requires_grad(true);
+  torch::optim::AdamW optimizer(net->variance_head->parameters(),
+                                torch::optim::AdamWOptions(o.lr).weight_decay(0.0));
+  struct Fit {
+    torch::Tensor nll, std_m;  // scalar; [T] mean std per point, m
+  };
+  auto fit = [&](const torch::Tensor& ids) {
+    const model::PlanOutputs po = net->forward(BatchInputs(data, ids), model::kPlanOnly);
+    const torch::Tensor expert_xy = BatchTargets(data, ids).traj.narrow(-1, 0, 2);
+    const torch::Tensor mu = po.traj.narrow(-1, 0, 2).detach();
+    return Fit{-model::GaussianLogProb(expert_xy, mu, po.traj_log_std).mean(),
+               po.traj_log_std.detach().exp().mean(std::vector<int64_t>{0, 2})};
+  };
+  fs::create_directories(fs::absolute(o.out_path).parent_path());
+  const std::string stem = fs::path(o.out_path).replace_extension("").string();
+  CurveLog log(stem + ".variance.csv", {"nll", "val_nll", "std_first_m", "std_last_m"}, false, 0);
+  out << "wrft train-variance: " << data.train_ids.size() << " training and "
+      << data.val_ids.size() << " validation samples, " << o.steps << " steps of batch "
+      << o.batch << "; only the variance head trains\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  double acc = 0.0;
+  int acc_n = 0;
+  for (int64_t step = 0; step < o.steps;) {
+    const Fit f = fit(DrawBatch(data.train_ids, o.batch, o.seed, step));
+    if (!std::isfinite(f.nll.item<double>())) {
+      throw std::runtime_error("wrft train-variance: non-finite NLL at step " +
+                               std::to_string(step) + " (batch seed " + std::to_string(o.seed) +
+                               ")");
+    }
+    optimizer.zero_grad();
+    f.nll.backward();
+    optimizer.step();
+    ++step;
+    acc += f.nll.item<double>();
+    ++acc_n;
+    if (step % 50 == 0 || step == o.steps) {
+      std::map<std::string, double> row{{"nll", acc / acc_n}};
+      torch::Tensor std_m = f.std_m;
+      if (!data.val_ids.empty()) {
+        torch::NoGradGuard no_grad;
+        std::vector<int64_t> v(data.val_ids.begin(),
+                               data.val_ids.begin() + std::min<size_t>(256, data.val_ids.size()));
+        const Fit val = fit(torch::tensor(v, torch::kLong));
+        row["val_nll"] = val.nll.item<double>();
+        std_m = val.std_m;
+      }
+      row["std_first_m"] = std_m[0].item<double>();
+      row["std_last_m"] = std_m[-1].item<double>();
+      log.Add(step, row);
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out << "step " << step << "/" << o.steps << "  nll " << std::fixed << std::setprecision(4)
+          << row["nll"] << "  val nll " << row["val_nll"] << "  std " << row["std_first_m"]
+          << " m (first point) .. " << row["std_last_m"] << " m (last)  ETA "
+          << Eta(elapsed / step * (o.steps - step)) << "\n"
+          << std::flush;
+      acc = 0.0;
+      acc_n = 0;
+    }
+  }
+  model::SaveCheckpoint(o.out_path, net);
+  log.Plot(stem + ".variance.png", "wrft train-variance " + fs::path(o.out_path).filename().string());
   out << "wrote " << o.out_path << "\n";
   return 0;
 }

@@ -58,4 +58,22 @@ struct GeometryTrainOptions {
 
 int RunTrainGeometry(const GeometryTrainOptions& options, std::ostream& out);
 
+// `wrft train-variance`: fits the variance head of an imitation checkpoint (which imitation's
+// losses never train) by the Gaussian NLL of the expert's plan (x, y per point) under the
+// model's own mean, detached. Every other parameter and buffer stays the checkpoint's bit for
+// bit, so the mean plan (what the policy drives) does not change; GRPO then samples with the
+// spread the imitation error has instead of the head's untrained midpoint.
+struct VarianceFitOptions {
+  std::vector<std::string> data_dirs;
+  std::string init_path;  // the imitation checkpoint
+  std::string out_path;
+  int steps = 500;
+  int batch = 32;
+  double lr = 1e-3;
+  uint64_t seed = 0;
+  int threads = 0;
+};
+
+int RunTrainVariance(const VarianceFitOptions& options, std::ostream& out);
+
 }  // namespace wrft::train

@@ -309,6 +309,47 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   EXPECT_EQ(Parameters(part.out_path), Parameters(t.out_path));
   EXPECT_GT(Parameters(t.out_path).size(), 100000u);
 
+  // train-variance fits the variance head alone: every other parameter and the mean plan stay
+  // the checkpoint's bit for bit, and the expert's plan becomes likelier under the Gaussian.
+  VarianceFitOptions v;
+  v.data_dirs = {c.out_dir};
+  v.init_path = t.out_path;
+  v.out_path = (dir / "variance.ckpt").string();
+  v.steps = 30;
+  v.batch = 8;
+  v.threads = 1;
+  ASSERT_EQ(RunTrainVariance(v, log), 0);
+  {
+    const model::WorldRftConfig cfg = model::ReadCheckpointConfig(t.out_path);
+    const render::RigSpec rig = render::LoadRig(cfg.rig, cfg.rig_scale);
+    const model::CameraLayout layout = model::StitchedLayout(rig.rig);
+    model::WorldRft before = model::LoadCheckpoint(t.out_path, layout);
+    model::WorldRft after = model::LoadCheckpoint(v.out_path, layout);
+    const auto pb = before->named_parameters(), pa = after->named_parameters();
+    int head_changed = 0, others_changed = 0;
+    for (const auto& item : pb) {
+      const bool same = torch::equal(item.value(), pa[item.key()]);
+      (item.key().rfind("variance_head.", 0) == 0 ? head_changed : others_changed) += !same;
+    }
+    EXPECT_GT(head_changed, 0);
+    EXPECT_EQ(others_changed, 0);
+    before->eval();
+    after->eval();
+    torch::NoGradGuard no_grad;
+    const torch::Tensor ids = torch::arange(data.size());
+    const model::PlanInputs in = BatchInputs(data, ids);
+    const torch::Tensor expert = BatchTargets(data, ids).traj.narrow(-1, 0, 2);
+    const model::PlanOutputs ob = before->forward(in, model::kPlanOnly);
+    const model::PlanOutputs oa = after->forward(in, model::kPlanOnly);
+    EXPECT_TRUE(torch::equal(ob.traj, oa.traj));
+    auto nll = [&](const model::PlanOutputs& o) {
+      return -model::GaussianLogProb(expert, o.traj.narrow(-1, 0, 2), o.traj_log_std)
+                  .mean()
+                  .item<double>();
+    };
+    EXPECT_LT(nll(oa), nll(ob) - 0.1) << nll(oa) << " vs " << nll(ob);
+  }
+
   RftOptions r;
   r.init_path = t.out_path;
   r.suite = "smoke";
