@@ -477,9 +477,8 @@ EncodedScene WorldRftImpl::EncodeScene(const torch::Tensor& images, bool semanti
 std::vector<torch::Tensor> WorldRftImpl::EncoderParameters() {
   // Top-level names of the perception half's modules and parameters.
   static const std::set<std::string> kEncoder = {
-      "backbone", "neck",         "local_neck",  "position_embedding", "geometry",
-      "geometry_projection",      "fusion",      "fusion_norm",        "view_queries",
-      "latent_attention",         "semantic_head"};
+      "backbone", "neck", "local_neck", "position_embedding", "geometry", "geometry_projection",
+      "fusion", "fusion_norm", "view_queries", "latent_attention", "semantic_head"};
   std::vector<torch::Tensor> out;
   for (const auto& item : named_parameters()) {
     const std::string head = item.key().substr(0, item.key().find('.'));
