@@ -253,7 +253,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                      cfg.entropy_coef};
   out << "wrft rft: " << suite.scenarios.size() << " scenarios, G = " << G << ", "
       << o.states_per_iteration << " states per iteration, lr " << o.lr << ", KL " << coef.kl
-      << ", reference " << coef.reference << ", entropy " << coef.entropy << "\n";
+      << ", reference " << coef.reference << ", entropy " << coef.entropy
+      << (o.tune_encoder ? "; every parameter trains\n"
+                         : "; the planner trains, the encoder stays --init's\n");
   net->eval();  // BatchNorm statistics stay those of imitation; gradients still flow
   reference->eval();
   while (iteration < o.iterations) {
@@ -323,8 +325,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     model::PlanInputs in;
     in.images = rgb.permute({0, 1, 4, 2, 3}).to(torch::kFloat).div_(255.0);
     in.ego_status = model::EgoStatusTensor(egos);
-    // With the encoder frozen, the policy and the reference (the same checkpoint's encoder,
-    // checked at start) plan from one encoding of the states, computed once.
+    // With the encoder frozen, the policy and the reference (both --init's encoder; a resumed
+    // run's is checked when it loads) plan from one encoding of the states, computed once.
     model::EncodedScene scene;
     if (!o.tune_encoder) {
       torch::NoGradGuard no_grad;
