@@ -1,6 +1,7 @@
 // The built-in policies.
 #include "harness/eval/policy.h"
 
+#include "harness/eval/rig_layout.h"
 #include "harness/eval/shard.h"
 
 #include <cstdlib>
@@ -125,8 +126,7 @@ class WorldRftPolicyAdapter final : public Policy {
   explicit WorldRftPolicyAdapter(const std::string& checkpoint) {
     const model::WorldRftConfig cfg = model::CheckpointConfig(checkpoint);
     rig_ = render::LoadRig(cfg.rig, cfg.rig_scale);
-    layout_ = rig_.stitched ? model::StitchedLayout(rig_.rig)
-                            : model::SeparateLayout(rig_.rig, rig_.pad_top_px, rig_.pad_bottom_px);
+    layout_ = LayoutForRig(rig_);
     policy_ = model::WorldRftPolicy::Load(checkpoint, layout_, TorchThreads());
     name_ = "worldrft:" + std::filesystem::path(checkpoint).filename().string();
   }

@@ -11,6 +11,7 @@
 #include <random>
 #include <thread>
 
+#include "harness/eval/rig_layout.h"
 #include "harness/train/curves.h"
 #include "harness/train/data_parallel.h"
 #include "harness/train/tensor_dataset.h"
@@ -29,9 +30,7 @@ namespace fs = std::filesystem;
 namespace {
 
 model::CameraLayout LayoutFor(const model::WorldRftConfig& c) {
-  const render::RigSpec rig = render::LoadRig(c.rig, c.rig_scale);
-  return rig.stitched ? model::StitchedLayout(rig.rig)
-                      : model::SeparateLayout(rig.rig, rig.pad_top_px, rig.pad_bottom_px);
+  return harness::LayoutForRig(render::LoadRig(c.rig, c.rig_scale));
 }
 
 // Batch ids for a step: a fixed function of (seed, step).
@@ -302,7 +301,8 @@ int RunTrainVariance(const VarianceFitOptions& o, std::ostream& out) {
   int acc_n = 0;
   for (int64_t step = 0; step < o.steps;) {
     const Fit f = fit(DrawBatch(data.train_ids, o.batch, o.seed, step));
-    if (!std::isfinite(f.nll.item<double>())) {
+    const double nll = f.nll.item<double>();
+    if (!std::isfinite(nll)) {
       throw std::runtime_error("wrft train-variance: non-finite NLL at step " +
                                std::to_string(step) + " (batch seed " + std::to_string(o.seed) +
                                ")");
@@ -311,7 +311,7 @@ int RunTrainVariance(const VarianceFitOptions& o, std::ostream& out) {
     f.nll.backward();
     optimizer.step();
     ++step;
-    acc += f.nll.item<double>();
+    acc += nll;
     ++acc_n;
     if (step % 50 == 0 || step == o.steps) {
       std::map<std::string, double> row{{"nll", acc / acc_n}};

@@ -11,6 +11,7 @@
 
 #include "harness/eval/episode.h"
 #include "harness/eval/policy.h"
+#include "harness/eval/rig_layout.h"
 #include "harness/eval/what_if.h"
 #include "harness/train/collision_reward.h"
 #include "harness/train/curves.h"
@@ -185,9 +186,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                        : std::max(1u, std::thread::hardware_concurrency()));
   const model::WorldRftConfig cfg = model::ReadCheckpointConfig(o.init_path);
   const render::RigSpec rig = render::LoadRig(cfg.rig, cfg.rig_scale);
-  const model::CameraLayout layout =
-      rig.stitched ? model::StitchedLayout(rig.rig)
-                   : model::SeparateLayout(rig.rig, rig.pad_top_px, rig.pad_bottom_px);
+  const model::CameraLayout layout = harness::LayoutForRig(rig);
   model::WorldRft net = model::LoadCheckpoint(o.init_path, layout);
   model::WorldRft reference = model::LoadCheckpoint(o.init_path, layout);  // frozen
   for (auto& p : reference->parameters()) p.set_requires_grad(false);
@@ -332,17 +331,15 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       torch::NoGradGuard no_grad;
       scene = net->EncodeScene(in.images, /*semantic=*/false);
     }
-    auto policy_pass = [&] {
-      return o.tune_encoder ? net->forward(in, model::kPlanOnly)
-                            : net->PlanFromScene(scene, in.ego_status, model::kPlanOnly);
+    auto plan_of = [&](model::WorldRft& m) {
+      return o.tune_encoder ? m->forward(in, model::kPlanOnly)
+                            : m->PlanFromScene(scene, in.ego_status, model::kPlanOnly);
     };
+    auto policy_pass = [&] { return plan_of(net); };
     torch::Tensor mu_ref;
     {
       torch::NoGradGuard no_grad;
-      const model::PlanOutputs ref =
-          o.tune_encoder ? reference->forward(in, model::kPlanOnly)
-                         : reference->PlanFromScene(scene, in.ego_status, model::kPlanOnly);
-      mu_ref = ref.traj.narrow(-1, 0, 2);  // [S, T, 2]
+      mu_ref = plan_of(reference).traj.narrow(-1, 0, 2);  // [S, T, 2]
     }
     // The first epoch's forward (with its graph) is also the sampling policy: detached, it gives
     // the groups' samples, their old log-probabilities and the mean plan, so no extra forward.

@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "harness/eval/rig_layout.h"
 #include "harness/train/collect.h"
 #include "harness/train/collision_reward.h"
 #include "harness/train/dataset.h"
@@ -202,13 +203,15 @@ std::vector<float> Parameters(const std::string& checkpoint) {
 struct HalvesChange {
   double encoder = 0.0, planner = 0.0;
 };
+// A checkpoint loaded for the rig its config names.
+model::WorldRft LoadForItsRig(const std::string& checkpoint) {
+  const model::WorldRftConfig cfg = model::ReadCheckpointConfig(checkpoint);
+  return model::LoadCheckpoint(checkpoint,
+                               harness::LayoutForRig(render::LoadRig(cfg.rig, cfg.rig_scale)));
+}
+
 HalvesChange ChangeByHalf(const std::string& a, const std::string& b) {
-  const model::WorldRftConfig cfg = model::ReadCheckpointConfig(a);
-  const render::RigSpec rig = render::LoadRig(cfg.rig, cfg.rig_scale);
-  const model::CameraLayout layout =
-      rig.stitched ? model::StitchedLayout(rig.rig)
-                   : model::SeparateLayout(rig.rig, rig.pad_top_px, rig.pad_bottom_px);
-  model::WorldRft na = model::LoadCheckpoint(a, layout), nb = model::LoadCheckpoint(b, layout);
+  model::WorldRft na = LoadForItsRig(a), nb = LoadForItsRig(b);
   const std::vector<torch::Tensor> encoder = na->EncoderParameters();
   const std::vector<torch::Tensor> pa = na->parameters(), pb = nb->parameters();
   HalvesChange c;
@@ -320,11 +323,8 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   v.threads = 1;
   ASSERT_EQ(RunTrainVariance(v, log), 0);
   {
-    const model::WorldRftConfig cfg = model::ReadCheckpointConfig(t.out_path);
-    const render::RigSpec rig = render::LoadRig(cfg.rig, cfg.rig_scale);
-    const model::CameraLayout layout = model::StitchedLayout(rig.rig);
-    model::WorldRft before = model::LoadCheckpoint(t.out_path, layout);
-    model::WorldRft after = model::LoadCheckpoint(v.out_path, layout);
+    model::WorldRft before = LoadForItsRig(t.out_path);
+    model::WorldRft after = LoadForItsRig(v.out_path);
     const auto pb = before->named_parameters(), pa = after->named_parameters();
     int head_changed = 0, others_changed = 0;
     for (const auto& item : pb) {
