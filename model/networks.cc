@@ -414,26 +414,35 @@ torch::Tensor WorldRftImpl::EncodeLatent(torch::Tensor images) {
   return Encode(images, nullptr, nullptr);
 }
 
-torch::Tensor WorldRftImpl::SampleLocal(int task, torch::Tensor points_ego, torch::Tensor query,
-                                        torch::Tensor state, const torch::Tensor& local_maps) {
+torch::Tensor WorldRftImpl::SampleOffsets(int task, const torch::Tensor& points_ego,
+                                          const torch::Tensor& query, const torch::Tensor& state) {
   const int64_t B = points_ego.size(0), P = points_ego.size(1), S = config.sampling_offsets;
-  const int C = static_cast<int>(layout.rig.cameras.size());
-  // Where to look is a function of the plan, not a path for its gradient: projections detached.
-  const torch::Tensor points = points_ego.detach();
   // Learned offsets in feature-map pixels, one set per point (from the task query, the state
   // and the point itself).
   torch::Tensor per_point_in =
       torch::cat({query.unsqueeze(1).expand({B, P, query.size(-1)}),
                   state.unsqueeze(1).expand({B, P, state.size(-1)}),
-                  points.narrow(-1, 0, 2) / kPositionScaleM},
+                  points_ego.narrow(-1, 0, 2) / kPositionScaleM},
                  -1);
-  torch::Tensor offsets =
-      offset_mlp[task]->as<torch::nn::Sequential>()->forward(per_point_in).view({B, P, S, 2});
-  torch::Tensor scale = torch::tensor({2.0 / local_w, 2.0 / local_h}, points.options());
-  const Projection proj = ProjectToCameras(layout, points);
+  return offset_mlp[task]->as<torch::nn::Sequential>()->forward(per_point_in).view({B, P, S, 2});
+}
+
+LocalSamples WorldRftImpl::SampleLocal(const torch::Tensor& points_ego,
+                                       const torch::Tensor& offsets_px,
+                                       const torch::Tensor& local_maps) {
+  const int64_t B = points_ego.size(0), P = points_ego.size(1);
+  const int C = static_cast<int>(layout.rig.cameras.size());
+  Projection proj;
+  {
+    // Where to look is a function of the plan, not a path for its gradient.
+    torch::NoGradGuard no_grad;
+    proj = ProjectToCameras(layout, points_ego);
+  }
+  torch::Tensor scale = torch::tensor({2.0 / local_w, 2.0 / local_h}, points_ego.options());
+  const torch::Tensor offsets = offsets_px * scale;
   // One grid_sample per view for all the cameras it holds (NAVSIM's three cameras share the one
-  // stitched view): every sampled location is computed independently, so this equals one call per
-  // camera, bit for bit, at a third of the calls.
+  // stitched view) and all the points of every task: every sampled location is computed
+  // independently, so this equals one call per camera and task, bit for bit.
   std::vector<torch::Tensor> per_camera(C);  // [B, P, D]
   for (int v = 0; v < static_cast<int>(local_maps.size(1)); ++v) {
     std::vector<int> cams;
@@ -441,7 +450,7 @@ torch::Tensor WorldRftImpl::SampleLocal(int task, torch::Tensor points_ego, torc
     for (int c = 0; c < C; ++c) {
       if (layout.view_of_camera[c] != v) continue;
       cams.push_back(c);
-      grids.push_back(proj.grid.select(2, c).unsqueeze(2) + offsets * scale);  // [B, P, S, 2]
+      grids.push_back(proj.grid.select(2, c).unsqueeze(2) + offsets);  // [B, P, S, 2]
     }
     if (cams.empty()) continue;
     torch::Tensor sampled = F::grid_sample(local_maps.select(1, v), torch::cat(grids, 1),
@@ -453,18 +462,23 @@ torch::Tensor WorldRftImpl::SampleLocal(int task, torch::Tensor points_ego, torc
     for (size_t i = 0; i < cams.size(); ++i)
       per_camera[cams[i]] = per_point.narrow(1, static_cast<int64_t>(i) * P, P);
   }
-  torch::Tensor sum = torch::zeros({B, P, config.dim}, points.options());
-  torch::Tensor count = torch::zeros({B, P, 1}, points.options());
+  torch::Tensor sum = torch::zeros({B, P, config.dim}, points_ego.options());
+  torch::Tensor count = torch::zeros({B, P, 1}, points_ego.options());
   for (int c = 0; c < C; ++c) {
-    torch::Tensor valid = proj.valid.select(2, c).unsqueeze(-1).to(points.dtype());
+    torch::Tensor valid = proj.valid.select(2, c).unsqueeze(-1).to(points_ego.dtype());
     sum = sum + per_camera[c] * valid;
     count = count + valid;
   }
-  // Mean over the cameras that see a point, then over the points that some camera sees; a plan
-  // no camera sees (e.g. standing still) gives zeros.
-  const torch::Tensor point_valid = (count > 0).to(points.dtype());  // [B, P, 1]
-  const torch::Tensor per_point = sum / count.clamp_min(1.0);
-  return (per_point * point_valid).sum(1) / point_valid.sum(1).clamp_min(1.0);  // [B, D]
+  // Mean over the cameras that see a point.
+  return {sum / count.clamp_min(1.0), (count > 0).to(points_ego.dtype())};
+}
+
+static torch::Tensor MeanOverValidPoints(const LocalSamples& samples, int64_t first, int64_t count) {
+  // Mean over the points that some camera sees; a plan no camera sees (e.g. standing still)
+  // gives zeros.
+  const torch::Tensor per_point = samples.per_point.narrow(1, first, count).contiguous();
+  const torch::Tensor valid = samples.point_valid.narrow(1, first, count).contiguous();
+  return (per_point * valid).sum(1) / valid.sum(1).clamp_min(1.0);  // [B, D]
 }
 
 EncodedScene WorldRftImpl::EncodeScene(const torch::Tensor& images, bool semantic) {
@@ -548,16 +562,34 @@ PlanOutputs WorldRftImpl::PlanFromScene(const EncodedScene& scene,
   for (int k = 0; k < config.refinement_iterations; ++k) {
     torch::Tensor state_in =
         torch::cat({mu, b, path.flatten(1), traj.flatten(1)}, -1) / kPositionScaleM;
-    torch::Tensor new_mu = mu, new_path = path, new_traj = traj;
+    // The tasks of one iteration read the same plan, so their points are sampled in one pass.
+    std::vector<int> tasks;
+    std::vector<torch::Tensor> states, points, offsets;
+    std::vector<int64_t> first_point;
+    int64_t points_so_far = 0;
     for (int task = 0; task < 3; ++task) {
       if ((task == 0 && !config.use_target) || (task == 1 && !config.use_path)) continue;
       torch::Tensor state = state_mlp[task]->as<torch::nn::Sequential>()->forward(state_in);
       torch::Tensor xy = task == 0   ? mu.unsqueeze(1)
                          : task == 1 ? path
                                      : traj.index({"...", Slice(0, 2)});
-      torch::Tensor points =
-          torch::cat({xy, torch::zeros_like(xy.index({"...", Slice(0, 1)}))}, -1);
-      torch::Tensor local = SampleLocal(task, points, q.select(1, task), state, local_maps);
+      // Projections are detached: where to look is not a path for the plan's gradient.
+      torch::Tensor p =
+          torch::cat({xy, torch::zeros_like(xy.index({"...", Slice(0, 1)}))}, -1).detach();
+      tasks.push_back(task);
+      states.push_back(state);
+      offsets.push_back(SampleOffsets(task, p, q.select(1, task), state));
+      first_point.push_back(points_so_far);
+      points_so_far += p.size(1);
+      points.push_back(p);
+    }
+    const LocalSamples samples =
+        SampleLocal(torch::cat(points, 1), torch::cat(offsets, 1), local_maps);
+    torch::Tensor new_mu = mu, new_path = path, new_traj = traj;
+    for (size_t i = 0; i < tasks.size(); ++i) {
+      const int task = tasks[i];
+      const torch::Tensor& state = states[i];
+      torch::Tensor local = MeanOverValidPoints(samples, first_point[i], points[i].size(1));
       torch::Tensor f_b =
           uncertainty_mlp[task]->as<torch::nn::Sequential>()->forward(b / kPositionScaleM);
       torch::Tensor fused = fusion_mlp[task]->as<torch::nn::Sequential>()->forward(

@@ -79,6 +79,12 @@ struct EncodedScene {
 };
 
 // ---- The model ----------------------------------------------------------------------------
+// Refinement's local features at P points: the mean over the cameras that see each point.
+struct LocalSamples {
+  torch::Tensor per_point;    // [B, P, D]
+  torch::Tensor point_valid;  // [B, P, 1] 1 where some camera sees the point
+};
+
 struct WorldRftImpl : torch::nn::Module {
   WorldRftImpl(const WorldRftConfig& config, const CameraLayout& layout);
 
@@ -140,8 +146,12 @@ struct WorldRftImpl : torch::nn::Module {
  private:
   torch::Tensor Encode(torch::Tensor images, torch::Tensor* local_maps,
                        torch::Tensor* semantic_logits);
-  torch::Tensor SampleLocal(int task, torch::Tensor points_ego, torch::Tensor query,
-                            torch::Tensor state, const torch::Tensor& feature_maps);
+  // Task `task`'s learned sampling offsets [B, P, S, 2] (feature-map pixels) around its points.
+  torch::Tensor SampleOffsets(int task, const torch::Tensor& points_ego, const torch::Tensor& query,
+                              const torch::Tensor& state);
+  // Local features at points [B, P, 3] (ego frame, detached) moved by offsets [B, P, S, 2].
+  LocalSamples SampleLocal(const torch::Tensor& points_ego, const torch::Tensor& offsets_px,
+                           const torch::Tensor& local_maps);
 };
 TORCH_MODULE(WorldRft);
 

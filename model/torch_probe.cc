@@ -4,6 +4,10 @@
 #include <torch/torch.h>
 #include <torch/version.h>
 
+#include <dlfcn.h>
+
+#include <filesystem>
+
 namespace wrft::model {
 
 ProbeResult ProbeTorch() {
@@ -34,5 +38,35 @@ ProbeResult ProbeTorch() {
 }
 
 std::string TorchVersion() { return TORCH_VERSION; }
+
+std::string BlasLibraryPath() {
+  void* sgemm = dlsym(RTLD_DEFAULT, "sgemm_");
+  Dl_info info{};
+  if (!sgemm || !dladdr(sgemm, &info) || !info.dli_fname) return "";
+  std::error_code ec;
+  const std::filesystem::path real = std::filesystem::canonical(info.dli_fname, ec);
+  return ec ? std::string(info.dli_fname) : real.string();
+}
+
+ProbeResult ProbeBlas() {
+  ProbeResult r{"blas", false, ""};
+  const std::string path = BlasLibraryPath();
+  if (path.empty()) {
+    r.detail = "no sgemm_ in the process: LibTorch's BLAS is not loaded";
+    return r;
+  }
+  for (const char* fast : {"openblas", "mkl", "blis"}) {
+    if (path.find(fast) != std::string::npos) {
+      r.ok = true;
+      r.detail = "LibTorch's matrix products run in " + path;
+      return r;
+    }
+  }
+  r.detail = "LibTorch's matrix products run in " + path +
+             " (the reference BLAS: WorldRFT inference about 5x slower); install "
+             "libopenblas0-openmp (scripts/install-deps.sh) or point the libblas.so.3 "
+             "alternative at an optimised BLAS";
+  return r;
+}
 
 }  // namespace wrft::model

@@ -7,6 +7,10 @@ PACKAGES=(
   build-essential cmake pkg-config git ccache
   sumo sumo-tools
   libtorch-dev libgloo-dev
+  # LibTorch's matrix products go through libblas.so.3; Debian's default is the reference BLAS,
+  # 5x slower for WorldRFT's inference. OpenBLAS (OpenMP build: it obeys torch's thread count)
+  # takes over the libblas.so.3 alternative when installed (docs/worldrft.md, "Speed").
+  libopenblas0-openmp
   libfcl-dev libgeos-dev libccd-dev
   libosmesa6-dev libegl-dev libgl-dev
   libopencv-dev

@@ -13,9 +13,9 @@ wrft_add_test(core_test
           core/camera_rig_test.cc core/agent_box_test.cc core/atomic_file_test.cc
   LIBS wrft_core)
 
-# The doctor proves every real dependency (libsumo, OSMesa, LibTorch, FCL, GEOS, OpenCV) works.
+# The doctor proves every real dependency (libsumo, OSMesa, LibTorch and an optimised BLAS, FCL, GEOS, OpenCV) works.
 add_test(NAME wrft_doctor COMMAND wrft doctor)
-set_tests_properties(wrft_doctor PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "all 7 checks passed")
+set_tests_properties(wrft_doctor PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "all 8 checks passed")
 
 wrft_add_test(scoring_test
   SOURCES scoring/scene_builder.cc scoring/pdm_scorer_test.cc scoring/lqr_tracker_test.cc

@@ -26,6 +26,7 @@ std::vector<ProbeResult> RunDoctorProbes() {
   results.push_back(ProbeSumoOverTraci(work_dir.string()));
   results.push_back(render::ProbeOsmesa());
   results.push_back(model::ProbeTorch());
+  results.push_back(model::ProbeBlas());
   results.push_back(scoring::ProbeFcl());
   results.push_back(scoring::ProbeGeos());
   results.push_back(ProbeOpenCv(work_dir.string()));
@@ -52,6 +53,7 @@ std::vector<ComponentVersion> CollectVersions() {
                                      {"git revision", GitRevision()},
                                      {"SUMO", SumoVersion()},
                                      {"LibTorch", model::TorchVersion()},
+                                     {"BLAS", model::BlasLibraryPath()},
                                      {"OpenCV", OpenCvVersion()}};
   for (const ComponentVersion& g : scoring::GeometryVersions()) v.push_back(g);
   v.push_back({"GL renderer", render::GlRendererDescription()});
