@@ -6,7 +6,8 @@
 #   scripts/ablation.sh DATA OUT [RUNG ...]
 # DATA: a `wrft collect` dataset of navtrain (pdm-closed); OUT: where checkpoints and runs go.
 # One torch thread per process (run it beside other work on a 2-core machine); override with
-# THREADS, STEPS (2000), RFT_ITERATIONS (5).
+# THREADS, STEPS (2000), RFT_ITERATIONS (5); SEED (0) seeds the imitation run (initialisation and
+# batch order), and a rung trained with SEED=N is named RUNG_seedN.
 set -euo pipefail
 DATA=${1:?usage: scripts/ablation.sh DATA OUT [RUNG ...]}
 OUT=${2:?usage: scripts/ablation.sh DATA OUT [RUNG ...]}
@@ -17,6 +18,7 @@ WRFT=${WRFT:-$(dirname "$0")/../build/wrft}
 THREADS=${THREADS:-1}
 STEPS=${STEPS:-2000}
 RFT_ITERATIONS=${RFT_ITERATIONS:-5}
+SEED=${SEED:-0}
 CONFIGS=$(dirname "$0")/../model/configs/ablation
 mkdir -p "$OUT"
 export WRFT_TORCH_THREADS=$THREADS
@@ -24,14 +26,17 @@ export WRFT_TORCH_THREADS=$THREADS
 if [ ! -f "$OUT/geo.pt" ]; then
   "$WRFT" train-geometry --data "$DATA" --out "$OUT/geo.pt" --steps 1000 --batch 32 --threads "$THREADS"
 fi
-for rung in "${RUNGS[@]}"; do
+for config in "${RUNGS[@]}"; do
+  rung=$config
+  [ "$SEED" != 0 ] && rung=${config}_seed$SEED
   [ -f "$OUT/$rung-navmini/summary.json" ] && continue
   geometry=(--geometry "$OUT/geo.pt")
-  [ "$rung" = no_geometry ] && geometry=()
+  [ "$config" = no_geometry ] && geometry=()
   resume=()
   [ -f "$OUT/$rung.ckpt" ] && resume=(--resume)
-  "$WRFT" train --data "$DATA" --config "$CONFIGS/$rung.yaml" "${geometry[@]}" --out "$OUT/$rung.ckpt" \
+  "$WRFT" train --data "$DATA" --config "$CONFIGS/$config.yaml" "${geometry[@]}" --out "$OUT/$rung.ckpt" \
     --steps "$STEPS" --batch 16 --lr 1e-3 --warmup 200 --threads "$THREADS" --checkpoint-every 500 \
+    --seed "$SEED" \
     "${resume[@]}"
   resume=()
   [ -f "$OUT/${rung}_rft.ckpt" ] && resume=(--resume)
