@@ -95,6 +95,9 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_option("--states-per-episode", o->states_per_episode,
                 "States kept per episode, evenly spaced over its windows (16)");
   c->add_option("--epochs", o->epochs, "Passes over each update's groups (2)");
+  c->add_flag("--at-fault-reward", o->at_fault_reward,
+              "Reward only overlaps NAVSIM would blame the ego for (not while it stands, not from "
+              "behind); default: every overlap, the paper's");
   c->add_flag("--tune-encoder", o->tune_encoder,
               "Fine-tune the perception encoder too (default: GRPO moves the planner only)");
   c->add_option("--lr", o->lr, "Learning rate (3e-6, the paper's)");

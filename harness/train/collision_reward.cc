@@ -16,6 +16,39 @@ fcl::Transform3d BoxPose(double x, double y, double yaw) {
   return X;
 }
 
+// NAVSIM's "stopped" speed for its at-fault rules, m/s.
+constexpr double kStoppedSpeedMps = 0.05;
+// Beyond this angle off the ego's heading (from the rear axle) an agent is behind the ego, deg.
+constexpr double kRearCollisionAngleDeg = 150.0;
+
+// Agent `f`'s speed at future step `step` (m/s), from its poses 0.1 s apart.
+double AgentSpeedMps(const AgentFuture& f, int step) {
+  const int a = step > 0 && f.present[step - 1] ? step - 1 : step;
+  const int b = a == step ? std::min(step + 1, kFutureSteps - 1) : step;
+  if (a == b || !f.present[b]) return 0.0;
+  const double dt = 0.1 * (b - a);
+  return std::hypot(f.pose[3 * b] - f.pose[3 * a], f.pose[3 * b + 1] - f.pose[3 * a + 1]) / dt;
+}
+
+// Whether an overlap with agent `f` at `step` is the ego's fault (CollisionRule::kAtFault), the
+// ego's rear axle at (x, y, yaw) moving at ego_speed_mps. `ignore` is set when the agent is to be
+// ignored from then on.
+bool EgoAtFault(const AgentFuture& f, int step, double x, double y, double yaw,
+                double ego_speed_mps, bool* ignore) {
+  if (ego_speed_mps <= kStoppedSpeedMps) {
+    *ignore = true;
+    return false;
+  }
+  if (AgentSpeedMps(f, step) <= kStoppedSpeedMps) return true;
+  const double bearing = std::atan2(f.pose[3 * step + 1] - y, f.pose[3 * step] - x) - yaw;
+  const double off_deg = std::abs(std::remainder(bearing, 2.0 * M_PI)) * 180.0 / M_PI;
+  if (off_deg > kRearCollisionAngleDeg) {
+    *ignore = true;
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<double> PointHeadings(const float* xy, int T) {
@@ -33,7 +66,7 @@ std::vector<double> PointHeadings(const float* xy, int T) {
 
 std::vector<float> CollisionRewards(const float* xy, int G, int T, double interval_s,
                                     const std::vector<AgentFuture>& agents,
-                                    const scoring::VehicleParams& v) {
+                                    const scoring::VehicleParams& v, CollisionRule rule) {
   std::vector<float> rewards(static_cast<size_t>(G) * T, 0.0f);
   const auto ego_box = std::make_shared<fcl::Boxd>(v.LengthM(), v.width_m, 2.0);
   std::vector<std::shared_ptr<fcl::Boxd>> boxes;
@@ -42,9 +75,14 @@ std::vector<float> CollisionRewards(const float* xy, int G, int T, double interv
   const double ego_radius = std::hypot(v.HalfLengthM(), v.HalfWidthM());
   for (int g = 0; g < G; ++g) {
     const std::vector<double> yaws = PointHeadings(xy + g * T * 2, T);
+    std::vector<char> ignored(agents.size(), 0);  // kAtFault: agents not the ego's fault
     bool crashed = false;
+    double prev_x = 0.0, prev_y = 0.0;
     for (int j = 0; j < T; ++j) {
       const double x = xy[(g * T + j) * 2], y = xy[(g * T + j) * 2 + 1], yaw = yaws[j];
+      const double ego_speed_mps = std::hypot(x - prev_x, y - prev_y) / interval_s;
+      prev_x = x;
+      prev_y = y;
       if (!crashed) {
         const int step = static_cast<int>(std::lround((j + 1) * interval_s / 0.1));
         const double cx = x + v.RearAxleToCenterM() * std::cos(yaw),
@@ -52,7 +90,7 @@ std::vector<float> CollisionRewards(const float* xy, int G, int T, double interv
         const fcl::CollisionObjectd ego(ego_box, BoxPose(cx, cy, yaw));
         for (size_t a = 0; a < agents.size() && !crashed; ++a) {
           const AgentFuture& f = agents[a];
-          if (step >= kFutureSteps || !f.present[step]) continue;
+          if (step >= kFutureSteps || !f.present[step] || ignored[a]) continue;
           const double ax = f.pose[3 * step], ay = f.pose[3 * step + 1];
           const double reach = ego_radius + 0.5 * std::hypot(f.length_m, f.width_m);
           if ((ax - cx) * (ax - cx) + (ay - cy) * (ay - cy) > reach * reach) continue;
@@ -60,7 +98,11 @@ std::vector<float> CollisionRewards(const float* xy, int G, int T, double interv
           fcl::CollisionRequestd request;
           fcl::CollisionResultd result;
           fcl::collide(&ego, &other, request, result);
-          crashed = result.isCollision();
+          if (!result.isCollision()) continue;
+          bool ignore = false;
+          crashed = rule == CollisionRule::kAnyOverlap ||
+                    EgoAtFault(f, step, x, y, yaw, ego_speed_mps, &ignore);
+          if (ignore) ignored[a] = 1;
         }
       }
       if (crashed) rewards[g * T + j] = -1.0f;

@@ -18,8 +18,20 @@ namespace wrft::train {
 // previous point (the origin for the first), kept while it moves < 5 cm.
 std::vector<double> PointHeadings(const float* xy, int T);
 
+// Which overlaps cost -1.
+enum class CollisionRule {
+  kAnyOverlap,  // every overlap (the paper's and the spec's reward)
+  // NAVSIM's no-at-fault rules where they need no map: an overlap while the ego stands
+  // (<= 0.05 m/s from the previous point) or with an agent behind it (the agent's centre more than
+  // 150 degrees off the ego's heading, seen from the rear axle) is not the ego's fault and that
+  // agent is ignored from then on, unless the agent stands (<= 0.05 m/s), which is the ego's
+  // fault; every other contact counts (NAVSIM's lateral rule needs the lanes).
+  kAtFault,
+};
+
 std::vector<float> CollisionRewards(const float* samples_xy, int G, int T, double interval_s,
                                     const std::vector<AgentFuture>& agents,
-                                    const scoring::VehicleParams& vehicle = {});
+                                    const scoring::VehicleParams& vehicle = {},
+                                    CollisionRule rule = CollisionRule::kAnyOverlap);
 
 }  // namespace wrft::train

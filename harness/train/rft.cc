@@ -71,6 +71,7 @@ struct ReactiveGroups {
   int64_t iteration = 0;
   int G = 10, T = 8;
   double interval_s = 0.5;
+  CollisionRule rule = CollisionRule::kAnyOverlap;
   std::vector<RftState>* out = nullptr;
   int64_t forks = 0;  // plans forked (G + 1 per state: the samples and the mean)
 };
@@ -132,7 +133,8 @@ class LivePolicy final : public harness::Policy {
     for (int g = 0; g < G; ++g) {
       const std::vector<float> r =
           CollisionRewards(s.samples_xy.data() + g * T * 2, 1, T, groups_->interval_s,
-                           FuturesInEgoFrame(what_ifs[g].futures, o.ego.X_W_rear_axle));
+                           FuturesInEgoFrame(what_ifs[g].futures, o.ego.X_W_rear_axle), {},
+                           groups_->rule);
       s.rewards.insert(s.rewards.end(), r.begin(), r.end());
     }
     std::vector<float> mean_xy;
@@ -140,9 +142,11 @@ class LivePolicy final : public harness::Policy {
       mean_xy.push_back(static_cast<float>(pt.x_m));
       mean_xy.push_back(static_cast<float>(pt.y_m));
     }
-    s.mean_collided = CollisionRewards(mean_xy.data(), 1, T, groups_->interval_s,
-                                       FuturesInEgoFrame(what_ifs[G].futures, o.ego.X_W_rear_axle))
-                          .back() < 0;
+    s.mean_collided =
+        CollisionRewards(mean_xy.data(), 1, T, groups_->interval_s,
+                         FuturesInEgoFrame(what_ifs[G].futures, o.ego.X_W_rear_axle), {},
+                         groups_->rule)
+            .back() < 0;
     groups_->out->push_back(std::move(s));
   }
 
@@ -248,11 +252,13 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         o.resume, iteration + 1);
   }
   const int G = cfg.group_size, T = cfg.traj_points;
+  const CollisionRule rule = o.at_fault_reward ? CollisionRule::kAtFault : CollisionRule::kAnyOverlap;
   const model::GrpoCoefficients coef{cfg.grpo_clip_eps, cfg.kl_coef, cfg.reference_coef,
                                      cfg.entropy_coef};
   out << "wrft rft: " << suite.scenarios.size() << " scenarios, G = " << G << ", "
       << o.states_per_iteration << " states per iteration, lr " << o.lr << ", KL " << coef.kl
       << ", reference " << coef.reference << ", entropy " << coef.entropy
+      << (o.at_fault_reward ? "; reward: at-fault overlaps" : "; reward: every overlap")
       << (o.tune_encoder ? "; every parameter trains\n"
                          : "; the planner trains, the encoder stays --init's\n");
   net->eval();  // BatchNorm statistics stay those of imitation; gradients still flow
@@ -279,6 +285,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       groups.G = G;
       groups.T = T;
       groups.interval_s = cfg.traj_interval_s;
+      groups.rule = rule;
       groups.out = &states;
       for (int j = 0; j < o.states_per_episode; ++j) {
         groups.windows.push_back(SlotWindow(
@@ -382,12 +389,14 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       // The mean plan (what the policy executes) against the same futures.
       for (int64_t i = 0; i < S; ++i) {
         const std::vector<float> r = CollisionRewards(mean_plan[i].data_ptr<float>(), 1, T,
-                                                      cfg.traj_interval_s, states[i].agents);
+                                                      cfg.traj_interval_s, states[i].agents, {},
+                                                      rule);
         mean_collided += r[T - 1] < 0;
       }
       for (int64_t i = 0; i < S; ++i) {
         const std::vector<float> r = CollisionRewards(samples[i].data_ptr<float>(), G, T,
-                                                      cfg.traj_interval_s, states[i].agents);
+                                                      cfg.traj_interval_s, states[i].agents, {},
+                                                      rule);
         std::memcpy(rewards[i].data_ptr<float>(), r.data(), r.size() * sizeof(float));
         for (int g = 0; g < G; ++g) collided += r[g * T + T - 1] < 0;
       }

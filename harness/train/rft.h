@@ -45,6 +45,10 @@ struct RftOptions {
   // perception half stays the imitation checkpoint's, so the policy, the reference and every
   // epoch share one encoder pass per state. true: every trainable parameter moves.
   bool tune_encoder = false;
+  // The reward counts only the overlaps NAVSIM's at-fault rules would blame the ego for, as far as
+  // they need no map (CollisionRule::kAtFault, collision_reward.h); false: every overlap, as the
+  // paper and the spec say.
+  bool at_fault_reward = false;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

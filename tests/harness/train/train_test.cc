@@ -165,6 +165,50 @@ TEST(CollisionReward, DrivingIntoAStoppedCarIsMinusOneFromFirstContactStoppingSh
   for (int j = 0; j < T; ++j) EXPECT_EQ(r[T + j], 0.0f) << j;
 }
 
+TEST(CollisionReward, AtFaultRuleIgnoresCarsFromBehindAndContactsWhileStandingNotStoppedCars) {
+  const int T = 8;
+  // A car 6 m behind the rear axle doing 8 m/s catches up with an ego creeping at 1 m/s.
+  AgentFuture follower;
+  follower.length_m = 4.0f;
+  follower.width_m = 2.0f;
+  follower.present.assign(kFutureSteps, 1);
+  for (int j = 0; j < kFutureSteps; ++j)
+    follower.pose.insert(follower.pose.end(), {-6.0f + 0.8f * j, 0.0f, 0.0f});
+  std::vector<float> creep;
+  for (int j = 0; j < T; ++j) creep.insert(creep.end(), {0.5f * (j + 1), 0.0f});
+  const std::vector<float> any = CollisionRewards(creep.data(), 1, T, 0.5, {follower});
+  const std::vector<float> fault =
+      CollisionRewards(creep.data(), 1, T, 0.5, {follower}, {}, CollisionRule::kAtFault);
+  EXPECT_EQ(any[T - 1], -1.0f);  // the overlap happens ...
+  for (int j = 0; j < T; ++j) EXPECT_EQ(fault[j], 0.0f) << j;  // ... and is not the ego's fault
+
+  // A standing ego (every point at the origin) touched by a car crossing in front of it.
+  AgentFuture crossing;
+  crossing.length_m = 4.0f;
+  crossing.width_m = 2.0f;
+  crossing.present.assign(kFutureSteps, 1);
+  for (int j = 0; j < kFutureSteps; ++j)
+    crossing.pose.insert(crossing.pose.end(), {2.0f, -10.0f + 0.5f * j, 1.5708f});
+  const std::vector<float> standing(2 * T, 0.0f);
+  EXPECT_EQ(CollisionRewards(standing.data(), 1, T, 0.5, {crossing})[T - 1], -1.0f);
+  EXPECT_EQ(CollisionRewards(standing.data(), 1, T, 0.5, {crossing}, {}, CollisionRule::kAtFault)
+                [T - 1],
+            0.0f);
+
+  // Driving into a stopped car ahead stays the ego's fault, from the same first contact.
+  AgentFuture parked;
+  parked.length_m = 4.0f;
+  parked.width_m = 2.0f;
+  parked.present.assign(kFutureSteps, 1);
+  for (int j = 0; j < kFutureSteps; ++j) parked.pose.insert(parked.pose.end(), {20.0f, 0.0f, 0.0f});
+  std::vector<float> into;
+  for (int j = 0; j < T; ++j) into.insert(into.end(), {4.0f * (j + 1), 0.0f});
+  EXPECT_EQ(CollisionRewards(into.data(), 1, T, 0.5, {parked}),
+            CollisionRewards(into.data(), 1, T, 0.5, {parked}, {}, CollisionRule::kAtFault));
+  EXPECT_EQ(CollisionRewards(into.data(), 1, T, 0.5, {parked}, {}, CollisionRule::kAtFault)[3],
+            -1.0f);
+}
+
 TEST(Grpo, OneStepMovesTheMeanTowardsThePositiveAdvantageSample) {
   // A group of two samples of one point in 2D: one left of the mean (no collision), one right of
   // it (collision). One gradient step on the GRPO loss must move the mean to the left.
