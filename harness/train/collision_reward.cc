@@ -5,6 +5,9 @@
 #include <fcl/narrowphase/collision.h>
 #include <memory>
 
+#include "scoring/geometry2.h"
+#include "scoring/scorer_config.h"
+
 namespace wrft::train {
 
 namespace {
@@ -16,11 +19,6 @@ fcl::Transform3d BoxPose(double x, double y, double yaw) {
   return X;
 }
 
-// NAVSIM's "stopped" speed for its at-fault rules, m/s.
-constexpr double kStoppedSpeedMps = 0.05;
-// Beyond this angle off the ego's heading (from the rear axle) an agent is behind the ego, deg.
-constexpr double kRearCollisionAngleDeg = 150.0;
-
 // Agent `f`'s speed at future step `step` (m/s), from its poses 0.1 s apart.
 double AgentSpeedMps(const AgentFuture& f, int step) {
   const int a = step > 0 && f.present[step - 1] ? step - 1 : step;
@@ -31,22 +29,14 @@ double AgentSpeedMps(const AgentFuture& f, int step) {
 }
 
 // Whether an overlap with agent `f` at `step` is the ego's fault (CollisionRule::kAtFault), the
-// ego's rear axle at (x, y, yaw) moving at ego_speed_mps. `ignore` is set when the agent is to be
-// ignored from then on.
-bool EgoAtFault(const AgentFuture& f, int step, double x, double y, double yaw,
-                double ego_speed_mps, bool* ignore) {
-  if (ego_speed_mps <= kStoppedSpeedMps) {
-    *ignore = true;
-    return false;
-  }
-  if (AgentSpeedMps(f, step) <= kStoppedSpeedMps) return true;
-  const double bearing = std::atan2(f.pose[3 * step + 1] - y, f.pose[3 * step] - x) - yaw;
-  const double off_deg = std::abs(std::remainder(bearing, 2.0 * M_PI)) * 180.0 / M_PI;
-  if (off_deg > kRearCollisionAngleDeg) {
-    *ignore = true;
-    return false;
-  }
-  return true;
+// ego's rear axle at X_rear moving at ego_speed_mps; the thresholds are the PDM scorer's. An agent
+// whose contact is not the ego's fault is ignored from then on, as the scorer's NC does.
+bool EgoAtFault(const AgentFuture& f, int step, const Pose2& X_rear, double ego_speed_mps) {
+  static const scoring::ScorerConfig kNavsim;
+  if (ego_speed_mps <= kNavsim.stopped_speed_mps) return false;
+  if (AgentSpeedMps(f, step) <= kNavsim.stopped_speed_mps) return true;
+  const Point2 agent{f.pose[3 * step], f.pose[3 * step + 1]};
+  return scoring::BearingDeg(X_rear, agent) <= kNavsim.rear_collision_angle_deg;
 }
 
 }  // namespace
@@ -99,10 +89,12 @@ std::vector<float> CollisionRewards(const float* xy, int G, int T, double interv
           fcl::CollisionResultd result;
           fcl::collide(&ego, &other, request, result);
           if (!result.isCollision()) continue;
-          bool ignore = false;
-          crashed = rule == CollisionRule::kAnyOverlap ||
-                    EgoAtFault(f, step, x, y, yaw, ego_speed_mps, &ignore);
-          if (ignore) ignored[a] = 1;
+          if (rule == CollisionRule::kAnyOverlap ||
+              EgoAtFault(f, step, Pose2{x, y, yaw}, ego_speed_mps)) {
+            crashed = true;
+          } else {
+            ignored[a] = 1;
+          }
         }
       }
       if (crashed) rewards[g * T + j] = -1.0f;

@@ -342,7 +342,6 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       return o.tune_encoder ? m->forward(in, model::kPlanOnly)
                             : m->PlanFromScene(scene, in.ego_status, model::kPlanOnly);
     };
-    auto policy_pass = [&] { return plan_of(net); };
     torch::Tensor mu_ref;
     {
       torch::NoGradGuard no_grad;
@@ -350,7 +349,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     }
     // The first epoch's forward (with its graph) is also the sampling policy: detached, it gives
     // the groups' samples, their old log-probabilities and the mean plan, so no extra forward.
-    const model::PlanOutputs first_pass = policy_pass();
+    const model::PlanOutputs first_pass = plan_of(net);
     const torch::Tensor mean_plan = first_pass.traj.narrow(-1, 0, 2).detach().contiguous();
     // Sample groups from the current policy; the rewards from the futures (FCL).
     torch::Tensor samples, old_log_prob, rewards = torch::zeros({S, G, T});
@@ -403,7 +402,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     }
     std::map<std::string, double> row;
     for (int epoch = 0; epoch < o.epochs; ++epoch) {
-      const model::PlanOutputs po = epoch == 0 ? first_pass : policy_pass();
+      const model::PlanOutputs po = epoch == 0 ? first_pass : plan_of(net);
       const torch::Tensor mu = po.traj.narrow(-1, 0, 2);
       torch::Tensor loss = torch::zeros({});
       double kl = 0, entropy = 0, ref = 0, clip = 0;
