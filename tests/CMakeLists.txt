@@ -88,6 +88,12 @@ wrft_add_test(harness_world_test
   LIBS wrft_harness wrft_scenarios wrft_scoring wrft::sumo)
 target_include_directories(harness_world_test PRIVATE ${PROJECT_SOURCE_DIR})
 
+# The sumo-expert's curve speed on hand-built paths.
+wrft_add_test(harness_curve_speed_test
+  SOURCES harness/sim/curve_speed_test.cc
+  LIBS wrft_harness_sim)
+target_include_directories(harness_curve_speed_test PRIVATE ${PROJECT_SOURCE_DIR})
+
 # nuPlan's closed-loop score and collision events on a road built in the test.
 wrft_add_test(harness_eval_test
   SOURCES harness/eval/closed_loop_score_test.cc harness/eval/results_test.cc

@@ -60,6 +60,8 @@ class SumoClient {
   virtual void MoveToXY(const std::string& id, double x, double y, double angle_deg, int keep_route,
                         double match_threshold_m) = 0;
   virtual void SetSpeed(const std::string& id, double speed_mps) = 0;
+  // The vehicle's own top speed (its driver model still accelerates and brakes towards it).
+  virtual void SetMaxSpeed(const std::string& id, double speed_mps) = 0;
   virtual void SetPreviousSpeed(const std::string& id, double speed_mps, double accel_mps2) = 0;
   virtual void SetSpeedMode(const std::string& id, int mode) = 0;
   virtual void SetLaneChangeMode(const std::string& id, int mode) = 0;

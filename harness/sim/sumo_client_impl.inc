@@ -137,6 +137,9 @@ class Client final : public SumoClient {
   void SetSpeed(const std::string& id, double speed_mps) override {
     api::Vehicle::setSpeed(id, speed_mps);
   }
+  void SetMaxSpeed(const std::string& id, double speed_mps) override {
+    api::Vehicle::setMaxSpeed(id, speed_mps);
+  }
   void SetPreviousSpeed(const std::string& id, double speed_mps, double accel_mps2) override {
     api::Vehicle::setPreviousSpeed(id, speed_mps, accel_mps2);
   }

@@ -22,9 +22,12 @@
 #include <stdexcept>
 
 #include "core/sumo_angle.h"
+#include "harness/sim/curve_speed.h"
 #include "harness/sim/sumo_client.h"
 #include "harness/sim/sumo_home.h"
 #include "harness/sim/sumo_map.h"
+#include "scoring/centerline.h"
+#include "scoring/map_index.h"
 #include "scoring/path.h"
 #include "scoring/vehicle_params.h"
 
@@ -43,6 +46,7 @@ std::atomic<bool>& OpenFlag(const WorldOptions& o) {
   return o.sumo_binary.empty() ? g_embedded_world_open : g_remote_world_open;
 }
 const char* kEgoId = "ego";
+constexpr double kSumoPassengerMaxSpeedMps = 55.55;
 const char* kEgoRouteId = "wrft_ego_route";
 
 std::string Num(double v) {
@@ -256,6 +260,16 @@ struct World::Impl {
   EgoState start_ego;
   std::vector<EgoState> inputs;  // wrft's ego at every Step since the start
   bool replaying = false;        // Restore re-runs steps whose incidents were logged already
+  // SUMO's own ego (ego_driven_by_sumo): its route's centreline, whose curves cap its speed as a
+  // human's (CurveSpeedCapMps), and the cap last given to SUMO.
+  scoring::Path human_path;
+  double human_speed_cap_mps = -1.0;
+  // SUMO's own ego as a car: SUMO puts its front bumper on the lane and its heading along the
+  // chord to its back bumper, so a point a fixed distance behind the front slides sideways in a
+  // turn; the rear axle here is towed by the front axle instead (a kinematic bicycle's, which
+  // only moves along its heading). Valid once human_tracked.
+  Pose2 human_X_W_rear_axle;
+  bool human_tracked = false;
 
   // Warm-up, ego insertion and the first step; loads SUMO first unless `loaded`.
   void StartSimulation(bool loaded);
@@ -263,6 +277,8 @@ struct World::Impl {
   void RunEvents();
   void DetectEgoInsertion();
   void SyncEgoToSumo();
+  void CapHumanSpeedForCurves();
+  void TrackHumanRearAxle();
 };
 
 World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -481,6 +497,13 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
     const scoring::Path path(lane->centerline);
     impl->start_ego.X_W_rear_axle = path.PoseAt(s.ego.start_position_m);
     impl->start_ego.velocity_body_mps = {s.ego.start_speed_mps, 0.0};
+    if (options.ego_driven_by_sumo) {
+      const scoring::MapIndex index = scoring::BuildMapIndex(*impl->map, impl->route);
+      impl->human_path = scoring::FindCenterline(*impl->map, impl->route,
+                                                 impl->start_ego.X_W_rear_axle, index, vehicle,
+                                                 1000)
+                             .path;
+    }
     impl->StartSimulation(/*loaded=*/true);
   } catch (...) {
     try {
@@ -520,6 +543,50 @@ void World::Impl::SyncEgoToSumo() {
   const double speed = std::max(0.0, ego.velocity_body_mps.x);
   sumo->SetSpeed(kEgoId, speed);
   sumo->SetPreviousSpeed(kEgoId, speed, ego.acceleration_body_mps2.x);
+}
+
+// SUMO drives a junction's connector at its speed limit, which netconvert sets for a lateral
+// acceleration of 5.5 m/s^2 (6.6 m/s round a 5.75 m corner, where a person slows to about 4):
+// the LQR replay of such a turn's 4 s plan then leaves the road. SUMO's ego gets a human's curve
+// speed as its top speed every step instead; its IDM brakes and accelerates towards it.
+void World::Impl::CapHumanSpeedForCurves() {
+  if (!options.ego_driven_by_sumo || !ego_inserted || ego_left || human_path.empty()) return;
+  const std::vector<std::string> ids = sumo->VehicleIds();
+  if (std::find(ids.begin(), ids.end(), kEgoId) == ids.end()) return;
+  const SumoObjectState e = sumo->Vehicle(kEgoId);
+  const double s_m = human_path.Project(e.position);
+  // SUMO's default top speed of a passenger car when no curve is ahead.
+  const double cap = std::min(CurveSpeedCapMps(human_path, s_m), kSumoPassengerMaxSpeedMps);
+  if (cap == human_speed_cap_mps) return;
+  sumo->SetMaxSpeed(kEgoId, cap);
+  human_speed_cap_mps = cap;
+}
+
+// The front axle is where SUMO's front bumper is, less the front overhang along SUMO's heading
+// (on the lane, as a driver steering along it puts it); the rear axle follows it at the wheel base
+// like a towed axle (the exact kinematic bicycle path in the limit of small steps).
+void World::Impl::TrackHumanRearAxle() {
+  if (!options.ego_driven_by_sumo || !ego_inserted || ego_left) return;
+  const std::vector<std::string> ids = sumo->VehicleIds();
+  if (std::find(ids.begin(), ids.end(), kEgoId) == ids.end()) return;
+  const scoring::VehicleParams vehicle;
+  const SumoObjectState e = sumo->Vehicle(kEgoId);
+  const double sumo_yaw = SumoAngleDegToYawRad(e.angle_deg);
+  const double overhang = vehicle.front_length_m - vehicle.wheel_base_m;
+  const Point2 front_axle{e.position.x - overhang * std::cos(sumo_yaw),
+                          e.position.y - overhang * std::sin(sumo_yaw)};
+  if (!human_tracked) {
+    human_X_W_rear_axle = {front_axle.x - vehicle.wheel_base_m * std::cos(sumo_yaw),
+                           front_axle.y - vehicle.wheel_base_m * std::sin(sumo_yaw), sumo_yaw};
+    human_tracked = true;
+    return;
+  }
+  const double dx = front_axle.x - human_X_W_rear_axle.x, dy = front_axle.y - human_X_W_rear_axle.y;
+  const double d = std::hypot(dx, dy);
+  if (d < 1e-9) return;
+  const double yaw = std::atan2(dy, dx);
+  human_X_W_rear_axle = {front_axle.x - vehicle.wheel_base_m * dx / d,
+                         front_axle.y - vehicle.wheel_base_m * dy / d, yaw};
 }
 
 void World::Impl::RunEvents() {
@@ -594,6 +661,8 @@ void World::Impl::StartSimulation(bool loaded) {
   ego = start_ego;
   ego_inserted = false;
   ego_left = false;
+  human_speed_cap_mps = -1.0;
+  human_tracked = false;
   events_done.assign(scenario.events.size(), 0);
   frozen_vehicles.clear();
   last_command = DrivingCommand::kStraight;
@@ -602,11 +671,13 @@ void World::Impl::StartSimulation(bool loaded) {
   t0_s = sumo->TimeS();
   ego.time_s = 0.0;
   DetectEgoInsertion();
+  TrackHumanRearAxle();
   RunEvents();
 }
 
 void World::Impl::StepOnce() {
   SyncEgoToSumo();
+  CapHumanSpeedForCurves();
   sumo->Step();
   const double t = sumo->TimeS() - t0_s;
   // SUMO's own incidents are logged and counted, never fatal.
@@ -626,6 +697,7 @@ void World::Impl::StepOnce() {
   counters.sumo_collisions += static_cast<int>(colliding.size());
   ego.time_s = t;
   DetectEgoInsertion();
+  TrackHumanRearAxle();
   RunEvents();
 }
 
@@ -654,12 +726,9 @@ EgoState World::Ego() const {
     }
   }
   if (impl_->options.ego_driven_by_sumo && impl_->ego_inserted && !impl_->ego_left) {
-    // SUMO's ego: its position is the front bumper; the rear axle is front_length behind it.
+    // SUMO's ego: the rear axle towed by its front axle (Impl::TrackHumanRearAxle).
     const SumoObjectState e = impl_->sumo->Vehicle(kEgoId);
-    const double yaw = SumoAngleDegToYawRad(e.angle_deg);
-    const double back = scoring::VehicleParams().front_length_m;
-    impl_->ego.X_W_rear_axle = {e.position.x - back * std::cos(yaw),
-                                e.position.y - back * std::sin(yaw), yaw};
+    if (impl_->human_tracked) impl_->ego.X_W_rear_axle = impl_->human_X_W_rear_axle;
     impl_->ego.velocity_body_mps = {e.speed_mps, 0.0};
     impl_->ego.acceleration_body_mps2 = {impl_->sumo->VehicleAcceleration(kEgoId), 0.0};
   }

@@ -152,6 +152,54 @@ TEST(World, EgoMovesWhereItIsPut) {
             0.01);
 }
 
+// SUMO's own ego (the sumo-expert "human") as a car through a tight right turn (a 5.75 m corner
+// whose connector SUMO's netconvert limits to 6.6 m/s): its rear axle moves only along its
+// heading (SUMO's own pose, the chord from back to front bumper, slides sideways in a turn), and
+// it slows for the corner to a human's lateral acceleration (CurveSpeedParams).
+TEST(World, SumoDrivenEgoTurnsLikeACarAndSlowsForTheCorner) {
+  scenarios::ScenarioSpec s = Simple("grid_town", {"B1C1", "C1C0"}, 40.0, 8.0);
+  s.ego.start_lane_index = 1;  // lane 0: sidewalk
+  WorldOptions options;
+  options.ego_driven_by_sumo = true;
+  std::unique_ptr<World> world = World::Open(s, 7, options);
+  const double front_length_m = 4.049;
+  std::vector<EgoState> log;
+  std::vector<Pose2> chord_rear;  // the rear axle a fixed distance behind SUMO's front bumper
+  for (int i = 0; i < 150; ++i) {
+    world->Step();
+    log.push_back(world->Ego());
+    const std::optional<Pose2> front = world->SumoEgoFront();
+    ASSERT_TRUE(front.has_value());
+    chord_rear.push_back(*front * Pose2{-front_length_m, 0.0, 0.0});
+  }
+  auto slip = [](const Pose2& a, const Pose2& b) {  // sideways part of a step, m
+    const double yaw = a.yaw_rad + 0.5 * std::remainder(b.yaw_rad - a.yaw_rad, 2.0 * M_PI);
+    return std::abs(-std::sin(yaw) * (b.x - a.x) + std::cos(yaw) * (b.y - a.y));
+  };
+  double worst_slip = 0.0, worst_chord_slip = 0.0, worst_lateral_accel = 0.0;
+  for (size_t k = 1; k < log.size(); ++k) {
+    worst_slip = std::max(worst_slip, slip(log[k - 1].X_W_rear_axle, log[k].X_W_rear_axle));
+    worst_chord_slip = std::max(worst_chord_slip, slip(chord_rear[k - 1], chord_rear[k]));
+  }
+  for (size_t k = 5; k + 5 < log.size(); ++k) {
+    const double yaw_rate = std::remainder(log[k + 5].X_W_rear_axle.yaw_rad -
+                                               log[k - 5].X_W_rear_axle.yaw_rad,
+                                           2.0 * M_PI) /
+                            1.0;
+    worst_lateral_accel =
+        std::max(worst_lateral_accel, std::abs(yaw_rate) * log[k].velocity_body_mps.x);
+  }
+  // It turned the corner (heading south) ...
+  EXPECT_NEAR(std::remainder(log.back().X_W_rear_axle.yaw_rad + 0.5 * M_PI, 2.0 * M_PI), 0.0, 0.05);
+  // ... with its rear axle rolling, not sliding ...
+  EXPECT_LT(worst_slip, 0.02);  // the towed axle of 0.1 s steps: about 1 cm at a shape point
+  EXPECT_GT(worst_chord_slip, 0.05) << "SUMO's own pose no longer slides: this test proves nothing";
+  // ... at a human's lateral acceleration (3 m/s^2; SUMO's driver alone reaches 4.9 here).
+  EXPECT_LT(worst_lateral_accel, 3.3);
+  std::cout << "rear axle slip " << worst_slip << " m/step (SUMO's chord " << worst_chord_slip
+            << "), lateral acceleration " << worst_lateral_accel << " m/s^2\n";
+}
+
 TEST(World, TrafficBehindBrakesWhenTheEgoStops) {
   scenarios::ScenarioSpec s = Simple("rural_curvy", {"east"}, 250.0, 0.0);
   s.flows.push_back({"east", "east", 900.0, 0.0, 3600.0, "car", "best", "max"});
