@@ -28,6 +28,13 @@ torch::Tensor DepthLoss(const torch::Tensor& predicted_log_depth, const torch::T
   return ((predicted_log_depth - target).abs() * mask).sum() / mask.sum().clamp_min(1.0);
 }
 
+torch::Tensor SpeedChangeWeights(const torch::Tensor& ego_status, const torch::Tensor& traj,
+                                 double horizon_s, double extra) {
+  const torch::Tensor constant_speed_m = ego_status.select(1, 3) * horizon_s;
+  const torch::Tensor expert_m = traj.select(1, traj.size(1) - 1).select(-1, 0);
+  return 1.0 + extra * ((constant_speed_m - expert_m).abs() / 10.0).clamp_max(1.0);
+}
+
 std::map<std::string, torch::Tensor> Losses(const PlanOutputs& out, const PlanTargets& tg,
                                             const WorldRftConfig& cfg) {
   std::map<std::string, torch::Tensor> l;
@@ -37,9 +44,13 @@ std::map<std::string, torch::Tensor> Losses(const PlanOutputs& out, const PlanTa
     return cfg.deep_supervision ? its : std::vector<torch::Tensor>{its.back()};
   };
   torch::Tensor traj_loss = zero, path_loss = zero, target_loss = zero;
-  const torch::Tensor ones_t = torch::ones({tg.traj.size(0), tg.traj.size(1)}, out.traj.options());
+  const int64_t B = tg.traj.size(0), T = tg.traj.size(1);
+  const torch::Tensor traj_weight =
+      tg.trajectory_weight.defined()
+          ? tg.trajectory_weight.to(out.traj.dtype()).unsqueeze(1).expand({B, T})
+          : torch::ones({B, T}, out.traj.options());
   const auto traj_its = supervised(out.traj_iterations);
-  for (const torch::Tensor& t : traj_its) traj_loss = traj_loss + MaskedL1(t, tg.traj, ones_t);
+  for (const torch::Tensor& t : traj_its) traj_loss = traj_loss + MaskedL1(t, tg.traj, traj_weight);
   traj_loss = traj_loss / static_cast<double>(traj_its.size());
   if (cfg.use_path) {
     const auto its = supervised(out.path_iterations);

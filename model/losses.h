@@ -14,7 +14,18 @@ struct PlanTargets {
   torch::Tensor path_mask;    // [B, N] 1 where the path exists
   torch::Tensor semantic;     // [B * V, H, W] int64 class ids, 255 = ignore; undefined: no L_sem
   torch::Tensor next_latent;  // [B, L, D] encoder latent of the next frame (detached); optional
+  // [B] weight of each sample's trajectory term (a weighted mean over the batch); undefined: 1.
+  torch::Tensor trajectory_weight;
 };
+
+// Weights that make the frames where the expert changes speed count more in imitation: 1 +
+// extra * min(1, |v T - x_T| / 10 m), where v is the ego's speed (ego_status [B, 5], column 3),
+// x_T the expert's forward displacement at its last pose (traj [B, T, 3]) and T horizon_s. At
+// constant speed the weight is 1; braking to a stop from 10 m/s within 4 s gives 1 + extra.
+// Most frames cruise, and a planner whose trajectory is a residual over constant speed learns to
+// keep its speed from them (it drove into stopped cars it could see).
+torch::Tensor SpeedChangeWeights(const torch::Tensor& ego_status, const torch::Tensor& traj,
+                                 double horizon_s, double extra);
 
 // Laplace NLL per dimension log(2 b) + |y - mu| / b, summed over the 2 dims, mean over batch.
 torch::Tensor LaplaceNll(const torch::Tensor& mu, const torch::Tensor& b, const torch::Tensor& y);

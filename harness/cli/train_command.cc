@@ -38,6 +38,10 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
   c->add_option("--lr", o->lr, "Peak learning rate (1e-3)");
   c->add_option("--warmup", o->warmup_steps, "Linear warm-up steps (100)");
   c->add_option("--seed", o->seed, "Seed of the initialisation and the batches");
+  c->add_option("--speed-change-weight", o->speed_change_weight,
+                "Weigh the trajectory term of frames where the expert brakes or sets off up to "
+                "1 + this (0: the paper's loss; docs/worldrft.md)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--threads", o->threads, "Torch intra-op threads (0: every core)");
   c->add_option("--checkpoint-every", o->checkpoint_every, "Steps between checkpoints (250)");
   c->add_flag("--resume", o->resume, "Continue from --out's checkpoint (same result as uninterrupted)");

@@ -193,6 +193,10 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
       const torch::Tensor ids = batch_ids.narrow(0, slice * slice_size, slice_size);
       model::PlanInputs in = BatchInputs(data, ids);
       model::PlanTargets tg = BatchTargets(data, ids);
+      if (o.speed_change_weight > 0.0) {
+        tg.trajectory_weight = model::SpeedChangeWeights(
+            in.ego_status, tg.traj, cfg.traj_points * cfg.traj_interval_s, o.speed_change_weight);
+      }
       if (cfg.use_world_model) {
         torch::NoGradGuard no_grad;
         tg.next_latent = net->EncodeLatent(BatchInputs(data, NextIds(data, ids)).images);

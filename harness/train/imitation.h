@@ -26,6 +26,10 @@ struct TrainOptions {
   double weight_decay = 0.01;
   int warmup_steps = 100;
   double grad_clip = 35.0;
+  // > 0: the trajectory term weighs each sample 1 + this * min(1, |v T - x_T| / 10 m), so frames
+  // where the expert brakes or sets off count more (model::SpeedChangeWeights); 0: the paper's
+  // unweighted loss.
+  double speed_change_weight = 0.0;
   uint64_t seed = 0;
   int threads = 0;  // torch intra-op threads (0: every core)
   int checkpoint_every = 250;

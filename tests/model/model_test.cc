@@ -142,6 +142,27 @@ TEST(Losses, LaplaceNllAndL1ByHand) {
   EXPECT_NEAR(l1.item<double>(), 1.0, 1e-6);
 }
 
+TEST(Losses, SpeedChangeWeightsCountBrakingFramesMoreByHand) {
+  // Three frames at 10 m/s over 4 s: cruising (40 m), braking to 35 m, stopping within 15 m.
+  torch::Tensor ego_status = torch::zeros({3, 5});
+  ego_status.select(1, 3).fill_(10.0);
+  torch::Tensor traj = torch::zeros({3, 8, 3});
+  traj.index_put_({0, 7, 0}, 40.0);
+  traj.index_put_({1, 7, 0}, 35.0);
+  traj.index_put_({2, 7, 0}, 15.0);
+  const torch::Tensor w = SpeedChangeWeights(ego_status, traj, 4.0, 4.0);
+  EXPECT_NEAR(w[0].item<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(w[1].item<double>(), 1.0 + 4.0 * 0.5, 1e-6);
+  EXPECT_NEAR(w[2].item<double>(), 5.0, 1e-6);  // capped at 10 m of change
+  // The trajectory term becomes the weighted mean: errors of 1, 0 and 3 m on the three frames
+  // give (1 * 1 + 3 * 0 + 5 * 3) / (1 + 3 + 5) with the weights, 4 / 3 without.
+  const auto errors = torch::tensor({1.0, 0.0, 3.0}).view({3, 1, 1}).expand({3, 8, 3});
+  const torch::Tensor pred = traj + errors;
+  const torch::Tensor weight = w.unsqueeze(1).expand({3, 8});
+  EXPECT_NEAR(MaskedL1(pred, traj, weight).item<double>(), 16.0 / 9.0, 1e-5);
+  EXPECT_NEAR(MaskedL1(pred, traj, torch::ones({3, 8})).item<double>(), 4.0 / 3.0, 1e-5);
+}
+
 TEST(Grpo, RelativeRewardsAdvantagesObjectiveKlByHand) {
   // A group of 3 samples of 4 points; sample 0 collides at points 2 and 3, sample 1 at point 3.
   const auto r = torch::tensor(

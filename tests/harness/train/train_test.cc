@@ -355,6 +355,12 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   ASSERT_EQ(RunTrain(part, log), 0);
   EXPECT_EQ(Parameters(part.out_path), Parameters(t.out_path));
   EXPECT_GT(Parameters(t.out_path).size(), 100000u);
+  // --speed-change-weight reaches the loss: the same run weighting braking frames ends elsewhere.
+  TrainOptions weighted = t;
+  weighted.out_path = (dir / "weighted.ckpt").string();
+  weighted.speed_change_weight = 4.0;
+  ASSERT_EQ(RunTrain(weighted, log), 0);
+  EXPECT_NE(Parameters(weighted.out_path), Parameters(t.out_path));
 
   // train-variance fits the variance head alone: every other parameter and the mean plan stay
   // the checkpoint's bit for bit, and the expert's plan becomes likelier under the Gaussian.
