@@ -5,19 +5,16 @@
 #include <cmath>
 #include <limits>
 
+#include "core/pose2.h"
+
 namespace wrft::harness {
-namespace {
-
-double WrapAngleRad(double a) { return std::remainder(a, 2.0 * M_PI); }
-
-}  // namespace
 
 double PathCurvaturePerM(const scoring::Path& path, double s_m, double window_m) {
   if (path.empty()) return 0.0;
   const double s0 = std::clamp(s_m - window_m, 0.0, path.LengthM());
   const double s1 = std::clamp(s_m + window_m, 0.0, path.LengthM());
   if (s1 - s0 < 1e-6) return 0.0;
-  const double turned = WrapAngleRad(path.PoseAt(s1).yaw_rad - path.PoseAt(s0).yaw_rad);
+  const double turned = WrapAngle(path.PoseAt(s1).yaw_rad - path.PoseAt(s0).yaw_rad);
   return std::abs(turned) / (s1 - s0);
 }
 

@@ -277,8 +277,9 @@ struct World::Impl {
   void RunEvents();
   void DetectEgoInsertion();
   void SyncEgoToSumo();
-  void CapHumanSpeedForCurves();
-  void TrackHumanRearAxle();
+  void FollowHuman();
+  void TowHumanRearAxle(const SumoObjectState& sumo_ego);
+  void CapHumanSpeedForCurves(const Point2& front_bumper);
 };
 
 World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -545,32 +546,22 @@ void World::Impl::SyncEgoToSumo() {
   sumo->SetPreviousSpeed(kEgoId, speed, ego.acceleration_body_mps2.x);
 }
 
-// SUMO drives a junction's connector at its speed limit, which netconvert sets for a lateral
-// acceleration of 5.5 m/s^2 (6.6 m/s round a 5.75 m corner, where a person slows to about 4):
-// the LQR replay of such a turn's 4 s plan then leaves the road. SUMO's ego gets a human's curve
-// speed as its top speed every step instead; its IDM brakes and accelerates towards it.
-void World::Impl::CapHumanSpeedForCurves() {
-  if (!options.ego_driven_by_sumo || !ego_inserted || ego_left || human_path.empty()) return;
+// After every SUMO step, SUMO's own ego (ego_driven_by_sumo) read once: its rear axle towed
+// behind its front axle, and its top speed for the curves ahead.
+void World::Impl::FollowHuman() {
+  if (!options.ego_driven_by_sumo || !ego_inserted || ego_left) return;
   const std::vector<std::string> ids = sumo->VehicleIds();
   if (std::find(ids.begin(), ids.end(), kEgoId) == ids.end()) return;
   const SumoObjectState e = sumo->Vehicle(kEgoId);
-  const double s_m = human_path.Project(e.position);
-  // SUMO's default top speed of a passenger car when no curve is ahead.
-  const double cap = std::min(CurveSpeedCapMps(human_path, s_m), kSumoPassengerMaxSpeedMps);
-  if (cap == human_speed_cap_mps) return;
-  sumo->SetMaxSpeed(kEgoId, cap);
-  human_speed_cap_mps = cap;
+  TowHumanRearAxle(e);
+  CapHumanSpeedForCurves(e.position);
 }
 
 // The front axle is where SUMO's front bumper is, less the front overhang along SUMO's heading
 // (on the lane, as a driver steering along it puts it); the rear axle follows it at the wheel base
 // like a towed axle (the exact kinematic bicycle path in the limit of small steps).
-void World::Impl::TrackHumanRearAxle() {
-  if (!options.ego_driven_by_sumo || !ego_inserted || ego_left) return;
-  const std::vector<std::string> ids = sumo->VehicleIds();
-  if (std::find(ids.begin(), ids.end(), kEgoId) == ids.end()) return;
+void World::Impl::TowHumanRearAxle(const SumoObjectState& e) {
   const scoring::VehicleParams vehicle;
-  const SumoObjectState e = sumo->Vehicle(kEgoId);
   const double sumo_yaw = SumoAngleDegToYawRad(e.angle_deg);
   const double overhang = vehicle.front_length_m - vehicle.wheel_base_m;
   const Point2 front_axle{e.position.x - overhang * std::cos(sumo_yaw),
@@ -587,6 +578,21 @@ void World::Impl::TrackHumanRearAxle() {
   const double yaw = std::atan2(dy, dx);
   human_X_W_rear_axle = {front_axle.x - vehicle.wheel_base_m * dx / d,
                          front_axle.y - vehicle.wheel_base_m * dy / d, yaw};
+}
+
+// SUMO drives a junction's connector at its speed limit, which netconvert sets for a lateral
+// acceleration of 5.5 m/s^2 (6.6 m/s round a 5.75 m corner, where a person slows to about 4):
+// the LQR replay of such a turn's 4 s plan then leaves the road. SUMO's ego gets a human's curve
+// speed (from its front bumper's place on the route) as its top speed for the next step instead;
+// its IDM brakes and accelerates towards it.
+void World::Impl::CapHumanSpeedForCurves(const Point2& front_bumper) {
+  if (human_path.empty()) return;
+  const double s_m = human_path.Project(front_bumper);
+  // SUMO's default top speed of a passenger car when no curve is ahead.
+  const double cap = std::min(CurveSpeedCapMps(human_path, s_m), kSumoPassengerMaxSpeedMps);
+  if (cap == human_speed_cap_mps) return;
+  sumo->SetMaxSpeed(kEgoId, cap);
+  human_speed_cap_mps = cap;
 }
 
 void World::Impl::RunEvents() {
@@ -671,13 +677,12 @@ void World::Impl::StartSimulation(bool loaded) {
   t0_s = sumo->TimeS();
   ego.time_s = 0.0;
   DetectEgoInsertion();
-  TrackHumanRearAxle();
+  FollowHuman();
   RunEvents();
 }
 
 void World::Impl::StepOnce() {
   SyncEgoToSumo();
-  CapHumanSpeedForCurves();
   sumo->Step();
   const double t = sumo->TimeS() - t0_s;
   // SUMO's own incidents are logged and counted, never fatal.
@@ -697,7 +702,7 @@ void World::Impl::StepOnce() {
   counters.sumo_collisions += static_cast<int>(colliding.size());
   ego.time_s = t;
   DetectEgoInsertion();
-  TrackHumanRearAxle();
+  FollowHuman();
   RunEvents();
 }
 
@@ -726,7 +731,7 @@ EgoState World::Ego() const {
     }
   }
   if (impl_->options.ego_driven_by_sumo && impl_->ego_inserted && !impl_->ego_left) {
-    // SUMO's ego: the rear axle towed by its front axle (Impl::TrackHumanRearAxle).
+    // SUMO's ego: the rear axle towed by its front axle (Impl::TowHumanRearAxle).
     const SumoObjectState e = impl_->sumo->Vehicle(kEgoId);
     if (impl_->human_tracked) impl_->ego.X_W_rear_axle = impl_->human_X_W_rear_axle;
     impl_->ego.velocity_body_mps = {e.speed_mps, 0.0};

@@ -173,7 +173,7 @@ TEST(World, SumoDrivenEgoTurnsLikeACarAndSlowsForTheCorner) {
     chord_rear.push_back(*front * Pose2{-front_length_m, 0.0, 0.0});
   }
   auto slip = [](const Pose2& a, const Pose2& b) {  // sideways part of a step, m
-    const double yaw = a.yaw_rad + 0.5 * std::remainder(b.yaw_rad - a.yaw_rad, 2.0 * M_PI);
+    const double yaw = a.yaw_rad + 0.5 * WrapAngle(b.yaw_rad - a.yaw_rad);
     return std::abs(-std::sin(yaw) * (b.x - a.x) + std::cos(yaw) * (b.y - a.y));
   };
   double worst_slip = 0.0, worst_chord_slip = 0.0, worst_lateral_accel = 0.0;
@@ -182,15 +182,13 @@ TEST(World, SumoDrivenEgoTurnsLikeACarAndSlowsForTheCorner) {
     worst_chord_slip = std::max(worst_chord_slip, slip(chord_rear[k - 1], chord_rear[k]));
   }
   for (size_t k = 5; k + 5 < log.size(); ++k) {
-    const double yaw_rate = std::remainder(log[k + 5].X_W_rear_axle.yaw_rad -
-                                               log[k - 5].X_W_rear_axle.yaw_rad,
-                                           2.0 * M_PI) /
-                            1.0;
+    const double yaw_rate =  // over +-0.5 s, rad/s
+        WrapAngle(log[k + 5].X_W_rear_axle.yaw_rad - log[k - 5].X_W_rear_axle.yaw_rad) / 1.0;
     worst_lateral_accel =
         std::max(worst_lateral_accel, std::abs(yaw_rate) * log[k].velocity_body_mps.x);
   }
   // It turned the corner (heading south) ...
-  EXPECT_NEAR(std::remainder(log.back().X_W_rear_axle.yaw_rad + 0.5 * M_PI, 2.0 * M_PI), 0.0, 0.05);
+  EXPECT_NEAR(WrapAngle(log.back().X_W_rear_axle.yaw_rad + 0.5 * M_PI), 0.0, 0.05);
   // ... with its rear axle rolling, not sliding ...
   EXPECT_LT(worst_slip, 0.02);  // the towed axle of 0.1 s steps: about 1 cm at a shape point
   EXPECT_GT(worst_chord_slip, 0.05) << "SUMO's own pose no longer slides: this test proves nothing";
