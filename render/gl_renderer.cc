@@ -1,6 +1,8 @@
-// OpenGL 3.3 core renderer: one program, static + dynamic vertex buffers, an FBO with four
-// colour attachments (RGB, depth in m, semantic, instance); all cameras of a rig drawn side by
-// side into one framebuffer and read back once per attachment.
+// OpenGL 3.3 core renderer: one program, static + dynamic vertex buffers, an FBO with two
+// colour attachments (RGBA8: colour with the semantic class in alpha; RG32UI: the depth's float
+// bits and the instance id); all cameras of a rig drawn side by side into one framebuffer and
+// read back once per attachment. A stitched rig's strip is unpacked once, into the stitched
+// frame, and each camera's frame is copied from it row by row (docs/rendering.md, "Speed").
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -69,15 +71,11 @@ in vec3 v_color;
 in float v_depth;
 flat in uint v_semantic;
 flat in uint v_instance;
-layout(location = 0) out vec4 o_rgb;
-layout(location = 1) out float o_depth;
-layout(location = 2) out uint o_semantic;
-layout(location = 3) out uint o_instance;
+layout(location = 0) out vec4 o_rgb_semantic;     // alpha: class / 255, exact in 8-bit unorm
+layout(location = 1) out uvec2 o_depth_instance;  // (float bits of the depth in m, instance)
 void main() {
-  o_rgb = vec4(v_color, 1.0);
-  o_depth = v_depth;
-  o_semantic = v_semantic;
-  o_instance = v_instance;
+  o_rgb_semantic = vec4(v_color, float(v_semantic) / 255.0);
+  o_depth_instance = uvec2(floatBitsToUint(v_depth), v_instance);
 })";
 
 GLuint CompileShader(GLenum type, const char* src) {
@@ -228,22 +226,20 @@ class GlRenderer final : public Renderer {
     }
 
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
-                               GL_COLOR_ATTACHMENT3};
+    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     const bool extra = options.depth || options.semantic;
-    glDrawBuffers(extra ? 4 : 1, buffers);
+    glDrawBuffers(extra ? 2 : 1, buffers);
     const Lighting& L = options.lighting;
     const float sky[4] = {L.sky_rgb[0] / 255.0f, L.sky_rgb[1] / 255.0f, L.sky_rgb[2] / 255.0f,
-                          1.0f};
+                          static_cast<float>(SemanticClass::kSky) / 255.0f};
     glViewport(0, 0, total_w, body_h);
     glClearBufferfv(GL_COLOR, 0, sky);
     if (extra) {
-      const float inf[4] = {std::numeric_limits<float>::infinity(), 0, 0, 0};
-      const GLuint sky_class[4] = {static_cast<GLuint>(SemanticClass::kSky), 0, 0, 0};
-      const GLuint zero[4] = {0, 0, 0, 0};
-      glClearBufferfv(GL_COLOR, 1, inf);
-      glClearBufferuiv(GL_COLOR, 2, sky_class);
-      glClearBufferuiv(GL_COLOR, 3, zero);
+      const float inf = std::numeric_limits<float>::infinity();
+      GLuint inf_bits = 0;
+      std::memcpy(&inf_bits, &inf, sizeof(inf_bits));
+      const GLuint depth_instance[4] = {inf_bits, 0, 0, 0};
+      glClearBufferuiv(GL_COLOR, 1, depth_instance);
     }
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
@@ -295,28 +291,19 @@ class GlRenderer final : public Renderer {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, total_w, body_h, GL_RGBA, GL_UNSIGNED_BYTE, readback_rgba_.data());
-    if (options.depth) {
-      readback_depth_.resize(strip_px);
+    if (extra) {
+      readback_depth_instance_.resize(strip_px * 2);
       glReadBuffer(GL_COLOR_ATTACHMENT1);
-      glReadPixels(0, 0, total_w, body_h, GL_RED, GL_FLOAT, readback_depth_.data());
-    }
-    if (options.semantic) {
-      readback_semantic_.resize(strip_px);
-      readback_instance_.resize(strip_px);
-      glReadBuffer(GL_COLOR_ATTACHMENT2);
-      glReadPixels(0, 0, total_w, body_h, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
-                   readback_semantic_.data());
-      glReadBuffer(GL_COLOR_ATTACHMENT3);
-      glReadPixels(0, 0, total_w, body_h, GL_RED_INTEGER, GL_UNSIGNED_INT,
-                   readback_instance_.data());
+      glReadPixels(0, 0, total_w, body_h, GL_RG_INTEGER, GL_UNSIGNED_INT,
+                   readback_depth_instance_.data());
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     Frames frames;
     const int pad_t = rig.pad_top_px, pad_b = rig.pad_bottom_px;
-    // Copies columns [col0, col0 + width) of the strip into a padded frame, row by row; only the
-    // padding rows get the fill values (black, +inf, sky, 0).
-    auto extract = [&](const std::string& name, int col0, int width, int height) {
+    // A padded frame of `height` body rows: only the padding rows get the fill values (black,
+    // +inf, sky, 0); the body is written by the caller.
+    auto padded_frame = [&](const std::string& name, int width, int height) {
       CameraFrame f;
       f.name = name;
       f.width = width;
@@ -341,6 +328,11 @@ class GlRenderer final : public Renderer {
         fill_pads(f.semantic, static_cast<uint8_t>(SemanticClass::kSky));
         fill_pads(f.instance, uint32_t{0});
       }
+      return f;
+    };
+    // Unpacks columns [col0, col0 + width) of the read-back strip into a padded frame.
+    auto from_strip = [&](const std::string& name, int col0, int width, int height) {
+      CameraFrame f = padded_frame(name, width, height);
       for (int v = 0; v < height; ++v) {
         const size_t src = static_cast<size_t>(body_h - 1 - v) * total_w + col0;  // GL: bottom-up
         const size_t dst = static_cast<size_t>(v + pad_t) * width;
@@ -351,22 +343,50 @@ class GlRenderer final : public Renderer {
           rgb[3 * u + 1] = rgba[4 * u + 1];
           rgb[3 * u + 2] = rgba[4 * u + 2];
         }
+        if (!extra) continue;
+        const uint32_t* depth_instance = &readback_depth_instance_[src * 2];
         if (options.depth) {
-          std::memcpy(&f.depth_m[dst], &readback_depth_[src], width * sizeof(float));
+          float* depth = &f.depth_m[dst];
+          for (int u = 0; u < width; ++u) std::memcpy(&depth[u], &depth_instance[2 * u], 4);
         }
         if (options.semantic) {
-          std::memcpy(&f.semantic[dst], &readback_semantic_[src], width);
-          std::memcpy(&f.instance[dst], &readback_instance_[src], width * sizeof(uint32_t));
+          uint8_t* semantic = &f.semantic[dst];
+          uint32_t* instance = &f.instance[dst];
+          for (int u = 0; u < width; ++u) {
+            semantic[u] = rgba[4 * u + 3];
+            instance[u] = depth_instance[2 * u + 1];
+          }
         }
       }
       return f;
     };
+    // Copies columns [col0, col0 + width) of the first `height` body rows of the stitched frame
+    // (the same strip, already unpacked) row by row.
+    auto from_stitched = [&](const CameraFrame& st, const std::string& name, int col0, int width,
+                             int height) {
+      CameraFrame f = padded_frame(name, width, height);
+      for (int v = 0; v < height; ++v) {
+        const size_t src = static_cast<size_t>(v + pad_t) * st.width + col0;
+        const size_t dst = static_cast<size_t>(v + pad_t) * width;
+        std::memcpy(&f.rgb[dst * 3], &st.rgb[src * 3], width * 3);
+        if (options.depth) {
+          std::memcpy(&f.depth_m[dst], &st.depth_m[src], width * sizeof(float));
+        }
+        if (options.semantic) {
+          std::memcpy(&f.semantic[dst], &st.semantic[src], width);
+          std::memcpy(&f.instance[dst], &st.instance[src], width * sizeof(uint32_t));
+        }
+      }
+      return f;
+    };
+    if (rig.stitched) frames.stitched = from_strip(rig.rig.name, 0, total_w, body_h);
     int col = 0;
     for (const Camera& cam : rig.rig.cameras) {
-      frames.cameras.push_back(extract(cam.name, col, cam.width_px, cam.height_px));
+      frames.cameras.push_back(
+          rig.stitched ? from_stitched(frames.stitched, cam.name, col, cam.width_px, cam.height_px)
+                       : from_strip(cam.name, col, cam.width_px, cam.height_px));
       col += cam.width_px;
     }
-    if (rig.stitched) frames.stitched = extract(rig.rig.name, 0, total_w, body_h);
     return frames;
   }
 
@@ -410,7 +430,7 @@ class GlRenderer final : public Renderer {
   void ReleaseTargets() {
     if (fbo_) glDeleteFramebuffers(1, &fbo_);
     if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
-    if (tex_[0]) glDeleteTextures(4, tex_);
+    if (tex_[0]) glDeleteTextures(2, tex_);
     fbo_ = depth_rb_ = 0;
     std::memset(tex_, 0, sizeof(tex_));
   }
@@ -422,11 +442,11 @@ class GlRenderer final : public Renderer {
     height_ = height;
     glGenFramebuffers(1, &fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glGenTextures(4, tex_);
-    const GLenum internal[4] = {GL_RGBA8, GL_R32F, GL_R8UI, GL_R32UI};
-    const GLenum format[4] = {GL_RGBA, GL_RED, GL_RED_INTEGER, GL_RED_INTEGER};
-    const GLenum type[4] = {GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT};
-    for (int i = 0; i < 4; ++i) {
+    glGenTextures(2, tex_);
+    const GLenum internal[2] = {GL_RGBA8, GL_RG32UI};
+    const GLenum format[2] = {GL_RGBA, GL_RG_INTEGER};
+    const GLenum type[2] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_INT};
+    for (int i = 0; i < 2; ++i) {
       glBindTexture(GL_TEXTURE_2D, tex_[i]);
       glTexImage2D(GL_TEXTURE_2D, 0, internal[i], width, height, 0, format[i], type[i], nullptr);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -450,13 +470,11 @@ class GlRenderer final : public Renderer {
   std::vector<GLint> firsts_;
   std::vector<GLsizei> counts_;
   std::vector<uint8_t> readback_rgba_;  // the strip as GL returns it, bottom row first
-  std::vector<float> readback_depth_;
-  std::vector<uint8_t> readback_semantic_;
-  std::vector<uint32_t> readback_instance_;
+  std::vector<uint32_t> readback_depth_instance_;  // per pixel: depth's float bits, instance
   GLuint program_ = 0;
   GLuint vao_[2] = {0, 0}, vbo_[2] = {0, 0};
   GLsizei static_count_ = 0;
-  GLuint fbo_ = 0, depth_rb_ = 0, tex_[4] = {0, 0, 0, 0};
+  GLuint fbo_ = 0, depth_rb_ = 0, tex_[2] = {0, 0};
   int width_ = 0, height_ = 0;
   GLint u_proj_ = -1, u_view_ = -1, u_sun_ = -1, u_ambient_ = -1, u_diffuse_ = -1;
 };

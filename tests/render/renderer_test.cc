@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "core/camera_rig.h"
 #include "render/render_scene.h"
@@ -166,6 +167,55 @@ TEST_F(RendererTest, TwoRendersAreByteIdentical) {
   // The same seed places the same roadside objects; another seed others.
   EXPECT_EQ(BuildStaticMesh(map, {7, true, 200.0}).vertices.size(),
             BuildStaticMesh(map, {7, true, 200.0}).vertices.size());
+}
+
+// Colour, class, depth and instance share two packed render targets (the class in the colour's
+// alpha, the depth's bits beside the instance): asking for the extras must not change the colour,
+// and every class and instance must come back whole.
+TEST_F(RendererTest, PackedOutputsLeaveColourAloneAndKeepClassAndInstanceWhole) {
+  const Map map = StraightRoad();
+  renderer_->SetStaticScene(BuildStaticMesh(map, StaticSceneParams{7, true, 200.0}));
+  std::vector<AgentBox> agents;
+  for (int i = 0; i < 12; ++i) {
+    AgentBox a = CarAt({8.0 + 6.0 * i, (i % 2) ? 1.75 : -1.75});
+    a.id = "v" + std::to_string(i);
+    a.cls = static_cast<AgentClass>(i % 6);
+    agents.push_back(a);
+  }
+  const Mesh dynamic = BuildDynamicMesh(agents, {}, map);
+  RenderOptions rgb_only;
+  rgb_only.depth = rgb_only.semantic = false;
+  const Frames plain = renderer_->Render(dynamic, Pose2{}, TestRig(), rgb_only);
+  const Frames all = renderer_->Render(dynamic, Pose2{}, TestRig(), {});
+  ASSERT_EQ(plain.cameras.size(), all.cameras.size());
+  std::set<int> classes;
+  std::set<uint32_t> instances;
+  for (size_t c = 0; c < all.cameras.size(); ++c) {
+    EXPECT_EQ(plain.cameras[c].rgb, all.cameras[c].rgb) << all.cameras[c].name;
+    EXPECT_TRUE(plain.cameras[c].semantic.empty());
+    const CameraFrame& f = all.cameras[c];
+    for (size_t i = 0; i < f.semantic.size(); ++i) {
+      ASSERT_LT(f.semantic[i], kNumSemanticClasses) << f.name << " pixel " << i;
+      classes.insert(f.semantic[i]);
+      if (f.instance[i] != 0) instances.insert(f.instance[i]);
+      const bool sky = f.semantic[i] == static_cast<uint8_t>(SemanticClass::kSky);
+      EXPECT_EQ(sky, std::isinf(f.depth_m[i])) << f.name << " pixel " << i;
+    }
+  }
+  EXPECT_TRUE(classes.count(static_cast<int>(SemanticClass::kRoad)));
+  EXPECT_TRUE(classes.count(static_cast<int>(SemanticClass::kLaneMarking)));
+  EXPECT_TRUE(classes.count(static_cast<int>(SemanticClass::kSky)));
+  EXPECT_TRUE(classes.count(static_cast<int>(SemanticClass::kVehicle)));
+  // Agents are 1 + their index (the cameras see several of the 12), roadside objects 200000 and
+  // up: ids beyond 16 bits come back whole.
+  int agent_ids = 0, roadside_ids = 0;
+  for (uint32_t id : instances) {
+    EXPECT_TRUE(id <= agents.size() || id >= 200000u) << id;
+    agent_ids += id <= agents.size();
+    roadside_ids += id >= 200000u;
+  }
+  EXPECT_GE(agent_ids, 3);
+  EXPECT_GE(roadside_ids, 1);
 }
 
 TEST_F(RendererTest, EmptySceneManyVehiclesAndCameraInsideAVehicle) {
