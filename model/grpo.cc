@@ -40,6 +40,15 @@ torch::Tensor GaussianKlToReference(const torch::Tensor& mu_ref, const torch::Te
   return 0.5 * (log_det + maha + 2.0 * kLog2Pi);
 }
 
+torch::Tensor StepsFromPoints(const torch::Tensor& points) {
+  const int64_t T = points.size(-2);
+  if (T < 2) return points;
+  return torch::cat(
+      {points.narrow(-2, 0, 1), points.narrow(-2, 1, T - 1) - points.narrow(-2, 0, T - 1)}, -2);
+}
+
+torch::Tensor PointsFromSteps(const torch::Tensor& steps) { return steps.cumsum(-2); }
+
 torch::Tensor ReferenceL2(const torch::Tensor& mu, const torch::Tensor& mu_ref) {
   return (mu - mu_ref).pow(2).sum(-1).mean();
 }

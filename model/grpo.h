@@ -28,6 +28,13 @@ torch::Tensor GaussianKlToReference(const torch::Tensor& mu_ref, const torch::Te
 // Mean squared L2 distance between current and reference means. [..., 2] -> scalar.
 torch::Tensor ReferenceL2(const torch::Tensor& mu, const torch::Tensor& mu_ref);
 
+// The step from each point to the next, the first from the ego's origin: a plan seen as the
+// displacements it is drawn with one at a time. [..., T, 2] -> [..., T, 2]; PointsFromSteps
+// (a cumulative sum) undoes it. The map has unit Jacobian, so densities, ratios and KLs of a
+// plan are the same whether taken over its points or its steps.
+torch::Tensor StepsFromPoints(const torch::Tensor& points);
+torch::Tensor PointsFromSteps(const torch::Tensor& steps);
+
 struct GrpoCoefficients {
   double clip_eps = 0.2;
   double kl = 0.1;

@@ -102,6 +102,16 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_flag("--at-fault-reward", o->at_fault_reward,
               "Reward only overlaps NAVSIM would blame the ego for (not while it stands, not from "
               "behind); default: every overlap, the paper's");
+  c->add_option_function<std::string>(
+       "--exploration",
+       [o](const std::string& v) {
+         if (v != "points" && v != "steps") {
+           throw CLI::ValidationError("--exploration", "'" + v + "': expected points or steps");
+         }
+         o->step_noise = v == "steps";
+       },
+       "How samples are drawn: points (each point its own Gaussian, the paper's; default) or "
+       "steps (Gaussian steps between points, summed: temporally correlated plans)");
   c->add_flag("--tune-encoder", o->tune_encoder,
               "Fine-tune the perception encoder too (default: GRPO moves the planner only)");
   c->add_option("--lr", o->lr, "Learning rate (3e-6, the paper's)");

@@ -72,6 +72,7 @@ struct ReactiveGroups {
   int G = 10, T = 8;
   double interval_s = 0.5;
   CollisionRule rule = CollisionRule::kAnyOverlap;
+  bool step_noise = false;  // RftOptions::step_noise
   std::vector<RftState>* out = nullptr;
   int64_t forks = 0;  // plans forked (G + 1 per state: the samples and the mean)
 };
@@ -117,8 +118,9 @@ class LivePolicy final : public harness::Policy {
     const torch::Tensor log_std = out.traj_log_std[0].unsqueeze(0).expand({G, T, 2});
     auto gen = at::detail::createCPUGenerator(
         StateNoiseSeed(groups_->seed, groups_->iteration, groups_->state_ids[slot]));
+    const torch::Tensor noise = torch::exp(log_std) * torch::randn({G, T, 2}, gen);
     const torch::Tensor samples =
-        (mu + torch::exp(log_std) * torch::randn({G, T, 2}, gen)).contiguous();
+        (mu + (groups_->step_noise ? model::PointsFromSteps(noise) : noise)).contiguous();
     RftState s;
     s.rgb = rgb;
     s.ego = {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x};
@@ -248,7 +250,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         stem + ".rft.csv",
         std::vector<std::string>{"mean_reward", "sample_collision_rate", "mean_collision_rate",
                                  "kl", "entropy", "reference_l2", "clip_fraction", "mean_log_std",
-                                 "episode_pdms", "groups_per_s"},
+                                 "last_point_spread_m", "episode_pdms", "groups_per_s"},
         o.resume, iteration + 1);
   }
   const int G = cfg.group_size, T = cfg.traj_points;
@@ -259,6 +261,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       << o.states_per_iteration << " states per iteration, lr " << o.lr << ", KL " << coef.kl
       << ", reference " << coef.reference << ", entropy " << coef.entropy
       << (o.at_fault_reward ? "; reward: at-fault overlaps" : "; reward: every overlap")
+      << (o.step_noise ? "; samples: Gaussian steps" : "; samples: Gaussian points")
       << (o.tune_encoder ? "; every parameter trains\n"
                          : "; the planner trains, the encoder stays --init's\n");
   net->eval();  // BatchNorm statistics stay those of imitation; gradients still flow
@@ -286,6 +289,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       groups.T = T;
       groups.interval_s = cfg.traj_interval_s;
       groups.rule = rule;
+      groups.step_noise = o.step_noise;
       groups.out = &states;
       for (int j = 0; j < o.states_per_episode; ++j) {
         groups.windows.push_back(SlotWindow(
@@ -350,6 +354,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     // The first epoch's forward (with its graph) is also the sampling policy: detached, it gives
     // the groups' samples, their old log-probabilities and the mean plan, so no extra forward.
     const model::PlanOutputs first_pass = plan_of(net);
+    // Where densities, ratios and the KL are taken: the plan's points, or its steps.
+    auto space = [&](const torch::Tensor& points) {
+      return o.step_noise ? model::StepsFromPoints(points) : points;
+    };
     const torch::Tensor mean_plan = first_pass.traj.narrow(-1, 0, 2).detach().contiguous();
     // Sample groups from the current policy; the rewards from the futures (FCL).
     torch::Tensor samples, old_log_prob, rewards = torch::zeros({S, G, T});
@@ -372,9 +380,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
               at::detail::createCPUGenerator(StateNoiseSeed(o.seed, iteration, state_in_job[i]));
           noise.push_back(torch::randn({G, T, 2}, gen));
         }
-        samples = (mu + torch::exp(log_std) * torch::stack(noise)).contiguous();
+        const torch::Tensor scaled = torch::exp(log_std) * torch::stack(noise);
+        samples = (mu + (o.step_noise ? model::PointsFromSteps(scaled) : scaled)).contiguous();
       }
-      old_log_prob = model::GaussianLogProb(samples, mu, log_std);
+      old_log_prob = model::GaussianLogProb(space(samples), space(mu), log_std);
     }
     int collided = 0, mean_collided = 0;
     if (o.reactive) {
@@ -409,15 +418,16 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       for (int64_t i = 0; i < S; ++i) {
         const torch::Tensor mu_g = mu[i].unsqueeze(0).expand({G, T, 2});
         const torch::Tensor ls_g = po.traj_log_std[i].unsqueeze(0).expand({G, T, 2});
-        const model::GrpoTerms t =
-            model::GrpoLoss(samples[i], mu_g, ls_g, mu_ref[i].unsqueeze(0).expand({G, T, 2}),
-                            old_log_prob[i], rewards[i], coef);
+        const model::GrpoTerms t = model::GrpoLoss(
+            space(samples[i]), space(mu_g), ls_g, space(mu_ref[i].unsqueeze(0).expand({G, T, 2})),
+            old_log_prob[i], rewards[i], coef);
         loss = loss + t.loss / static_cast<double>(S);
         kl += t.kl.item<double>();
         entropy += t.entropy.item<double>();
         ref += t.reference.item<double>();
         const torch::Tensor ratio =
-            torch::exp(model::GaussianLogProb(samples[i], mu_g, ls_g) - old_log_prob[i]);
+            torch::exp(model::GaussianLogProb(space(samples[i]), space(mu_g), ls_g) -
+                       old_log_prob[i]);
         clip += ((ratio - 1.0).abs() > coef.clip_eps).to(torch::kFloat).mean().item<double>();
       }
       torch::Tensor loss_value = loss.detach().reshape({1}).to(torch::kDouble).clone();
@@ -444,6 +454,11 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_update).count();
     ++iteration;
     row["mean_reward"] = rewards.mean().item<double>();
+    // How far the groups explore: mean distance of a sample's last point from the mean plan's.
+    row["last_point_spread_m"] = (samples.select(2, T - 1) - mean_plan.select(1, T - 1).unsqueeze(1))
+                                     .norm(2, -1)
+                                     .mean()
+                                     .item<double>();
     row["sample_collision_rate"] = static_cast<double>(collided) / (S * G);
     row["mean_collision_rate"] = static_cast<double>(mean_collided) / S;
     row["episode_pdms"] = pdms_sum / episodes;

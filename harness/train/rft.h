@@ -49,6 +49,12 @@ struct RftOptions {
   // they need no map (CollisionRule::kAtFault, collision_reward.h); false: every overlap, as the
   // paper and the spec say.
   bool at_fault_reward = false;
+  // How a group's samples are drawn from the Gaussian head. false (the paper's): each point is
+  // its own Gaussian around the mean plan. true: the head's spread is that of each step between
+  // consecutive points, and a sample is the mean plan plus the running sum of its steps' noise:
+  // temporally correlated plans (one that starts slower stays behind), whose densities, ratios and
+  // KL are taken over the steps (model::StepsFromPoints; docs/worldrft.md).
+  bool step_noise = false;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

@@ -226,6 +226,64 @@ TEST(Grpo, OneStepMovesTheMeanTowardsThePositiveAdvantageSample) {
   EXPECT_NEAR(step[0][0][0].item<float>(), 0.0f, 1e-6);  // nothing along x
 }
 
+// A curve CSV (step, then one column per figure) as rows of column -> value.
+using CurveRows = std::vector<std::map<std::string, double>>;
+CurveRows ReadCurve(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::vector<std::string> header;
+  CurveRows rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    std::map<std::string, double> row;
+    for (size_t i = 0; i < cells.size() && i < header.size(); ++i) row[header[i]] = std::stod(cells[i]);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(Grpo, StepsAreTheDifferencesBetweenPointsAndSumBack) {
+  const torch::Tensor points =
+      torch::tensor({1.0f, 0.0f, 3.0f, 0.0f, 6.0f, 1.0f}).view({1, 3, 2});
+  const torch::Tensor steps = model::StepsFromPoints(points);
+  const torch::Tensor by_hand = torch::tensor({1.0f, 0.0f, 2.0f, 0.0f, 3.0f, 1.0f}).view({1, 3, 2});
+  EXPECT_TRUE(torch::equal(steps, by_hand));
+  EXPECT_TRUE(torch::equal(model::PointsFromSteps(steps), points));
+}
+
+TEST(Grpo, WithStepNoiseOneStepMovesThePointWhereTheGoodSampleTurnedAway) {
+  // Two samples of three points, drawn as steps: both follow the mean to point 0, then sample A
+  // steps 1 m to the left (and stays there: its last step is the mean's) and does not collide;
+  // sample B steps 1 m right and collides at points 1 and 2. Over the steps, only step 1 differs
+  // from the mean's, so one gradient step moves only that step, towards sample A's.
+  torch::Tensor mu = torch::zeros({1, 3, 2}, torch::requires_grad());
+  const torch::Tensor log_std = torch::zeros({2, 3, 2});
+  const torch::Tensor samples =
+      torch::tensor({0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, -1.0f, 0.0f, -1.0f})
+          .view({2, 3, 2});
+  const torch::Tensor rewards = torch::tensor({0.0f, 0.0f, 0.0f, 0.0f, -1.0f, -1.0f}).view({2, 3});
+  const torch::Tensor mu_steps = model::StepsFromPoints(mu.expand({2, 3, 2}));
+  const torch::Tensor sample_steps = model::StepsFromPoints(samples);
+  const torch::Tensor old = model::GaussianLogProb(sample_steps, mu_steps, log_std).detach();
+  model::GrpoCoefficients c;
+  c.kl = c.reference = c.entropy = 0.0;
+  model::GrpoLoss(sample_steps, mu_steps, log_std, mu_steps.detach(), old, rewards, c)
+      .loss.backward();
+  const torch::Tensor step = -mu.grad();
+  // Step 1 = point 1 - point 0 grows towards sample A's (+1 in y) from both ends; step 2 carries
+  // no preference (both samples took the mean's), so point 2 stays.
+  EXPECT_GT(step[0][1][1].item<float>(), 0.0f);
+  EXPECT_NEAR(step[0][0][1].item<float>(), -step[0][1][1].item<float>(), 1e-6);
+  EXPECT_NEAR(step[0][2][1].item<float>(), 0.0f, 1e-6);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(step[0][j][0].item<float>(), 0.0f, 1e-6) << j;
+}
+
 std::vector<float> Parameters(const std::string& checkpoint) {
   const model::WorldRftConfig cfg = model::ReadCheckpointConfig(checkpoint);
   (void)cfg;
@@ -430,6 +488,28 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     runs.push_back(Parameters(reactive.out_path));
   }
   EXPECT_EQ(runs[0], runs[1]);
+  // --exploration steps: from the same checkpoint (the same spread per point or step), the last
+  // point of a sample strays about sqrt(T) = 2.8 times as far from the mean plan as with
+  // independent points.
+  std::vector<double> last_point_spread;
+  for (bool step_noise : {false, true}) {
+    RftOptions one = r;
+    one.iterations = 1;
+    one.step_noise = step_noise;
+    one.out_path = (dir / (step_noise ? "rft_steps.ckpt" : "rft_points.ckpt")).string();
+    std::ostringstream one_log;
+    ASSERT_EQ(RunRft(one, one_log), 0) << one_log.str();
+    EXPECT_THAT(one_log.str(),
+                HasSubstr(step_noise ? "samples: Gaussian steps" : "samples: Gaussian points"));
+    for (float v : Parameters(one.out_path)) ASSERT_TRUE(std::isfinite(v));
+    const CurveRows curve =
+        ReadCurve(fs::path(one.out_path).replace_extension("").string() + ".rft.csv");
+    ASSERT_EQ(curve.size(), 1u);
+    last_point_spread.push_back(curve[0].at("last_point_spread_m"));
+  }
+  EXPECT_GT(last_point_spread[0], 0.0);
+  EXPECT_GT(last_point_spread[1], 2.0 * last_point_spread[0]);
+  EXPECT_LT(last_point_spread[1], 4.0 * last_point_spread[0]);
   // Bad input: a dataset with no index, an imitation run without its geometry prior.
   TrainOptions bad = t;
   bad.data_dirs = {(dir / "nowhere").string()};
@@ -443,28 +523,6 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("--geometry"));
   }
-}
-
-// A curve CSV (step, then one column per figure) as rows of column -> value.
-using CurveRows = std::vector<std::map<std::string, double>>;
-CurveRows ReadCurve(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::vector<std::string> header;
-  CurveRows rows;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    if (header.empty()) {
-      header = cells;
-      continue;
-    }
-    std::map<std::string, double> row;
-    for (size_t i = 0; i < cells.size() && i < header.size(); ++i) row[header[i]] = std::stod(cells[i]);
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 // Runs a shell command line, returning its exit status and its output (stdout and stderr).
