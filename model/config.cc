@@ -63,6 +63,7 @@ const std::vector<Field>& Fields() {
       MakeField("reference_coef", &WorldRftConfig::reference_coef),
       MakeField("entropy_coef", &WorldRftConfig::entropy_coef),
       MakeField("group_size", &WorldRftConfig::group_size),
+      MakeField("ego_acceleration_input", &WorldRftConfig::ego_acceleration_input),
   };
   return fields;
 }

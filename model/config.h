@@ -68,6 +68,12 @@ struct WorldRftConfig {
   double entropy_coef = 0.1;
   int group_size = 10;
 
+  // Whether the ego status's acceleration enters the planner (the spec's ego status: command,
+  // speed, acceleration). false: it is zeroed before the ego embedding, in training and driving
+  // alike, so a plan cannot copy the current acceleration (docs/worldrft.md, "Inputs"). Last
+  // field: checkpoints written before it existed load as true.
+  bool ego_acceleration_input = true;
+
   // Throws ConfigError naming the field and the valid range.
   void ValidateOrThrow() const;
 };

@@ -515,8 +515,12 @@ PlanOutputs WorldRftImpl::PlanFromScene(const EncodedScene& scene,
   const int N = config.path_points, T = config.traj_points, D = config.dim;
 
   ProfileRange planner_range("wrft::planner_heads");
+  torch::Tensor ego_in = ScaledEgoStatus(ego_status);
+  if (!config.ego_acceleration_input) {
+    ego_in = ego_in * torch::tensor({1.0, 1.0, 1.0, 1.0, 0.0}, ego_in.options());
+  }
   torch::Tensor q = task_queries.unsqueeze(0).expand({B, 3, D}) +
-                    ego_embedding->forward(ScaledEgoStatus(ego_status)).unsqueeze(1);
+                    ego_embedding->forward(ego_in).unsqueeze(1);
   auto [cross, w1] = task_cross->forward(q.transpose(0, 1), out.latent.transpose(0, 1),
                                          out.latent.transpose(0, 1));
   q = task_norm1->forward(q + cross.transpose(0, 1));

@@ -219,6 +219,33 @@ TEST(Projection, PointAheadHitsTheFrontColumnCoreProjectsAndBehindIsMasked) {
   for (int c = 0; c < 3; ++c) EXPECT_FALSE(p.valid[0][1][c].item<bool>()) << "behind, camera " << c;
 }
 
+TEST(WorldRft, WithoutTheAccelerationInputThePlanIgnoresIt) {
+  WorldRftConfig cfg = LoadConfig("tiny");
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  torch::manual_seed(5);
+  const PlanInputs in = RandomInputs(layout, 1);
+  PlanInputs braking = in;
+  braking.ego_status = in.ego_status.clone();
+  braking.ego_status.index_put_({0, 4}, -3.0);
+  for (bool use : {true, false}) {
+    cfg.ego_acceleration_input = use;
+    torch::manual_seed(6);
+    WorldRft model(cfg, layout);
+    model->eval();
+    torch::NoGradGuard no_grad;
+    const double change =
+        (model->forward(in).traj - model->forward(braking).traj).abs().max().item<double>();
+    if (use) {
+      EXPECT_GT(change, 1e-4);
+    } else {
+      EXPECT_EQ(change, 0.0);
+    }
+  }
+  // The field is saved with the config and read back.
+  cfg.ego_acceleration_input = false;
+  EXPECT_FALSE(ParseConfigYaml(ConfigToYaml(cfg), "test").ego_acceleration_input);
+}
+
 TEST(WorldRft, RefinementMovesOutputsByAlphaTimesDelta) {
   WorldRftConfig cfg = LoadConfig("tiny");
   cfg.refinement_iterations = 1;
