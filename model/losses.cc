@@ -35,6 +35,11 @@ torch::Tensor SpeedChangeWeights(const torch::Tensor& ego_status, const torch::T
   return 1.0 + extra * ((constant_speed_m - expert_m).abs() / 10.0).clamp_max(1.0);
 }
 
+torch::Tensor TurnWeights(const torch::Tensor& traj, double extra) {
+  const torch::Tensor lateral_m = traj.select(1, traj.size(1) - 1).select(-1, 1);
+  return 1.0 + extra * (lateral_m.abs() / 5.0).clamp_max(1.0);
+}
+
 std::map<std::string, torch::Tensor> Losses(const PlanOutputs& out, const PlanTargets& tg,
                                             const WorldRftConfig& cfg) {
   std::map<std::string, torch::Tensor> l;

@@ -26,6 +26,11 @@ struct PlanTargets {
 // keep its speed from them (it drove into stopped cars it could see).
 torch::Tensor SpeedChangeWeights(const torch::Tensor& ego_status, const torch::Tensor& traj,
                                  double horizon_s, double extra);
+// The same for turning: 1 + extra * min(1, |y_T| / 5 m), y_T the expert's lateral displacement at
+// its last pose (traj [B, T, 3]). A straight drive gives 1, a curve or a turn that ends 5 m or
+// more to the side 1 + extra. The trajectory is a residual over a straight prior, and a planner
+// that under-fits curves cuts them short towards it (it drifted to the outside of rural curves).
+torch::Tensor TurnWeights(const torch::Tensor& traj, double extra);
 
 // Laplace NLL per dimension log(2 b) + |y - mu| / b, summed over the 2 dims, mean over batch.
 torch::Tensor LaplaceNll(const torch::Tensor& mu, const torch::Tensor& b, const torch::Tensor& y);

@@ -42,6 +42,10 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
                 "Weigh the trajectory term of frames where the expert brakes or sets off up to "
                 "1 + this (0: the paper's loss; docs/worldrft.md)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--turn-weight", o->turn_weight,
+                "Weigh the trajectory term of frames where the expert turns or follows a curve up "
+                "to 1 + this more (0: none; adds to --speed-change-weight; docs/worldrft.md)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--threads", o->threads, "Torch intra-op threads (0: every core)");
   c->add_option("--checkpoint-every", o->checkpoint_every, "Steps between checkpoints (250)");
   c->add_flag("--resume", o->resume, "Continue from --out's checkpoint (same result as uninterrupted)");

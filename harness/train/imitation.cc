@@ -193,9 +193,16 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
       const torch::Tensor ids = batch_ids.narrow(0, slice * slice_size, slice_size);
       model::PlanInputs in = BatchInputs(data, ids);
       model::PlanTargets tg = BatchTargets(data, ids);
-      if (o.speed_change_weight > 0.0) {
-        tg.trajectory_weight = model::SpeedChangeWeights(
-            in.ego_status, tg.traj, cfg.traj_points * cfg.traj_interval_s, o.speed_change_weight);
+      if (o.speed_change_weight > 0.0 || o.turn_weight > 0.0) {
+        torch::Tensor w = torch::ones({tg.traj.size(0)}, tg.traj.options());
+        if (o.speed_change_weight > 0.0) {
+          w = w + model::SpeedChangeWeights(in.ego_status, tg.traj,
+                                            cfg.traj_points * cfg.traj_interval_s,
+                                            o.speed_change_weight) -
+              1.0;
+        }
+        if (o.turn_weight > 0.0) w = w + model::TurnWeights(tg.traj, o.turn_weight) - 1.0;
+        tg.trajectory_weight = w;
       }
       if (cfg.use_world_model) {
         torch::NoGradGuard no_grad;

@@ -30,6 +30,9 @@ struct TrainOptions {
   // where the expert brakes or sets off count more (model::SpeedChangeWeights); 0: the paper's
   // unweighted loss.
   double speed_change_weight = 0.0;
+  // > 0: also + this * min(1, |y_T| / 5 m), so frames where the expert turns or follows a curve
+  // count more (model::TurnWeights; the two extras add up); 0: none.
+  double turn_weight = 0.0;
   uint64_t seed = 0;
   int threads = 0;  // torch intra-op threads (0: every core)
   int checkpoint_every = 250;

@@ -163,6 +163,17 @@ TEST(Losses, SpeedChangeWeightsCountBrakingFramesMoreByHand) {
   EXPECT_NEAR(MaskedL1(pred, traj, torch::ones({3, 8})).item<double>(), 4.0 / 3.0, 1e-5);
 }
 
+TEST(Losses, TurnWeightsCountCurvesMoreByHand) {
+  // Three frames ending 0, 2.5 m left and 10 m right of the straight line ahead.
+  torch::Tensor traj = torch::zeros({3, 8, 3});
+  traj.index_put_({1, 7, 1}, 2.5);
+  traj.index_put_({2, 7, 1}, -10.0);
+  const torch::Tensor w = TurnWeights(traj, 4.0);
+  EXPECT_NEAR(w[0].item<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(w[1].item<double>(), 1.0 + 4.0 * 0.5, 1e-6);
+  EXPECT_NEAR(w[2].item<double>(), 5.0, 1e-6);  // capped at 5 m to the side
+}
+
 TEST(Grpo, RelativeRewardsAdvantagesObjectiveKlByHand) {
   // A group of 3 samples of 4 points; sample 0 collides at points 2 and 3, sample 1 at point 3.
   const auto r = torch::tensor(

@@ -419,6 +419,12 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   weighted.speed_change_weight = 4.0;
   ASSERT_EQ(RunTrain(weighted, log), 0);
   EXPECT_NE(Parameters(weighted.out_path), Parameters(t.out_path));
+  // --turn-weight too: adding it to that run moves it elsewhere again (smoke's turns).
+  TrainOptions turned = weighted;
+  turned.out_path = (dir / "turned.ckpt").string();
+  turned.turn_weight = 4.0;
+  ASSERT_EQ(RunTrain(turned, log), 0);
+  EXPECT_NE(Parameters(turned.out_path), Parameters(weighted.out_path));
 
   // train-variance fits the variance head alone: every other parameter and the mean plan stay
   // the checkpoint's bit for bit, and the expert's plan becomes likelier under the Gaussian.
