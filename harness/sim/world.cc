@@ -21,6 +21,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/polygon2.h"
 #include "core/sumo_angle.h"
 #include "harness/sim/curve_speed.h"
 #include "harness/sim/sumo_client.h"
@@ -252,6 +253,9 @@ struct World::Impl {
   std::vector<char> events_done;
   std::vector<std::string> frozen_vehicles;  // stopped_vehicle events: held at speed 0
   DrivingCommand last_command = DrivingCommand::kStraight;
+  // The route's edges and their lanes' outlines (not connectors), for the edge under an ego that
+  // is not in SUMO (RouteEdgeUnder).
+  std::vector<std::pair<std::string, const std::vector<Point2>*>> route_lane_rings;
   WorldCounters counters;
   // What it takes to rebuild the simulation from scratch (Restore).
   std::vector<std::string> load_args;
@@ -280,6 +284,9 @@ struct World::Impl {
   void FollowHuman();
   void TowHumanRearAxle(const SumoObjectState& sumo_ego);
   void CapHumanSpeedForCurves(const Point2& front_bumper);
+  // The route edge one of whose lanes holds p (the first along the route), "" when none does (on
+  // a junction's connector, or off the route).
+  std::string RouteEdgeUnder(const Point2& p);
 };
 
 World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -742,6 +749,21 @@ EgoState World::Ego() const {
   return ego;
 }
 
+std::string World::Impl::RouteEdgeUnder(const Point2& p) {
+  if (route_lane_rings.empty()) {
+    for (const std::string& edge : route.edge_ids) {
+      for (const Lane& lane : map->lanes) {
+        if (!lane.is_connector && lane.road_segment_id == edge && lane.polygon.ring.size() >= 3)
+          route_lane_rings.push_back({edge, &lane.polygon.ring});
+      }
+    }
+  }
+  for (const auto& [edge, ring] : route_lane_rings) {
+    if (PointStrictlyInside(*ring, p)) return edge;
+  }
+  return "";
+}
+
 WorldSnapshot World::Snapshot() const {
   SumoClient& sumo = *impl_->sumo;
   WorldSnapshot snap;
@@ -781,6 +803,17 @@ WorldSnapshot World::Snapshot() const {
     snap.ego_edge_id = sumo.VehicleRoad(kEgoId);
     const DrivingCommand c = CommandAtNextJunction(impl_->route, snap.ego_edge_id, sumo);
     if (c != DrivingCommand::kUnknown) impl_->last_command = c;
+  } else if (!impl_->options.ego_in_sumo) {
+    // wrft's ego outside SUMO (non-reactive runs, collection): the route edge under its front
+    // bumper, the point SUMO matches a vehicle to its lane by, gives the same command the ego
+    // would get in SUMO; on a connector, or off the route, the last command stays.
+    const scoring::VehicleParams vehicle;
+    const Point2 front = snap.ego.X_W_rear_axle * Point2{vehicle.front_length_m, 0.0};
+    const std::string edge = impl_->RouteEdgeUnder(front);
+    if (!edge.empty()) {
+      const DrivingCommand c = CommandAtNextJunction(impl_->route, edge, sumo);
+      if (c != DrivingCommand::kUnknown) impl_->last_command = c;
+    }
   }
   snap.command = impl_->last_command;
   return snap;

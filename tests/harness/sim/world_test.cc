@@ -282,6 +282,14 @@ TEST(World, DrivingCommandFromTheRoute) {
     std::unique_ptr<World> world = World::Open(Simple("intersection4", {"w_in", exit}), 1);
     EXPECT_EQ(world->Snapshot().command, expected) << exit;
   }
+  // The same when wrft's ego is not in SUMO (non-reactive runs and collection): the command
+  // comes from the route edge under its front bumper.
+  WorldOptions outside;
+  outside.ego_in_sumo = false;
+  for (const auto& [exit, expected] : cases) {
+    std::unique_ptr<World> world = World::Open(Simple("intersection4", {"w_in", exit}), 1, outside);
+    EXPECT_EQ(world->Snapshot().command, expected) << exit << ", ego outside SUMO";
+  }
 }
 
 TEST(World, OnlyOneWorldPerProcess) {
