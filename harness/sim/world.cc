@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 #include <regex>
 #include <set>
@@ -21,7 +22,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/polygon2.h"
 #include "core/sumo_angle.h"
 #include "harness/sim/curve_speed.h"
 #include "harness/sim/sumo_client.h"
@@ -253,9 +253,9 @@ struct World::Impl {
   std::vector<char> events_done;
   std::vector<std::string> frozen_vehicles;  // stopped_vehicle events: held at speed 0
   DrivingCommand last_command = DrivingCommand::kStraight;
-  // The route's edges and their lanes' outlines (not connectors), for the edge under an ego that
-  // is not in SUMO (RouteEdgeUnder).
-  std::vector<std::pair<std::string, const std::vector<Point2>*>> route_lane_rings;
+  // The lanes of the route's edges (not connectors), id = the edge's index in route.edge_ids: the
+  // edge under an ego that is not in SUMO (RouteEdgeUnder). Built on first use.
+  std::optional<scoring::PolygonLayer> route_edge_lanes;
   WorldCounters counters;
   // What it takes to rebuild the simulation from scratch (Restore).
   std::vector<std::string> load_args;
@@ -750,18 +750,24 @@ EgoState World::Ego() const {
 }
 
 std::string World::Impl::RouteEdgeUnder(const Point2& p) {
-  if (route_lane_rings.empty()) {
-    for (const std::string& edge : route.edge_ids) {
-      for (const Lane& lane : map->lanes) {
-        if (!lane.is_connector && lane.road_segment_id == edge && lane.polygon.ring.size() >= 3)
-          route_lane_rings.push_back({edge, &lane.polygon.ring});
-      }
+  if (!route_edge_lanes) {
+    std::map<std::string, int> edge_index;
+    for (size_t i = 0; i < route.edge_ids.size(); ++i)
+      edge_index.emplace(route.edge_ids[i], static_cast<int>(i));  // the first visit
+    std::vector<std::vector<Point2>> rings;
+    std::vector<int> ids;
+    for (const Lane& lane : map->lanes) {
+      const auto it = edge_index.find(lane.road_segment_id);
+      if (lane.is_connector || it == edge_index.end() || lane.polygon.ring.size() < 3) continue;
+      rings.push_back(lane.polygon.ring);
+      ids.push_back(it->second);
     }
+    route_edge_lanes.emplace(std::move(rings), std::move(ids));
   }
-  for (const auto& [edge, ring] : route_lane_rings) {
-    if (PointStrictlyInside(*ring, p)) return edge;
-  }
-  return "";
+  std::vector<int> edges;
+  route_edge_lanes->Containing(p, &edges);
+  if (edges.empty()) return "";
+  return route.edge_ids[*std::min_element(edges.begin(), edges.end())];
 }
 
 WorldSnapshot World::Snapshot() const {

@@ -360,7 +360,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     };
     const torch::Tensor mean_plan = first_pass.traj.narrow(-1, 0, 2).detach().contiguous();
     // Sample groups from the current policy; the rewards from the futures (FCL).
-    torch::Tensor samples, old_log_prob, rewards = torch::zeros({S, G, T});
+    // sample_space, ref_space: the samples and the reference plan where densities are taken,
+    // once (neither moves across the epochs).
+    torch::Tensor samples, sample_space, old_log_prob, rewards = torch::zeros({S, G, T});
     {
       torch::NoGradGuard no_grad;
       const torch::Tensor mu = mean_plan.unsqueeze(1).expand({S, G, T, 2});
@@ -383,8 +385,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         const torch::Tensor scaled = torch::exp(log_std) * torch::stack(noise);
         samples = (mu + (o.step_noise ? model::PointsFromSteps(scaled) : scaled)).contiguous();
       }
-      old_log_prob = model::GaussianLogProb(space(samples), space(mu), log_std);
+      sample_space = space(samples);
+      old_log_prob = model::GaussianLogProb(sample_space, space(mu), log_std);
     }
+    const torch::Tensor ref_space = space(mu_ref);
     int collided = 0, mean_collided = 0;
     if (o.reactive) {
       for (int64_t i = 0; i < S; ++i) {
@@ -418,16 +422,16 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       for (int64_t i = 0; i < S; ++i) {
         const torch::Tensor mu_g = mu[i].unsqueeze(0).expand({G, T, 2});
         const torch::Tensor ls_g = po.traj_log_std[i].unsqueeze(0).expand({G, T, 2});
+        const torch::Tensor mu_space = space(mu_g);
         const model::GrpoTerms t = model::GrpoLoss(
-            space(samples[i]), space(mu_g), ls_g, space(mu_ref[i].unsqueeze(0).expand({G, T, 2})),
+            sample_space[i], mu_space, ls_g, ref_space[i].unsqueeze(0).expand({G, T, 2}),
             old_log_prob[i], rewards[i], coef);
         loss = loss + t.loss / static_cast<double>(S);
         kl += t.kl.item<double>();
         entropy += t.entropy.item<double>();
         ref += t.reference.item<double>();
         const torch::Tensor ratio =
-            torch::exp(model::GaussianLogProb(space(samples[i]), space(mu_g), ls_g) -
-                       old_log_prob[i]);
+            torch::exp(model::GaussianLogProb(sample_space[i], mu_space, ls_g) - old_log_prob[i]);
         clip += ((ratio - 1.0).abs() > coef.clip_eps).to(torch::kFloat).mean().item<double>();
       }
       torch::Tensor loss_value = loss.detach().reshape({1}).to(torch::kDouble).clone();
