@@ -64,6 +64,7 @@ const std::vector<Field>& Fields() {
       MakeField("entropy_coef", &WorldRftConfig::entropy_coef),
       MakeField("group_size", &WorldRftConfig::group_size),
       MakeField("ego_acceleration_input", &WorldRftConfig::ego_acceleration_input),
+      MakeField("trajectory_prior", &WorldRftConfig::trajectory_prior),
   };
   return fields;
 }
@@ -103,6 +104,10 @@ void WorldRftConfig::ValidateOrThrow() const {
   demand(grpo_clip_eps > 0.0 && grpo_clip_eps < 1.0, "grpo_clip_eps must be in (0, 1)");
   demand(group_size >= 2, "group_size must be >= 2");
   demand(rig_scale > 0.0, "rig_scale must be > 0");
+  demand(trajectory_prior == "straight" || trajectory_prior == "path",
+         "trajectory_prior must be straight or path, not '" + trajectory_prior + "'");
+  demand(trajectory_prior != "path" || use_path,
+         "trajectory_prior path needs use_path: true (without a path use straight)");
 }
 
 WorldRftConfig ParseConfigYaml(const std::string& text, const std::string& source) {

@@ -74,6 +74,13 @@ struct WorldRftConfig {
   // field: checkpoints written before it existed load as true.
   bool ego_acceleration_input = true;
 
+  // The prior the trajectory and target heads predict residuals over. "straight": constant speed
+  // straight ahead (the first design). "path": constant speed along the spatial path the path
+  // head predicted in the same pass (detached), yaw along its tangent, so that a bend the path
+  // follows is in the trajectory before its head adds anything (docs/worldrft.md). Needs
+  // use_path. Checkpoints written before it existed load as "straight".
+  std::string trajectory_prior = "straight";
+
   // Throws ConfigError naming the field and the valid range.
   void ValidateOrThrow() const;
 };

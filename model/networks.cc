@@ -196,6 +196,28 @@ torch::Tensor ScaledEgoStatus(const torch::Tensor& ego_status) {
 
 torch::Tensor LaplaceScale(const torch::Tensor& x) { return F::elu(x) + 1.0 + 1e-3; }
 
+torch::Tensor PosesAlongPath(const torch::Tensor& path_xy, const torch::Tensor& arc_m) {
+  torch::NoGradGuard no_grad;
+  const int64_t B = path_xy.size(0), N = path_xy.size(1);
+  const torch::Tensor vertices =
+      torch::cat({torch::zeros({B, 1, 2}, path_xy.options()), path_xy.detach()}, 1);  // [B, N+1, 2]
+  const torch::Tensor segment = vertices.narrow(1, 1, N) - vertices.narrow(1, 0, N);   // [B, N, 2]
+  const torch::Tensor length = segment.norm(2, -1).clamp_min(1e-6);                   // [B, N]
+  const torch::Tensor end_arc = length.cumsum(1);                                      // [B, N]
+  // The segment a pose lies on: the first whose end is at or beyond its arc length; past the
+  // path's end the last one, extended.
+  const torch::Tensor index =
+      torch::searchsorted(end_arc.contiguous(), arc_m.contiguous()).clamp_max(N - 1);  // [B, T]
+  const torch::Tensor start_arc = end_arc.gather(1, index) - length.gather(1, index);
+  const torch::Tensor fraction = (arc_m - start_arc) / length.gather(1, index);        // [B, T]
+  const torch::Tensor index2 = index.unsqueeze(-1).expand({B, index.size(1), 2});
+  const torch::Tensor start = vertices.narrow(1, 0, N).gather(1, index2);
+  const torch::Tensor step = segment.gather(1, index2);
+  const torch::Tensor xy = start + fraction.unsqueeze(-1) * step;
+  const torch::Tensor yaw = torch::atan2(step.select(2, 1), step.select(2, 0)).unsqueeze(-1);
+  return torch::cat({xy, yaw}, -1);
+}
+
 int64_t CountParameters(torch::nn::Module& module, bool trainable_only) {
   int64_t n = 0;
   for (const auto& p : module.parameters()) {
@@ -527,22 +549,32 @@ PlanOutputs WorldRftImpl::PlanFromScene(const EncodedScene& scene,
   auto [self, w2] = task_self->forward(q.transpose(0, 1), q.transpose(0, 1), q.transpose(0, 1));
   q = task_norm2->forward(q + self.transpose(0, 1));  // [B, 3, D]: target, path, trajectory
 
-  // The heads predict residuals over a kinematic prior: constant speed straight ahead for the
-  // trajectory and target, a straight path at path_spacing_m. It puts the first projections in
+  // The heads predict residuals over a kinematic prior: constant speed straight ahead (or along
+  // the predicted path, trajectory_prior: path) for the trajectory and target, a straight path at
+  // path_spacing_m. It puts the first projections in
   // front of the cameras, so local features (and their gradients) exist from the first step.
   const torch::Tensor speed = ego_status.select(1, 3).unsqueeze(1);  // [B, 1] m/s
   const torch::Tensor times =
       torch::arange(1, T + 1, ego_status.options()) * config.traj_interval_s;
-  torch::Tensor traj_prior = torch::zeros({B, T, 3}, ego_status.options());
-  traj_prior.select(2, 0).copy_(speed * times.unsqueeze(0));
   torch::Tensor path_prior = torch::zeros({B, N, 2}, ego_status.options());
   path_prior.select(2, 0).copy_((torch::arange(1, N + 1, ego_status.options()) * config.path_spacing_m)
                                     .unsqueeze(0)
                                     .expand({B, N}));
-  torch::Tensor target_prior = traj_prior.select(1, T - 1).narrow(-1, 0, 2);
-
   // Residuals in units of kResidualScaleM (yaw in rad), so that unit-size outputs of the heads
   // reach the metres a plan departs from the prior by.
+  torch::Tensor path =
+      path_prior + kResidualScaleM * path_head->forward(q.select(1, 1)).view({B, N, 2});
+  if (!config.use_path) path = torch::zeros_like(path);
+  const torch::Tensor arc_m = speed.clamp_min(0.0) * times.unsqueeze(0);  // [B, T]
+  torch::Tensor traj_prior;
+  if (config.trajectory_prior == "path") {
+    traj_prior = PosesAlongPath(path, arc_m);
+  } else {
+    traj_prior = torch::zeros({B, T, 3}, ego_status.options());
+    traj_prior.select(2, 0).copy_(speed * times.unsqueeze(0));
+  }
+  torch::Tensor target_prior = traj_prior.select(1, T - 1).narrow(-1, 0, 2);
+
   const torch::Tensor pose_scale =
       torch::tensor({kResidualScaleM, kResidualScaleM, 1.0}, ego_status.options());
   torch::Tensor target_raw = target_head->forward(q.select(1, 0));
@@ -552,9 +584,6 @@ PlanOutputs WorldRftImpl::PlanFromScene(const EncodedScene& scene,
     mu = torch::zeros_like(mu);
     b = torch::ones_like(b);
   }
-  torch::Tensor path =
-      path_prior + kResidualScaleM * path_head->forward(q.select(1, 1)).view({B, N, 2});
-  if (!config.use_path) path = torch::zeros_like(path);
   torch::Tensor traj = traj_prior + traj_head->forward(q.select(1, 2)).view({B, T, 3}) * pose_scale;
   out.target_iterations.push_back(mu);
   out.path_iterations.push_back(path);

@@ -174,6 +174,12 @@ inline constexpr double kResidualScaleM = 10.0;
 // [B, 5] raw ego status -> speed / kSpeedScaleMps and acceleration / kAccelScaleMps2.
 torch::Tensor ScaledEgoStatus(const torch::Tensor& ego_status);
 
+// Poses at arc lengths arc_m [B, T] (m, >= 0) along the polyline that starts at the ego origin and
+// runs through path_xy [B, N, 2] (ego frame, m): [B, T, 3] (x m, y m, yaw rad of the segment the
+// pose lies on). Past the path's last point the last segment is extended; zero-length segments
+// keep their own yaw well-defined by a tiny length floor. No gradient flows to the path.
+torch::Tensor PosesAlongPath(const torch::Tensor& path_xy, const torch::Tensor& arc_m);
+
 // Laplace scale activation: ELU(x) + 1 + 1e-3 (HiVT), positive and away from 0.
 torch::Tensor LaplaceScale(const torch::Tensor& x);
 

@@ -257,6 +257,81 @@ TEST(WorldRft, WithoutTheAccelerationInputThePlanIgnoresIt) {
   EXPECT_FALSE(ParseConfigYaml(ConfigToYaml(cfg), "test").ego_acceleration_input);
 }
 
+TEST(WorldRft, PosesAlongPathFollowACircleAndExtendItsEnd) {
+  // A path of 50 points 2 m apart on a left-hand circle of radius 20 m through the ego origin.
+  const double radius_m = 20.0;
+  torch::Tensor path = torch::zeros({1, 50, 2}, torch::kFloat64);
+  for (int k = 0; k < 50; ++k) {
+    const double angle = 2.0 * (k + 1) / radius_m;
+    path.index_put_({0, k, 0}, radius_m * std::sin(angle));
+    path.index_put_({0, k, 1}, radius_m * (1.0 - std::cos(angle)));
+  }
+  const torch::Tensor arc = torch::tensor({{0.0, 10.0, 31.0, 150.0}}, torch::kFloat64);
+  const torch::Tensor poses = PosesAlongPath(path, arc);
+  ASSERT_EQ(poses.sizes(), (std::vector<int64_t>{1, 4, 3}));
+  EXPECT_NEAR(poses[0][0][0].item<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(poses[0][0][1].item<double>(), 0.0, 1e-12);
+  for (int t : {1, 2}) {
+    // On the circle within the sagitta of a 2 m chord (2.5 cm), and the chord's heading within
+    // half a segment's turn (0.05 rad) of the tangent.
+    const double s = arc[0][t].item<double>();
+    const double x = poses[0][t][0].item<double>(), y = poses[0][t][1].item<double>();
+    EXPECT_NEAR(std::hypot(x, y - radius_m), radius_m, 0.026) << "arc " << s;
+    EXPECT_NEAR(poses[0][t][2].item<double>(), s / radius_m, 0.051) << "arc " << s;
+    EXPECT_GT(y, 0.0);  // left of the ego: the bend is in the prior
+  }
+  // Past the path's end (about 99.9 m of chords): the last segment extended.
+  const torch::Tensor last = path[0][49], before = path[0][48];
+  const torch::Tensor direction = (last - before) / (last - before).norm();
+  const torch::Tensor offset = poses[0][3].narrow(0, 0, 2) - last;
+  EXPECT_NEAR((offset[0] * direction[1] - offset[1] * direction[0]).item<double>(), 0.0, 1e-9);
+  EXPECT_GT((offset * direction).sum().item<double>(), 40.0);
+  // Repeated points (zero-length segments) give finite poses.
+  torch::Tensor repeated = torch::zeros({1, 3, 2}, torch::kFloat64);
+  repeated.index_put_({0, 2, 0}, 2.0);
+  EXPECT_TRUE(torch::isfinite(PosesAlongPath(repeated, torch::tensor({{0.0, 1.0, 5.0}},
+                                                                     torch::kFloat64)))
+                  .all()
+                  .item<bool>());
+}
+
+TEST(WorldRft, PathPriorPutsTheUnrefinedTrajectoryOnThePredictedPath) {
+  WorldRftConfig cfg = LoadConfig("tiny");
+  cfg.refinement_iterations = 0;
+  cfg.trajectory_prior = "path";
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  torch::manual_seed(8);
+  WorldRft model(cfg, layout);
+  model->eval();
+  torch::NoGradGuard no_grad;
+  for (auto& p : model->traj_head->parameters()) p.zero_();
+  const PlanInputs in = RandomInputs(layout, 2);
+  const PlanOutputs out = model->forward(in);
+  const torch::Tensor times = torch::arange(1, cfg.traj_points + 1, torch::kFloat32) *
+                              cfg.traj_interval_s;
+  const torch::Tensor arc = in.ego_status.select(1, 3).unsqueeze(1).clamp_min(0.0) * times;
+  EXPECT_TRUE(torch::allclose(out.traj, PosesAlongPath(out.path, arc), 1e-5, 1e-5));
+  // The straight prior does not follow the (random, curved) path.
+  cfg.trajectory_prior = "straight";
+  torch::manual_seed(8);
+  WorldRft straight(cfg, layout);
+  straight->eval();
+  for (auto& p : straight->traj_head->parameters()) p.zero_();
+  const PlanOutputs out_straight = straight->forward(in);
+  EXPECT_TRUE(torch::allclose(out_straight.path, out.path));
+  EXPECT_EQ(out_straight.traj.select(2, 1).abs().max().item<double>(), 0.0);
+  EXPECT_GT((out_straight.traj - out.traj).abs().max().item<double>(), 1e-3);
+  // Saved with the config; a path prior without a path is refused.
+  EXPECT_EQ(ParseConfigYaml(ConfigToYaml(cfg), "test").trajectory_prior, "straight");
+  cfg.trajectory_prior = "path";
+  EXPECT_EQ(ParseConfigYaml(ConfigToYaml(cfg), "test").trajectory_prior, "path");
+  cfg.use_path = false;
+  EXPECT_THROW(cfg.ValidateOrThrow(), ConfigError);
+  cfg.trajectory_prior = "bezier";
+  cfg.use_path = true;
+  EXPECT_THROW(cfg.ValidateOrThrow(), ConfigError);
+}
+
 TEST(WorldRft, RefinementMovesOutputsByAlphaTimesDelta) {
   WorldRftConfig cfg = LoadConfig("tiny");
   cfg.refinement_iterations = 1;
