@@ -551,8 +551,8 @@ PlanOutputs WorldRftImpl::PlanFromScene(const EncodedScene& scene,
 
   // The heads predict residuals over a kinematic prior: constant speed straight ahead (or along
   // the predicted path, trajectory_prior: path) for the trajectory and target, a straight path at
-  // path_spacing_m. It puts the first projections in
-  // front of the cameras, so local features (and their gradients) exist from the first step.
+  // path_spacing_m. It puts the first projections in front of the cameras, so local features (and
+  // their gradients) exist from the first step.
   const torch::Tensor speed = ego_status.select(1, 3).unsqueeze(1);  // [B, 1] m/s
   const torch::Tensor times =
       torch::arange(1, T + 1, ego_status.options()) * config.traj_interval_s;
