@@ -63,6 +63,7 @@ GrpoTerms GrpoLoss(const torch::Tensor& samples, const torch::Tensor& mu,
       torch::exp(GaussianLogProb(samples, mu, log_std) - old_log_prob.detach());
   GrpoTerms t;
   t.objective = ClippedObjective(ratio, advantage, c.clip_eps).mean();
+  t.clip_fraction = ((ratio.detach() - 1.0).abs() > c.clip_eps).to(torch::kFloat).mean();
   t.kl = GaussianKlToReference(mu_ref.detach(), mu, log_std).mean();
   t.reference = ReferenceL2(mu, mu_ref.detach());
   t.entropy = GaussianEntropy(log_std).mean();

@@ -46,6 +46,8 @@ struct GrpoTerms {
   torch::Tensor loss;       // -J + kl * KL + reference * L2 - entropy * H
   torch::Tensor objective;  // J, mean clipped objective
   torch::Tensor kl, reference, entropy;
+  // Share of points whose ratio lies outside [1 - clip_eps, 1 + clip_eps] (detached, for logs).
+  torch::Tensor clip_fraction;
 };
 
 // samples, mu, mu_ref [G, T, 2]; log_std [G, T, 2]; old_log_prob [G, T] (detached, of the

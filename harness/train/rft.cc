@@ -422,17 +422,14 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       for (int64_t i = 0; i < S; ++i) {
         const torch::Tensor mu_g = mu[i].unsqueeze(0).expand({G, T, 2});
         const torch::Tensor ls_g = po.traj_log_std[i].unsqueeze(0).expand({G, T, 2});
-        const torch::Tensor mu_space = space(mu_g);
         const model::GrpoTerms t = model::GrpoLoss(
-            sample_space[i], mu_space, ls_g, ref_space[i].unsqueeze(0).expand({G, T, 2}),
+            sample_space[i], space(mu_g), ls_g, ref_space[i].unsqueeze(0).expand({G, T, 2}),
             old_log_prob[i], rewards[i], coef);
         loss = loss + t.loss / static_cast<double>(S);
         kl += t.kl.item<double>();
         entropy += t.entropy.item<double>();
         ref += t.reference.item<double>();
-        const torch::Tensor ratio =
-            torch::exp(model::GaussianLogProb(sample_space[i], mu_space, ls_g) - old_log_prob[i]);
-        clip += ((ratio - 1.0).abs() > coef.clip_eps).to(torch::kFloat).mean().item<double>();
+        clip += t.clip_fraction.item<double>();
       }
       torch::Tensor loss_value = loss.detach().reshape({1}).to(torch::kDouble).clone();
       dp.Average(loss_value);  // all ranks agree on stopping

@@ -212,6 +212,20 @@ TEST(Grpo, RelativeRewardsAdvantagesObjectiveKlByHand) {
               25.0, 1e-6);
 }
 
+TEST(Grpo, ClipFractionCountsThePointsWhoseRatioLeavesTheClipRange) {
+  // One sample of 4 points at its mean; old log-probabilities set so that the ratios are 1.5,
+  // 1.1, 0.7 and 1.0: two of four lie outside [0.8, 1.2].
+  const auto zeros = torch::zeros({1, 4, 2}, torch::kDouble);
+  const auto log_prob = GaussianLogProb(zeros, zeros, zeros);
+  const auto ratios = torch::tensor({{1.5, 1.1, 0.7, 1.0}}, torch::kDouble);
+  GrpoCoefficients c;
+  c.clip_eps = 0.2;
+  const GrpoTerms t = GrpoLoss(zeros, zeros, zeros, zeros, log_prob - torch::log(ratios),
+                               torch::zeros({1, 4}, torch::kDouble), c);
+  EXPECT_NEAR(t.clip_fraction.item<double>(), 0.5, 1e-12);
+  EXPECT_FALSE(t.clip_fraction.requires_grad());
+}
+
 TEST(Projection, PointAheadHitsTheFrontColumnCoreProjectsAndBehindIsMasked) {
   const CameraLayout layout = NavsimLayout(0.25);
   const int front = 1;
