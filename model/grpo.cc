@@ -14,6 +14,22 @@ torch::Tensor GaussianLogProb(const torch::Tensor& x, const torch::Tensor& mu,
   return (-0.5 * z * z - log_std - 0.5 * kLog2Pi).sum(-1);
 }
 
+torch::Tensor ScaledPlanLogProb(const torch::Tensor& x, const torch::Tensor& mu,
+                                const torch::Tensor& log_std, const torch::Tensor& direction,
+                                double scale_std) {
+  if (scale_std <= 0.0) return GaussianLogProb(x, mu, log_std);
+  const torch::Tensor inv_var = torch::exp(-2.0 * log_std);
+  const torch::Tensor r = x - mu;
+  const double a = scale_std * scale_std;
+  // Sigma = D + a v v^T: Sigma^-1 = D^-1 - a D^-1 v v^T D^-1 / c, det Sigma = c det D, with
+  // c = 1 + a v^T D^-1 v.
+  const torch::Tensor c = 1.0 + a * (direction * direction * inv_var).sum(-1);
+  const torch::Tensor r_v = (r * direction * inv_var).sum(-1);
+  const torch::Tensor maha = (r * r * inv_var).sum(-1) - a * r_v * r_v / c;
+  const double dims = static_cast<double>(x.size(-1));
+  return -0.5 * (maha + 2.0 * log_std.sum(-1) + torch::log(c) + dims * kLog2Pi);
+}
+
 torch::Tensor GaussianEntropy(const torch::Tensor& log_std) {
   return (log_std + 0.5 * (1.0 + kLog2Pi)).sum(-1);
 }
@@ -47,6 +63,19 @@ torch::Tensor StepsFromPoints(const torch::Tensor& points) {
       {points.narrow(-2, 0, 1), points.narrow(-2, 1, T - 1) - points.narrow(-2, 0, T - 1)}, -2);
 }
 
+torch::Tensor PlanSpeedDirection(const torch::Tensor& points) {
+  const int64_t T = points.size(-2);
+  const torch::Tensor steps = StepsFromPoints(points);  // from the origin, then point to point
+  const torch::Tensor arc = steps.norm(2, -1, /*keepdim=*/true).cumsum(-2);
+  // Tangent at point j from point j - 1 (the origin for j = 0) to point j + 1 (itself at the end).
+  const torch::Tensor origin = torch::zeros_like(points.narrow(-2, 0, 1));
+  const torch::Tensor before = torch::cat({origin, points.narrow(-2, 0, T - 1)}, -2);
+  const torch::Tensor after = torch::cat({points.narrow(-2, 1, T - 1), points.narrow(-2, T - 1, 1)}, -2);
+  const torch::Tensor chord = after - before;
+  const torch::Tensor tangent = chord / chord.norm(2, -1, true).clamp_min(1e-6);
+  return arc * tangent;
+}
+
 torch::Tensor PointsFromSteps(const torch::Tensor& steps) { return steps.cumsum(-2); }
 
 torch::Tensor ReferenceL2(const torch::Tensor& mu, const torch::Tensor& mu_ref) {
@@ -56,17 +85,32 @@ torch::Tensor ReferenceL2(const torch::Tensor& mu, const torch::Tensor& mu_ref) 
 GrpoTerms GrpoLoss(const torch::Tensor& samples, const torch::Tensor& mu,
                    const torch::Tensor& log_std, const torch::Tensor& mu_ref,
                    const torch::Tensor& old_log_prob, const torch::Tensor& rewards,
-                   const GrpoCoefficients& c) {
+                   const GrpoCoefficients& c, const PlanScaleSpread& spread) {
   const torch::Tensor advantage =
       ReverseCumulativeAdvantage(GroupRelativeRewards(rewards)).detach();
-  const torch::Tensor ratio =
-      torch::exp(GaussianLogProb(samples, mu, log_std) - old_log_prob.detach());
+  const torch::Tensor log_prob =
+      spread.std > 0.0
+          ? ScaledPlanLogProb(samples, mu, log_std, spread.direction.detach(), spread.std)
+          : GaussianLogProb(samples, mu, log_std);
+  const torch::Tensor ratio = torch::exp(log_prob - old_log_prob.detach());
   GrpoTerms t;
   t.objective = ClippedObjective(ratio, advantage, c.clip_eps).mean();
   t.clip_fraction = ((ratio.detach() - 1.0).abs() > c.clip_eps).to(torch::kFloat).mean();
-  t.kl = GaussianKlToReference(mu_ref.detach(), mu, log_std).mean();
+  if (spread.std > 0.0) {
+    // The sampling distribution's own: the NLL of the reference mean under it (the KL term's
+    // definition, GaussianKlToReference, with its covariance) and its entropy, the head's plus
+    // 0.5 log c of the rank-one widening (ScaledPlanLogProb).
+    const torch::Tensor direction = spread.direction.detach();
+    t.kl = (-ScaledPlanLogProb(mu_ref.detach(), mu, log_std, direction, spread.std)).mean();
+    const torch::Tensor c =
+        1.0 + spread.std * spread.std *
+                  (direction * direction * torch::exp(-2.0 * log_std)).sum(-1);
+    t.entropy = (GaussianEntropy(log_std) + 0.5 * torch::log(c)).mean();
+  } else {
+    t.kl = GaussianKlToReference(mu_ref.detach(), mu, log_std).mean();
+    t.entropy = GaussianEntropy(log_std).mean();
+  }
   t.reference = ReferenceL2(mu, mu_ref.detach());
-  t.entropy = GaussianEntropy(log_std).mean();
   t.loss = -t.objective + c.kl * t.kl + c.reference * t.reference - c.entropy * t.entropy;
   return t;
 }

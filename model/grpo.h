@@ -11,6 +11,14 @@ namespace wrft::model {
 // [..., 2] -> [...].
 torch::Tensor GaussianLogProb(const torch::Tensor& x, const torch::Tensor& mu,
                               const torch::Tensor& log_std);
+// Log density of x under the marginal, point by point, of a plan drawn as mu + z * direction +
+// eps with one z ~ N(0, scale_std^2) per plan and eps ~ N(0, exp(log_std)^2) per coordinate:
+// each point is N(mu, diag(exp(log_std)^2) + scale_std^2 direction direction^T), a diagonal plus
+// rank-one covariance (the matrix determinant lemma and Sherman-Morrison, no inverse formed).
+// scale_std 0 gives GaussianLogProb. [..., 2] -> [...].
+torch::Tensor ScaledPlanLogProb(const torch::Tensor& x, const torch::Tensor& mu,
+                                const torch::Tensor& log_std, const torch::Tensor& direction,
+                                double scale_std);
 // Entropy of that Gaussian, summed over the last dim. [..., 2] -> [...].
 torch::Tensor GaussianEntropy(const torch::Tensor& log_std);
 // Per point: (r - mean over the group) / std over the group (population std); 0 where the std is
@@ -50,11 +58,28 @@ struct GrpoTerms {
   torch::Tensor clip_fraction;
 };
 
+// The direction a plan's points move when it is driven along the same path at 1 + z times the
+// speed, to first order in z: point j moves by z * s_j * t_j, s_j its arc length from the ego's
+// origin along the plan, t_j the unit tangent there (from its neighbours; the last point's from
+// the one before). A plan that stands (no length) gives 0. [..., T, 2] -> [..., T, 2].
+torch::Tensor PlanSpeedDirection(const torch::Tensor& points);
+
+// A sampling distribution wider than the Gaussian head along one direction per point: the
+// samples were drawn as mu + z * direction + eps (ScaledPlanLogProb). direction [G, T, 2], fixed
+// (detached) while the policy moves; std 0: the head's own Gaussian.
+struct PlanScaleSpread {
+  torch::Tensor direction;
+  double std = 0.0;
+};
+
 // samples, mu, mu_ref [G, T, 2]; log_std [G, T, 2]; old_log_prob [G, T] (detached, of the
-// sampling policy); rewards [G, T] (e.g. -1 per point in collision).
+// sampling policy); rewards [G, T] (e.g. -1 per point in collision). Where `spread` has a std,
+// the ratios, the KL and the entropy are those of the sampling distribution it widens: along the
+// plan the KL then holds the mean to the reference as loosely as the samples spread, across it
+// as tightly as the head's std.
 GrpoTerms GrpoLoss(const torch::Tensor& samples, const torch::Tensor& mu,
                    const torch::Tensor& log_std, const torch::Tensor& mu_ref,
                    const torch::Tensor& old_log_prob, const torch::Tensor& rewards,
-                   const GrpoCoefficients& c);
+                   const GrpoCoefficients& c, const PlanScaleSpread& spread = {});
 
 }  // namespace wrft::model

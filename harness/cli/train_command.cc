@@ -103,6 +103,9 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_option("--states-per-episode", o->states_per_episode,
                 "States kept per episode, evenly spaced over its windows (16)");
   c->add_option("--epochs", o->epochs, "Passes over each update's groups (2)");
+  c->add_flag("--offroad-reward", o->offroad_reward,
+              "A sample also costs -1 from the first point its box leaves the drivable area (not "
+              "the paper's; non-reactive only; docs/worldrft.md)");
   c->add_flag("--at-fault-reward", o->at_fault_reward,
               "Reward only overlaps NAVSIM would blame the ego for (not while it stands, not from "
               "behind); default: every overlap, the paper's");
@@ -116,6 +119,10 @@ std::function<int()> AddRftCommand(CLI::App& app) {
        },
        "How samples are drawn: points (each point its own Gaussian, the paper's; default) or "
        "steps (Gaussian steps between points, summed: temporally correlated plans)");
+  c->add_option("--speed-spread", o->speed_spread,
+                 "Also drive each sample along the mean plan's path at 1 + N(0, this^2) times its "
+                 "speed: samples that brake or hurry (0: the paper's samples; docs/worldrft.md)")
+      ->check(CLI::NonNegativeNumber);
   c->add_flag("--tune-encoder", o->tune_encoder,
               "Fine-tune the perception encoder too (default: GRPO moves the planner only)");
   c->add_option("--lr", o->lr, "Learning rate (3e-6, the paper's)");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <random>
@@ -16,6 +17,7 @@
 #include "harness/train/collision_reward.h"
 #include "harness/train/curves.h"
 #include "harness/train/data_parallel.h"
+#include "harness/train/offroad_reward.h"
 #include "harness/train/tick_sample.h"
 #include "model/camera_layout.h"
 #include "model/checkpoint.h"
@@ -35,6 +37,9 @@ struct RftState {
   std::vector<uint8_t> rgb;  // [V, H, W, 3]
   model::EgoStatusInput ego;
   std::vector<AgentFuture> agents;  // the log's futures (non-reactive reward)
+  // --offroad-reward: where the ego stood and the episode's drivable area (shared by its states).
+  Pose2 X_W_ego;
+  std::shared_ptr<const scoring::PolygonLayer> drivable;
   // --reactive: the group drawn while the episode ran, each sample rewarded against its own SUMO
   // fork with the ego on it, and whether the mean plan collided in its fork.
   std::vector<float> samples_xy;  // [G, T, 2]
@@ -63,6 +68,32 @@ Trajectory SampleAsPlan(const float* xy, int T, double interval_s) {
   return Trajectory(std::move(pts));
 }
 
+// How a group is drawn (RftOptions::step_noise, RftOptions::speed_spread).
+struct Exploration {
+  bool step_noise = false;
+  double speed_spread = 0.0;
+};
+
+// A state's group of G samples around its mean plan mu [T, 2] with the head's spread log_std
+// [T, 2], from its own seed: mu + noise (each point's, or the running sum of each step's), and
+// with a speed spread also + z * PlanSpeedDirection(mu), z ~ N(0, speed_spread^2) per sample: the
+// mean's path driven at 1 + z times its speed, to first order (z drawn after the point noise, so
+// the point noise is that of a run without it). [G, T, 2].
+torch::Tensor DrawSamples(const torch::Tensor& mu, const torch::Tensor& log_std, int G,
+                          const Exploration& e, uint64_t seed) {
+  const int64_t T = mu.size(0);
+  auto gen = at::detail::createCPUGenerator(seed);
+  const torch::Tensor noise =
+      torch::exp(log_std.unsqueeze(0).expand({G, T, 2})) * torch::randn({G, T, 2}, gen);
+  torch::Tensor samples =
+      mu.unsqueeze(0).expand({G, T, 2}) + (e.step_noise ? model::PointsFromSteps(noise) : noise);
+  if (e.speed_spread > 0.0) {
+    samples = samples + e.speed_spread * torch::randn({G, 1, 1}, gen) *
+                            model::PlanSpeedDirection(mu).unsqueeze(0);
+  }
+  return samples.contiguous();
+}
+
 // Where --reactive draws its groups: the windows of the episode's states, their ids in the job.
 struct ReactiveGroups {
   std::vector<int> windows;        // per state slot, the episode window it is drawn at
@@ -72,7 +103,7 @@ struct ReactiveGroups {
   int G = 10, T = 8;
   double interval_s = 0.5;
   CollisionRule rule = CollisionRule::kAnyOverlap;
-  bool step_noise = false;  // RftOptions::step_noise
+  Exploration exploration;
   std::vector<RftState>* out = nullptr;
   int64_t forks = 0;  // plans forked (G + 1 per state: the samples and the mean)
 };
@@ -114,13 +145,9 @@ class LivePolicy final : public harness::Policy {
                  const std::vector<uint8_t>& rgb, size_t slot, const Trajectory& mean_plan) {
     if (!o.forker) throw std::logic_error("wrft rft --reactive: the episode offers no forks");
     const int G = groups_->G, T = groups_->T;
-    const torch::Tensor mu = out.traj[0].narrow(-1, 0, 2).unsqueeze(0).expand({G, T, 2});
-    const torch::Tensor log_std = out.traj_log_std[0].unsqueeze(0).expand({G, T, 2});
-    auto gen = at::detail::createCPUGenerator(
+    const torch::Tensor samples = DrawSamples(
+        out.traj[0].narrow(-1, 0, 2), out.traj_log_std[0], G, groups_->exploration,
         StateNoiseSeed(groups_->seed, groups_->iteration, groups_->state_ids[slot]));
-    const torch::Tensor noise = torch::exp(log_std) * torch::randn({G, T, 2}, gen);
-    const torch::Tensor samples =
-        (mu + (groups_->step_noise ? model::PointsFromSteps(noise) : noise)).contiguous();
     RftState s;
     s.rgb = rgb;
     s.ego = {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x};
@@ -159,14 +186,23 @@ class LivePolicy final : public harness::Policy {
   int window_ = 0;
 };
 
-// Keeps every tick's views, ego status and futures.
+// Keeps every tick's views, ego status and futures; with `drivable_area`, also the ego's pose and
+// the episode's drivable polygons (built from the first tick's map, the world's whole map).
 class StateRecorder final : public harness::EpisodeObserver {
  public:
   StateRecorder(const render::RigSpec& rig, const model::CameraLayout& layout,
-                std::vector<RftState>* states)
-      : rig_(rig), layout_(layout), states_(states) {}
+                std::vector<RftState>* states, bool drivable_area)
+      : rig_(rig), layout_(layout), states_(states), drivable_area_(drivable_area) {}
   void OnTick(const harness::TickView& t) override {
     RftState s;
+    if (drivable_area_) {
+      if (!drivable_) {
+        drivable_ = std::make_shared<const scoring::PolygonLayer>(
+            scoring::BuildMapIndex(t.scene->map, t.scene->route).drivable);
+      }
+      s.drivable = drivable_;
+      s.X_W_ego = t.observation->ego.X_W_rear_axle;
+    }
     AppendViewsRgb(*t.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &s.rgb);
     const EgoState& ego = t.observation->ego;
     s.ego = {t.observation->command, ego.velocity_body_mps.x, ego.acceleration_body_mps2.x};
@@ -178,6 +214,8 @@ class StateRecorder final : public harness::EpisodeObserver {
   const render::RigSpec& rig_;
   const model::CameraLayout& layout_;
   std::vector<RftState>* states_;
+  bool drivable_area_;
+  std::shared_ptr<const scoring::PolygonLayer> drivable_;
 };
 
 }  // namespace
@@ -188,6 +226,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument("wrft rft: --init and --out are required");
   if (o.iterations < 1 || o.states_per_iteration < 1 || o.epochs < 1)
     throw std::invalid_argument("wrft rft: --iterations, --states and --epochs must be >= 1");
+  if (o.offroad_reward && o.reactive)
+    throw std::invalid_argument(
+        "wrft rft: --offroad-reward is implemented for the non-reactive reward only; drop "
+        "--reactive or --offroad-reward");
+  if (!(o.speed_spread >= 0.0 && std::isfinite(o.speed_spread)))
+    throw std::invalid_argument("wrft rft: --speed-spread must be a finite number >= 0");
   torch::set_num_threads(o.threads > 0 ? o.threads
                                        : std::max(1u, std::thread::hardware_concurrency()));
   const model::WorldRftConfig cfg = model::ReadCheckpointConfig(o.init_path);
@@ -255,14 +299,17 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   }
   const int G = cfg.group_size, T = cfg.traj_points;
   const CollisionRule rule = o.at_fault_reward ? CollisionRule::kAtFault : CollisionRule::kAnyOverlap;
+  const Exploration exploration{o.step_noise, o.speed_spread};
   const model::GrpoCoefficients coef{cfg.grpo_clip_eps, cfg.kl_coef, cfg.reference_coef,
                                      cfg.entropy_coef};
   out << "wrft rft: " << suite.scenarios.size() << " scenarios, G = " << G << ", "
       << o.states_per_iteration << " states per iteration, lr " << o.lr << ", KL " << coef.kl
       << ", reference " << coef.reference << ", entropy " << coef.entropy
       << (o.at_fault_reward ? "; reward: at-fault overlaps" : "; reward: every overlap")
-      << (o.step_noise ? "; samples: Gaussian steps" : "; samples: Gaussian points")
-      << (o.tune_encoder ? "; every parameter trains\n"
+      << (o.offroad_reward ? " and leaving the drivable area" : "")
+      << (o.step_noise ? "; samples: Gaussian steps" : "; samples: Gaussian points");
+  if (o.speed_spread > 0.0) out << ", speed scaled by 1 + N(0, " << o.speed_spread << "^2) per sample";
+  out << (o.tune_encoder ? "; every parameter trains\n"
                          : "; the planner trains, the encoder stays --init's\n");
   net->eval();  // BatchNorm statistics stay those of imitation; gradients still flow
   reference->eval();
@@ -281,7 +328,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       const scenarios::ScenarioSpec& s = suite.scenarios[pick(rng)];
       if (e % where.world_size != where.rank) continue;
       std::vector<RftState> ticks;
-      StateRecorder recorder(rig, layout, &ticks);
+      StateRecorder recorder(rig, layout, &ticks, o.offroad_reward);
       ReactiveGroups groups;
       groups.seed = o.seed;
       groups.iteration = iteration;
@@ -289,7 +336,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       groups.T = T;
       groups.interval_s = cfg.traj_interval_s;
       groups.rule = rule;
-      groups.step_noise = o.step_noise;
+      groups.exploration = exploration;
       groups.out = &states;
       for (int j = 0; j < o.states_per_episode; ++j) {
         groups.windows.push_back(SlotWindow(
@@ -376,19 +423,21 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                       states[i].samples_xy.size() * sizeof(float));
         }
       } else {
-        std::vector<torch::Tensor> noise;
+        std::vector<torch::Tensor> groups;
         for (int64_t i = 0; i < S; ++i) {
-          auto gen =
-              at::detail::createCPUGenerator(StateNoiseSeed(o.seed, iteration, state_in_job[i]));
-          noise.push_back(torch::randn({G, T, 2}, gen));
+          groups.push_back(DrawSamples(mean_plan[i], first_pass.traj_log_std[i].detach(), G,
+                                       exploration,
+                                       StateNoiseSeed(o.seed, iteration, state_in_job[i])));
         }
-        const torch::Tensor scaled = torch::exp(log_std) * torch::stack(noise);
-        samples = (mu + (o.step_noise ? model::PointsFromSteps(scaled) : scaled)).contiguous();
+        samples = torch::stack(groups);
       }
       sample_space = space(samples);
-      old_log_prob = model::GaussianLogProb(sample_space, space(mu), log_std);
+      old_log_prob = model::ScaledPlanLogProb(sample_space, space(mu), log_std,
+                                              space(model::PlanSpeedDirection(mu)), o.speed_spread);
     }
     const torch::Tensor ref_space = space(mu_ref);
+    // The speed spread's direction per point: the sampling mean plan (in the density's space).
+    const torch::Tensor spread_direction = space(model::PlanSpeedDirection(mean_plan));
     int collided = 0, mean_collided = 0;
     if (o.reactive) {
       for (int64_t i = 0; i < S; ++i) {
@@ -406,9 +455,13 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         mean_collided += r[T - 1] < 0;
       }
       for (int64_t i = 0; i < S; ++i) {
-        const std::vector<float> r = CollisionRewards(samples[i].data_ptr<float>(), G, T,
-                                                      cfg.traj_interval_s, states[i].agents, {},
-                                                      rule);
+        std::vector<float> r = CollisionRewards(samples[i].data_ptr<float>(), G, T,
+                                                cfg.traj_interval_s, states[i].agents, {}, rule);
+        if (o.offroad_reward) {
+          const std::vector<float> off = OffRoadRewards(samples[i].data_ptr<float>(), G, T,
+                                                        states[i].X_W_ego, *states[i].drivable);
+          for (size_t k = 0; k < r.size(); ++k) r[k] = std::min(r[k], off[k]);
+        }
         std::memcpy(rewards[i].data_ptr<float>(), r.data(), r.size() * sizeof(float));
         for (int g = 0; g < G; ++g) collided += r[g * T + T - 1] < 0;
       }
@@ -424,7 +477,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         const torch::Tensor ls_g = po.traj_log_std[i].unsqueeze(0).expand({G, T, 2});
         const model::GrpoTerms t = model::GrpoLoss(
             sample_space[i], space(mu_g), ls_g, ref_space[i].unsqueeze(0).expand({G, T, 2}),
-            old_log_prob[i], rewards[i], coef);
+            old_log_prob[i], rewards[i], coef,
+            {spread_direction[i].unsqueeze(0).expand({G, T, 2}), o.speed_spread});
         loss = loss + t.loss / static_cast<double>(S);
         kl += t.kl.item<double>();
         entropy += t.entropy.item<double>();

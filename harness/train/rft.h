@@ -49,12 +49,23 @@ struct RftOptions {
   // they need no map (CollisionRule::kAtFault, collision_reward.h); false: every overlap, as the
   // paper and the spec say.
   bool at_fault_reward = false;
+  // A sample also costs -1 from the first point where a corner of the ego box leaves the drivable
+  // area (OffRoadRewards, offroad_reward.h; not the paper's): the collision reward alone rewards
+  // any escape from traffic, the road's edge included. Non-reactive reward only.
+  bool offroad_reward = false;
   // How a group's samples are drawn from the Gaussian head. false (the paper's): each point is
   // its own Gaussian around the mean plan. true: the head's spread is that of each step between
   // consecutive points, and a sample is the mean plan plus the running sum of its steps' noise:
   // temporally correlated plans (one that starts slower stays behind), whose densities, ratios and
   // KL are taken over the steps (model::StepsFromPoints; docs/worldrft.md).
   bool step_noise = false;
+  // Exploration in speed: each sample is also the mean plan's path driven at 1 + z times its
+  // speed, to first order (model::PlanSpeedDirection), z ~ N(0, speed_spread^2) per sample
+  // (z = -1: stand still), so a group holds plans that brake or hurry along the mean's path,
+  // which a spread of decimetres per point never finds. The ratios, the KL
+  // and the entropy are those of that wider sampling distribution (model::ScaledPlanLogProb,
+  // model::GrpoLoss); the executed plan is still the mean. 0 (default): the paper's samples.
+  double speed_spread = 0.0;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

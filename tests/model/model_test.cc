@@ -226,6 +226,98 @@ TEST(Grpo, ClipFractionCountsThePointsWhoseRatioLeavesTheClipRange) {
   EXPECT_FALSE(t.clip_fraction.requires_grad());
 }
 
+TEST(Grpo, ScaledPlanLogProbIsTheDiagonalPlusRankOneGaussianOfEachPoint) {
+  // Against the 2 x 2 covariance written out, inverted and its determinant taken.
+  torch::manual_seed(3);
+  const auto x = torch::randn({5, 2}, torch::kDouble) * 3.0;
+  const auto mu = torch::randn({5, 2}, torch::kDouble);
+  const auto log_std = torch::randn({5, 2}, torch::kDouble) * 0.5 - 1.0;
+  const auto v = torch::randn({5, 2}, torch::kDouble) * 10.0;
+  const double s = 0.4;
+  const auto got = ScaledPlanLogProb(x, mu, log_std, v, s);
+  for (int j = 0; j < 5; ++j) {
+    const auto sigma = torch::diag(torch::exp(2.0 * log_std[j])) +
+                       s * s * torch::outer(v[j], v[j]);
+    const auto r = (x[j] - mu[j]).unsqueeze(1);
+    const double maha = r.t().mm(torch::inverse(sigma)).mm(r).item<double>();
+    const double expected =
+        -0.5 * (maha + torch::logdet(sigma).item<double>() + 2.0 * std::log(2.0 * M_PI));
+    EXPECT_NEAR(got[j].item<double>(), expected, 1e-9) << j;
+  }
+  // No spread: the head's own diagonal Gaussian.
+  EXPECT_TRUE(torch::allclose(ScaledPlanLogProb(x, mu, log_std, v, 0.0),
+                              GaussianLogProb(x, mu, log_std)));
+}
+
+TEST(Grpo, PlanSpeedDirectionMovesEachPointAlongItsTangentByItsArcLength) {
+  // A straight plan at 5 m per point: point j moves by its own distance along x (the plan scaled).
+  auto straight = torch::zeros({4, 2}, torch::kDouble);
+  for (int j = 0; j < 4; ++j) straight[j][0] = 5.0 * (j + 1);
+  EXPECT_TRUE(torch::allclose(PlanSpeedDirection(straight), straight));
+  // A quarter circle of radius 20 m from the origin (heading +x, turning left) in 8 points: the
+  // direction of point j is along the circle's tangent there, its length the arc length to it
+  // (the chords' sum, within a chord's sagitta of the true arc), not the point itself.
+  const double R = 20.0;
+  auto arc = torch::zeros({8, 2}, torch::kDouble);
+  for (int j = 0; j < 8; ++j) {
+    const double phi = (M_PI / 2.0) * (j + 1) / 8.0;
+    arc[j][0] = R * std::sin(phi);
+    arc[j][1] = R * (1.0 - std::cos(phi));
+  }
+  const auto d = PlanSpeedDirection(arc);
+  for (int j = 0; j < 7; ++j) {
+    const double phi = (M_PI / 2.0) * (j + 1) / 8.0;
+    const double len = d[j].norm().item<double>();
+    EXPECT_NEAR(len, R * phi, 0.01 * R * phi) << j;
+    EXPECT_NEAR(d[j][0].item<double>() / len, std::cos(phi), 1e-2) << j;
+    EXPECT_NEAR(d[j][1].item<double>() / len, std::sin(phi), 1e-2) << j;
+  }
+  // A plan that stands still has no direction to move along.
+  EXPECT_TRUE(torch::allclose(PlanSpeedDirection(torch::zeros({4, 2}, torch::kDouble)),
+                              torch::zeros({4, 2}, torch::kDouble)));
+}
+
+TEST(Grpo, SpeedSpreadGroupPullsTheMeanPlanTowardTheSampleThatBrakes) {
+  // The mean plan drives 5 m per point; of a group drawn with a speed spread, the sample at half
+  // the speed stays clear while the one at 1.5 times collides from point 2 on. One descent step
+  // on the GRPO loss shortens the mean plan's last point (its gradient along x is positive).
+  const int64_t T = 4;
+  auto mean = torch::zeros({T, 2}, torch::kDouble);
+  for (int64_t j = 0; j < T; ++j) mean[j][0] = 5.0 * (j + 1);
+  const auto mu = mean.clone().requires_grad_(true);
+  const auto samples = torch::stack({0.5 * mean, 1.5 * mean});
+  const auto log_std = torch::full({2, T, 2}, -1.5, torch::kDouble);
+  const auto direction = mean.unsqueeze(0).expand({2, T, 2});
+  const double spread = 0.4;
+  const auto old_log_prob =
+      ScaledPlanLogProb(samples, direction, log_std, direction, spread).detach();
+  const auto rewards = torch::tensor({{0.0, 0.0, 0.0, 0.0}, {0.0, 0.0, -1.0, -1.0}},
+                                     torch::kDouble);
+  const GrpoTerms t = GrpoLoss(samples, mu.unsqueeze(0).expand({2, T, 2}), log_std,
+                               direction, old_log_prob, rewards, GrpoCoefficients{},
+                               {direction, spread});
+  t.loss.backward();
+  EXPECT_GT(mu.grad()[T - 1][0].item<double>(), 0.0);
+  // The KL (the sampling distribution's) holds the mean along the plan more loosely than across
+  // it: a metre along x costs a fraction of what a metre along y does.
+  auto kl_gradient = [&](int axis) {
+    const auto shifted = mean.clone();
+    shifted.select(1, axis).add_(1.0);
+    const auto m = shifted.requires_grad_(true);
+    const GrpoTerms k = GrpoLoss(samples, m.unsqueeze(0).expand({2, T, 2}), log_std, direction,
+                                 old_log_prob, torch::zeros({2, T}, torch::kDouble),
+                                 GrpoCoefficients{}, {direction, spread});
+    k.kl.backward();
+    return m.grad()[T - 1][axis].item<double>();
+  };
+  EXPECT_GT(kl_gradient(1), 0.0);
+  EXPECT_LT(std::abs(kl_gradient(0)), 0.01 * kl_gradient(1));
+  // Under the head's own Gaussian (0.22 m) the hurrying sample's last point lies 45 standard
+  // deviations out: the spread is what makes such samples likely.
+  const auto head_only = ScaledPlanLogProb(samples, direction, log_std, direction, 0.0);
+  EXPECT_LT(head_only[1][T - 1].item<double>(), old_log_prob[1][T - 1].item<double>() - 100.0);
+}
+
 TEST(Projection, PointAheadHitsTheFrontColumnCoreProjectsAndBehindIsMasked) {
   const CameraLayout layout = NavsimLayout(0.25);
   const int front = 1;

@@ -17,6 +17,7 @@
 #include "harness/eval/rig_layout.h"
 #include "harness/train/collect.h"
 #include "harness/train/collision_reward.h"
+#include "harness/train/offroad_reward.h"
 #include "harness/train/dataset.h"
 #include "harness/train/imitation.h"
 #include "harness/train/rft.h"
@@ -163,6 +164,29 @@ TEST(CollisionReward, DrivingIntoAStoppedCarIsMinusOneFromFirstContactStoppingSh
   // rear axle passes 13.95 m: point 3 (16 m) and every later one.
   for (int j = 0; j < T; ++j) EXPECT_EQ(r[j], j >= 3 ? -1.0f : 0.0f) << j;
   for (int j = 0; j < T; ++j) EXPECT_EQ(r[T + j], 0.0f) << j;
+}
+
+TEST(OffRoadReward, DriftingOffARoadIsMinusOneFromTheFirstCornerOutsideStayingOnItIsZero) {
+  // A 4 m wide road along world +y (x in [98, 102]); the ego at (100, 50) heading +y, so its
+  // frame's +x is the world's +y and its +y (left) the world's -x.
+  const scoring::PolygonLayer road({{{98, 40}, {102, 40}, {102, 120}, {98, 120}}}, {0});
+  const Pose2 X_W_ego{100.0, 50.0, M_PI / 2.0};
+  const int T = 8;
+  std::vector<float> xy;
+  // Sample 0 drives 5 m per point down the road's middle; sample 1 drifts 0.2 m left per point.
+  for (int j = 0; j < T; ++j) xy.insert(xy.end(), {5.0f * (j + 1), 0.0f});
+  for (int j = 0; j < T; ++j) xy.insert(xy.end(), {5.0f * (j + 1), 0.2f * (j + 1)});
+  const std::vector<float> r = OffRoadRewards(xy.data(), 2, T, X_W_ego, road);
+  // Sample 1's front-left corner lies 1.148 m left of the axle line and, at its heading of
+  // atan(0.2 / 5), 0.16 m further left: 1.31 m beyond its lateral offset, which passes the road's
+  // edge (2 m) from point 3 (0.8 m) on; point 2 (0.6 m) still has 0.09 m to spare.
+  for (int j = 0; j < T; ++j) EXPECT_EQ(r[j], 0.0f) << j;
+  for (int j = 0; j < T; ++j) EXPECT_EQ(r[T + j], j >= 3 ? -1.0f : 0.0f) << j;
+  // Off the road's end: the same straight sample planned from 30 m further on leaves it at 120 m.
+  const std::vector<float> end = OffRoadRewards(xy.data(), 1, T, {100.0, 80.0, M_PI / 2.0}, road);
+  // The front bumper (4.049 m ahead of the axle) passes y = 120 when the axle passes 35.95 m
+  // along: point 7 (40 m) and no earlier one.
+  for (int j = 0; j < T; ++j) EXPECT_EQ(end[j], j >= 7 ? -1.0f : 0.0f) << j;
 }
 
 TEST(CollisionReward, AtFaultRuleIgnoresCarsFromBehindAndContactsWhileStandingNotStoppedCars) {
@@ -516,6 +540,25 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   EXPECT_GT(last_point_spread[0], 0.0);
   EXPECT_GT(last_point_spread[1], 2.0 * last_point_spread[0]);
   EXPECT_LT(last_point_spread[1], 4.0 * last_point_spread[0]);
+  // --speed-spread: the same point noise plus each sample driven at 1 + z times the mean plan's
+  // speed, z ~ N(0, 0.5^2): where the mean plan drives, the last point strays about 0.4 of its
+  // length (E|z|), far more than 0.22 m of per-point jitter; the update stays finite.
+  {
+    RftOptions speed = r;
+    speed.iterations = 1;
+    speed.speed_spread = 0.5;
+    speed.out_path = (dir / "rft_speed.ckpt").string();
+    std::ostringstream speed_log;
+    ASSERT_EQ(RunRft(speed, speed_log), 0) << speed_log.str();
+    EXPECT_THAT(speed_log.str(), HasSubstr("speed scaled by 1 + N(0, 0.5"));
+    for (float v : Parameters(speed.out_path)) ASSERT_TRUE(std::isfinite(v));
+    const CurveRows curve =
+        ReadCurve(fs::path(speed.out_path).replace_extension("").string() + ".rft.csv");
+    ASSERT_EQ(curve.size(), 1u);
+    EXPECT_GT(curve[0].at("last_point_spread_m"), 3.0 * last_point_spread[0]);
+    speed.speed_spread = std::nan("");
+    EXPECT_THROW(RunRft(speed, speed_log), std::invalid_argument);
+  }
   // Bad input: a dataset with no index, an imitation run without its geometry prior.
   TrainOptions bad = t;
   bad.data_dirs = {(dir / "nowhere").string()};
