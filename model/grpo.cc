@@ -30,6 +30,18 @@ torch::Tensor ScaledPlanLogProb(const torch::Tensor& x, const torch::Tensor& mu,
   return -0.5 * (maha + 2.0 * log_std.sum(-1) + torch::log(c) + dims * kLog2Pi);
 }
 
+torch::Tensor AlongPlanLogProb(const torch::Tensor& x, const torch::Tensor& mu,
+                               const torch::Tensor& log_std, const torch::Tensor& direction,
+                               double scale_std) {
+  const torch::Tensor length = direction.norm(2, -1, /*keepdim=*/true);
+  const torch::Tensor unit = direction / length.clamp_min(1e-6);
+  const torch::Tensor u = ((x - mu) * unit).sum(-1);
+  const torch::Tensor var = ((unit * unit * torch::exp(2.0 * log_std)).sum(-1) +
+                             scale_std * scale_std * length.squeeze(-1).pow(2))
+                                .clamp_min(1e-12);
+  return -0.5 * (u * u / var + torch::log(var) + kLog2Pi);
+}
+
 torch::Tensor GaussianEntropy(const torch::Tensor& log_std) {
   return (log_std + 0.5 * (1.0 + kLog2Pi)).sum(-1);
 }
@@ -89,7 +101,9 @@ GrpoTerms GrpoLoss(const torch::Tensor& samples, const torch::Tensor& mu,
   const torch::Tensor advantage =
       ReverseCumulativeAdvantage(GroupRelativeRewards(rewards)).detach();
   const torch::Tensor log_prob =
-      spread.std > 0.0
+      spread.along_plan_ratio
+          ? AlongPlanLogProb(samples, mu, log_std, spread.direction.detach(), spread.std)
+      : spread.std > 0.0
           ? ScaledPlanLogProb(samples, mu, log_std, spread.direction.detach(), spread.std)
           : GaussianLogProb(samples, mu, log_std);
   const torch::Tensor ratio = torch::exp(log_prob - old_log_prob.detach());

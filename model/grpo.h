@@ -19,6 +19,13 @@ torch::Tensor GaussianLogProb(const torch::Tensor& x, const torch::Tensor& mu,
 torch::Tensor ScaledPlanLogProb(const torch::Tensor& x, const torch::Tensor& mu,
                                 const torch::Tensor& log_std, const torch::Tensor& direction,
                                 double scale_std);
+// The same distribution's marginal along each point's direction: the log density of
+// u = (x - mu) . d / |d| under N(0, d^T diag(exp(log_std)^2) d / |d|^2 + scale_std^2 |d|^2), how far
+// along the plan (how fast) a point lies, whatever its offset across. A point whose direction is
+// 0 (a plan that stands) gives a constant. [..., 2] -> [...].
+torch::Tensor AlongPlanLogProb(const torch::Tensor& x, const torch::Tensor& mu,
+                               const torch::Tensor& log_std, const torch::Tensor& direction,
+                               double scale_std);
 // Entropy of that Gaussian, summed over the last dim. [..., 2] -> [...].
 torch::Tensor GaussianEntropy(const torch::Tensor& log_std);
 // Per point: (r - mean over the group) / std over the group (population std); 0 where the std is
@@ -70,6 +77,10 @@ torch::Tensor PlanSpeedDirection(const torch::Tensor& points);
 struct PlanScaleSpread {
   torch::Tensor direction;
   double std = 0.0;
+  // The ratios from each point's marginal along its direction (AlongPlanLogProb): the clipped
+  // objective then moves the mean plan only along itself (its speed); the KL, the reference term
+  // and the entropy stay the whole distribution's and hold it across.
+  bool along_plan_ratio = false;
 };
 
 // samples, mu, mu_ref [G, T, 2]; log_std [G, T, 2]; old_log_prob [G, T] (detached, of the

@@ -123,6 +123,12 @@ std::function<int()> AddRftCommand(CLI::App& app) {
                  "Also drive each sample along the mean plan's path at 1 + N(0, this^2) times its "
                  "speed: samples that brake or hurry (0: the paper's samples; docs/worldrft.md)")
       ->check(CLI::NonNegativeNumber);
+  c->add_flag("--along-plan-ratio", o->along_plan_ratio,
+              "Ratios from each point's marginal along the plan: the objective moves the mean "
+              "plan only in speed (not the paper's; docs/worldrft.md)");
+  c->add_flag("--reference-heading", o->reference_heading,
+              "The reference term also holds the plan's headings to the reference policy's "
+              "(the Gaussian covers x, y only; docs/worldrft.md)");
   c->add_flag("--tune-encoder", o->tune_encoder,
               "Fine-tune the perception encoder too (default: GRPO moves the planner only)");
   c->add_option("--lr", o->lr, "Learning rate (3e-6, the paper's)");

@@ -230,6 +230,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --offroad-reward is implemented for the non-reactive reward only; drop "
         "--reactive or --offroad-reward");
+  if (o.along_plan_ratio && o.step_noise)
+    throw std::invalid_argument(
+        "wrft rft: --along-plan-ratio takes each point's marginal along the plan; it does not "
+        "apply to --exploration steps");
   if (!(o.speed_spread >= 0.0 && std::isfinite(o.speed_spread)))
     throw std::invalid_argument("wrft rft: --speed-spread must be a finite number >= 0");
   torch::set_num_threads(o.threads > 0 ? o.threads
@@ -309,6 +313,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       << (o.offroad_reward ? " and leaving the drivable area" : "")
       << (o.step_noise ? "; samples: Gaussian steps" : "; samples: Gaussian points");
   if (o.speed_spread > 0.0) out << ", speed scaled by 1 + N(0, " << o.speed_spread << "^2) per sample";
+  if (o.along_plan_ratio) out << "; ratios along the plan";
+  if (o.reference_heading) out << "; the reference term holds the headings too";
   out << (o.tune_encoder ? "; every parameter trains\n"
                          : "; the planner trains, the encoder stays --init's\n");
   net->eval();  // BatchNorm statistics stay those of imitation; gradients still flow
@@ -393,10 +399,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       return o.tune_encoder ? m->forward(in, model::kPlanOnly)
                             : m->PlanFromScene(scene, in.ego_status, model::kPlanOnly);
     };
-    torch::Tensor mu_ref;
+    torch::Tensor mu_ref, heading_ref;
     {
       torch::NoGradGuard no_grad;
-      mu_ref = plan_of(reference).traj.narrow(-1, 0, 2);  // [S, T, 2]
+      const torch::Tensor traj_ref = plan_of(reference).traj;
+      mu_ref = traj_ref.narrow(-1, 0, 2);  // [S, T, 2]
+      heading_ref = traj_ref.select(-1, 2);  // [S, T], rad
     }
     // The first epoch's forward (with its graph) is also the sampling policy: detached, it gives
     // the groups' samples, their old log-probabilities and the mean plan, so no extra forward.
@@ -432,8 +440,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         samples = torch::stack(groups);
       }
       sample_space = space(samples);
-      old_log_prob = model::ScaledPlanLogProb(sample_space, space(mu), log_std,
-                                              space(model::PlanSpeedDirection(mu)), o.speed_spread);
+      const torch::Tensor direction = space(model::PlanSpeedDirection(mu));
+      old_log_prob =
+          o.along_plan_ratio
+              ? model::AlongPlanLogProb(sample_space, space(mu), log_std, direction, o.speed_spread)
+              : model::ScaledPlanLogProb(sample_space, space(mu), log_std, direction,
+                                         o.speed_spread);
     }
     const torch::Tensor ref_space = space(mu_ref);
     // The speed spread's direction per point: the sampling mean plan (in the density's space).
@@ -471,6 +483,11 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       const model::PlanOutputs po = epoch == 0 ? first_pass : plan_of(net);
       const torch::Tensor mu = po.traj.narrow(-1, 0, 2);
       torch::Tensor loss = torch::zeros({});
+      // --reference-heading: the executed plan's headings (which no GRPO term reads) held to the
+      // reference's, with the reference term's coefficient, rad^2.
+      if (o.reference_heading) {
+        loss = coef.reference * (po.traj.select(-1, 2) - heading_ref).pow(2).mean();
+      }
       double kl = 0, entropy = 0, ref = 0, clip = 0;
       for (int64_t i = 0; i < S; ++i) {
         const torch::Tensor mu_g = mu[i].unsqueeze(0).expand({G, T, 2});
@@ -478,7 +495,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         const model::GrpoTerms t = model::GrpoLoss(
             sample_space[i], space(mu_g), ls_g, ref_space[i].unsqueeze(0).expand({G, T, 2}),
             old_log_prob[i], rewards[i], coef,
-            {spread_direction[i].unsqueeze(0).expand({G, T, 2}), o.speed_spread});
+            {spread_direction[i].unsqueeze(0).expand({G, T, 2}), o.speed_spread,
+             o.along_plan_ratio});
         loss = loss + t.loss / static_cast<double>(S);
         kl += t.kl.item<double>();
         entropy += t.entropy.item<double>();

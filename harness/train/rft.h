@@ -66,6 +66,17 @@ struct RftOptions {
   // and the entropy are those of that wider sampling distribution (model::ScaledPlanLogProb,
   // model::GrpoLoss); the executed plan is still the mean. 0 (default): the paper's samples.
   double speed_spread = 0.0;
+  // GRPO's ratios from each point's marginal along the plan (model::AlongPlanLogProb): the
+  // clipped objective moves the mean plan only along itself, in speed, while the KL and the
+  // reference term hold it across. Exploration across the plan still draws the samples and
+  // decides their rewards; only its noisy credit no longer steers. Not with step_noise.
+  bool along_plan_ratio = false;
+  // The reference term also holds the plan's headings (the poses' third channel, which the
+  // executed plan uses and no other GRPO term reads: the Gaussian is over x, y) to the reference
+  // policy's: + reference_coef * mean squared heading difference (rad^2). Without it a GRPO step
+  // large enough to change the speeds may turn the headings freely (model/weights/README.md,
+  // stage G).
+  bool reference_heading = false;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

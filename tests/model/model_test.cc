@@ -226,18 +226,32 @@ TEST(Grpo, ClipFractionCountsThePointsWhoseRatioLeavesTheClipRange) {
   EXPECT_FALSE(t.clip_fraction.requires_grad());
 }
 
+// Five random points of a plan drawn as mu + z v + eps (model::ScaledPlanLogProb), with each
+// point's covariance written out.
+struct SpreadPointsCase {
+  torch::Tensor x, mu, log_std, v;  // [5, 2]
+  double s = 0.4;
+  torch::Tensor Sigma(int j) const {
+    return torch::diag(torch::exp(2.0 * log_std[j])) + s * s * torch::outer(v[j], v[j]);
+  }
+};
+SpreadPointsCase RandomSpreadPoints(uint64_t seed) {
+  torch::manual_seed(seed);
+  SpreadPointsCase c;
+  c.x = torch::randn({5, 2}, torch::kDouble) * 3.0;
+  c.mu = torch::randn({5, 2}, torch::kDouble);
+  c.log_std = torch::randn({5, 2}, torch::kDouble) * 0.5 - 1.0;
+  c.v = torch::randn({5, 2}, torch::kDouble) * 10.0;
+  return c;
+}
+
 TEST(Grpo, ScaledPlanLogProbIsTheDiagonalPlusRankOneGaussianOfEachPoint) {
   // Against the 2 x 2 covariance written out, inverted and its determinant taken.
-  torch::manual_seed(3);
-  const auto x = torch::randn({5, 2}, torch::kDouble) * 3.0;
-  const auto mu = torch::randn({5, 2}, torch::kDouble);
-  const auto log_std = torch::randn({5, 2}, torch::kDouble) * 0.5 - 1.0;
-  const auto v = torch::randn({5, 2}, torch::kDouble) * 10.0;
-  const double s = 0.4;
+  const SpreadPointsCase c = RandomSpreadPoints(3);
+  const auto& [x, mu, log_std, v, s] = c;
   const auto got = ScaledPlanLogProb(x, mu, log_std, v, s);
   for (int j = 0; j < 5; ++j) {
-    const auto sigma = torch::diag(torch::exp(2.0 * log_std[j])) +
-                       s * s * torch::outer(v[j], v[j]);
+    const auto sigma = c.Sigma(j);
     const auto r = (x[j] - mu[j]).unsqueeze(1);
     const double maha = r.t().mm(torch::inverse(sigma)).mm(r).item<double>();
     const double expected =
@@ -247,6 +261,31 @@ TEST(Grpo, ScaledPlanLogProbIsTheDiagonalPlusRankOneGaussianOfEachPoint) {
   // No spread: the head's own diagonal Gaussian.
   EXPECT_TRUE(torch::allclose(ScaledPlanLogProb(x, mu, log_std, v, 0.0),
                               GaussianLogProb(x, mu, log_std)));
+}
+
+TEST(Grpo, AlongPlanLogProbIsThePointsMarginalAlongItsDirectionAndMovesTheMeanOnlyAlongIt) {
+  const SpreadPointsCase c = RandomSpreadPoints(5);
+  const auto& [x, mu_value, log_std, v, s] = c;
+  const auto mu = mu_value.clone().requires_grad_(true);
+  const auto got = AlongPlanLogProb(x, mu, log_std, v, s);
+  for (int j = 0; j < 5; ++j) {
+    // The 1-D marginal of N(mu, D + s^2 v v^T) along u = v / |v|: N(u . mu, u^T Sigma u).
+    const auto sigma = c.Sigma(j);
+    const auto u = v[j] / v[j].norm();
+    const double var = u.dot(sigma.mv(u)).item<double>();
+    const double d = u.dot(x[j] - mu[j].detach()).item<double>();
+    EXPECT_NEAR(got[j].item<double>(), -0.5 * (d * d / var + std::log(2.0 * M_PI * var)), 1e-9);
+  }
+  got.sum().backward();
+  // The mean's gradient lies along each point's direction: nothing across it.
+  for (int j = 0; j < 5; ++j) {
+    const auto across = torch::stack({-v[j][1], v[j][0]});
+    EXPECT_NEAR(mu.grad()[j].dot(across).item<double>(), 0.0, 1e-9) << j;
+    EXPECT_GT(mu.grad()[j].norm().item<double>(), 0.0) << j;
+  }
+  // A point that stands gives a finite constant.
+  const auto standing = AlongPlanLogProb(x, mu.detach(), log_std, torch::zeros({5, 2}, torch::kDouble), s);
+  EXPECT_TRUE(torch::isfinite(standing).all().item<bool>());
 }
 
 TEST(Grpo, PlanSpeedDirectionMovesEachPointAlongItsTangentByItsArcLength) {

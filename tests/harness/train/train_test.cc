@@ -556,6 +556,25 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
         ReadCurve(fs::path(speed.out_path).replace_extension("").string() + ".rft.csv");
     ASSERT_EQ(curve.size(), 1u);
     EXPECT_GT(curve[0].at("last_point_spread_m"), 3.0 * last_point_spread[0]);
+    // A one-iteration variant of `speed`: it runs, says what it does, and stays finite.
+    auto run_variant = [&](RftOptions v, const std::string& name, const std::string& says) {
+      v.out_path = (dir / name).string();
+      std::ostringstream v_log;
+      ASSERT_EQ(RunRft(v, v_log), 0) << v_log.str();
+      EXPECT_THAT(v_log.str(), HasSubstr(says));
+      for (float p : Parameters(v.out_path)) ASSERT_TRUE(std::isfinite(p));
+    };
+    // --along-plan-ratio: the objective moves the plan only in speed (what that moves is
+    // model_test's; smoke's groups may not collide at all); not with --exploration steps.
+    RftOptions along = speed;
+    along.along_plan_ratio = true;
+    run_variant(along, "rft_along.ckpt", "ratios along the plan");
+    along.step_noise = true;
+    EXPECT_THROW(RunRft(along, speed_log), std::invalid_argument);
+    // --reference-heading: the headings held to the reference too.
+    RftOptions heading = speed;
+    heading.reference_heading = true;
+    run_variant(heading, "rft_heading.ckpt", "holds the headings too");
     speed.speed_spread = std::nan("");
     EXPECT_THROW(RunRft(speed, speed_log), std::invalid_argument);
   }
