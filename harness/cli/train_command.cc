@@ -126,6 +126,9 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_flag("--along-plan-ratio", o->along_plan_ratio,
               "Ratios from each point's marginal along the plan: the objective moves the mean "
               "plan only in speed (not the paper's; docs/worldrft.md)");
+  c->add_flag("--exact-retime", o->exact_retime,
+              "Re-time the --speed-spread samples exactly along the mean plan's path (needs "
+              "--along-plan-ratio; docs/worldrft.md)");
   c->add_flag("--reference-heading", o->reference_heading,
               "The reference term also holds the plan's headings to the reference policy's "
               "(the Gaussian covers x, y only; docs/worldrft.md)");

@@ -72,6 +72,7 @@ Trajectory SampleAsPlan(const float* xy, int T, double interval_s) {
 struct Exploration {
   bool step_noise = false;
   double speed_spread = 0.0;
+  bool exact_retime = false;  // RftOptions::exact_retime
 };
 
 // A state's group of G samples around its mean plan mu [T, 2] with the head's spread log_std
@@ -88,8 +89,17 @@ torch::Tensor DrawSamples(const torch::Tensor& mu, const torch::Tensor& log_std,
   torch::Tensor samples =
       mu.unsqueeze(0).expand({G, T, 2}) + (e.step_noise ? model::PointsFromSteps(noise) : noise);
   if (e.speed_spread > 0.0) {
-    samples = samples + e.speed_spread * torch::randn({G, 1, 1}, gen) *
-                            model::PlanSpeedDirection(mu).unsqueeze(0);
+    const torch::Tensor z = e.speed_spread * torch::randn({G, 1, 1}, gen);
+    if (e.exact_retime) {
+      // Point j at arc length (1 + z) s_j along the mean's own polyline (extended past its
+      // ends): the same path at 1 + z times the speed, bends included.
+      const torch::Tensor arc = model::StepsFromPoints(mu).norm(2, -1).cumsum(0);  // [T]
+      const torch::Tensor retimed = model::PosesAlongPath(
+          mu.unsqueeze(0).expand({G, T, 2}), (1.0 + z.view({G, 1})) * arc.unsqueeze(0));
+      samples = samples - mu.unsqueeze(0) + retimed.narrow(-1, 0, 2);
+    } else {
+      samples = samples + z * model::PlanSpeedDirection(mu).unsqueeze(0);
+    }
   }
   return samples.contiguous();
 }
@@ -234,6 +244,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --along-plan-ratio takes each point's marginal along the plan; it does not "
         "apply to --exploration steps");
+  if (o.exact_retime && !(o.speed_spread > 0.0 && o.along_plan_ratio))
+    throw std::invalid_argument(
+        "wrft rft: --exact-retime re-times the --speed-spread samples and needs "
+        "--along-plan-ratio (their offsets across the plan are not Gaussian); add both");
   if (!(o.speed_spread >= 0.0 && std::isfinite(o.speed_spread)))
     throw std::invalid_argument("wrft rft: --speed-spread must be a finite number >= 0");
   torch::set_num_threads(o.threads > 0 ? o.threads
@@ -303,7 +317,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   }
   const int G = cfg.group_size, T = cfg.traj_points;
   const CollisionRule rule = o.at_fault_reward ? CollisionRule::kAtFault : CollisionRule::kAnyOverlap;
-  const Exploration exploration{o.step_noise, o.speed_spread};
+  const Exploration exploration{o.step_noise, o.speed_spread, o.exact_retime};
   const model::GrpoCoefficients coef{cfg.grpo_clip_eps, cfg.kl_coef, cfg.reference_coef,
                                      cfg.entropy_coef};
   out << "wrft rft: " << suite.scenarios.size() << " scenarios, G = " << G << ", "
@@ -313,6 +327,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       << (o.offroad_reward ? " and leaving the drivable area" : "")
       << (o.step_noise ? "; samples: Gaussian steps" : "; samples: Gaussian points");
   if (o.speed_spread > 0.0) out << ", speed scaled by 1 + N(0, " << o.speed_spread << "^2) per sample";
+  if (o.exact_retime) out << " (re-timed along the path)";
   if (o.along_plan_ratio) out << "; ratios along the plan";
   if (o.reference_heading) out << "; the reference term holds the headings too";
   out << (o.tune_encoder ? "; every parameter trains\n"

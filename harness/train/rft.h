@@ -71,6 +71,12 @@ struct RftOptions {
   // reference term hold it across. Exploration across the plan still draws the samples and
   // decides their rewards; only its noisy credit no longer steers. Not with step_noise.
   bool along_plan_ratio = false;
+  // The speed samples exactly re-timed: point j at arc length (1 + z) s_j along the mean plan's
+  // own polyline (model::PosesAlongPath), instead of moved by z s_j along its tangent, which on a
+  // bend puts both a braking and a hurrying sample outside it. The samples' offsets across the
+  // plan are then not Gaussian, so this needs along_plan_ratio (whose marginal along the plan the
+  // re-timing keeps to first order) and speed_spread > 0.
+  bool exact_retime = false;
   // The reference term also holds the plan's headings (the poses' third channel, which the
   // executed plan uses and no other GRPO term reads: the Gaussian is over x, y) to the reference
   // policy's: + reference_coef * mean squared heading difference (rad^2). Without it a GRPO step

@@ -569,6 +569,13 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     RftOptions along = speed;
     along.along_plan_ratio = true;
     run_variant(along, "rft_along.ckpt", "ratios along the plan");
+    // --exact-retime: the speed samples re-timed along the mean's path; only with the ratios
+    // along the plan.
+    RftOptions retime = along;
+    retime.exact_retime = true;
+    run_variant(retime, "rft_retime.ckpt", "(re-timed along the path)");
+    retime.along_plan_ratio = false;
+    EXPECT_THROW(RunRft(retime, speed_log), std::invalid_argument);
     along.step_noise = true;
     EXPECT_THROW(RunRft(along, speed_log), std::invalid_argument);
     // --reference-heading: the headings held to the reference too.
