@@ -14,6 +14,15 @@ torch::Tensor GaussianLogProb(const torch::Tensor& x, const torch::Tensor& mu,
   return (-0.5 * z * z - log_std - 0.5 * kLog2Pi).sum(-1);
 }
 
+namespace {
+// c = 1 + a v^T D^-1 v of Sigma = D + a v v^T (a = scale_std^2, D = diag(exp(log_std)^2)):
+// det Sigma = c det D (the matrix determinant lemma). [..., 2] -> [...].
+torch::Tensor RankOneDeterminantFactor(const torch::Tensor& inv_var, const torch::Tensor& direction,
+                                       double scale_std) {
+  return 1.0 + scale_std * scale_std * (direction * direction * inv_var).sum(-1);
+}
+}  // namespace
+
 torch::Tensor ScaledPlanLogProb(const torch::Tensor& x, const torch::Tensor& mu,
                                 const torch::Tensor& log_std, const torch::Tensor& direction,
                                 double scale_std) {
@@ -21,9 +30,8 @@ torch::Tensor ScaledPlanLogProb(const torch::Tensor& x, const torch::Tensor& mu,
   const torch::Tensor inv_var = torch::exp(-2.0 * log_std);
   const torch::Tensor r = x - mu;
   const double a = scale_std * scale_std;
-  // Sigma = D + a v v^T: Sigma^-1 = D^-1 - a D^-1 v v^T D^-1 / c, det Sigma = c det D, with
-  // c = 1 + a v^T D^-1 v.
-  const torch::Tensor c = 1.0 + a * (direction * direction * inv_var).sum(-1);
+  // Sigma^-1 = D^-1 - a D^-1 v v^T D^-1 / c (Sherman-Morrison).
+  const torch::Tensor c = RankOneDeterminantFactor(inv_var, direction, scale_std);
   const torch::Tensor r_v = (r * direction * inv_var).sum(-1);
   const torch::Tensor maha = (r * r * inv_var).sum(-1) - a * r_v * r_v / c;
   const double dims = static_cast<double>(x.size(-1));
@@ -117,8 +125,7 @@ GrpoTerms GrpoLoss(const torch::Tensor& samples, const torch::Tensor& mu,
     const torch::Tensor direction = spread.direction.detach();
     t.kl = (-ScaledPlanLogProb(mu_ref.detach(), mu, log_std, direction, spread.std)).mean();
     const torch::Tensor c =
-        1.0 + spread.std * spread.std *
-                  (direction * direction * torch::exp(-2.0 * log_std)).sum(-1);
+        RankOneDeterminantFactor(torch::exp(-2.0 * log_std), direction, spread.std);
     t.entropy = (GaussianEntropy(log_std) + 0.5 * torch::log(c)).mean();
   } else {
     t.kl = GaussianKlToReference(mu_ref.detach(), mu, log_std).mean();

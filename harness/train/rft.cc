@@ -433,6 +433,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     // sample_space, ref_space: the samples and the reference plan where densities are taken,
     // once (neither moves across the epochs).
     torch::Tensor samples, sample_space, old_log_prob, rewards = torch::zeros({S, G, T});
+    // The speed spread's direction per point: the sampling mean plan's (in the density's space),
+    // for the old log-probabilities and every epoch's loss.
+    const torch::Tensor spread_direction = space(model::PlanSpeedDirection(mean_plan));
     {
       torch::NoGradGuard no_grad;
       const torch::Tensor mu = mean_plan.unsqueeze(1).expand({S, G, T, 2});
@@ -455,7 +458,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         samples = torch::stack(groups);
       }
       sample_space = space(samples);
-      const torch::Tensor direction = space(model::PlanSpeedDirection(mu));
+      const torch::Tensor direction = spread_direction.unsqueeze(1).expand({S, G, T, 2});
       old_log_prob =
           o.along_plan_ratio
               ? model::AlongPlanLogProb(sample_space, space(mu), log_std, direction, o.speed_spread)
@@ -463,8 +466,6 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                          o.speed_spread);
     }
     const torch::Tensor ref_space = space(mu_ref);
-    // The speed spread's direction per point: the sampling mean plan (in the density's space).
-    const torch::Tensor spread_direction = space(model::PlanSpeedDirection(mean_plan));
     int collided = 0, mean_collided = 0;
     if (o.reactive) {
       for (int64_t i = 0; i < S; ++i) {
