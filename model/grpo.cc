@@ -1,5 +1,6 @@
 #include "model/grpo.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wrft::model {
@@ -54,10 +55,11 @@ torch::Tensor GaussianEntropy(const torch::Tensor& log_std) {
   return (log_std + 0.5 * (1.0 + kLog2Pi)).sum(-1);
 }
 
-torch::Tensor GroupRelativeRewards(const torch::Tensor& rewards) {
+torch::Tensor GroupRelativeRewards(const torch::Tensor& rewards, double std_floor) {
   const torch::Tensor mean = rewards.mean(0, /*keepdim=*/true);
   const torch::Tensor std = (rewards - mean).pow(2).mean(0, true).sqrt();
-  return torch::where(std > 0, (rewards - mean) / std.clamp_min(1e-12), torch::zeros_like(rewards));
+  return torch::where(std > 0, (rewards - mean) / std.clamp_min(std::max(std_floor, 1e-12)),
+                      torch::zeros_like(rewards));
 }
 
 torch::Tensor ReverseCumulativeAdvantage(const torch::Tensor& relative) {
@@ -98,6 +100,13 @@ torch::Tensor PlanSpeedDirection(const torch::Tensor& points) {
 
 torch::Tensor PointsFromSteps(const torch::Tensor& steps) { return steps.cumsum(-2); }
 
+torch::Tensor AcrossPlanL2(const torch::Tensor& mu, const torch::Tensor& mu_ref) {
+  const torch::Tensor direction = PlanSpeedDirection(mu_ref.detach());
+  const torch::Tensor tangent = direction / direction.norm(2, -1, true).clamp_min(1e-6);
+  const torch::Tensor normal = torch::stack({-tangent.select(-1, 1), tangent.select(-1, 0)}, -1);
+  return ((mu - mu_ref.detach()) * normal).sum(-1).pow(2).mean();
+}
+
 torch::Tensor ReferenceL2(const torch::Tensor& mu, const torch::Tensor& mu_ref) {
   return (mu - mu_ref).pow(2).sum(-1).mean();
 }
@@ -107,7 +116,7 @@ GrpoTerms GrpoLoss(const torch::Tensor& samples, const torch::Tensor& mu,
                    const torch::Tensor& old_log_prob, const torch::Tensor& rewards,
                    const GrpoCoefficients& c, const PlanScaleSpread& spread) {
   const torch::Tensor advantage =
-      ReverseCumulativeAdvantage(GroupRelativeRewards(rewards)).detach();
+      ReverseCumulativeAdvantage(GroupRelativeRewards(rewards, c.std_floor)).detach();
   const torch::Tensor log_prob =
       spread.along_plan_ratio
           ? AlongPlanLogProb(samples, mu, log_std, spread.direction.detach(), spread.std)

@@ -28,9 +28,10 @@ torch::Tensor AlongPlanLogProb(const torch::Tensor& x, const torch::Tensor& mu,
                                double scale_std);
 // Entropy of that Gaussian, summed over the last dim. [..., 2] -> [...].
 torch::Tensor GaussianEntropy(const torch::Tensor& log_std);
-// Per point: (r - mean over the group) / std over the group (population std); 0 where the std is
-// 0. [G, T] -> [G, T].
-torch::Tensor GroupRelativeRewards(const torch::Tensor& rewards);
+// Per point: (r - mean over the group) / max(std over the group (population std), std_floor); 0
+// where the std is 0. [G, T] -> [G, T]. std_floor > 0 keeps a small reward difference small: without
+// it any spread, however slight, is scaled to unit advantages (docs/worldrft.md, "Progress").
+torch::Tensor GroupRelativeRewards(const torch::Tensor& rewards, double std_floor = 0.0);
 // Advantage of point j = sum of relative rewards of points j .. T-1. [G, T] -> [G, T].
 torch::Tensor ReverseCumulativeAdvantage(const torch::Tensor& relative);
 // min(ratio * adv, clip(ratio, 1 - eps, 1 + eps) * adv), elementwise.
@@ -42,6 +43,11 @@ torch::Tensor GaussianKlToReference(const torch::Tensor& mu_ref, const torch::Te
                                     const torch::Tensor& log_std);
 // Mean squared L2 distance between current and reference means. [..., 2] -> scalar.
 torch::Tensor ReferenceL2(const torch::Tensor& mu, const torch::Tensor& mu_ref);
+// Mean over points of the squared offset of mu from mu_ref across the reference plan: the
+// component of mu - mu_ref along the unit normal of the reference's tangent at each point
+// (PlanSpeedDirection's), m^2. A point whose reference stands (no tangent) counts 0. Holds the
+// path while leaving the speed free. [..., T, 2] -> [].
+torch::Tensor AcrossPlanL2(const torch::Tensor& mu, const torch::Tensor& mu_ref);
 
 // The step from each point to the next, the first from the ego's origin: a plan seen as the
 // displacements it is drawn with one at a time. [..., T, 2] -> [..., T, 2]; PointsFromSteps
@@ -55,6 +61,7 @@ struct GrpoCoefficients {
   double kl = 0.1;
   double reference = 0.12;
   double entropy = 0.1;
+  double std_floor = 0.0;  // GroupRelativeRewards' (0: the paper's normalisation)
 };
 
 struct GrpoTerms {

@@ -106,6 +106,18 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_flag("--offroad-reward", o->offroad_reward,
               "A sample also costs -1 from the first point its box leaves the drivable area (not "
               "the paper's; non-reactive only; docs/worldrft.md)");
+  c->add_option("--progress-reward", o->progress_reward,
+                "Add this x each sample's ego progress (EP) among its group's samples that do not "
+                "fail to its last point's reward (not the paper's; 0: collisions only)")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--reference-across", o->reference_across,
+                "Add this x the mean squared offset (m^2) of the plan from the reference plan across "
+                "its path: GRPO moves the speed, the imitation policy keeps the path (0: off)")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--std-floor", o->std_floor,
+                "Floor on a group's reward std in the group-relative rewards (0: the paper's); "
+                "with --progress-reward, keeps small progress differences small")
+      ->check(CLI::NonNegativeNumber);
   c->add_flag("--at-fault-reward", o->at_fault_reward,
               "Reward only overlaps NAVSIM would blame the ego for (not while it stands, not from "
               "behind); default: every overlap, the paper's");

@@ -9,6 +9,8 @@
 #include <optional>
 #include <ostream>
 #include <random>
+#include <string>
+#include <utility>
 
 #include "harness/eval/episode.h"
 #include "harness/eval/policy.h"
@@ -18,6 +20,7 @@
 #include "harness/train/curves.h"
 #include "harness/train/data_parallel.h"
 #include "harness/train/offroad_reward.h"
+#include "harness/train/progress_reward.h"
 #include "harness/train/tick_sample.h"
 #include "model/camera_layout.h"
 #include "model/checkpoint.h"
@@ -250,6 +253,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         "--along-plan-ratio (their offsets across the plan are not Gaussian); add both");
   if (!(o.speed_spread >= 0.0 && std::isfinite(o.speed_spread)))
     throw std::invalid_argument("wrft rft: --speed-spread must be a finite number >= 0");
+  for (const auto& [flag, value] : {std::pair<const char*, double>{"--progress-reward", o.progress_reward},
+                                    {"--std-floor", o.std_floor},
+                                    {"--reference-across", o.reference_across}}) {
+    if (!(value >= 0.0 && std::isfinite(value)))
+      throw std::invalid_argument(std::string("wrft rft: ") + flag + " must be a finite number >= 0");
+  }
   torch::set_num_threads(o.threads > 0 ? o.threads
                                        : std::max(1u, std::thread::hardware_concurrency()));
   const model::WorldRftConfig cfg = model::ReadCheckpointConfig(o.init_path);
@@ -319,7 +328,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   const CollisionRule rule = o.at_fault_reward ? CollisionRule::kAtFault : CollisionRule::kAnyOverlap;
   const Exploration exploration{o.step_noise, o.speed_spread, o.exact_retime};
   const model::GrpoCoefficients coef{cfg.grpo_clip_eps, cfg.kl_coef, cfg.reference_coef,
-                                     cfg.entropy_coef};
+                                     cfg.entropy_coef, o.std_floor};
   out << "wrft rft: " << suite.scenarios.size() << " scenarios, G = " << G << ", "
       << o.states_per_iteration << " states per iteration, lr " << o.lr << ", KL " << coef.kl
       << ", reference " << coef.reference << ", entropy " << coef.entropy
@@ -330,6 +339,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.exact_retime) out << " (re-timed along the path)";
   if (o.along_plan_ratio) out << "; ratios along the plan";
   if (o.reference_heading) out << "; the reference term holds the headings too";
+  if (o.progress_reward > 0.0) out << "; reward + " << o.progress_reward << " x EP";
+  if (o.std_floor > 0.0) out << ", group std floored at " << o.std_floor;
+  if (o.reference_across > 0.0) out << "; + " << o.reference_across << " x the offset across the reference path";
   out << (o.tune_encoder ? "; every parameter trains\n"
                          : "; the planner trains, the encoder stays --init's\n");
   net->eval();  // BatchNorm statistics stay those of imitation; gradients still flow
@@ -494,6 +506,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         for (int g = 0; g < G; ++g) collided += r[g * T + T - 1] < 0;
       }
     }
+    if (o.progress_reward > 0.0) {
+      for (int64_t i = 0; i < S; ++i) {
+        AddProgressRewards(samples[i].data_ptr<float>(), mean_plan[i].data_ptr<float>(), G, T,
+                           o.progress_reward, rewards[i].data_ptr<float>());
+      }
+    }
     std::map<std::string, double> row;
     for (int epoch = 0; epoch < o.epochs; ++epoch) {
       const model::PlanOutputs po = epoch == 0 ? first_pass : plan_of(net);
@@ -504,6 +522,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       if (o.reference_heading) {
         loss = coef.reference * (po.traj.select(-1, 2) - heading_ref).pow(2).mean();
       }
+      if (o.reference_across > 0.0) loss = loss + o.reference_across * model::AcrossPlanL2(mu, mu_ref);
       double kl = 0, entropy = 0, ref = 0, clip = 0;
       for (int64_t i = 0; i < S; ++i) {
         const torch::Tensor mu_g = mu[i].unsqueeze(0).expand({G, T, 2});

@@ -83,6 +83,19 @@ struct RftOptions {
   // large enough to change the speeds may turn the headings freely (model/weights/README.md,
   // stage G).
   bool reference_heading = false;
+  // A progress term (not the paper's): + progress_reward * EP_g on each sample's last point, EP_g
+  // its progress along the mean plan's path over the best of the group's samples that neither
+  // collide nor leave the road (AddProgressRewards, progress_reward.h). 0: collisions only.
+  double progress_reward = 0.0;
+  // GroupRelativeRewards' floor on the group's std (model::GrpoCoefficients::std_floor): with a
+  // progress term, a group where nothing collides would otherwise see its small progress
+  // differences scaled to unit advantages, as large as a collision's. 0: the paper's.
+  double std_floor = 0.0;
+  // + reference_across * the mean squared offset of the executed plan from the reference plan
+  // across the reference's path (model::AcrossPlanL2, m^2; not the paper's): the along-plan
+  // ratios move the plan in speed only, but shared weights still carry it sideways; this holds
+  // the path to the imitation policy's harder than the reference term (0.12 on every direction).
+  double reference_across = 0.0;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

@@ -174,6 +174,45 @@ TEST(Losses, TurnWeightsCountCurvesMoreByHand) {
   EXPECT_NEAR(w[2].item<double>(), 5.0, 1e-6);  // capped at 5 m to the side
 }
 
+TEST(Grpo, AcrossPlanL2CountsOnlyTheOffsetAcrossTheReferencePath) {
+  // A straight reference plan along +x, 4 points 5 m apart, and one turning left: (5, 0), then
+  // 5 m per point along +y from (5, 0).
+  torch::Tensor straight = torch::zeros({1, 4, 2});
+  for (int j = 0; j < 4; ++j) straight.index_put_({0, j, 0}, 5.0 * (j + 1));
+  // Moved 2 m along the path (faster): nothing across.
+  EXPECT_NEAR(AcrossPlanL2(straight + torch::tensor({2.0f, 0.0f}), straight).item<double>(), 0.0,
+              1e-10);
+  // Moved 0.5 m left and 3 m along: 0.25 m^2 at every point.
+  torch::Tensor mu = (straight + torch::tensor({3.0f, 0.5f})).requires_grad_(true);
+  const torch::Tensor l2 = AcrossPlanL2(mu, straight);
+  EXPECT_NEAR(l2.item<double>(), 0.25, 1e-6);
+  l2.backward();
+  // d/dy of the mean of 4 squared offsets: 2 * 0.5 / 4; nothing along x.
+  EXPECT_NEAR(mu.grad()[0][1][0].item<double>(), 0.0, 1e-7);
+  EXPECT_NEAR(mu.grad()[0][1][1].item<double>(), 0.25, 1e-6);
+  // On the bend's second leg the path runs along +y: an offset in x is across, one in y along.
+  torch::Tensor bend = torch::tensor({{{5.0f, 0.0f}, {5.0f, 5.0f}, {5.0f, 10.0f}, {5.0f, 15.0f}}});
+  torch::Tensor moved = bend.clone();
+  moved.index_put_({0, 3, 1}, 17.0);  // 2 m further along the last leg
+  EXPECT_NEAR(AcrossPlanL2(moved, bend).item<double>(), 0.0, 1e-10);
+  moved.index_put_({0, 3, 0}, 6.0);  // and 1 m to its right
+  EXPECT_NEAR(AcrossPlanL2(moved, bend).item<double>(), 1.0 / 4.0, 1e-6);
+  // A reference that stands has no path: 0.
+  EXPECT_NEAR(AcrossPlanL2(straight, torch::zeros({1, 4, 2})).item<double>(), 0.0, 1e-10);
+}
+
+TEST(Grpo, StdFloorKeepsSmallRewardDifferencesSmall) {
+  // A group of 4 one-point samples whose rewards differ by 0.1 (std 0.05): unit advantages
+  // without a floor, a tenth of that under a 0.5 floor: (r - mean) / 0.5.
+  const auto r = torch::tensor({{0.1}, {0.0}, {0.1}, {0.0}}, torch::kDouble);
+  EXPECT_NEAR(GroupRelativeRewards(r)[0][0].item<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(GroupRelativeRewards(r, 0.5)[0][0].item<double>(), 0.1, 1e-12);
+  EXPECT_NEAR(GroupRelativeRewards(r, 0.5)[1][0].item<double>(), -0.1, 1e-12);
+  // A spread above the floor is untouched: one collision in four (std sqrt(3) / 4 = 0.433).
+  const auto c = torch::tensor({{-1.0}, {0.0}, {0.0}, {0.0}}, torch::kDouble);
+  EXPECT_TRUE(torch::equal(GroupRelativeRewards(c, 0.4), GroupRelativeRewards(c)));
+}
+
 TEST(Grpo, RelativeRewardsAdvantagesObjectiveKlByHand) {
   // A group of 3 samples of 4 points; sample 0 collides at points 2 and 3, sample 1 at point 3.
   const auto r = torch::tensor(

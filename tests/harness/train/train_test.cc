@@ -18,6 +18,7 @@
 #include "harness/train/collect.h"
 #include "harness/train/collision_reward.h"
 #include "harness/train/offroad_reward.h"
+#include "harness/train/progress_reward.h"
 #include "harness/train/dataset.h"
 #include "harness/train/imitation.h"
 #include "harness/train/rft.h"
@@ -187,6 +188,51 @@ TEST(OffRoadReward, DriftingOffARoadIsMinusOneFromTheFirstCornerOutsideStayingOn
   // The front bumper (4.049 m ahead of the axle) passes y = 120 when the axle passes 35.95 m
   // along: point 7 (40 m) and no earlier one.
   for (int j = 0; j < T; ++j) EXPECT_EQ(end[j], j >= 7 ? -1.0f : 0.0f) << j;
+}
+
+TEST(ProgressReward, EpOfEachSampleAgainstTheBestThatDidNotFailOnTheLastPointOnly) {
+  // The mean plan bends: 5 m per point along +x for 4 points, then 5 m per point along +y (arc
+  // 20 m at point 3, 40 m at point 7).
+  const int T = 8;
+  std::vector<float> mean;
+  for (int j = 0; j < 4; ++j) mean.insert(mean.end(), {5.0f * (j + 1), 0.0f});
+  for (int j = 0; j < 4; ++j) mean.insert(mean.end(), {20.0f, 5.0f * (j + 1)});
+  // Four samples, only their last points matter: at arc 30 m (on the bend's second leg, 0.5 m
+  // to its side), at 40 m (the mean's end), 10 m past it (on the straight extension) and at 60 m
+  // but failing (a collision from point 5 on).
+  std::vector<float> xy(4 * T * 2, 0.0f);
+  auto set_last = [&](int g, float x, float y) {
+    xy[(g * T + T - 1) * 2] = x;
+    xy[(g * T + T - 1) * 2 + 1] = y;
+  };
+  set_last(0, 20.5f, 10.0f);
+  set_last(1, 20.0f, 20.0f);
+  set_last(2, 20.0f, 30.0f);
+  set_last(3, 20.0f, 40.0f);
+  std::vector<float> rewards(4 * T, 0.0f);
+  for (int j = 5; j < T; ++j) rewards[3 * T + j] = -1.0f;
+  AddProgressRewards(xy.data(), mean.data(), 4, T, 0.5, rewards.data());
+  // The best sample that did not fail is sample 2 (50 m): EP 0.6, 0.8, 1; the failed one 0.
+  EXPECT_NEAR(rewards[T - 1], 0.5 * 30.0 / 50.0, 1e-5);
+  EXPECT_NEAR(rewards[2 * T - 1], 0.5 * 40.0 / 50.0, 1e-5);
+  EXPECT_NEAR(rewards[3 * T - 1], 0.5, 1e-5);
+  EXPECT_EQ(rewards[4 * T - 1], -1.0f);
+  for (int g = 0; g < 4; ++g) {
+    for (int j = 0; j < T - 1; ++j) EXPECT_EQ(rewards[g * T + j], g == 3 && j >= 5 ? -1.0f : 0.0f);
+  }
+  // Under NAVSIM's 5 m threshold nothing is compared: EP 1 for every sample that did not fail.
+  std::vector<float> creep(2 * T * 2, 0.0f), creep_mean(T * 2, 0.0f);
+  for (int j = 0; j < T; ++j) creep_mean[2 * j] = 0.5f * (j + 1);
+  creep[(T - 1) * 2] = 1.0f;
+  creep[(2 * T - 1) * 2] = 4.0f;
+  std::vector<float> small(2 * T, 0.0f);
+  AddProgressRewards(creep.data(), creep_mean.data(), 2, T, 0.5, small.data());
+  EXPECT_NEAR(small[T - 1], 0.5, 1e-6);
+  EXPECT_NEAR(small[2 * T - 1], 0.5, 1e-6);
+  // A mean plan that stands has no path: EP 1 as well (no progress to compare).
+  std::vector<float> stand(T * 2, 0.0f), none(2 * T, 0.0f);
+  AddProgressRewards(creep.data(), stand.data(), 2, T, 0.5, none.data());
+  EXPECT_NEAR(none[T - 1], 0.5, 1e-6);
 }
 
 TEST(CollisionReward, AtFaultRuleIgnoresCarsFromBehindAndContactsWhileStandingNotStoppedCars) {
@@ -562,6 +608,7 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
       std::ostringstream v_log;
       ASSERT_EQ(RunRft(v, v_log), 0) << v_log.str();
       EXPECT_THAT(v_log.str(), HasSubstr(says));
+      speed_log << v_log.str();
       for (float p : Parameters(v.out_path)) ASSERT_TRUE(std::isfinite(p));
     };
     // --along-plan-ratio: the objective moves the plan only in speed (what that moves is
@@ -582,6 +629,22 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     RftOptions heading = speed;
     heading.reference_heading = true;
     run_variant(heading, "rft_heading.ckpt", "holds the headings too");
+    // --progress-reward with --std-floor, and --reference-across: they run, say so, stay finite;
+    // a NaN weight is refused naming its flag.
+    RftOptions progress = retime;
+    progress.along_plan_ratio = true;
+    progress.progress_reward = 0.5;
+    progress.std_floor = 0.3;
+    progress.reference_across = 1.0;
+    run_variant(progress, "rft_progress.ckpt", "x EP, group std floored at 0.3");
+    EXPECT_THAT(speed_log.str(), HasSubstr("x the offset across the reference path"));
+    progress.progress_reward = std::nan("");
+    try {
+      RunRft(progress, speed_log);
+      ADD_FAILURE() << "a NaN --progress-reward was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr("--progress-reward"));
+    }
     speed.speed_spread = std::nan("");
     EXPECT_THROW(RunRft(speed, speed_log), std::invalid_argument);
   }
