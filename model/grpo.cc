@@ -7,6 +7,13 @@ namespace wrft::model {
 
 namespace {
 constexpr double kLog2Pi = 1.8378770664093453;  // log(2 pi)
+
+// Per point the unit normal left of the plan's tangent (PlanSpeedDirection's); 0 where it stands.
+torch::Tensor UnitLeftNormal(const torch::Tensor& points) {
+  const torch::Tensor direction = PlanSpeedDirection(points);
+  const torch::Tensor tangent = direction / direction.norm(2, -1, true).clamp_min(1e-6);
+  return torch::stack({-tangent.select(-1, 1), tangent.select(-1, 0)}, -1);
+}
 }
 
 torch::Tensor GaussianLogProb(const torch::Tensor& x, const torch::Tensor& mu,
@@ -98,12 +105,19 @@ torch::Tensor PlanSpeedDirection(const torch::Tensor& points) {
   return arc * tangent;
 }
 
+torch::Tensor PlanLateralDirection(const torch::Tensor& points) {
+  const int64_t T = points.size(-2);
+  const torch::Tensor normal = UnitLeftNormal(points);
+  const double half = std::max<int64_t>(1, T / 2);
+  const torch::Tensor ramp =
+      (torch::arange(1, T + 1, points.options()) / half).clamp_max(1.0).unsqueeze(-1);  // [T, 1]
+  return normal * ramp;
+}
+
 torch::Tensor PointsFromSteps(const torch::Tensor& steps) { return steps.cumsum(-2); }
 
 torch::Tensor AcrossPlanL2(const torch::Tensor& mu, const torch::Tensor& mu_ref) {
-  const torch::Tensor direction = PlanSpeedDirection(mu_ref.detach());
-  const torch::Tensor tangent = direction / direction.norm(2, -1, true).clamp_min(1e-6);
-  const torch::Tensor normal = torch::stack({-tangent.select(-1, 1), tangent.select(-1, 0)}, -1);
+  const torch::Tensor normal = UnitLeftNormal(mu_ref.detach());
   return ((mu - mu_ref.detach()) * normal).sum(-1).pow(2).mean();
 }
 
@@ -123,7 +137,12 @@ GrpoTerms GrpoLoss(const torch::Tensor& samples, const torch::Tensor& mu,
       : spread.std > 0.0
           ? ScaledPlanLogProb(samples, mu, log_std, spread.direction.detach(), spread.std)
           : GaussianLogProb(samples, mu, log_std);
-  const torch::Tensor ratio = torch::exp(log_prob - old_log_prob.detach());
+  const torch::Tensor log_prob_all =
+      spread.along_plan_ratio && spread.lateral_std > 0.0
+          ? log_prob + AlongPlanLogProb(samples, mu, log_std, spread.lateral_direction.detach(),
+                                        spread.lateral_std)
+          : log_prob;
+  const torch::Tensor ratio = torch::exp(log_prob_all - old_log_prob.detach());
   GrpoTerms t;
   t.objective = ClippedObjective(ratio, advantage, c.clip_eps).mean();
   t.clip_fraction = ((ratio.detach() - 1.0).abs() > c.clip_eps).to(torch::kFloat).mean();

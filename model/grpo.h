@@ -78,6 +78,12 @@ struct GrpoTerms {
 // the one before). A plan that stands (no length) gives 0. [..., T, 2] -> [..., T, 2].
 torch::Tensor PlanSpeedDirection(const torch::Tensor& points);
 
+// The direction a plan's points move when it is shifted w metres to its left, reaching the full
+// shift over the first half of its points (2 s of an 8-point, 4 s plan) and keeping it: per point
+// min(1, (j + 1) / (T / 2)) times the unit normal (left of the tangent PlanSpeedDirection takes),
+// 0 where the plan stands. [..., T, 2] -> [..., T, 2] (unit-free: multiply by w in m).
+torch::Tensor PlanLateralDirection(const torch::Tensor& points);
+
 // A sampling distribution wider than the Gaussian head along one direction per point: the
 // samples were drawn as mu + z * direction + eps (ScaledPlanLogProb). direction [G, T, 2], fixed
 // (detached) while the policy moves; std 0: the head's own Gaussian.
@@ -88,6 +94,13 @@ struct PlanScaleSpread {
   // objective then moves the mean plan only along itself (its speed); the KL, the reference term
   // and the entropy stay the whole distribution's and hold it across.
   bool along_plan_ratio = false;
+  // Exploration across the plan too (with along_plan_ratio only): samples also shifted by
+  // w * lateral_direction, w ~ N(0, lateral_std^2) per sample (PlanLateralDirection). The ratios
+  // then add each point's marginal across the plan (AlongPlanLogProb along lateral_direction) to
+  // the one along it: a pseudo-likelihood of the two 1-D marginals, exact where the plan is
+  // straight. The KL and the entropy stay those of the speed spread alone.
+  torch::Tensor lateral_direction;
+  double lateral_std = 0.0;
 };
 
 // samples, mu, mu_ref [G, T, 2]; log_std [G, T, 2]; old_log_prob [G, T] (detached, of the

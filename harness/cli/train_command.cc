@@ -114,6 +114,11 @@ std::function<int()> AddRftCommand(CLI::App& app) {
                 "Add this x the mean squared offset (m^2) of the plan from the reference plan across "
                 "its path: GRPO moves the speed, the imitation policy keeps the path (0: off)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--lateral-spread", o->lateral_spread,
+                "Also shift each sample sideways by N(0, this^2) m, reached over the first 2 s "
+                "(with --offroad-reward: plans nearer to and further from the road's edge; needs "
+                "--along-plan-ratio)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--std-floor", o->std_floor,
                 "Floor on a group's reward std in the group-relative rewards (0: the paper's); "
                 "with --progress-reward, keeps small progress differences small")

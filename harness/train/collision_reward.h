@@ -10,10 +10,6 @@
 
 namespace wrft::train {
 
-// samples_xy: G x T x 2 floats (ego frame at planning time, m), point j at (j + 1) x interval_s;
-// agents' futures at 0.1 s from the same planning time. The ego's heading at a point is the
-// direction from the previous point (the origin for the first), kept while it moves < 5 cm.
-// Returns G x T rewards.
 // The ego's heading (rad) at each of T points xy [T, 2] (ego frame): the direction from the
 // previous point (the origin for the first), kept while it moves < 5 cm.
 std::vector<double> PointHeadings(const float* xy, int T);
@@ -29,6 +25,10 @@ enum class CollisionRule {
   kAtFault,
 };
 
+// samples_xy: G x T x 2 floats (ego frame at planning time, m), point j at (j + 1) x interval_s;
+// agents' futures at 0.1 s from the same planning time. The ego's heading at a point is the
+// direction from the previous point (the origin for the first), kept while it moves < 5 cm.
+// Returns G x T rewards.
 std::vector<float> CollisionRewards(const float* samples_xy, int G, int T, double interval_s,
                                     const std::vector<AgentFuture>& agents,
                                     const scoring::VehicleParams& vehicle = {},

@@ -76,6 +76,7 @@ struct Exploration {
   bool step_noise = false;
   double speed_spread = 0.0;
   bool exact_retime = false;  // RftOptions::exact_retime
+  double lateral_spread = 0.0;  // RftOptions::lateral_spread, m
 };
 
 // A state's group of G samples around its mean plan mu [T, 2] with the head's spread log_std
@@ -103,6 +104,11 @@ torch::Tensor DrawSamples(const torch::Tensor& mu, const torch::Tensor& log_std,
     } else {
       samples = samples + z * model::PlanSpeedDirection(mu).unsqueeze(0);
     }
+  }
+  if (e.lateral_spread > 0.0) {
+    // Drawn after z, so runs without it keep their samples.
+    const torch::Tensor w = e.lateral_spread * torch::randn({G, 1, 1}, gen);
+    samples = samples + w * model::PlanLateralDirection(mu).unsqueeze(0);
   }
   return samples.contiguous();
 }
@@ -251,11 +257,16 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --exact-retime re-times the --speed-spread samples and needs "
         "--along-plan-ratio (their offsets across the plan are not Gaussian); add both");
+  if (o.lateral_spread > 0.0 && !o.along_plan_ratio)
+    throw std::invalid_argument(
+        "wrft rft: --lateral-spread credits its shifts through the marginal across the plan, "
+        "which needs --along-plan-ratio; add it");
   if (!(o.speed_spread >= 0.0 && std::isfinite(o.speed_spread)))
     throw std::invalid_argument("wrft rft: --speed-spread must be a finite number >= 0");
   for (const auto& [flag, value] : {std::pair<const char*, double>{"--progress-reward", o.progress_reward},
                                     {"--std-floor", o.std_floor},
-                                    {"--reference-across", o.reference_across}}) {
+                                    {"--reference-across", o.reference_across},
+                                    {"--lateral-spread", o.lateral_spread}}) {
     if (!(value >= 0.0 && std::isfinite(value)))
       throw std::invalid_argument(std::string("wrft rft: ") + flag + " must be a finite number >= 0");
   }
@@ -326,7 +337,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   }
   const int G = cfg.group_size, T = cfg.traj_points;
   const CollisionRule rule = o.at_fault_reward ? CollisionRule::kAtFault : CollisionRule::kAnyOverlap;
-  const Exploration exploration{o.step_noise, o.speed_spread, o.exact_retime};
+  const Exploration exploration{o.step_noise, o.speed_spread, o.exact_retime, o.lateral_spread};
   const model::GrpoCoefficients coef{cfg.grpo_clip_eps, cfg.kl_coef, cfg.reference_coef,
                                      cfg.entropy_coef, o.std_floor};
   out << "wrft rft: " << suite.scenarios.size() << " scenarios, G = " << G << ", "
@@ -338,6 +349,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.speed_spread > 0.0) out << ", speed scaled by 1 + N(0, " << o.speed_spread << "^2) per sample";
   if (o.exact_retime) out << " (re-timed along the path)";
   if (o.along_plan_ratio) out << "; ratios along the plan";
+  if (o.lateral_spread > 0.0) out << "; samples shifted sideways by N(0, " << o.lateral_spread << "^2) m (ratios across too)";
   if (o.reference_heading) out << "; the reference term holds the headings too";
   if (o.progress_reward > 0.0) out << "; reward + " << o.progress_reward << " x EP";
   if (o.std_floor > 0.0) out << ", group std floored at " << o.std_floor;
@@ -448,6 +460,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     // The speed spread's direction per point: the sampling mean plan's (in the density's space),
     // for the old log-probabilities and every epoch's loss.
     const torch::Tensor spread_direction = space(model::PlanSpeedDirection(mean_plan));
+    // --lateral-spread: the direction each point is shifted sideways along (unit-free).
+    const torch::Tensor lateral_direction = model::PlanLateralDirection(mean_plan);
     {
       torch::NoGradGuard no_grad;
       const torch::Tensor mu = mean_plan.unsqueeze(1).expand({S, G, T, 2});
@@ -476,6 +490,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
               ? model::AlongPlanLogProb(sample_space, space(mu), log_std, direction, o.speed_spread)
               : model::ScaledPlanLogProb(sample_space, space(mu), log_std, direction,
                                          o.speed_spread);
+      if (o.lateral_spread > 0.0) {
+        old_log_prob = old_log_prob +
+                       model::AlongPlanLogProb(sample_space, space(mu), log_std,
+                                               lateral_direction.unsqueeze(1).expand({S, G, T, 2}),
+                                               o.lateral_spread);
+      }
     }
     const torch::Tensor ref_space = space(mu_ref);
     int collided = 0, mean_collided = 0;
@@ -531,7 +551,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
             sample_space[i], space(mu_g), ls_g, ref_space[i].unsqueeze(0).expand({G, T, 2}),
             old_log_prob[i], rewards[i], coef,
             {spread_direction[i].unsqueeze(0).expand({G, T, 2}), o.speed_spread,
-             o.along_plan_ratio});
+             o.along_plan_ratio, lateral_direction[i].unsqueeze(0).expand({G, T, 2}),
+             o.lateral_spread});
         loss = loss + t.loss / static_cast<double>(S);
         kl += t.kl.item<double>();
         entropy += t.entropy.item<double>();

@@ -96,6 +96,11 @@ struct RftOptions {
   // ratios move the plan in speed only, but shared weights still carry it sideways; this holds
   // the path to the imitation policy's harder than the reference term (0.12 on every direction).
   double reference_across = 0.0;
+  // Exploration across the plan (not the paper's): each sample also shifted w metres sideways,
+  // reached over the first 2 s (model::PlanLateralDirection), w ~ N(0, lateral_spread^2) per
+  // sample, so that with the off-road reward a group holds plans nearer to and further from the
+  // road's edge. Needs along_plan_ratio (the ratios then add the marginal across the plan).
+  double lateral_spread = 0.0;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

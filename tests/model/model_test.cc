@@ -396,6 +396,51 @@ TEST(Grpo, SpeedSpreadGroupPullsTheMeanPlanTowardTheSampleThatBrakes) {
   EXPECT_LT(head_only[1][T - 1].item<double>(), old_log_prob[1][T - 1].item<double>() - 100.0);
 }
 
+TEST(Grpo, LateralSpreadGroupPullsTheMeanPlanTowardTheSampleThatKeepsLeft) {
+  // A straight 8-point plan along +x: the lateral direction is the left normal (+y) ramped over
+  // the first half of the points, 0 where a plan stands.
+  const int64_t T = 8;
+  auto mean = torch::zeros({T, 2}, torch::kDouble);
+  for (int64_t j = 0; j < T; ++j) mean[j][0] = 5.0 * (j + 1);
+  const auto lateral = PlanLateralDirection(mean);
+  const double ramp[T] = {0.25, 0.5, 0.75, 1, 1, 1, 1, 1};
+  for (int64_t j = 0; j < T; ++j) {
+    EXPECT_NEAR(lateral[j][0].item<double>(), 0.0, 1e-9) << j;
+    EXPECT_NEAR(lateral[j][1].item<double>(), ramp[j], 1e-9) << j;
+  }
+  EXPECT_NEAR(PlanLateralDirection(torch::zeros({T, 2}, torch::kDouble)).abs().max().item<double>(),
+              0.0, 1e-12);
+  // A group of two: 1 m to the left stays on the road, 1 m to the right leaves it from point 2
+  // on. The objective's gradient (ratios along and across the plan) points left at every point
+  // and has nothing along the plan: an ascent step on J moves the mean plan left.
+  const auto mu = mean.clone().requires_grad_(true);
+  const auto samples = torch::stack({mean + lateral, mean - lateral});
+  const auto log_std = torch::full({2, T, 2}, -1.5, torch::kDouble);
+  const auto speed = PlanSpeedDirection(mean).unsqueeze(0).expand({2, T, 2});
+  const auto side = lateral.unsqueeze(0).expand({2, T, 2});
+  const auto m2 = mean.unsqueeze(0).expand({2, T, 2});
+  const auto old_log_prob = (AlongPlanLogProb(samples, m2, log_std, speed, 0.4) +
+                             AlongPlanLogProb(samples, m2, log_std, side, 0.5))
+                                .detach();
+  auto rewards = torch::zeros({2, T}, torch::kDouble);
+  rewards.index_put_({1, torch::indexing::Slice(2, T)}, -1.0);
+  PlanScaleSpread spread{speed, 0.4, true, side, 0.5};
+  const GrpoTerms t = GrpoLoss(samples, mu.unsqueeze(0).expand({2, T, 2}), log_std, m2,
+                               old_log_prob, rewards, GrpoCoefficients{}, spread);
+  t.objective.backward();  // the objective alone: J rises as the mean moves left
+  for (int64_t j = 0; j < T; ++j) {
+    EXPECT_GT(mu.grad()[j][1].item<double>(), 0.0) << j;
+    EXPECT_NEAR(mu.grad()[j][0].item<double>(), 0.0, 1e-9) << j;
+  }
+  // Without the lateral spread the same group gives no credit across: the ratios are along only.
+  const auto mu2 = mean.clone().requires_grad_(true);
+  const GrpoTerms along = GrpoLoss(samples, mu2.unsqueeze(0).expand({2, T, 2}), log_std, m2,
+                                   AlongPlanLogProb(samples, m2, log_std, speed, 0.4).detach(),
+                                   rewards, GrpoCoefficients{}, {speed, 0.4, true});
+  along.objective.backward();
+  EXPECT_NEAR(mu2.grad().abs().max().item<double>(), 0.0, 1e-9);
+}
+
 TEST(Projection, PointAheadHitsTheFrontColumnCoreProjectsAndBehindIsMasked) {
   const CameraLayout layout = NavsimLayout(0.25);
   const int front = 1;

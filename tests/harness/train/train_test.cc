@@ -636,8 +636,21 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     progress.progress_reward = 0.5;
     progress.std_floor = 0.3;
     progress.reference_across = 1.0;
+    progress.lateral_spread = 0.5;
+    progress.offroad_reward = true;
     run_variant(progress, "rft_progress.ckpt", "x EP, group std floored at 0.3");
     EXPECT_THAT(speed_log.str(), HasSubstr("x the offset across the reference path"));
+    EXPECT_THAT(speed_log.str(), HasSubstr("samples shifted sideways by N(0, 0.5^2) m"));
+    // --lateral-spread credits its shifts across the plan: refused without the along-plan ratio.
+    RftOptions lateral = progress;
+    lateral.along_plan_ratio = false;
+    lateral.exact_retime = false;
+    try {
+      RunRft(lateral, speed_log);
+      ADD_FAILURE() << "--lateral-spread without --along-plan-ratio was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr("--along-plan-ratio"));
+    }
     progress.progress_reward = std::nan("");
     try {
       RunRft(progress, speed_log);
