@@ -180,6 +180,7 @@ int main(int argc, char** argv) {
   verbs.push_back(wrft::harness::AddTrainGeometryCommand(app));
   verbs.push_back(wrft::harness::AddTrainVarianceCommand(app));
   verbs.push_back(wrft::harness::AddRftCommand(app));
+  verbs.push_back(wrft::harness::AddAverageCommand(app));
 
   try {
     app.parse(argc, argv);

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "harness/train/average.h"
 #include "harness/train/imitation.h"
 #include "harness/train/rft.h"
 
@@ -114,6 +115,10 @@ std::function<int()> AddRftCommand(CLI::App& app) {
                 "Add this x the mean squared offset (m^2) of the plan from the reference plan across "
                 "its path: GRPO moves the speed, the imitation policy keeps the path (0: off)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--ttc-reward", o->ttc_reward,
+                "A sample also costs -this from the first point NAVSIM's time-to-collision test "
+                "fails (not the paper's; non-reactive only)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--lateral-spread", o->lateral_spread,
                 "Also shift each sample sideways by N(0, this^2) m, reached over the first 2 s "
                 "(with --offroad-reward: plans nearer to and further from the road's edge; needs "
@@ -161,6 +166,15 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_flag("--rank-checkpoints", o->rank_checkpoints,
               "Ranks > 0 also write <out>.rank<r>.ckpt (to check that replicas agree)");
   return [c, o]() -> int { return *c ? train::RunRft(*o, std::cout) : -1; };
+}
+
+std::function<int()> AddAverageCommand(CLI::App& app) {
+  auto o = std::make_shared<train::AverageOptions>();
+  CLI::App* c = app.add_subcommand(
+      "average", "Average checkpoints of one architecture (e.g. RFT seeds) into one");
+  c->add_option("inputs", o->inputs, "Checkpoints to average (at least two)")->required();
+  c->add_option("--out", o->out_path, "Checkpoint to write")->required();
+  return [c, o]() -> int { return *c ? train::RunAverage(*o, std::cout) : -1; };
 }
 
 }  // namespace wrft::harness

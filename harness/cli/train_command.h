@@ -14,5 +14,6 @@ std::function<int()> AddTrainCommand(CLI::App& app);
 std::function<int()> AddTrainGeometryCommand(CLI::App& app);
 std::function<int()> AddTrainVarianceCommand(CLI::App& app);
 std::function<int()> AddRftCommand(CLI::App& app);
+std::function<int()> AddAverageCommand(CLI::App& app);
 
 }  // namespace wrft::harness

@@ -39,6 +39,29 @@ bool EgoAtFault(const AgentFuture& f, int step, const Pose2& X_rear, double ego_
   return scoring::BearingDeg(X_rear, agent) <= kNavsim.rear_collision_angle_deg;
 }
 
+// Whether the ego box centred at (cx, cy, yaw) overlaps agent `a`'s box (`box`) at `step` (FCL),
+// after a cheap test of the two bounding circles.
+bool BoxesOverlap(const std::shared_ptr<fcl::Boxd>& ego_box, double ego_radius, double cx,
+                  double cy, double yaw, const AgentFuture& f, const std::shared_ptr<fcl::Boxd>& box,
+                  int step) {
+  const double ax = f.pose[3 * step], ay = f.pose[3 * step + 1];
+  const double reach = ego_radius + 0.5 * std::hypot(f.length_m, f.width_m);
+  if ((ax - cx) * (ax - cx) + (ay - cy) * (ay - cy) > reach * reach) return false;
+  const fcl::CollisionObjectd ego(ego_box, BoxPose(cx, cy, yaw));
+  const fcl::CollisionObjectd other(box, BoxPose(ax, ay, f.pose[3 * step + 2]));
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(&ego, &other, request, result);
+  return result.isCollision();
+}
+
+std::vector<std::shared_ptr<fcl::Boxd>> AgentBoxes(const std::vector<AgentFuture>& agents) {
+  std::vector<std::shared_ptr<fcl::Boxd>> boxes;
+  for (const AgentFuture& a : agents)
+    boxes.push_back(std::make_shared<fcl::Boxd>(std::max(0.1f, a.length_m), std::max(0.1f, a.width_m), 2.0));
+  return boxes;
+}
+
 }  // namespace
 
 std::vector<double> PointHeadings(const float* xy, int T) {
@@ -59,9 +82,7 @@ std::vector<float> CollisionRewards(const float* xy, int G, int T, double interv
                                     const scoring::VehicleParams& v, CollisionRule rule) {
   std::vector<float> rewards(static_cast<size_t>(G) * T, 0.0f);
   const auto ego_box = std::make_shared<fcl::Boxd>(v.LengthM(), v.width_m, 2.0);
-  std::vector<std::shared_ptr<fcl::Boxd>> boxes;
-  for (const AgentFuture& a : agents)
-    boxes.push_back(std::make_shared<fcl::Boxd>(std::max(0.1f, a.length_m), std::max(0.1f, a.width_m), 2.0));
+  const std::vector<std::shared_ptr<fcl::Boxd>> boxes = AgentBoxes(agents);
   const double ego_radius = std::hypot(v.HalfLengthM(), v.HalfWidthM());
   for (int g = 0; g < G; ++g) {
     const std::vector<double> yaws = PointHeadings(xy + g * T * 2, T);
@@ -77,18 +98,10 @@ std::vector<float> CollisionRewards(const float* xy, int G, int T, double interv
         const int step = static_cast<int>(std::lround((j + 1) * interval_s / 0.1));
         const double cx = x + v.RearAxleToCenterM() * std::cos(yaw),
                      cy = y + v.RearAxleToCenterM() * std::sin(yaw);
-        const fcl::CollisionObjectd ego(ego_box, BoxPose(cx, cy, yaw));
         for (size_t a = 0; a < agents.size() && !crashed; ++a) {
           const AgentFuture& f = agents[a];
           if (step >= kFutureSteps || !f.present[step] || ignored[a]) continue;
-          const double ax = f.pose[3 * step], ay = f.pose[3 * step + 1];
-          const double reach = ego_radius + 0.5 * std::hypot(f.length_m, f.width_m);
-          if ((ax - cx) * (ax - cx) + (ay - cy) * (ay - cy) > reach * reach) continue;
-          const fcl::CollisionObjectd other(boxes[a], BoxPose(ax, ay, f.pose[3 * step + 2]));
-          fcl::CollisionRequestd request;
-          fcl::CollisionResultd result;
-          fcl::collide(&ego, &other, request, result);
-          if (!result.isCollision()) continue;
+          if (!BoxesOverlap(ego_box, ego_radius, cx, cy, yaw, f, boxes[a], step)) continue;
           if (rule == CollisionRule::kAnyOverlap ||
               EgoAtFault(f, step, Pose2{x, y, yaw}, ego_speed_mps)) {
             crashed = true;
@@ -98,6 +111,56 @@ std::vector<float> CollisionRewards(const float* xy, int G, int T, double interv
         }
       }
       if (crashed) rewards[g * T + j] = -1.0f;
+    }
+  }
+  return rewards;
+}
+
+std::vector<float> TimeToCollisionRewards(const float* xy, int G, int T, double interval_s,
+                                          const std::vector<AgentFuture>& agents,
+                                          const scoring::VehicleParams& v) {
+  static const scoring::ScorerConfig kNavsim;
+  std::vector<float> rewards(static_cast<size_t>(G) * T, 0.0f);
+  const auto ego_box = std::make_shared<fcl::Boxd>(v.LengthM(), v.width_m, 2.0);
+  const std::vector<std::shared_ptr<fcl::Boxd>> boxes = AgentBoxes(agents);
+  const double ego_radius = std::hypot(v.HalfLengthM(), v.HalfWidthM());
+  for (int g = 0; g < G; ++g) {
+    const std::vector<double> yaws = PointHeadings(xy + g * T * 2, T);
+    std::vector<char> ignored(agents.size(), 0);  // met, but not ahead: not a TTC violation
+    bool violated = false;
+    double prev_x = 0.0, prev_y = 0.0;
+    for (int j = 0; j < T && !violated; ++j) {
+      const double x = xy[(g * T + j) * 2], y = xy[(g * T + j) * 2 + 1], yaw = yaws[j];
+      const double speed_mps = std::hypot(x - prev_x, y - prev_y) / interval_s;
+      prev_x = x;
+      prev_y = y;
+      if (speed_mps < kNavsim.ttc_min_ego_speed_mps) continue;
+      const int step = static_cast<int>(std::lround((j + 1) * interval_s / 0.1));
+      const double cx = x + v.RearAxleToCenterM() * std::cos(yaw),
+                   cy = y + v.RearAxleToCenterM() * std::sin(yaw);
+      for (double lookahead_s : kNavsim.ttc_lookaheads_s) {
+        const int at = step + static_cast<int>(std::lround(lookahead_s / 0.1));
+        if (at >= kFutureSteps) continue;
+        const double d = lookahead_s * speed_mps;
+        for (size_t a = 0; a < agents.size() && !violated; ++a) {
+          const AgentFuture& f = agents[a];
+          if (!f.present[at] || ignored[a]) continue;
+          if (!BoxesOverlap(ego_box, ego_radius, cx + d * std::cos(yaw), cy + d * std::sin(yaw),
+                            yaw, f, boxes[a], at)) {
+            continue;
+          }
+          const Point2 agent{f.pose[3 * at], f.pose[3 * at + 1]};
+          if (scoring::BearingDeg(Pose2{x, y, yaw}, agent) < kNavsim.ttc_ahead_angle_deg) {
+            violated = true;
+          } else {
+            ignored[a] = 1;
+          }
+        }
+        if (violated) break;
+      }
+      if (violated) {
+        for (int k = j; k < T; ++k) rewards[static_cast<size_t>(g) * T + k] = -1.0f;
+      }
     }
   }
   return rewards;

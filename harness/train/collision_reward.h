@@ -34,4 +34,15 @@ std::vector<float> CollisionRewards(const float* samples_xy, int G, int T, doubl
                                     const scoring::VehicleParams& vehicle = {},
                                     CollisionRule rule = CollisionRule::kAnyOverlap);
 
+// NAVSIM's time-to-collision test as a reward (not the paper's): -1 from the first point where the
+// ego, moving at that point's speed (from the previous point, at least the scorer's 0.005 m/s),
+// has its box moved ahead along its heading by speed x each of the scorer's look-aheads (0, 0.3,
+// 0.6, 0.9 s) overlapping an agent at that later time whose centre lies within 30 degrees of
+// the ego's heading (seen from the rear axle); an agent met elsewhere is ignored from then on,
+// as the scorer's TTC does (its lateral case needs the lanes and is left out). Same inputs and
+// output as CollisionRewards.
+std::vector<float> TimeToCollisionRewards(const float* samples_xy, int G, int T, double interval_s,
+                                          const std::vector<AgentFuture>& agents,
+                                          const scoring::VehicleParams& vehicle = {});
+
 }  // namespace wrft::train

@@ -257,6 +257,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --exact-retime re-times the --speed-spread samples and needs "
         "--along-plan-ratio (their offsets across the plan are not Gaussian); add both");
+  if (o.ttc_reward > 0.0 && o.reactive)
+    throw std::invalid_argument(
+        "wrft rft: --ttc-reward is implemented for the non-reactive reward only; drop "
+        "--reactive or --ttc-reward");
   if (o.lateral_spread > 0.0 && !o.along_plan_ratio)
     throw std::invalid_argument(
         "wrft rft: --lateral-spread credits its shifts through the marginal across the plan, "
@@ -266,7 +270,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   for (const auto& [flag, value] : {std::pair<const char*, double>{"--progress-reward", o.progress_reward},
                                     {"--std-floor", o.std_floor},
                                     {"--reference-across", o.reference_across},
-                                    {"--lateral-spread", o.lateral_spread}}) {
+                                    {"--lateral-spread", o.lateral_spread},
+                                    {"--ttc-reward", o.ttc_reward}}) {
     if (!(value >= 0.0 && std::isfinite(value)))
       throw std::invalid_argument(std::string("wrft rft: ") + flag + " must be a finite number >= 0");
   }
@@ -351,6 +356,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.along_plan_ratio) out << "; ratios along the plan";
   if (o.lateral_spread > 0.0) out << "; samples shifted sideways by N(0, " << o.lateral_spread << "^2) m (ratios across too)";
   if (o.reference_heading) out << "; the reference term holds the headings too";
+  if (o.ttc_reward > 0.0) out << "; reward min -" << o.ttc_reward << " where NAVSIM's TTC fails";
   if (o.progress_reward > 0.0) out << "; reward + " << o.progress_reward << " x EP";
   if (o.std_floor > 0.0) out << ", group std floored at " << o.std_floor;
   if (o.reference_across > 0.0) out << "; + " << o.reference_across << " x the offset across the reference path";
@@ -517,13 +523,20 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       for (int64_t i = 0; i < S; ++i) {
         std::vector<float> r = CollisionRewards(samples[i].data_ptr<float>(), G, T,
                                                 cfg.traj_interval_s, states[i].agents, {}, rule);
+        // Collisions alone (the log's column); the other terms join the reward below.
+        for (int g = 0; g < G; ++g) collided += r[g * T + T - 1] < 0;
+        if (o.ttc_reward > 0.0) {
+          const std::vector<float> ttc = TimeToCollisionRewards(
+              samples[i].data_ptr<float>(), G, T, cfg.traj_interval_s, states[i].agents);
+          for (size_t k = 0; k < r.size(); ++k)
+            r[k] = std::min(r[k], static_cast<float>(o.ttc_reward) * ttc[k]);
+        }
         if (o.offroad_reward) {
           const std::vector<float> off = OffRoadRewards(samples[i].data_ptr<float>(), G, T,
                                                         states[i].X_W_ego, *states[i].drivable);
           for (size_t k = 0; k < r.size(); ++k) r[k] = std::min(r[k], off[k]);
         }
         std::memcpy(rewards[i].data_ptr<float>(), r.data(), r.size() * sizeof(float));
-        for (int g = 0; g < G; ++g) collided += r[g * T + T - 1] < 0;
       }
     }
     if (o.progress_reward > 0.0) {

@@ -101,6 +101,10 @@ struct RftOptions {
   // sample, so that with the off-road reward a group holds plans nearer to and further from the
   // road's edge. Needs along_plan_ratio (the ratios then add the marginal across the plan).
   double lateral_spread = 0.0;
+  // A time-to-collision term (not the paper's): a sample also costs -ttc_reward from the first
+  // point where NAVSIM's TTC test fails (TimeToCollisionRewards, collision_reward.h), the rewards
+  // combined by their minimum, so a collision still costs -1. Non-reactive reward only.
+  double ttc_reward = 0.0;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

@@ -216,6 +216,22 @@ TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
   }
 }
 
+// navval (choosing among training runs) shares no seed with the training suites or any benchmark.
+TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
+  std::set<std::pair<std::string, uint64_t>> val;
+  std::set<std::string> families;
+  for (const ScenarioSpec& s : LoadSuite("navval").scenarios) {
+    val.insert({s.family, s.seed});
+    families.insert(s.family);
+  }
+  EXPECT_EQ(val.size(), 108u);
+  EXPECT_EQ(families.size(), 12u);
+  for (const char* other : {"navtrain", "navtrain_dagger", "navmini", "hard", "smoke", "navtest"}) {
+    for (const ScenarioSpec& s : LoadSuite(other).scenarios)
+      EXPECT_EQ(val.count({s.family, s.seed}), 0u) << other << " " << s.name;
+  }
+}
+
 // --limit builds only the first N scenarios, every entry still checked; a suite of more than
 // 100,000 scenarios in all is refused before any is built (building 200,000 would take minutes).
 TEST(ShippedSuites, ALimitBuildsOnlyItsScenariosAndAHugeSuiteIsRefusedUpFront) {

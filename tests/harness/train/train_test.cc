@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "harness/eval/rig_layout.h"
+#include "harness/train/average.h"
 #include "harness/train/collect.h"
 #include "harness/train/collision_reward.h"
 #include "harness/train/offroad_reward.h"
@@ -233,6 +234,36 @@ TEST(ProgressReward, EpOfEachSampleAgainstTheBestThatDidNotFailOnTheLastPointOnl
   std::vector<float> stand(T * 2, 0.0f), none(2 * T, 0.0f);
   AddProgressRewards(creep.data(), stand.data(), 2, T, 0.5, none.data());
   EXPECT_NEAR(none[T - 1], 0.5, 1e-6);
+}
+
+TEST(TimeToCollisionReward, ClosingOnAStoppedCarFailsBeforeContactStoppingShortDoesNot) {
+  const int T = 8;
+  // A car stopped with its centre 30 m ahead (4 m long: its rear at 28 m).
+  AgentFuture parked;
+  parked.length_m = 4.0f;
+  parked.width_m = 2.0f;
+  parked.present.assign(kFutureSteps, 1);
+  for (int j = 0; j < kFutureSteps; ++j) parked.pose.insert(parked.pose.end(), {30.0f, 0.0f, 0.0f});
+  std::vector<float> xy;
+  // Sample 0 keeps 10 m/s (5 m per 0.5 s): its bumper (4.049 m ahead of the rear axle) reaches
+  // 28 m at point 4 (25 m); moved ahead by 0.9 s x 10 m/s it does from 14.95 m, point 2 (15 m).
+  for (int j = 0; j < T; ++j) xy.insert(xy.end(), {5.0f * (j + 1), 0.0f});
+  // Sample 1 brakes to a stop at 12 m: at point 3 (11 m, 4 m/s) its bumper moved ahead by
+  // 3.6 m is at 18.6 m, far short of the car.
+  for (float x : {3.0f, 6.0f, 9.0f, 11.0f, 12.0f, 12.0f, 12.0f, 12.0f}) xy.insert(xy.end(), {x, 0.0f});
+  const std::vector<float> ttc = TimeToCollisionRewards(xy.data(), 2, T, 0.5, {parked});
+  const std::vector<float> hit = CollisionRewards(xy.data(), 2, T, 0.5, {parked});
+  for (int j = 0; j < T; ++j) {
+    EXPECT_EQ(ttc[j], j >= 2 ? -1.0f : 0.0f) << j;
+    EXPECT_EQ(hit[j], j >= 4 ? -1.0f : 0.0f) << j;
+    EXPECT_EQ(ttc[T + j], 0.0f) << j;
+    EXPECT_EQ(hit[T + j], 0.0f) << j;
+  }
+  // A standing ego is never a TTC violation (below the scorer's 0.005 m/s), even touching it.
+  const std::vector<float> standing(2 * T, 0.0f);
+  AgentFuture touching = parked;
+  for (int j = 0; j < kFutureSteps; ++j) touching.pose[3 * j] = 5.0f;
+  for (float r : TimeToCollisionRewards(standing.data(), 1, T, 0.5, {touching})) EXPECT_EQ(r, 0.0f);
 }
 
 TEST(CollisionReward, AtFaultRuleIgnoresCarsFromBehindAndContactsWhileStandingNotStoppedCars) {
@@ -586,6 +617,31 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   EXPECT_GT(last_point_spread[0], 0.0);
   EXPECT_GT(last_point_spread[1], 2.0 * last_point_spread[0]);
   EXPECT_LT(last_point_spread[1], 4.0 * last_point_spread[0]);
+  // wrft average: two imitation runs of one architecture averaged element by element;
+  // one input is refused, and so is a file that is no checkpoint, by name.
+  {
+    AverageOptions avg;
+    avg.inputs = {t.out_path, (dir / "weighted.ckpt").string()};
+    avg.out_path = (dir / "rft_average.ckpt").string();
+    std::ostringstream avg_log;
+    ASSERT_EQ(RunAverage(avg, avg_log), 0);
+    const std::vector<float> a = Parameters(avg.inputs[0]), b = Parameters(avg.inputs[1]),
+                             mean = Parameters(avg.out_path);
+    ASSERT_EQ(mean.size(), a.size());
+    ASSERT_NE(a, b);
+    for (size_t k = 0; k < a.size(); ++k) ASSERT_NEAR(mean[k], 0.5f * (a[k] + b[k]), 1e-6f) << k;
+    AverageOptions one = avg;
+    one.inputs.resize(1);
+    EXPECT_THROW(RunAverage(one, avg_log), std::invalid_argument);
+    AverageOptions junk = avg;
+    junk.inputs[1] = (dir / "rft_points.rft.csv").string();
+    try {
+      RunAverage(junk, avg_log);
+      ADD_FAILURE() << "a CSV was averaged as a checkpoint";
+    } catch (const model::CheckpointError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("rft_points.rft.csv"));
+    }
+  }
   // --speed-spread: the same point noise plus each sample driven at 1 + z times the mean plan's
   // speed, z ~ N(0, 0.5^2): where the mean plan drives, the last point strays about 0.4 of its
   // length (E|z|), far more than 0.22 m of per-point jitter; the update stays finite.
@@ -638,9 +694,21 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     progress.reference_across = 1.0;
     progress.lateral_spread = 0.5;
     progress.offroad_reward = true;
+    progress.ttc_reward = 0.5;
     run_variant(progress, "rft_progress.ckpt", "x EP, group std floored at 0.3");
+    EXPECT_THAT(speed_log.str(), HasSubstr("min -0.5 where NAVSIM's TTC fails"));
     EXPECT_THAT(speed_log.str(), HasSubstr("x the offset across the reference path"));
     EXPECT_THAT(speed_log.str(), HasSubstr("samples shifted sideways by N(0, 0.5^2) m"));
+    // --ttc-reward reads the log's futures: refused with --reactive, by name.
+    RftOptions ttc_reactive = progress;
+    ttc_reactive.offroad_reward = false;
+    ttc_reactive.reactive = true;
+    try {
+      RunRft(ttc_reactive, speed_log);
+      ADD_FAILURE() << "--ttc-reward with --reactive was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr("--ttc-reward"));
+    }
     // --lateral-spread credits its shifts across the plan: refused without the along-plan ratio.
     RftOptions lateral = progress;
     lateral.along_plan_ratio = false;
