@@ -4,6 +4,7 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 #include <memory>
+#include <vector>
 
 #include "scoring/geometry2.h"
 #include "scoring/scorer_config.h"
@@ -77,6 +78,38 @@ std::vector<double> PointHeadings(const float* xy, int T) {
   return yaws;
 }
 
+namespace {
+
+// Point j of one sample as the rewards read it: the rear axle (x, y), its heading
+// (PointHeadings), its speed from the previous point (the origin for the first), the box centre
+// and the agents' future step at its time.
+struct SamplePoint {
+  double x, y, yaw, speed_mps, cx, cy;
+  int step;
+};
+
+std::vector<SamplePoint> SamplePoints(const float* xy, int T, double interval_s,
+                                      const scoring::VehicleParams& v) {
+  const std::vector<double> yaws = PointHeadings(xy, T);
+  std::vector<SamplePoint> points(T);
+  double prev_x = 0.0, prev_y = 0.0;
+  for (int j = 0; j < T; ++j) {
+    SamplePoint& p = points[j];
+    p.x = xy[2 * j];
+    p.y = xy[2 * j + 1];
+    p.yaw = yaws[j];
+    p.speed_mps = std::hypot(p.x - prev_x, p.y - prev_y) / interval_s;
+    prev_x = p.x;
+    prev_y = p.y;
+    p.cx = p.x + v.RearAxleToCenterM() * std::cos(p.yaw);
+    p.cy = p.y + v.RearAxleToCenterM() * std::sin(p.yaw);
+    p.step = static_cast<int>(std::lround((j + 1) * interval_s / 0.1));
+  }
+  return points;
+}
+
+}  // namespace
+
 std::vector<float> CollisionRewards(const float* xy, int G, int T, double interval_s,
                                     const std::vector<AgentFuture>& agents,
                                     const scoring::VehicleParams& v, CollisionRule rule) {
@@ -85,25 +118,19 @@ std::vector<float> CollisionRewards(const float* xy, int G, int T, double interv
   const std::vector<std::shared_ptr<fcl::Boxd>> boxes = AgentBoxes(agents);
   const double ego_radius = std::hypot(v.HalfLengthM(), v.HalfWidthM());
   for (int g = 0; g < G; ++g) {
-    const std::vector<double> yaws = PointHeadings(xy + g * T * 2, T);
+    const std::vector<SamplePoint> points = SamplePoints(xy + g * T * 2, T, interval_s, v);
     std::vector<char> ignored(agents.size(), 0);  // kAtFault: agents not the ego's fault
     bool crashed = false;
-    double prev_x = 0.0, prev_y = 0.0;
     for (int j = 0; j < T; ++j) {
-      const double x = xy[(g * T + j) * 2], y = xy[(g * T + j) * 2 + 1], yaw = yaws[j];
-      const double ego_speed_mps = std::hypot(x - prev_x, y - prev_y) / interval_s;
-      prev_x = x;
-      prev_y = y;
       if (!crashed) {
-        const int step = static_cast<int>(std::lround((j + 1) * interval_s / 0.1));
-        const double cx = x + v.RearAxleToCenterM() * std::cos(yaw),
-                     cy = y + v.RearAxleToCenterM() * std::sin(yaw);
+        const SamplePoint& p = points[j];
+        const int step = p.step;
         for (size_t a = 0; a < agents.size() && !crashed; ++a) {
           const AgentFuture& f = agents[a];
           if (step >= kFutureSteps || !f.present[step] || ignored[a]) continue;
-          if (!BoxesOverlap(ego_box, ego_radius, cx, cy, yaw, f, boxes[a], step)) continue;
+          if (!BoxesOverlap(ego_box, ego_radius, p.cx, p.cy, p.yaw, f, boxes[a], step)) continue;
           if (rule == CollisionRule::kAnyOverlap ||
-              EgoAtFault(f, step, Pose2{x, y, yaw}, ego_speed_mps)) {
+              EgoAtFault(f, step, Pose2{p.x, p.y, p.yaw}, p.speed_mps)) {
             crashed = true;
           } else {
             ignored[a] = 1;
@@ -125,32 +152,25 @@ std::vector<float> TimeToCollisionRewards(const float* xy, int G, int T, double 
   const std::vector<std::shared_ptr<fcl::Boxd>> boxes = AgentBoxes(agents);
   const double ego_radius = std::hypot(v.HalfLengthM(), v.HalfWidthM());
   for (int g = 0; g < G; ++g) {
-    const std::vector<double> yaws = PointHeadings(xy + g * T * 2, T);
+    const std::vector<SamplePoint> points = SamplePoints(xy + g * T * 2, T, interval_s, v);
     std::vector<char> ignored(agents.size(), 0);  // met, but not ahead: not a TTC violation
     bool violated = false;
-    double prev_x = 0.0, prev_y = 0.0;
     for (int j = 0; j < T && !violated; ++j) {
-      const double x = xy[(g * T + j) * 2], y = xy[(g * T + j) * 2 + 1], yaw = yaws[j];
-      const double speed_mps = std::hypot(x - prev_x, y - prev_y) / interval_s;
-      prev_x = x;
-      prev_y = y;
-      if (speed_mps < kNavsim.ttc_min_ego_speed_mps) continue;
-      const int step = static_cast<int>(std::lround((j + 1) * interval_s / 0.1));
-      const double cx = x + v.RearAxleToCenterM() * std::cos(yaw),
-                   cy = y + v.RearAxleToCenterM() * std::sin(yaw);
+      const SamplePoint& p = points[j];
+      if (p.speed_mps < kNavsim.ttc_min_ego_speed_mps) continue;
       for (double lookahead_s : kNavsim.ttc_lookaheads_s) {
-        const int at = step + static_cast<int>(std::lround(lookahead_s / 0.1));
+        const int at = p.step + static_cast<int>(std::lround(lookahead_s / 0.1));
         if (at >= kFutureSteps) continue;
-        const double d = lookahead_s * speed_mps;
+        const double d = lookahead_s * p.speed_mps;
         for (size_t a = 0; a < agents.size() && !violated; ++a) {
           const AgentFuture& f = agents[a];
           if (!f.present[at] || ignored[a]) continue;
-          if (!BoxesOverlap(ego_box, ego_radius, cx + d * std::cos(yaw), cy + d * std::sin(yaw),
-                            yaw, f, boxes[a], at)) {
+          if (!BoxesOverlap(ego_box, ego_radius, p.cx + d * std::cos(p.yaw),
+                            p.cy + d * std::sin(p.yaw), p.yaw, f, boxes[a], at)) {
             continue;
           }
           const Point2 agent{f.pose[3 * at], f.pose[3 * at + 1]};
-          if (scoring::BearingDeg(Pose2{x, y, yaw}, agent) < kNavsim.ttc_ahead_angle_deg) {
+          if (scoring::BearingDeg(Pose2{p.x, p.y, p.yaw}, agent) < kNavsim.ttc_ahead_angle_deg) {
             violated = true;
           } else {
             ignored[a] = 1;
