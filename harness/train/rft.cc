@@ -21,6 +21,7 @@
 #include "harness/train/data_parallel.h"
 #include "harness/train/offroad_reward.h"
 #include "harness/train/progress_reward.h"
+#include "harness/train/rft_settings.h"
 #include "harness/train/tick_sample.h"
 #include "model/camera_layout.h"
 #include "model/checkpoint.h"
@@ -321,6 +322,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         }
       }
     }
+    if (!CheckRftSettings(o, RftSettingsPath(o.out_path))) {
+      out << "note: " << RftSettingsPath(o.out_path)
+          << " does not exist (a run from before wrft wrote it): its settings are not checked\n";
+    }
     iteration = model::LoadOptimizerState(o.out_path, optimizer);
     out << "resuming " << o.out_path << " at iteration " << iteration << "\n";
   } else if (fs::exists(o.out_path)) {
@@ -329,6 +334,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   }
   if (fs::path(o.out_path).has_parent_path())
     fs::create_directories(fs::path(o.out_path).parent_path());
+  if (dp.is_root() && iteration == 0) WriteRftSettings(o, RftSettingsPath(o.out_path));
   dp.BroadcastModule(*net);  // every rank starts from rank 0's parameters and buffers
   const std::string stem = fs::path(o.out_path).replace_extension("").string();
   std::optional<CurveLog> log;

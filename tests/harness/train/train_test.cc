@@ -578,6 +578,33 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   ASSERT_EQ(RunRft(r, log), 0) << log.str();
   EXPECT_THAT(log.str(), HasSubstr("iteration 2/2"));
   EXPECT_TRUE(fs::exists(dir / "rft.rft.csv"));
+  // --resume with another objective is refused, naming each flag that differs; with the same
+  // flags (more iterations, another thread count) it continues.
+  EXPECT_TRUE(fs::exists(dir / "rft.rft.json"));
+  {
+    RftOptions other = r;
+    other.resume = true;
+    other.iterations = 3;
+    other.speed_spread = 0.4;
+    other.at_fault_reward = true;
+    std::ostringstream other_log;
+    try {
+      RunRft(other, other_log);
+      ADD_FAILURE() << "a resume with other reward flags was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr("--speed-spread: 0.0 when it started, 0.4 now"));
+      EXPECT_THAT(e.what(), HasSubstr("--at-fault-reward: false when it started, true now"));
+      EXPECT_THAT(e.what(), HasSubstr("rft.rft.json"));
+    }
+    RftOptions same = r;
+    same.resume = true;
+    same.iterations = 3;
+    same.threads = 2;
+    std::ostringstream same_log;
+    ASSERT_EQ(RunRft(same, same_log), 0) << same_log.str();
+    EXPECT_THAT(same_log.str(), HasSubstr("resuming"));
+    EXPECT_THAT(same_log.str(), HasSubstr("iteration 3/3"));
+  }
   EXPECT_TRUE(fs::exists(dir / "rft.rft.png"));
   // --reactive: states in reactive traffic, each sample rewarded against its own SUMO fork
   // (G + 1 = 11 forks per state); the same seed gives the same checkpoint, bit for bit.

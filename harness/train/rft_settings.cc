@@ -1,0 +1,77 @@
+#include "harness/train/rft_settings.h"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace wrft::train {
+namespace {
+
+// Flag -> value, as the command line names them.
+nlohmann::json Settings(const RftOptions& o) {
+  return {{"--init", std::filesystem::weakly_canonical(o.init_path).string()},
+          {"--suite", o.suite},
+          {"--limit", o.limit},
+          {"--states", o.states_per_iteration},
+          {"--states-per-episode", o.states_per_episode},
+          {"--epochs", o.epochs},
+          {"--lr", o.lr},
+          {"--seed", o.seed},
+          {"--reactive", o.reactive},
+          {"--tune-encoder", o.tune_encoder},
+          {"--at-fault-reward", o.at_fault_reward},
+          {"--offroad-reward", o.offroad_reward},
+          {"--exploration steps", o.step_noise},
+          {"--speed-spread", o.speed_spread},
+          {"--along-plan-ratio", o.along_plan_ratio},
+          {"--exact-retime", o.exact_retime},
+          {"--reference-heading", o.reference_heading},
+          {"--progress-reward", o.progress_reward},
+          {"--std-floor", o.std_floor},
+          {"--reference-across", o.reference_across},
+          {"--lateral-spread", o.lateral_spread},
+          {"--ttc-reward", o.ttc_reward}};
+}
+
+}  // namespace
+
+std::string RftSettingsPath(const std::string& out_path) {
+  return std::filesystem::path(out_path).replace_extension("").string() + ".rft.json";
+}
+
+void WriteRftSettings(const RftOptions& o, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << Settings(o).dump(2) << "\n";
+    if (!f) throw std::runtime_error("wrft rft: cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+bool CheckRftSettings(const RftOptions& o, const std::string& path) {
+  if (!std::filesystem::exists(path)) return false;
+  nlohmann::json started;
+  try {
+    std::ifstream f(path);
+    started = nlohmann::json::parse(f);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("wrft rft: " + path + ": not the settings file of a run (" +
+                                e.what() + "); remove it to resume without the check");
+  }
+  std::string diff;
+  const nlohmann::json given = Settings(o);  // held: items() refers to it
+  for (const auto& [flag, now] : given.items()) {
+    const std::string was = started.contains(flag) ? started[flag].dump() : "(not recorded)";
+    if (was != now.dump()) diff += "\n  " + flag + ": " + was + " when it started, " + now.dump() + " now";
+  }
+  if (!diff.empty()) {
+    throw std::invalid_argument("wrft rft: --resume with other settings than the run in " + path +
+                                " started with:" + diff +
+                                "\ngive the same flags, or choose another --out");
+  }
+  return true;
+}
+
+}  // namespace wrft::train
