@@ -125,24 +125,29 @@ torch::Tensor ReferenceL2(const torch::Tensor& mu, const torch::Tensor& mu_ref) 
   return (mu - mu_ref).pow(2).sum(-1).mean();
 }
 
+torch::Tensor SampleLogProb(const torch::Tensor& x, const torch::Tensor& mu,
+                            const torch::Tensor& log_std, const PlanScaleSpread& spread) {
+  if (!spread.along_plan_ratio) {
+    return spread.std > 0.0
+               ? ScaledPlanLogProb(x, mu, log_std, spread.direction.detach(), spread.std)
+               : GaussianLogProb(x, mu, log_std);
+  }
+  torch::Tensor log_prob = AlongPlanLogProb(x, mu, log_std, spread.direction.detach(), spread.std);
+  if (spread.lateral_std > 0.0) {
+    log_prob = log_prob + AlongPlanLogProb(x, mu, log_std, spread.lateral_direction.detach(),
+                                           spread.lateral_std);
+  }
+  return log_prob;
+}
+
 GrpoTerms GrpoLoss(const torch::Tensor& samples, const torch::Tensor& mu,
                    const torch::Tensor& log_std, const torch::Tensor& mu_ref,
                    const torch::Tensor& old_log_prob, const torch::Tensor& rewards,
                    const GrpoCoefficients& c, const PlanScaleSpread& spread) {
   const torch::Tensor advantage =
       ReverseCumulativeAdvantage(GroupRelativeRewards(rewards, c.std_floor)).detach();
-  const torch::Tensor log_prob =
-      spread.along_plan_ratio
-          ? AlongPlanLogProb(samples, mu, log_std, spread.direction.detach(), spread.std)
-      : spread.std > 0.0
-          ? ScaledPlanLogProb(samples, mu, log_std, spread.direction.detach(), spread.std)
-          : GaussianLogProb(samples, mu, log_std);
-  const torch::Tensor log_prob_all =
-      spread.along_plan_ratio && spread.lateral_std > 0.0
-          ? log_prob + AlongPlanLogProb(samples, mu, log_std, spread.lateral_direction.detach(),
-                                        spread.lateral_std)
-          : log_prob;
-  const torch::Tensor ratio = torch::exp(log_prob_all - old_log_prob.detach());
+  const torch::Tensor ratio =
+      torch::exp(SampleLogProb(samples, mu, log_std, spread) - old_log_prob.detach());
   GrpoTerms t;
   t.objective = ClippedObjective(ratio, advantage, c.clip_eps).mean();
   t.clip_fraction = ((ratio.detach() - 1.0).abs() > c.clip_eps).to(torch::kFloat).mean();

@@ -99,9 +99,17 @@ struct PlanScaleSpread {
   // then add each point's marginal across the plan (AlongPlanLogProb along lateral_direction) to
   // the one along it: a pseudo-likelihood of the two 1-D marginals, exact where the plan is
   // straight. The KL and the entropy stay those of the speed spread alone.
-  torch::Tensor lateral_direction;
+  torch::Tensor lateral_direction{};  // undefined unless lateral_std > 0
   double lateral_std = 0.0;
 };
+
+// The log density GRPO's ratios take of x under the sampling distribution `spread` describes
+// around mu: the head's Gaussian (std 0), widened along the plan (ScaledPlanLogProb), or with
+// along_plan_ratio the marginal along the plan plus, with a lateral spread, the one across it
+// (AlongPlanLogProb). The samples' old log-probabilities and every epoch's ratios both use it.
+// [..., 2] -> [...].
+torch::Tensor SampleLogProb(const torch::Tensor& x, const torch::Tensor& mu,
+                            const torch::Tensor& log_std, const PlanScaleSpread& spread);
 
 // samples, mu, mu_ref [G, T, 2]; log_std [G, T, 2]; old_log_prob [G, T] (detached, of the
 // sampling policy); rewards [G, T] (e.g. -1 per point in collision). Where `spread` has a std,

@@ -8,7 +8,6 @@
 #include "harness/eval/rig_layout.h"
 #include "model/checkpoint.h"
 #include "model/networks.h"
-#include "render/rig.h"
 
 namespace wrft::train {
 
@@ -17,7 +16,7 @@ int RunAverage(const AverageOptions& o, std::ostream& out) {
     throw std::invalid_argument("wrft average: give at least two checkpoints to average");
   if (o.out_path.empty()) throw std::invalid_argument("wrft average: --out is required");
   const model::WorldRftConfig cfg = model::ReadCheckpointConfig(o.inputs[0]);
-  const model::CameraLayout layout = harness::LayoutForRig(render::LoadRig(cfg.rig, cfg.rig_scale));
+  const model::CameraLayout layout = harness::LayoutForConfig(cfg);
   model::WorldRft sum(cfg, layout);
   model::LoadCheckpointInto(o.inputs[0], sum);
   torch::NoGradGuard no_grad;

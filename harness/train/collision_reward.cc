@@ -40,28 +40,38 @@ bool EgoAtFault(const AgentFuture& f, int step, const Pose2& X_rear, double ego_
   return scoring::BearingDeg(X_rear, agent) <= kNavsim.rear_collision_angle_deg;
 }
 
-// Whether the ego box centred at (cx, cy, yaw) overlaps agent `a`'s box (`box`) at `step` (FCL),
-// after a cheap test of the two bounding circles.
-bool BoxesOverlap(const std::shared_ptr<fcl::Boxd>& ego_box, double ego_radius, double cx,
-                  double cy, double yaw, const AgentFuture& f, const std::shared_ptr<fcl::Boxd>& box,
-                  int step) {
-  const double ax = f.pose[3 * step], ay = f.pose[3 * step + 1];
-  const double reach = ego_radius + 0.5 * std::hypot(f.length_m, f.width_m);
-  if ((ax - cx) * (ax - cx) + (ay - cy) * (ay - cy) > reach * reach) return false;
-  const fcl::CollisionObjectd ego(ego_box, BoxPose(cx, cy, yaw));
-  const fcl::CollisionObjectd other(box, BoxPose(ax, ay, f.pose[3 * step + 2]));
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  fcl::collide(&ego, &other, request, result);
-  return result.isCollision();
-}
+// The ego's and the agents' boxes (FCL) for one set of futures: whether the ego box centred at
+// (cx, cy, yaw) overlaps agent a's at future step `step`, after a cheap test of the two bounding
+// circles.
+class AgentOverlap {
+ public:
+  AgentOverlap(const std::vector<AgentFuture>& agents, const scoring::VehicleParams& v)
+      : agents_(agents),
+        ego_box_(std::make_shared<fcl::Boxd>(v.LengthM(), v.width_m, 2.0)),
+        ego_radius_(std::hypot(v.HalfLengthM(), v.HalfWidthM())) {
+    for (const AgentFuture& a : agents)
+      boxes_.push_back(std::make_shared<fcl::Boxd>(std::max(0.1f, a.length_m), std::max(0.1f, a.width_m), 2.0));
+  }
 
-std::vector<std::shared_ptr<fcl::Boxd>> AgentBoxes(const std::vector<AgentFuture>& agents) {
-  std::vector<std::shared_ptr<fcl::Boxd>> boxes;
-  for (const AgentFuture& a : agents)
-    boxes.push_back(std::make_shared<fcl::Boxd>(std::max(0.1f, a.length_m), std::max(0.1f, a.width_m), 2.0));
-  return boxes;
-}
+  bool Overlaps(double cx, double cy, double yaw, size_t a, int step) const {
+    const AgentFuture& f = agents_[a];
+    const double ax = f.pose[3 * step], ay = f.pose[3 * step + 1];
+    const double reach = ego_radius_ + 0.5 * std::hypot(f.length_m, f.width_m);
+    if ((ax - cx) * (ax - cx) + (ay - cy) * (ay - cy) > reach * reach) return false;
+    const fcl::CollisionObjectd ego(ego_box_, BoxPose(cx, cy, yaw));
+    const fcl::CollisionObjectd other(boxes_[a], BoxPose(ax, ay, f.pose[3 * step + 2]));
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(&ego, &other, request, result);
+    return result.isCollision();
+  }
+
+ private:
+  const std::vector<AgentFuture>& agents_;
+  std::shared_ptr<fcl::Boxd> ego_box_;
+  std::vector<std::shared_ptr<fcl::Boxd>> boxes_;
+  double ego_radius_;
+};
 
 }  // namespace
 
@@ -114,9 +124,7 @@ std::vector<float> CollisionRewards(const float* xy, int G, int T, double interv
                                     const std::vector<AgentFuture>& agents,
                                     const scoring::VehicleParams& v, CollisionRule rule) {
   std::vector<float> rewards(static_cast<size_t>(G) * T, 0.0f);
-  const auto ego_box = std::make_shared<fcl::Boxd>(v.LengthM(), v.width_m, 2.0);
-  const std::vector<std::shared_ptr<fcl::Boxd>> boxes = AgentBoxes(agents);
-  const double ego_radius = std::hypot(v.HalfLengthM(), v.HalfWidthM());
+  const AgentOverlap overlap(agents, v);
   for (int g = 0; g < G; ++g) {
     const std::vector<SamplePoint> points = SamplePoints(xy + g * T * 2, T, interval_s, v);
     std::vector<char> ignored(agents.size(), 0);  // kAtFault: agents not the ego's fault
@@ -128,7 +136,7 @@ std::vector<float> CollisionRewards(const float* xy, int G, int T, double interv
         for (size_t a = 0; a < agents.size() && !crashed; ++a) {
           const AgentFuture& f = agents[a];
           if (step >= kFutureSteps || !f.present[step] || ignored[a]) continue;
-          if (!BoxesOverlap(ego_box, ego_radius, p.cx, p.cy, p.yaw, f, boxes[a], step)) continue;
+          if (!overlap.Overlaps(p.cx, p.cy, p.yaw, a, step)) continue;
           if (rule == CollisionRule::kAnyOverlap ||
               EgoAtFault(f, step, Pose2{p.x, p.y, p.yaw}, p.speed_mps)) {
             crashed = true;
@@ -148,9 +156,7 @@ std::vector<float> TimeToCollisionRewards(const float* xy, int G, int T, double 
                                           const scoring::VehicleParams& v) {
   static const scoring::ScorerConfig kNavsim;
   std::vector<float> rewards(static_cast<size_t>(G) * T, 0.0f);
-  const auto ego_box = std::make_shared<fcl::Boxd>(v.LengthM(), v.width_m, 2.0);
-  const std::vector<std::shared_ptr<fcl::Boxd>> boxes = AgentBoxes(agents);
-  const double ego_radius = std::hypot(v.HalfLengthM(), v.HalfWidthM());
+  const AgentOverlap overlap(agents, v);
   for (int g = 0; g < G; ++g) {
     const std::vector<SamplePoint> points = SamplePoints(xy + g * T * 2, T, interval_s, v);
     std::vector<char> ignored(agents.size(), 0);  // met, but not ahead: not a TTC violation
@@ -165,8 +171,8 @@ std::vector<float> TimeToCollisionRewards(const float* xy, int G, int T, double 
         for (size_t a = 0; a < agents.size() && !violated; ++a) {
           const AgentFuture& f = agents[a];
           if (!f.present[at] || ignored[a]) continue;
-          if (!BoxesOverlap(ego_box, ego_radius, p.cx + d * std::cos(p.yaw),
-                            p.cy + d * std::sin(p.yaw), p.yaw, f, boxes[a], at)) {
+          if (!overlap.Overlaps(p.cx + d * std::cos(p.yaw), p.cy + d * std::sin(p.yaw), p.yaw, a,
+                                at)) {
             continue;
           }
           const Point2 agent{f.pose[3 * at], f.pose[3 * at + 1]};

@@ -21,17 +21,12 @@
 #include "model/grpo.h"
 #include "model/losses.h"
 #include "model/networks.h"
-#include "render/rig.h"
 
 namespace wrft::train {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-model::CameraLayout LayoutFor(const model::WorldRftConfig& c) {
-  return harness::LayoutForRig(render::LoadRig(c.rig, c.rig_scale));
-}
 
 // Batch ids for a step: a fixed function of (seed, step).
 torch::Tensor DrawBatch(const std::vector<int64_t>& pool, int batch, uint64_t seed, int64_t step) {
@@ -95,7 +90,7 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
   const model::WorldRftConfig cfg = model::LoadConfig(o.config);
   const TensorDataset data = LoadTensorDatasets(o.data_dirs, o.val_every_scenario);
   CheckDatasetFitsConfig(data, cfg, o.data_dirs.front());
-  model::WorldRft net(cfg, LayoutFor(cfg));
+  model::WorldRft net(cfg, harness::LayoutForConfig(cfg));
   if (!o.init_path.empty()) {
     model::LoadCheckpointInto(o.init_path, net);  // the geometry prior comes with it
   } else if (cfg.geometry_encoder == "builtin") {
@@ -285,7 +280,7 @@ int RunTrainVariance(const VarianceFitOptions& o, std::ostream& out) {
   const model::WorldRftConfig cfg = model::ReadCheckpointConfig(o.init_path);
   const TensorDataset data = LoadTensorDatasets(o.data_dirs, 20);
   CheckDatasetFitsConfig(data, cfg, o.data_dirs.front());
-  model::WorldRft net = model::LoadCheckpoint(o.init_path, LayoutFor(cfg));
+  model::WorldRft net = model::LoadCheckpoint(o.init_path, harness::LayoutForConfig(cfg));
   net->eval();  // BatchNorm statistics stay the imitation run's
   for (auto& p : net->parameters()) p.set_requires_grad(false);
   for (auto& p : net->variance_head->parameters()) p.set_requires_grad(true);

@@ -266,9 +266,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --lateral-spread credits its shifts through the marginal across the plan, "
         "which needs --along-plan-ratio; add it");
-  if (!(o.speed_spread >= 0.0 && std::isfinite(o.speed_spread)))
-    throw std::invalid_argument("wrft rft: --speed-spread must be a finite number >= 0");
-  for (const auto& [flag, value] : {std::pair<const char*, double>{"--progress-reward", o.progress_reward},
+  for (const auto& [flag, value] : {std::pair<const char*, double>{"--speed-spread", o.speed_spread},
+                                    {"--progress-reward", o.progress_reward},
                                     {"--std-floor", o.std_floor},
                                     {"--reference-across", o.reference_across},
                                     {"--lateral-spread", o.lateral_spread},
@@ -496,18 +495,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         samples = torch::stack(groups);
       }
       sample_space = space(samples);
-      const torch::Tensor direction = spread_direction.unsqueeze(1).expand({S, G, T, 2});
-      old_log_prob =
-          o.along_plan_ratio
-              ? model::AlongPlanLogProb(sample_space, space(mu), log_std, direction, o.speed_spread)
-              : model::ScaledPlanLogProb(sample_space, space(mu), log_std, direction,
-                                         o.speed_spread);
-      if (o.lateral_spread > 0.0) {
-        old_log_prob = old_log_prob +
-                       model::AlongPlanLogProb(sample_space, space(mu), log_std,
-                                               lateral_direction.unsqueeze(1).expand({S, G, T, 2}),
-                                               o.lateral_spread);
-      }
+      old_log_prob = model::SampleLogProb(
+          sample_space, space(mu), log_std,
+          {spread_direction.unsqueeze(1).expand({S, G, T, 2}), o.speed_spread, o.along_plan_ratio,
+           lateral_direction.unsqueeze(1).expand({S, G, T, 2}), o.lateral_spread});
     }
     const torch::Tensor ref_space = space(mu_ref);
     int collided = 0, mean_collided = 0;

@@ -385,6 +385,16 @@ TEST(Grpo, WithStepNoiseOneStepMovesThePointWhereTheGoodSampleTurnedAway) {
   for (int j = 0; j < 3; ++j) EXPECT_NEAR(step[0][j][0].item<float>(), 0.0f, 1e-6) << j;
 }
 
+// What `wrft rft` says when it refuses `o` (std::invalid_argument), or "(accepted)" when it runs.
+std::string RftRefusal(const RftOptions& o, std::ostream& log) {
+  try {
+    RunRft(o, log);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
 std::vector<float> Parameters(const std::string& checkpoint) {
   const model::WorldRftConfig cfg = model::ReadCheckpointConfig(checkpoint);
   (void)cfg;
@@ -588,14 +598,10 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     other.speed_spread = 0.4;
     other.at_fault_reward = true;
     std::ostringstream other_log;
-    try {
-      RunRft(other, other_log);
-      ADD_FAILURE() << "a resume with other reward flags was accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_THAT(e.what(), HasSubstr("--speed-spread: 0.0 when it started, 0.4 now"));
-      EXPECT_THAT(e.what(), HasSubstr("--at-fault-reward: false when it started, true now"));
-      EXPECT_THAT(e.what(), HasSubstr("rft.rft.json"));
-    }
+    const std::string refusal = RftRefusal(other, other_log);
+    EXPECT_THAT(refusal, HasSubstr("--speed-spread: 0.0 when it started, 0.4 now"));
+    EXPECT_THAT(refusal, HasSubstr("--at-fault-reward: false when it started, true now"));
+    EXPECT_THAT(refusal, HasSubstr("rft.rft.json"));
     RftOptions same = r;
     same.resume = true;
     same.iterations = 3;
@@ -730,29 +736,14 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     RftOptions ttc_reactive = progress;
     ttc_reactive.offroad_reward = false;
     ttc_reactive.reactive = true;
-    try {
-      RunRft(ttc_reactive, speed_log);
-      ADD_FAILURE() << "--ttc-reward with --reactive was accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_THAT(e.what(), HasSubstr("--ttc-reward"));
-    }
+    EXPECT_THAT(RftRefusal(ttc_reactive, speed_log), HasSubstr("--ttc-reward"));
     // --lateral-spread credits its shifts across the plan: refused without the along-plan ratio.
     RftOptions lateral = progress;
     lateral.along_plan_ratio = false;
     lateral.exact_retime = false;
-    try {
-      RunRft(lateral, speed_log);
-      ADD_FAILURE() << "--lateral-spread without --along-plan-ratio was accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_THAT(e.what(), HasSubstr("--along-plan-ratio"));
-    }
+    EXPECT_THAT(RftRefusal(lateral, speed_log), HasSubstr("--along-plan-ratio"));
     progress.progress_reward = std::nan("");
-    try {
-      RunRft(progress, speed_log);
-      ADD_FAILURE() << "a NaN --progress-reward was accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_THAT(e.what(), HasSubstr("--progress-reward"));
-    }
+    EXPECT_THAT(RftRefusal(progress, speed_log), HasSubstr("--progress-reward"));
     speed.speed_spread = std::nan("");
     EXPECT_THROW(RunRft(speed, speed_log), std::invalid_argument);
   }
