@@ -174,6 +174,10 @@ std::function<int()> AddAverageCommand(CLI::App& app) {
       "average", "Average checkpoints of one architecture (e.g. RFT seeds) into one");
   c->add_option("inputs", o->inputs, "Checkpoints to average (at least two)")->required();
   c->add_option("--out", o->out_path, "Checkpoint to write")->required();
+  c->add_option("--best", o->best,
+                "Average only the K inputs with the highest validation PDMS (needs --validation)");
+  c->add_option("--validation", o->validation_runs,
+                "One `wrft run` folder per input, in their order, of one suite (e.g. navval)");
   return [c, o]() -> int { return *c ? train::RunAverage(*o, std::cout) : -1; };
 }
 

@@ -342,7 +342,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         stem + ".rft.csv",
         std::vector<std::string>{"mean_reward", "sample_collision_rate", "mean_collision_rate",
                                  "kl", "entropy", "reference_l2", "clip_fraction", "mean_log_std",
-                                 "last_point_spread_m", "episode_pdms", "groups_per_s"},
+                                 "last_point_spread_m", "episode_pdms", "groups_per_s", "grad_norm"},
         o.resume, iteration + 1);
   }
   const int G = cfg.group_size, T = cfg.traj_points;
@@ -579,9 +579,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       optimizer.zero_grad();
       loss.backward();
       dp.AverageGradients(params);
-      torch::nn::utils::clip_grad_norm_(params, o.grad_clip);
+      // The gradient's norm before clipping: 0 when no group's rewards differ and the policy is
+      // still the reference (every term of the objective is then flat).
+      const double grad_norm = torch::nn::utils::clip_grad_norm_(params, o.grad_clip);
       optimizer.step();
       if (epoch == 0) {
+        row["grad_norm"] = grad_norm;
         row["kl"] = kl / S;
         row["entropy"] = entropy / S;
         row["reference_l2"] = ref / S;

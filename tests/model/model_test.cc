@@ -251,6 +251,39 @@ TEST(Grpo, RelativeRewardsAdvantagesObjectiveKlByHand) {
               25.0, 1e-6);
 }
 
+// At the reference (mu = mu_ref, ratios 1) with every sample rewarded alike, the objective and
+// the reference L2 are flat, and with KL and entropy coefficients equal the log-std gradients of
+// the KL (the NLL of mu_ref) and of the entropy cancel: no parameter moves. This is why an RFT
+// iteration whose groups all collide alike (or not at all) leaves the planner as it was. With
+// unequal coefficients, or one sample rewarded, the gradient is not zero.
+TEST(Grpo, EqualRewardsAtTheReferenceGiveNoGradient) {
+  torch::manual_seed(11);
+  const int64_t G = 4, T = 3;
+  const auto mean = torch::randn({T, 2}, torch::kDouble) * 5.0;
+  const auto samples = mean.unsqueeze(0) + 0.3 * torch::randn({G, T, 2}, torch::kDouble);
+  auto gradients = [&](const GrpoCoefficients& c, const torch::Tensor& rewards) {
+    const auto mu = mean.clone().requires_grad_(true);
+    const auto log_std = torch::full({T, 2}, -1.5, torch::kDouble).requires_grad_(true);
+    const auto mu_g = mu.unsqueeze(0).expand({G, T, 2});
+    const auto ls_g = log_std.unsqueeze(0).expand({G, T, 2});
+    const auto old_log_prob = SampleLogProb(samples, mu_g, ls_g, {}).detach();
+    GrpoLoss(samples, mu_g, ls_g, mean.unsqueeze(0).expand({G, T, 2}), old_log_prob, rewards, c)
+        .loss.backward();
+    return std::pair<double, double>{mu.grad().abs().max().item<double>(),
+                                     log_std.grad().abs().max().item<double>()};
+  };
+  const auto alike = torch::full({G, T}, -1.0, torch::kDouble);
+  const auto [mu_grad, log_std_grad] = gradients(GrpoCoefficients{}, alike);
+  EXPECT_LT(mu_grad, 1e-12);
+  EXPECT_LT(log_std_grad, 1e-12);
+  GrpoCoefficients no_entropy;
+  no_entropy.entropy = 0.0;
+  EXPECT_GT(gradients(no_entropy, alike).second, 1e-3);
+  auto one_rewarded = alike.clone();
+  one_rewarded[0].fill_(0.0);
+  EXPECT_GT(gradients(GrpoCoefficients{}, one_rewarded).first, 1e-3);
+}
+
 TEST(Grpo, ClipFractionCountsThePointsWhoseRatioLeavesTheClipRange) {
   // One sample of 4 points at its mean; old log-probabilities set so that the ratios are 1.5,
   // 1.1, 0.7 and 1.0: two of four lie outside [0.8, 1.2].

@@ -646,6 +646,11 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
         ReadCurve(fs::path(one.out_path).replace_extension("").string() + ".rft.csv");
     ASSERT_EQ(curve.size(), 1u);
     last_point_spread.push_back(curve[0].at("last_point_spread_m"));
+    // The logged gradient norm (before clipping) says whether the update moved anything: zero
+    // exactly when the planner came back unchanged (every group rewarded alike at the reference).
+    const double grad_norm = curve[0].at("grad_norm");
+    ASSERT_TRUE(std::isfinite(grad_norm));
+    EXPECT_EQ(grad_norm > 0.0, Parameters(one.out_path) != Parameters(r.init_path)) << grad_norm;
   }
   EXPECT_GT(last_point_spread[0], 0.0);
   EXPECT_GT(last_point_spread[1], 2.0 * last_point_spread[0]);
@@ -666,6 +671,52 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     AverageOptions one = avg;
     one.inputs.resize(1);
     EXPECT_THROW(RunAverage(one, avg_log), std::invalid_argument);
+    // --best 1 with a validation run per input: the input whose run scored higher, alone, bit
+    // for bit; the ranking is recorded beside it. Runs that cannot be compared are refused.
+    auto write_run = [&](const std::string& name, const std::string& checkpoint, double pdms,
+                         const std::string& suite, int finished) {
+      const fs::path run = dir / name;
+      fs::create_directories(run);
+      std::ofstream(run / "summary.json")
+          << "{\"suite\": \"" << suite << "\", \"mode\": \"closed-loop-nonreactive\", \"seed\": 0, "
+          << "\"policy\": \"worldrft:" << fs::path(checkpoint).filename().string() << "\", "
+          << "\"scenarios_planned\": 3, \"scenarios_finished\": " << finished << ", "
+          << "\"mean\": {\"score\": " << pdms << ", \"epdms\": 0.5, \"failed_scenarios\": 0}}\n";
+      return run.string();
+    };
+    AverageOptions best = avg;
+    best.out_path = (dir / "rft_best.ckpt").string();
+    best.best = 1;
+    best.validation_runs = {write_run("val_a", avg.inputs[0], 0.61, "navval", 3),
+                            write_run("val_b", avg.inputs[1], 0.64, "navval", 3)};
+    std::ostringstream best_log;
+    ASSERT_EQ(RunAverage(best, best_log), 0) << best_log.str();
+    EXPECT_EQ(Parameters(best.out_path), b);
+    EXPECT_THAT(best_log.str(), HasSubstr("* 0.6400"));
+    EXPECT_TRUE(fs::exists(dir / "rft_best.average.json"));
+    auto refusal = [&](AverageOptions bad) {
+      try {
+        RunAverage(bad, best_log);
+      } catch (const std::invalid_argument& e) {
+        return std::string(e.what());
+      }
+      return std::string("(accepted)");
+    };
+    AverageOptions swapped = best;  // each run names the other's checkpoint
+    std::swap(swapped.validation_runs[0], swapped.validation_runs[1]);
+    EXPECT_THAT(refusal(swapped), HasSubstr("val_b ran policy 'worldrft:weighted.ckpt'"));
+    AverageOptions unfinished = best;
+    unfinished.validation_runs[1] = write_run("val_c", avg.inputs[1], 0.9, "navval", 2);
+    EXPECT_THAT(refusal(unfinished), HasSubstr("val_c is unfinished (2 of 3"));
+    AverageOptions other_suite = best;
+    other_suite.validation_runs[1] = write_run("val_d", avg.inputs[1], 0.9, "navtest", 3);
+    EXPECT_THAT(refusal(other_suite), HasSubstr("val_d ran suite 'navtest'"));
+    AverageOptions no_runs = best;
+    no_runs.validation_runs.clear();
+    EXPECT_THAT(refusal(no_runs), HasSubstr("--validation"));
+    AverageOptions too_many = best;
+    too_many.best = 3;
+    EXPECT_THAT(refusal(too_many), HasSubstr("--best 3 must lie in 1..2"));
     AverageOptions junk = avg;
     junk.inputs[1] = (dir / "rft_points.rft.csv").string();
     try {
