@@ -349,6 +349,16 @@ Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
     AddBox(&mesh, X, 0.35, 0.35, 3.0, 0.9, {35, 35, 35}, SemanticClass::kTrafficLight, inst);
     AddBox(&mesh, X * Pose2{-0.2, 0.0, 0.0}, 0.06, 0.26, 3.3, 0.3, lamp,
            SemanticClass::kTrafficLight, inst);
+    // A part of its own: once any agent made a part, the renderer draws the parts alone, so a
+    // light outside every part was never drawn beside traffic.
+    MeshPart part;
+    part.first = part_first;
+    part.count = static_cast<uint32_t>(mesh.vertices.size()) - part_first;
+    part.center[0] = static_cast<float>(X.x);
+    part.center[1] = static_cast<float>(X.y);
+    part.center[2] = 1.95f;  // the pole's and housing's vertical middle (0 .. 3.9 m)
+    part.radius_m = 2.5f;    // covers 3.9 m of height and the housing's 0.35 m square
+    mesh.parts.push_back(part);
   }
   return mesh;
 }

@@ -32,7 +32,9 @@ struct MeshPart {
 
 struct Mesh {
   std::vector<Vertex> vertices;  // triangles: every 3 vertices one face
-  std::vector<MeshPart> parts;   // optional: objects; empty means one part, never culled
+  // Optional: objects. Empty means one part, never culled; otherwise only the vertices of some
+  // part are drawn, so every object must have one.
+  std::vector<MeshPart> parts;
 };
 
 struct TrafficLightState {

@@ -218,6 +218,37 @@ TEST_F(RendererTest, PackedOutputsLeaveColourAloneAndKeepClassAndInstanceWhole) 
   EXPECT_GE(roadside_ids, 1);
 }
 
+// A red light at the start of a junction lane 20 m ahead shows in the front camera, and a car
+// in the other lane (which hides nothing of it) leaves its pixels as they were: a light was once
+// drawn only while no agent was in the scene.
+TEST_F(RendererTest, TrafficLightShowsWithAndWithoutTrafficAroundIt) {
+  Map map = StraightRoad();
+  Lane junction;
+  junction.id = "junction_0";
+  junction.centerline = {{20.0, -1.75}, {40.0, -1.75}};
+  junction.width_m = 3.5;
+  junction.polygon.ring = {{20, -3.5}, {40, -3.5}, {40, 0}, {20, 0}};
+  map.lanes.push_back(junction);
+  map.IndexLanes();
+  StaticSceneParams params;
+  params.roadside_objects = false;
+  renderer_->SetStaticScene(BuildStaticMesh(map, params));
+  const std::vector<TrafficLightState> red = {{"junction_0", 'r'}};
+  auto light_pixels = [&](const std::vector<AgentBox>& agents) {
+    RenderOptions options;
+    options.semantic = true;
+    const Frames f =
+        renderer_->Render(BuildDynamicMesh(agents, red, map), Pose2{}, TestRig(), options);
+    const CameraFrame& front = f.cameras[1];
+    int n = 0;
+    for (uint8_t c : front.semantic) n += c == static_cast<uint8_t>(SemanticClass::kTrafficLight);
+    return n;
+  };
+  const int alone = light_pixels({});
+  EXPECT_GT(alone, 10);
+  EXPECT_EQ(light_pixels({CarAt({10.0, 1.75})}), alone);
+}
+
 TEST_F(RendererTest, EmptySceneManyVehiclesAndCameraInsideAVehicle) {
   renderer_->SetStaticScene(Mesh{});
   EXPECT_NO_THROW(renderer_->Render({}, Pose2{}, TestRig(), {}));
