@@ -3,12 +3,12 @@
 #include <torch/torch.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
 #include "harness/eval/rig_layout.h"
 #include "harness/train/validation_rank.h"
 #include "model/checkpoint.h"
@@ -73,7 +73,7 @@ int RunAverage(const AverageOptions& options, std::ostream& out) {
   model::SaveCheckpoint(o.out_path, sum);
   const std::string record_path =
       std::filesystem::path(o.out_path).replace_extension("").string() + ".average.json";
-  std::ofstream(record_path) << record.dump(1) << "\n";
+  WriteFileAtomically(record_path, record.dump(1) + "\n");
   out << "wrote " << o.out_path << ": the mean of " << o.inputs.size() << " checkpoint"
       << (o.inputs.size() == 1 ? "" : "s") << " (" << record_path << ")\n";
   return 0;

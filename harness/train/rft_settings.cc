@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
+
 namespace wrft::train {
 namespace {
 
@@ -41,13 +43,7 @@ std::string RftSettingsPath(const std::string& out_path) {
 }
 
 void WriteRftSettings(const RftOptions& o, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << Settings(o).dump(2) << "\n";
-    if (!f) throw std::runtime_error("wrft rft: cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
+  WriteFileAtomically(path, Settings(o).dump(2) + "\n");
 }
 
 bool CheckRftSettings(const RftOptions& o, const std::string& path) {
