@@ -105,11 +105,24 @@ WorldRftConfig ReadCheckpointConfigUnchecked(const std::string& path) {
   return ParseConfigYaml(TensorString(yaml), path + " (embedded config)");
 }
 
-void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model) {
+// The backbone's first convolution: the one parameter previous_frame_input widens.
+constexpr const char* kStemWeight = "backbone.stem.0.weight";
+
+// widen_previous_frame: the checkpoint may lack previous_frame_input where `model` has it; its
+// stem weights then fill the current frame's 3 input channels and the difference channels start
+// at zero (InitFromCheckpoint).
+void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model,
+                                 bool widen_previous_frame = false) {
   torch::serialize::InputArchive archive = OpenArchive(path);
   torch::Tensor yaml;
   if (!archive.try_read("config_yaml", yaml)) throw CheckpointError(path + ": no config stored");
-  const std::string stored = TensorString(yaml), mine = ConfigToYaml(model->config);
+  // Re-written from its parsed form, so a field newer than the checkpoint reads as its default.
+  WorldRftConfig stored_config =
+      ParseConfigYaml(TensorString(yaml), path + " (embedded config)");
+  const bool widen = widen_previous_frame && !stored_config.previous_frame_input &&
+                     model->config.previous_frame_input;
+  if (widen) stored_config.previous_frame_input = true;
+  const std::string stored = ConfigToYaml(stored_config), mine = ConfigToYaml(model->config);
   if (!ConfigDiff(stored, mine).empty()) {
     throw CheckpointError(
         path + ": checkpoint was saved with another config: " + ConfigDiff(stored, mine));
@@ -119,6 +132,12 @@ void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model) {
     torch::Tensor t;
     if (!archive.try_read("param." + p.key(), t))
       throw CheckpointError(path + ": missing parameter " + p.key());
+    if (widen && p.key() == kStemWeight && t.dim() == 4 && p.value().dim() == 4 &&
+        t.size(1) * 2 == p.value().size(1)) {
+      p.value().zero_();
+      p.value().narrow(1, 0, t.size(1)).copy_(t);
+      continue;
+    }
     if (!t.sizes().equals(p.value().sizes())) {
       if (p.key() == "position_embedding") {
         // One embedding per input token: a different count means another camera layout.
@@ -138,9 +157,10 @@ void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model) {
       throw CheckpointError(path + ": missing buffer " + b.key());
     b.value().copy_(t);
   }
-  // Checkpoints written since the checksum exists carry it; older ones load unchecked.
+  // Checkpoints written since the checksum exists carry it; older ones load unchecked (and a
+  // widened model no longer holds the checkpoint's tensors).
   torch::Tensor checksum;
-  if (archive.try_read("tensor_checksum", checksum) &&
+  if (!widen && archive.try_read("tensor_checksum", checksum) &&
       checksum.item<int64_t>() != TensorChecksum(ModelTensors(model))) {
     throw CheckpointError(path +
                           ": the weights do not match their checksum (the file was modified or "
@@ -188,6 +208,10 @@ WorldRftConfig ReadCheckpointConfig(const std::string& path) {
 
 void LoadCheckpointInto(const std::string& path, WorldRft& model) {
   NamingTheCheckpoint(path, [&] { LoadCheckpointIntoUnchecked(path, model); });
+}
+
+void InitFromCheckpoint(const std::string& path, WorldRft& model) {
+  NamingTheCheckpoint(path, [&] { LoadCheckpointIntoUnchecked(path, model, true); });
 }
 
 int64_t LoadOptimizerState(const std::string& path, torch::optim::Optimizer& optimizer) {

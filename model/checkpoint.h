@@ -28,6 +28,11 @@ WorldRftConfig ReadCheckpointConfig(const std::string& path);
 // Loads into `model`, whose config must equal the checkpoint's except for training-only fields
 // (loss weights, GRPO coefficients); architecture fields that differ are listed.
 void LoadCheckpointInto(const std::string& path, WorldRft& model);
+// As LoadCheckpointInto, but a checkpoint trained without previous_frame_input also loads into a
+// model that has it (training's --init): every tensor is copied, the stem's weights for the
+// (current - previous) channels start at zero, so the widened model plans exactly as the
+// checkpoint did until training moves them.
+void InitFromCheckpoint(const std::string& path, WorldRft& model);
 // Builds the model from the checkpoint's own config and loads it.
 WorldRft LoadCheckpoint(const std::string& path, const CameraLayout& layout);
 

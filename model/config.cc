@@ -65,6 +65,7 @@ const std::vector<Field>& Fields() {
       MakeField("group_size", &WorldRftConfig::group_size),
       MakeField("ego_acceleration_input", &WorldRftConfig::ego_acceleration_input),
       MakeField("trajectory_prior", &WorldRftConfig::trajectory_prior),
+      MakeField("previous_frame_input", &WorldRftConfig::previous_frame_input),
   };
   return fields;
 }
@@ -164,7 +165,7 @@ WorldRftConfig LoadConfig(const std::string& name_or_path) {
   if (std::filesystem::exists(name_or_path)) return LoadConfigFile(name_or_path);
   const std::string shipped = ConfigsDir() + "/" + name_or_path + ".yaml";
   if (std::filesystem::exists(shipped)) return LoadConfigFile(shipped);
-  throw ConfigError("unknown model config '" + name_or_path + "' (shipped: tiny, paper)");
+  throw ConfigError("unknown model config '" + name_or_path + "' (shipped: tiny, tiny_previous_frame, paper)");
 }
 
 }  // namespace wrft::model

@@ -81,6 +81,13 @@ struct WorldRftConfig {
   // use_path. Checkpoints written before it existed load as "straight".
   std::string trajectory_prior = "straight";
 
+  // Whether the backbone also reads the previous planning tick's frame: its stem takes 6
+  // channels per view, the current RGB and (current - previous), zeros at an episode's first
+  // tick. One frame cannot tell a stopped car from a lead driving at the ego's speed; the
+  // difference can (docs/worldrft.md, "Inputs"). The geometry prior reads the current frame
+  // alone. Last field: checkpoints written before it existed load as false.
+  bool previous_frame_input = false;
+
   // Throws ConfigError naming the field and the valid range.
   void ValidateOrThrow() const;
 };

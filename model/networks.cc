@@ -93,7 +93,7 @@ TORCH_MODULE(ResidualBlock);
 
 }  // namespace
 
-ResNetImpl::ResNetImpl(int depth, double width_multiplier) {
+ResNetImpl::ResNetImpl(int depth, double width_multiplier, int in_channels) {
   const std::vector<int> blocks =
       depth == 18 ? std::vector<int>{2, 2, 2, 2} : std::vector<int>{3, 4, 6, 3};
   const bool bottleneck = depth == 50;
@@ -105,7 +105,7 @@ ResNetImpl::ResNetImpl(int depth, double width_multiplier) {
       "stem",
       torch::nn::Sequential(
           torch::nn::Conv2d(
-              torch::nn::Conv2dOptions(3, stem_channels, 7).stride(2).padding(3).bias(false)),
+              torch::nn::Conv2dOptions(in_channels, stem_channels, 7).stride(2).padding(3).bias(false)),
           torch::nn::BatchNorm2d(stem_channels), torch::nn::ReLU(),
           torch::nn::MaxPool2d(torch::nn::MaxPool2dOptions(3).stride(2).padding(1))));
   stages = torch::nn::Sequential();
@@ -264,7 +264,8 @@ WorldRftImpl::WorldRftImpl(const WorldRftConfig& cfg, const CameraLayout& lay)
   feature_w = Ceil2(layout.view_width_px, 5);
   const int tokens = layout.num_views * feature_h * feature_w;
 
-  backbone = register_module("backbone", ResNet(config.resnet_depth, config.width_multiplier));
+  backbone = register_module("backbone", ResNet(config.resnet_depth, config.width_multiplier,
+                                                 config.previous_frame_input ? 6 : 3));
   neck = register_module("neck",
                          torch::nn::Conv2d(torch::nn::Conv2dOptions(backbone->out_channels, D, 1)));
   local_neck = register_module(
@@ -364,10 +365,21 @@ void WorldRftImpl::LoadTorchScriptGeometry(const std::string& path) {
 
 torch::Tensor WorldRftImpl::Encode(torch::Tensor images, torch::Tensor* local_maps,
                                    torch::Tensor* semantic_logits) {
+  const int64_t channels = config.previous_frame_input ? 6 : 3;
+  if (images.dim() != 5 || images.size(2) != channels) {
+    throw std::invalid_argument(
+        "WorldRft: images need " + std::to_string(channels) + " channels per view" +
+        (config.previous_frame_input ? " (previous_frame_input: build them with ModelImages)"
+                                     : "") +
+        ", got " +
+        (images.dim() == 5 ? std::to_string(images.size(2)) + " channels"
+                           : "a " + std::to_string(images.dim()) + "-D tensor, not [B, V, C, H, W]"));
+  }
   const int64_t B = images.size(0), V = images.size(1);
-  torch::Tensor flat = images.flatten(0, 1);  // [B * V, 3, H, W]
+  torch::Tensor flat = images.flatten(0, 1);  // [B * V, 3 or 6, H, W]
   ProfileRange backbone_range("wrft::backbone");
   const std::vector<torch::Tensor> stages = backbone->ForwardStages(flat);
+  flat = flat.narrow(1, 0, 3);  // the current frame: what the geometry prior reads
   torch::Tensor fmap = neck->forward(stages.back());  // [B * V, D, h, w]
   const int64_t D = fmap.size(1), h = fmap.size(2), w = fmap.size(3);
   if (h != feature_h || w != feature_w) {
@@ -521,6 +533,14 @@ std::vector<torch::Tensor> WorldRftImpl::EncoderParameters() {
     if (kEncoder.count(head)) out.push_back(item.value());
   }
   return out;
+}
+
+torch::Tensor ModelImages(const WorldRftConfig& config, const torch::Tensor& current,
+                          const torch::Tensor& previous) {
+  if (!config.previous_frame_input) return current;
+  const torch::Tensor difference =
+      previous.defined() ? current - previous : torch::zeros_like(current);
+  return torch::cat({current, difference}, 2);
 }
 
 PlanOutputs WorldRftImpl::forward(const PlanInputs& in, ForwardParts parts) {

@@ -16,8 +16,8 @@ namespace wrft::model {
 
 // ---- Backbone ---------------------------------------------------------------------------
 struct ResNetImpl : torch::nn::Module {
-  ResNetImpl(int depth, double width_multiplier);
-  torch::Tensor forward(torch::Tensor images);  // [B, 3, H, W] -> [B, C, H / 32, W / 32]
+  ResNetImpl(int depth, double width_multiplier, int in_channels = 3);
+  torch::Tensor forward(torch::Tensor images);  // [B, in, H, W] -> [B, C, H / 32, W / 32]
   // The outputs of the four stages: strides 4, 8, 16, 32.
   std::vector<torch::Tensor> ForwardStages(torch::Tensor images);
   int out_channels = 0;
@@ -58,7 +58,8 @@ struct PlanOutputs {
 };
 
 struct PlanInputs {
-  torch::Tensor images;      // [B, V, 3, H, W] float in [0, 1]
+  torch::Tensor images;      // [B, V, 3, H, W] float in [0, 1]; with previous_frame_input
+                             // [B, V, 6, H, W] (ModelImages)
   torch::Tensor ego_status;  // [B, 5]: command one-hot (left, straight, right), speed m/s, accel
                              // m/s^2 (raw SI; the model scales them)
 };
@@ -170,6 +171,13 @@ inline constexpr double kAccelScaleMps2 = 3.0;
 inline constexpr double kPositionScaleM = 20.0;
 // Output scale: the heads' and refinement's position residuals are in units of this.
 inline constexpr double kResidualScaleM = 10.0;
+
+// The images the network reads from the current frames [B, V, 3, H, W] in [0, 1] and the previous
+// planning tick's (same shape; undefined at an episode's first tick): with
+// config.previous_frame_input, [B, V, 6, H, W] = (current, current - previous), the difference
+// zero where there is no previous frame; otherwise `current` itself.
+torch::Tensor ModelImages(const WorldRftConfig& config, const torch::Tensor& current,
+                          const torch::Tensor& previous);
 
 // [B, 5] raw ego status -> speed / kSpeedScaleMps and acceleration / kAccelScaleMps2.
 torch::Tensor ScaledEgoStatus(const torch::Tensor& ego_status);

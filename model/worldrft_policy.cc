@@ -11,6 +11,7 @@ namespace wrft::model {
 struct WorldRftPolicy::Impl {
   WorldRft model{nullptr};
   CameraLayout layout;
+  torch::Tensor previous_images;  // [1, V, 3, H, W] of the last plan (previous_frame_input)
 };
 
 torch::Tensor EgoStatusTensor(const std::vector<EgoStatusInput>& ego) {
@@ -81,8 +82,14 @@ WorldRftPlan WorldRftPolicy::Plan(const std::vector<const uint8_t*>& views,
                                 " views, the layout has " + std::to_string(l.num_views));
   }
   torch::NoGradGuard no_grad;
-  const PlanOutputs out = impl_->model->forward(MakePlanInputs(l, views, ego), kPlanOnly);
+  PlanInputs in = MakePlanInputs(l, views, ego);
+  const torch::Tensor current = in.images;
+  in.images = ModelImages(impl_->model->config, current, impl_->previous_images);
+  const PlanOutputs out = impl_->model->forward(in, kPlanOnly);
+  if (impl_->model->config.previous_frame_input) impl_->previous_images = current;
   return PlanFromOutputs(out, impl_->model->config);
 }
+
+void WorldRftPolicy::BeginEpisode() { impl_->previous_images = torch::Tensor(); }
 
 }  // namespace wrft::model

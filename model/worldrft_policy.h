@@ -41,7 +41,11 @@ class WorldRftPolicy {
 
   // views_rgb: one image per layout view, view_height_px x view_width_px x 3 uint8, rows top
   // first. Throws std::invalid_argument when the count does not match the layout.
+  // A checkpoint with previous_frame_input also reads the views of the previous Plan() since
+  // BeginEpisode() (none at an episode's first plan).
   WorldRftPlan Plan(const std::vector<const uint8_t*>& views_rgb, const EgoStatusInput& ego);
+  // Forgets the previous frame: the next Plan() is an episode's first.
+  void BeginEpisode();
   const WorldRftConfig& config() const;
 
  private:

@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -140,12 +141,17 @@ class WorldRftPolicyAdapter final : public Policy {
     } else {
       for (const render::CameraFrame& f : o.frames->cameras) views.push_back(f.rgb.data());
     }
+    // One adapter drives episode after episode; a plan at a time not after the last one's
+    // starts a new episode (the policy's previous frame is forgotten).
+    if (!(o.time_s > last_time_s_)) policy_->BeginEpisode();
+    last_time_s_ = o.time_s;
     const model::WorldRftPlan p = policy_->Plan(
         views, {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x});
     return {p.traj_ego, p.target_mu_m, p.target_b_m, p.path_ego};
   }
 
  private:
+  double last_time_s_ = std::numeric_limits<double>::infinity();
   std::string name_;
   render::RigSpec rig_;
   model::CameraLayout layout_;

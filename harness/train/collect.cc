@@ -48,10 +48,13 @@ class MixedPolicy final : public Policy {
   const render::RigSpec* Rig() const override { return learner_->Rig(); }
   PolicyPlan Plan(const Observation& o) override {
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    if (u(rng_) < beta_) return expert_->Plan(o);
+    const bool expert_drives = u(rng_) < beta_;
+    // The learner sees every tick even when the expert drives it, so a learner with a frame
+    // history (previous_frame_input) has the previous tick's frame, as when it drives alone.
     Observation unprivileged = o;
     if (!learner_->Privileged()) unprivileged.scene = nullptr;
-    return learner_->Plan(unprivileged);
+    PolicyPlan learner_plan = learner_->Plan(unprivileged);
+    return expert_drives ? expert_->Plan(o) : learner_plan;
   }
   void Reseed(uint64_t seed) { rng_.seed(seed); }
 

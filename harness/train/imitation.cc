@@ -92,7 +92,8 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
   CheckDatasetFitsConfig(data, cfg, o.data_dirs.front());
   model::WorldRft net(cfg, harness::LayoutForConfig(cfg));
   if (!o.init_path.empty()) {
-    model::LoadCheckpointInto(o.init_path, net);  // the geometry prior comes with it
+    // The geometry prior comes with it; a checkpoint without previous_frame_input widens.
+    model::InitFromCheckpoint(o.init_path, net);
   } else if (cfg.geometry_encoder == "builtin") {
     if (o.geometry_path.empty()) {
       throw std::invalid_argument(
@@ -165,7 +166,8 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
       std::vector<int64_t> v(data.val_ids.begin() + i,
                              data.val_ids.begin() + std::min(count, i + 32));
       const torch::Tensor ids = torch::tensor(v, torch::kLong);
-      const model::PlanOutputs po = net->forward(BatchInputs(data, ids), model::kPlanOnly);
+      const model::PlanOutputs po = net->forward(
+          BatchInputs(data, ids, cfg.previous_frame_input), model::kPlanOnly);
       const model::PlanTargets tg = BatchTargets(data, ids);
       sum += (po.traj - tg.traj).abs().mean().item<double>() * v.size();
       n += static_cast<int>(v.size());
@@ -186,7 +188,7 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
     for (int m = 0; m < o.micro_batches; ++m) {
       const int slice = where.rank * o.micro_batches + m;
       const torch::Tensor ids = batch_ids.narrow(0, slice * slice_size, slice_size);
-      model::PlanInputs in = BatchInputs(data, ids);
+      model::PlanInputs in = BatchInputs(data, ids, cfg.previous_frame_input);
       model::PlanTargets tg = BatchTargets(data, ids);
       if (o.speed_change_weight > 0.0 || o.turn_weight > 0.0) {
         torch::Tensor w = torch::ones({tg.traj.size(0)}, tg.traj.options());
@@ -201,7 +203,8 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
       }
       if (cfg.use_world_model) {
         torch::NoGradGuard no_grad;
-        tg.next_latent = net->EncodeLatent(BatchInputs(data, NextIds(data, ids)).images);
+        tg.next_latent = net->EncodeLatent(
+            BatchInputs(data, NextIds(data, ids), cfg.previous_frame_input).images);
       }
       const model::PlanOutputs po = net->forward(in);
       const auto terms = model::Losses(po, tg, cfg);
@@ -290,7 +293,8 @@ int RunTrainVariance(const VarianceFitOptions& o, std::ostream& out) {
     torch::Tensor nll, std_m;  // scalar; [T] mean std per point, m
   };
   auto fit = [&](const torch::Tensor& ids) {
-    const model::PlanOutputs po = net->forward(BatchInputs(data, ids), model::kPlanOnly);
+    const model::PlanOutputs po = net->forward(
+          BatchInputs(data, ids, cfg.previous_frame_input), model::kPlanOnly);
     const torch::Tensor expert_xy = BatchTargets(data, ids).traj.narrow(-1, 0, 2);
     const torch::Tensor mu = po.traj.narrow(-1, 0, 2).detach();
     return Fit{-model::GaussianLogProb(expert_xy, mu, po.traj_log_std).mean(),

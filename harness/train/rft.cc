@@ -38,7 +38,8 @@ namespace fs = std::filesystem;
 namespace {
 
 struct RftState {
-  std::vector<uint8_t> rgb;  // [V, H, W, 3]
+  std::vector<uint8_t> rgb;           // [V, H, W, 3]
+  std::vector<uint8_t> previous_rgb;  // the previous tick's views; empty at an episode's first
   model::EgoStatusInput ego;
   std::vector<AgentFuture> agents;  // the log's futures (non-reactive reward)
   // --offroad-reward: where the ego stood and the episode's drivable area (shared by its states).
@@ -147,9 +148,10 @@ class LivePolicy final : public harness::Policy {
         static_cast<size_t>(layout_.view_height_px) * layout_.view_width_px * 3;
     for (int v = 0; v < layout_.num_views; ++v) views.push_back(rgb.data() + v * view_bytes);
     torch::NoGradGuard no_grad;
-    const model::PlanOutputs out = net_->forward(model::MakePlanInputs(
-        layout_, views, {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x}),
-        model::kPlanOnly);
+    model::PlanInputs in = model::MakePlanInputs(
+        layout_, views, {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x});
+    in.images = model::ModelImages(net_->config, in.images, previous_images_);
+    const model::PlanOutputs out = net_->forward(in, model::kPlanOnly);
     const model::WorldRftPlan p = model::PlanFromOutputs(out, net_->config);
     if (groups_) {
       for (size_t slot = 0; slot < groups_->windows.size(); ++slot) {
@@ -157,6 +159,10 @@ class LivePolicy final : public harness::Policy {
       }
     }
     ++window_;
+    if (net_->config.previous_frame_input) {
+      previous_images_ = in.images.narrow(2, 0, 3).clone();
+      previous_rgb_ = std::move(rgb);
+    }
     return {p.traj_ego, p.target_mu_m, p.target_b_m, p.path_ego};
   }
 
@@ -170,6 +176,7 @@ class LivePolicy final : public harness::Policy {
         StateNoiseSeed(groups_->seed, groups_->iteration, groups_->state_ids[slot]));
     RftState s;
     s.rgb = rgb;
+    s.previous_rgb = previous_rgb_;
     s.ego = {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x};
     s.samples_xy.assign(samples.data_ptr<float>(), samples.data_ptr<float>() + G * T * 2);
     std::vector<Trajectory> plans;
@@ -204,6 +211,9 @@ class LivePolicy final : public harness::Policy {
   const model::CameraLayout& layout_;
   ReactiveGroups* groups_;
   int window_ = 0;
+  // previous_frame_input: the last plan's views (one LivePolicy drives one episode).
+  torch::Tensor previous_images_;
+  std::vector<uint8_t> previous_rgb_;
 };
 
 // Keeps every tick's views, ego status and futures; with `drivable_area`, also the ego's pose and
@@ -224,6 +234,7 @@ class StateRecorder final : public harness::EpisodeObserver {
       s.X_W_ego = t.observation->ego.X_W_rear_axle;
     }
     AppendViewsRgb(*t.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &s.rgb);
+    if (!states_->empty()) s.previous_rgb = states_->back().rgb;  // one recorder, one episode
     const EgoState& ego = t.observation->ego;
     s.ego = {t.observation->command, ego.velocity_body_mps.x, ego.acceleration_body_mps2.x};
     s.agents = FuturesInEgoFrame(*t.scene, ego.X_W_rear_axle);
@@ -430,13 +441,24 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     const int64_t S = static_cast<int64_t>(states.size());
     const int64_t V = layout.num_views, H = layout.view_height_px, W = layout.view_width_px;
     torch::Tensor rgb = torch::empty({S, V, H, W, 3}, torch::kUInt8);
+    torch::Tensor previous_rgb;  // the current views where a state has no previous tick
+    if (cfg.previous_frame_input) previous_rgb = torch::empty({S, V, H, W, 3}, torch::kUInt8);
     std::vector<model::EgoStatusInput> egos;
     for (int64_t i = 0; i < S; ++i) {
       std::memcpy(rgb[i].data_ptr<uint8_t>(), states[i].rgb.data(), states[i].rgb.size());
+      if (previous_rgb.defined()) {
+        const std::vector<uint8_t>& p =
+            states[i].previous_rgb.empty() ? states[i].rgb : states[i].previous_rgb;
+        std::memcpy(previous_rgb[i].data_ptr<uint8_t>(), p.data(), p.size());
+      }
       egos.push_back(states[i].ego);
     }
+    auto as_images = [](const torch::Tensor& u8) {
+      return u8.permute({0, 1, 4, 2, 3}).to(torch::kFloat).div_(255.0);
+    };
     model::PlanInputs in;
-    in.images = rgb.permute({0, 1, 4, 2, 3}).to(torch::kFloat).div_(255.0);
+    in.images = model::ModelImages(
+        cfg, as_images(rgb), previous_rgb.defined() ? as_images(previous_rgb) : torch::Tensor());
     in.ego_status = model::EgoStatusTensor(egos);
     // With the encoder frozen, the policy and the reference (both --init's encoder; a resumed
     // run's is checked when it loads) plan from one encoding of the states, computed once.

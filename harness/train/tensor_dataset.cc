@@ -97,11 +97,38 @@ TensorDataset LoadTensorDataset(const std::string& dir, int val_every) {
   return d;
 }
 
-model::PlanInputs BatchInputs(const TensorDataset& d, const torch::Tensor& ids) {
+namespace {
+torch::Tensor ImagesOf(const TensorDataset& d, const torch::Tensor& ids) {
+  return d.rgb.index_select(0, ids).permute({0, 1, 4, 2, 3}).to(torch::kFloat).div_(255.0);
+}
+}  // namespace
+
+model::PlanInputs BatchInputs(const TensorDataset& d, const torch::Tensor& ids,
+                              bool previous_frame) {
   model::PlanInputs in;
-  in.images = d.rgb.index_select(0, ids).permute({0, 1, 4, 2, 3}).to(torch::kFloat).div_(255.0);
+  in.images = ImagesOf(d, ids);
+  if (previous_frame) {
+    model::WorldRftConfig with_previous;
+    with_previous.previous_frame_input = true;
+    const torch::Tensor previous = PreviousIds(d, ids);
+    // An episode's first tick has no previous frame: its difference is zero, as when driving.
+    const torch::Tensor has_previous = (previous != ids).to(torch::kFloat).view({-1, 1, 1, 1, 1});
+    const torch::Tensor previous_images =
+        ImagesOf(d, previous) * has_previous + in.images * (1.0 - has_previous);
+    in.images = model::ModelImages(with_previous, in.images, previous_images);
+  }
   in.ego_status = d.ego_status.index_select(0, ids);
   return in;
+}
+
+torch::Tensor PreviousIds(const TensorDataset& d, const torch::Tensor& ids) {
+  // The inverse of `next`: the sample whose next tick is this one.
+  const torch::Tensor has_next = d.next >= 0;
+  const torch::Tensor from = torch::arange(d.size(), torch::kLong).masked_select(has_next);
+  torch::Tensor previous = torch::full({d.size()}, -1, torch::kLong);
+  previous.index_put_({d.next.masked_select(has_next)}, from);
+  const torch::Tensor p = previous.index_select(0, ids);
+  return torch::where(p >= 0, p, ids);
 }
 
 model::PlanTargets BatchTargets(const TensorDataset& d, const torch::Tensor& ids) {

@@ -34,12 +34,17 @@ TensorDataset LoadTensorDataset(const std::string& dir, int val_every = 20);
 // Several datasets of one shape and rig as one (DAgger's aggregate); the index is the first's.
 TensorDataset LoadTensorDatasets(const std::vector<std::string>& dirs, int val_every = 20);
 
-// Network inputs for samples `ids`: images [B, V, 3, H, W] float in [0, 1].
-model::PlanInputs BatchInputs(const TensorDataset& d, const torch::Tensor& ids);
+// Network inputs for samples `ids`: images [B, V, 3, H, W] float in [0, 1]; with previous_frame
+// (a config with previous_frame_input) [B, V, 6, H, W] as model::ModelImages builds them from the
+// previous tick's sample of the same episode.
+model::PlanInputs BatchInputs(const TensorDataset& d, const torch::Tensor& ids,
+                              bool previous_frame = false);
 // Imitation targets for samples `ids` (semantic at 1/4 resolution, 255 = ignore).
 model::PlanTargets BatchTargets(const TensorDataset& d, const torch::Tensor& ids);
 // The ids of the next tick's samples (the sample itself where the episode ends).
 torch::Tensor NextIds(const TensorDataset& d, const torch::Tensor& ids);
+// The ids of the previous tick's samples (the sample itself at an episode's first tick).
+torch::Tensor PreviousIds(const TensorDataset& d, const torch::Tensor& ids);
 
 // Checks the dataset's rig and resolution against a model config; throws naming both.
 void CheckDatasetFitsConfig(const TensorDataset& d, const model::WorldRftConfig& config,

@@ -74,6 +74,30 @@ Sample MakeSample(const DatasetShape& sh, int k) {
   return s;
 }
 
+// previous_frame_input's inputs: the previous tick is the inverse of `next`, within an episode,
+// and the difference channels are zero at an episode's first tick.
+TEST(Dataset, PreviousTickIsTheInverseOfNextAndItsDifferenceIsZeroAtAnEpisodeStart) {
+  TensorDataset d;
+  // Two episodes: samples 0 -> 1 -> 2 and 3 -> 4.
+  d.scenario = {0, 0, 0, 1, 1};
+  d.next = torch::tensor({1, 2, -1, 4, -1}, torch::kLong);
+  d.rgb = torch::randint(0, 256, {5, 1, 2, 4, 3}, torch::kUInt8);
+  d.ego_status = torch::zeros({5, 5});
+  const torch::Tensor ids = torch::tensor({0, 1, 2, 3, 4}, torch::kLong);
+  EXPECT_TRUE(PreviousIds(d, ids).equal(torch::tensor({0, 0, 1, 3, 3}, torch::kLong)));
+  EXPECT_TRUE(PreviousIds(d, NextIds(d, ids)).equal(torch::tensor({0, 1, 1, 3, 3}, torch::kLong)));
+  const torch::Tensor plain = BatchInputs(d, ids).images;
+  const torch::Tensor stacked = BatchInputs(d, ids, /*previous_frame=*/true).images;
+  ASSERT_EQ(stacked.sizes(), (std::vector<int64_t>{5, 1, 6, 2, 4}));
+  EXPECT_TRUE(stacked.narrow(2, 0, 3).equal(plain));
+  const torch::Tensor diff = stacked.narrow(2, 3, 3);
+  for (int64_t i : {0, 3}) EXPECT_TRUE(diff[i].eq(0).all().item<bool>()) << i;
+  for (int64_t i : {1, 2, 4}) {
+    EXPECT_TRUE(torch::allclose(diff[i], plain[i] - plain[i - 1])) << i;
+    EXPECT_GT(diff[i].abs().max().item<double>(), 0.0) << i;
+  }
+}
+
 TEST(Dataset, ShardRoundTripIsExactAndCorruptionIsNamed) {
   const fs::path dir = TempDir("roundtrip");
   DatasetShape sh;
@@ -573,6 +597,43 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
                   .item<double>();
     };
     EXPECT_LT(nll(oa), nll(ob) - 0.1) << nll(oa) << " vs " << nll(ob);
+  }
+
+  // previous_frame_input: the imitation checkpoint widens into the config with the previous
+  // frame, training moves the difference channels' stem weights (the previous frame reaches the
+  // loss), and GRPO runs on its states, non-reactive and reactive.
+  {
+    TrainOptions widened = t;
+    widened.config = "tiny_previous_frame";
+    widened.init_path = t.out_path;
+    widened.geometry_path.clear();
+    widened.steps = 2;
+    widened.out_path = (dir / "previous.ckpt").string();
+    ASSERT_EQ(RunTrain(widened, log), 0);
+    model::WorldRft net = LoadForItsRig(widened.out_path);
+    ASSERT_TRUE(net->config.previous_frame_input);
+    const torch::Tensor stem = net->backbone->stem->ptr(0)->parameters()[0];
+    ASSERT_EQ(stem.size(1), 6);
+    EXPECT_GT(stem.narrow(1, 3, 3).abs().max().item<double>(), 0.0);
+    for (bool reactive : {false, true}) {
+      RftOptions rp;
+      rp.init_path = widened.out_path;
+      rp.suite = "smoke";
+      rp.limit = 1;
+      rp.out_path = (dir / (reactive ? "rft_previous_r.ckpt" : "rft_previous.ckpt")).string();
+      rp.iterations = 1;
+      rp.states_per_iteration = 2;
+      rp.states_per_episode = 2;
+      rp.threads = 1;
+      rp.reactive = reactive;
+      std::ostringstream rp_log;
+      ASSERT_EQ(RunRft(rp, rp_log), 0) << rp_log.str();
+      const std::vector<float> after = Parameters(rp.out_path);
+      for (float v : after) ASSERT_TRUE(std::isfinite(v));
+      EXPECT_EQ(after.size(), Parameters(widened.out_path).size());
+      EXPECT_EQ(ReadCurve(fs::path(rp.out_path).replace_extension("").string() + ".rft.csv").size(),
+                1u);
+    }
   }
 
   RftOptions r;
