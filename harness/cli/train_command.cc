@@ -38,6 +38,10 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
   c->add_option("--batch", o->batch, "Batch size (16)");
   c->add_option("--lr", o->lr, "Peak learning rate (1e-3)");
   c->add_option("--warmup", o->warmup_steps, "Linear warm-up steps (100)");
+  c->add_option("--backbone-lr-multiplier", o->backbone_lr_multiplier,
+                "The image backbone's learning rate as a fraction of --lr (0.1, LAW's; 1: the "
+                "same, e.g. for weights a new input adds to its stem)")
+      ->check(CLI::Range(1e-6, 10.0));
   c->add_option("--seed", o->seed, "Seed of the initialisation and the batches");
   c->add_option("--speed-change-weight", o->speed_change_weight,
                 "Weigh the trajectory term of frames where the expert brakes or sets off up to "
