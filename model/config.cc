@@ -165,7 +165,8 @@ WorldRftConfig LoadConfig(const std::string& name_or_path) {
   if (std::filesystem::exists(name_or_path)) return LoadConfigFile(name_or_path);
   const std::string shipped = ConfigsDir() + "/" + name_or_path + ".yaml";
   if (std::filesystem::exists(shipped)) return LoadConfigFile(shipped);
-  throw ConfigError("unknown model config '" + name_or_path + "' (shipped: tiny, tiny_previous_frame, paper)");
+  throw ConfigError("unknown model config '" + name_or_path +
+                    "' (shipped: tiny, tiny_previous_frame, paper)");
 }
 
 }  // namespace wrft::model

@@ -293,8 +293,8 @@ int RunTrainVariance(const VarianceFitOptions& o, std::ostream& out) {
     torch::Tensor nll, std_m;  // scalar; [T] mean std per point, m
   };
   auto fit = [&](const torch::Tensor& ids) {
-    const model::PlanOutputs po = net->forward(
-          BatchInputs(data, ids, cfg.previous_frame_input), model::kPlanOnly);
+    const model::PlanOutputs po =
+        net->forward(BatchInputs(data, ids, cfg.previous_frame_input), model::kPlanOnly);
     const torch::Tensor expert_xy = BatchTargets(data, ids).traj.narrow(-1, 0, 2);
     const torch::Tensor mu = po.traj.narrow(-1, 0, 2).detach();
     return Fit{-model::GaussianLogProb(expert_xy, mu, po.traj_log_std).mean(),
