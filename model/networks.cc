@@ -105,7 +105,10 @@ ResNetImpl::ResNetImpl(int depth, double width_multiplier, int in_channels) {
       "stem",
       torch::nn::Sequential(
           torch::nn::Conv2d(
-              torch::nn::Conv2dOptions(in_channels, stem_channels, 7).stride(2).padding(3).bias(false)),
+              torch::nn::Conv2dOptions(in_channels, stem_channels, 7)
+                  .stride(2)
+                  .padding(3)
+                  .bias(false)),
           torch::nn::BatchNorm2d(stem_channels), torch::nn::ReLU(),
           torch::nn::MaxPool2d(torch::nn::MaxPool2dOptions(3).stride(2).padding(1))));
   stages = torch::nn::Sequential();
@@ -538,9 +541,11 @@ std::vector<torch::Tensor> WorldRftImpl::EncoderParameters() {
 torch::Tensor ModelImages(const WorldRftConfig& config, const torch::Tensor& current,
                           const torch::Tensor& previous) {
   if (!config.previous_frame_input) return current;
-  const torch::Tensor difference =
-      previous.defined() ? current - previous : torch::zeros_like(current);
-  return torch::cat({current, difference}, 2);
+  return StackPreviousFrame(current, previous.defined() ? previous : current);
+}
+
+torch::Tensor StackPreviousFrame(const torch::Tensor& current, const torch::Tensor& previous) {
+  return torch::cat({current, current - previous}, 2);
 }
 
 PlanOutputs WorldRftImpl::forward(const PlanInputs& in, ForwardParts parts) {

@@ -178,6 +178,8 @@ inline constexpr double kResidualScaleM = 10.0;
 // zero where there is no previous frame; otherwise `current` itself.
 torch::Tensor ModelImages(const WorldRftConfig& config, const torch::Tensor& current,
                           const torch::Tensor& previous);
+// (current, current - previous) along the channel dimension 2, whatever the config says.
+torch::Tensor StackPreviousFrame(const torch::Tensor& current, const torch::Tensor& previous);
 
 // [B, 5] raw ego status -> speed / kSpeedScaleMps and acceleration / kAccelScaleMps2.
 torch::Tensor ScaledEgoStatus(const torch::Tensor& ego_status);

@@ -221,8 +221,12 @@ class LivePolicy final : public harness::Policy {
 class StateRecorder final : public harness::EpisodeObserver {
  public:
   StateRecorder(const render::RigSpec& rig, const model::CameraLayout& layout,
-                std::vector<RftState>* states, bool drivable_area)
-      : rig_(rig), layout_(layout), states_(states), drivable_area_(drivable_area) {}
+                std::vector<RftState>* states, bool drivable_area, bool previous_frame)
+      : rig_(rig),
+        layout_(layout),
+        states_(states),
+        drivable_area_(drivable_area),
+        previous_frame_(previous_frame) {}
   void OnTick(const harness::TickView& t) override {
     RftState s;
     if (drivable_area_) {
@@ -234,7 +238,8 @@ class StateRecorder final : public harness::EpisodeObserver {
       s.X_W_ego = t.observation->ego.X_W_rear_axle;
     }
     AppendViewsRgb(*t.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &s.rgb);
-    if (!states_->empty()) s.previous_rgb = states_->back().rgb;  // one recorder, one episode
+    // One recorder, one episode.
+    if (previous_frame_ && !states_->empty()) s.previous_rgb = states_->back().rgb;
     const EgoState& ego = t.observation->ego;
     s.ego = {t.observation->command, ego.velocity_body_mps.x, ego.acceleration_body_mps2.x};
     s.agents = FuturesInEgoFrame(*t.scene, ego.X_W_rear_axle);
@@ -246,6 +251,7 @@ class StateRecorder final : public harness::EpisodeObserver {
   const model::CameraLayout& layout_;
   std::vector<RftState>* states_;
   bool drivable_area_;
+  bool previous_frame_;  // previous_frame_input: each state keeps the previous tick's views
   std::shared_ptr<const scoring::PolygonLayer> drivable_;
 };
 
@@ -395,7 +401,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       const scenarios::ScenarioSpec& s = suite.scenarios[pick(rng)];
       if (e % where.world_size != where.rank) continue;
       std::vector<RftState> ticks;
-      StateRecorder recorder(rig, layout, &ticks, o.offroad_reward);
+      StateRecorder recorder(rig, layout, &ticks, o.offroad_reward, cfg.previous_frame_input);
       ReactiveGroups groups;
       groups.seed = o.seed;
       groups.iteration = iteration;

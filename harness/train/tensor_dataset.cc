@@ -108,14 +108,9 @@ model::PlanInputs BatchInputs(const TensorDataset& d, const torch::Tensor& ids,
   model::PlanInputs in;
   in.images = ImagesOf(d, ids);
   if (previous_frame) {
-    model::WorldRftConfig with_previous;
-    with_previous.previous_frame_input = true;
-    const torch::Tensor previous = PreviousIds(d, ids);
-    // An episode's first tick has no previous frame: its difference is zero, as when driving.
-    const torch::Tensor has_previous = (previous != ids).to(torch::kFloat).view({-1, 1, 1, 1, 1});
-    const torch::Tensor previous_images =
-        ImagesOf(d, previous) * has_previous + in.images * (1.0 - has_previous);
-    in.images = model::ModelImages(with_previous, in.images, previous_images);
+    // At an episode's first tick PreviousIds gives the sample itself: a zero difference, as
+    // when driving.
+    in.images = model::StackPreviousFrame(in.images, ImagesOf(d, PreviousIds(d, ids)));
   }
   in.ego_status = d.ego_status.index_select(0, ids);
   return in;
