@@ -108,11 +108,12 @@ std::set<std::string> NetworkTrafficLights(const std::string& text) {
 }
 
 // Work folders ("wrft-world-<pid>-<n>") of processes that no longer exist: a worker killed with
-// -9 cannot remove its own. Removed once per process, at its first World.
+// -9 cannot remove its own. Removed once per process, at its first World (a forked child is
+// another process: it sweeps again).
 void RemoveStaleWorkFolders() {
-  static bool done = false;
-  if (done) return;
-  done = true;
+  static pid_t swept_by = 0;
+  if (swept_by == ::getpid()) return;
+  swept_by = ::getpid();
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec)) {
     const std::string name = e.path().filename().string();
@@ -154,6 +155,20 @@ AgentClass ClassOfVehicle(const std::string& vclass) {
 // Poisson arrivals per flow, a departure lane and a speed factor per vehicle, a walking speed per
 // pedestrian. SUMO itself draws no random numbers (sigma = 0, speedDev = 0), so the seed alone
 // decides the traffic and the same seed gives the same run, bit for bit.
+// The warm-up in whole SUMO steps; the ego appears one step after it (StartSimulation).
+int WarmupSteps(const scenarios::ScenarioSpec& s, double step_s) {
+  return static_cast<int>(std::lround(s.warmup_s / step_s));
+}
+
+// The episode time of the first step at or after an event's time: when RunEvents first sees it.
+double EventStepTimeS(double event_time_s, double step_s) {
+  return std::max(0.0, std::ceil(event_time_s / step_s - 1e-9)) * step_s;
+}
+
+std::string StoppedVehicleId(size_t event_index) {
+  return "event" + std::to_string(event_index);
+}
+
 void WriteTraffic(const scenarios::ScenarioSpec& s, uint64_t seed,
                   const std::map<std::string, std::vector<int>>& edges, double step_s,
                   const fs::path& route_file) {
@@ -198,6 +213,25 @@ void WriteTraffic(const scenarios::ScenarioSpec& s, uint64_t seed,
         << "\" speed=\"" << Num(std::clamp(walking_speed(rng), 0.8, 1.8)) << "\"/>\n  </person>\n";
       entries.push_back({quantise(t), x.str()});
     }
+  }
+  // stopped_vehicle events: the car departs, standing, at the first step at or after the event's
+  // time (time 0 is the step at which the ego appears, after the warm-up). Added through TraCI at
+  // that time, SUMO ran its full insertion checks and kept the car waiting while any follower (an
+  // IDM ego at 19 m/s wants about 105 m) could not brake for it: it appeared 6.5-7 s late, next to
+  // the ego. A scenario's standing car stands where it says from when it says; only a vehicle
+  // physically on the spot can delay it, and RunEvents fails the scenario then.
+  const double t0_s = (static_cast<double>(WarmupSteps(s, step_s)) + 1.0) * step_s;
+  for (size_t i = 0; i < s.events.size(); ++i) {
+    const scenarios::EventSpec& e = s.events[i];
+    if (e.type != "stopped_vehicle") continue;
+    const size_t us = e.lane.rfind('_');
+    const double depart_s = t0_s + EventStepTimeS(e.time_s, step_s);
+    std::ostringstream x;
+    x << "  <vehicle id=\"" << StoppedVehicleId(i) << "\" type=\"car\" depart=\"" << Num(depart_s)
+      << "\" departLane=\"" << e.lane.substr(us + 1) << "\" departPos=\"" << Num(e.position_m)
+      << "\" departSpeed=\"0\" insertionChecks=\"collision\">\n    <route edges=\""
+      << e.lane.substr(0, us) << "\"/>\n  </vehicle>\n";
+    entries.push_back({depart_s, x.str()});
   }
   std::stable_sort(entries.begin(), entries.end(),
                    [](const Entry& a, const Entry& b) { return a.depart_s < b.depart_s; });
@@ -251,7 +285,13 @@ struct World::Impl {
   bool ego_inserted = false;
   bool ego_left = false;  // SUMO's own ego (ego_driven_by_sumo) reached its route's end
   std::vector<char> events_done;
-  std::vector<std::string> frozen_vehicles;  // stopped_vehicle events: held at speed 0
+  // stopped_vehicle events whose time has come: held at speed 0 once SUMO has placed them.
+  struct FrozenVehicle {
+    std::string id;
+    size_t event_index = 0;
+    bool placed = false;
+  };
+  std::vector<FrozenVehicle> frozen_vehicles;
   DrivingCommand last_command = DrivingCommand::kStraight;
   // The lanes of the route's edges (not connectors), id = the edge's index in route.edge_ids: the
   // edge under an ego that is not in SUMO (RouteEdgeUnder). Built on first use.
@@ -496,7 +536,7 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
                                " m long; the rear axle can be at most " +
                                Metres(lane_length - vehicle.front_length_m) + " m)");
     }
-    impl->warmup_steps = static_cast<int>(std::lround(s.warmup_s / options.step_s));
+    impl->warmup_steps = WarmupSteps(s, options.step_s);
     impl->ego_depart_lane = std::to_string(s.ego.start_lane_index);
     impl->ego_depart_pos = Num(s.ego.start_position_m + vehicle.front_length_m);
     impl->ego_depart_speed = Num(s.ego.start_speed_mps);
@@ -610,12 +650,8 @@ void World::Impl::RunEvents() {
     const std::string id = "event" + std::to_string(i);
     try {
       if (e.type == "stopped_vehicle" && events_done[i] == 0) {
-        const std::string edge = sumo->LaneEdge(e.lane);
-        const int index = std::stoi(e.lane.substr(e.lane.rfind('_') + 1));
-        sumo->AddRoute(id + "_route", {edge});
-        sumo->AddVehicle(id, id + "_route", "car", "now", std::to_string(index), Num(e.position_m),
-                         "0");
-        frozen_vehicles.push_back(id);
+        // The car itself departs from the route file (WriteTraffic) in the coming step.
+        frozen_vehicles.push_back({StoppedVehicleId(i), i, false});
         events_done[i] = 2;
       } else if (e.type == "cut_in" && events_done[i] == 0) {
         events_done[i] = 2;
@@ -656,10 +692,22 @@ void World::Impl::RunEvents() {
   }
   if (frozen_vehicles.empty()) return;
   const std::vector<std::string> present = sumo->VehicleIds();
-  for (const std::string& v : frozen_vehicles) {
-    if (std::find(present.begin(), present.end(), v) == present.end()) continue;
-    sumo->SetSpeedMode(v, 0);
-    sumo->SetSpeed(v, 0.0);
+  for (FrozenVehicle& v : frozen_vehicles) {
+    if (std::find(present.begin(), present.end(), v.id) == present.end()) {
+      const scenarios::EventSpec& e = scenario.events[v.event_index];
+      // It departs in the step after the event's; a step more and SUMO is keeping it waiting.
+      if (!v.placed && t > EventStepTimeS(e.time_s, options.step_s) + 1.5 * options.step_s) {
+        throw std::runtime_error(
+            scenario.source + ": events[" + std::to_string(v.event_index) +
+            "] (stopped_vehicle at " + Metres(e.time_s) + " s): SUMO could not place the car at " +
+            Metres(e.position_m) + " m on lane '" + e.lane +
+            "': another vehicle stands there; move position_m or time_s");
+      }
+      continue;
+    }
+    v.placed = true;
+    sumo->SetSpeedMode(v.id, 0);
+    sumo->SetSpeed(v.id, 0.0);
   }
 }
 

@@ -578,6 +578,48 @@ TEST(ScenarioEvents, RedLightStoppedVehicleCutInAndPedestrianHappen) {
   }
 }
 
+// A standing car stands where and when the scenario says, in both SUMO worlds, even 96 m ahead
+// of an ego at 19 m/s: SUMO's own insertion checks, which wrft used to go through, kept it
+// waiting while the follower (an IDM ego wants about 105 m to a standing car at that speed) could
+// not brake for it, and SUMO placed it next to the ego 6.5-7 s late. A spot another vehicle
+// stands on fails the scenario with the event's name.
+TEST(ScenarioEvents, StoppedVehicleStandsFromItsTimeInBothWorldsOrFailsTheScenario) {
+  scenarios::ScenarioSpec s = Simple("rural_curvy", {"east"}, 60.0, 19.0);
+  s.warmup_s = 2.0;
+  s.events.push_back({"stopped_vehicle", 0.5, "east_0", 160.0, 1e9, "", "", ""});
+  for (const bool sumo_drives : {false, true}) {
+    SCOPED_TRACE(sumo_drives ? "SUMO's ego" : "wrft's ego");
+    WorldOptions options;
+    options.ego_driven_by_sumo = sumo_drives;
+    std::unique_ptr<World> world = World::Open(s, 3, options);
+    double first_seen_s = -1.0;
+    for (int i = 0; i < 20 && first_seen_s < 0.0; ++i) {
+      world->Step();
+      for (const AgentBox& a : world->Snapshot().agents) {
+        if (a.id != "event0") continue;
+        first_seen_s = world->TimeS();
+        EXPECT_LT(a.SpeedMps(), 0.01);
+        const Pose2& ego = world->Ego().X_W_rear_axle;  // about 87 m behind it along the road
+        EXPECT_GT(std::hypot(a.X_W_center.x - ego.x, a.X_W_center.y - ego.y), 60.0);
+      }
+    }
+    // It departs in the step after the event's (RunEvents sees it at 0.5 s).
+    EXPECT_NEAR(first_seen_s, 0.6, 1e-6);
+  }
+  // On the ego's own spot (SUMO's ego front bumper is at 64 m).
+  s.events[0].position_m = 63.0;
+  s.events[0].time_s = 0.0;
+  std::unique_ptr<World> world = World::Open(s, 3);
+  std::string why;
+  try {
+    for (int i = 0; i < 5; ++i) world->Step();
+  } catch (const std::exception& e) {
+    why = e.what();
+  }
+  EXPECT_THAT(why, HasSubstr("test.yaml: events[0] (stopped_vehicle at 0 s): SUMO could not "
+                             "place the car at 63 m on lane 'east_0'"));
+}
+
 TEST(ScenarioEvents, ShippedScenariosHaveTraffic) {
   for (const scenarios::ScenarioSpec& s : scenarios::LoadSuite("smoke").scenarios) {
     std::unique_ptr<World> world = World::Open(s, s.seed);
