@@ -9,6 +9,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -67,7 +68,9 @@ int RunScenariosList(const std::string& suite, std::ostream& out) {
 int RunScenariosCheck(const std::string& suite, double run_s, std::ostream& out) {
   const std::vector<std::string> suites =
       suite.empty() ? ShippedSuites() : std::vector<std::string>{suite};
-  int problems = 0, checked = 0;
+  int problems = 0, checked = 0, repeated = 0;
+  // A scenario several suites hold (navtrain's are all in navtrain_stop) is run once.
+  std::set<std::string> ran;
   for (const std::string& name : suites) {
     scenarios::SuiteSpec s;
     try {
@@ -80,6 +83,10 @@ int RunScenariosCheck(const std::string& suite, double run_s, std::ostream& out)
     for (const scenarios::ScenarioSpec& sc : s.scenarios) {
       ++checked;
       if (run_s <= 0.0) continue;
+      if (!ran.insert(sc.source + "|" + sc.name + "|" + std::to_string(sc.seed)).second) {
+        ++repeated;
+        continue;
+      }
       try {
         std::unique_ptr<World> world = World::Open(sc, sc.seed);
         const int steps = static_cast<int>(std::lround(run_s / 0.1));
@@ -90,8 +97,9 @@ int RunScenariosCheck(const std::string& suite, double run_s, std::ostream& out)
       }
     }
   }
-  out << checked << " scenarios checked" << (run_s > 0.0 ? " and run" : "") << ", " << problems
-      << " problems\n";
+  out << checked << " scenarios checked";
+  if (run_s > 0.0) out << " and run (" << repeated << " held by an earlier suite too, run once)";
+  out << ", " << problems << " problems\n";
   return problems;
 }
 

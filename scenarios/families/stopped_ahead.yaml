@@ -1,9 +1,8 @@
 # A probe, not a benchmark family (no training suite draws it): the stopped_vehicle road with the
 # car already 30-50 m ahead of a slow ego (2-4 m/s), so that it is many pixels wide in the tiny
 # view from the first frame. A planner that sees it and knows it stands stops short; one that
-# takes every car ahead for a lead driving at its own speed drives into it. (With a fast ego
-# SUMO places the standing car only once SUMO's own ego has passed it: docs/scenarios.md, "Known
-# problem".)
+# takes every car ahead for a lead driving at its own speed drives into it. GRPO's training
+# family of the same case is stopped_ahead_train (other seeds, wider ranges).
 family: stopped_ahead
 count: 16
 seed_base: 95000

@@ -197,21 +197,28 @@ TEST(ShippedSuites, NamesAreNotShadowedByFolders) {
 }
 
 TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
-  const SuiteSpec train = LoadSuite("navtrain");
-  EXPECT_GE(train.scenarios.size(), 1000u);
-  std::set<std::pair<std::string, uint64_t>> seeds;
-  std::set<std::string> families;
-  for (const ScenarioSpec& s : train.scenarios) {
-    seeds.insert({s.family, s.seed});
-    families.insert(s.family);
-  }
-  EXPECT_EQ(families.size(), 12u);  // every family
-  for (const char* bench : {"navmini", "hard", "smoke", "navtest"}) {
-    if (bench == std::string("navtest") &&
-        !std::filesystem::exists(ScenariosDir() + "/suites/navtest.yaml"))
-      continue;
-    for (const ScenarioSpec& s : LoadSuite(bench).scenarios) {
-      EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << bench << " " << s.name;
+  // navtrain_stop: navtrain plus GRPO states of a car standing ahead (stopped_ahead_train).
+  for (const char* training : {"navtrain", "navtrain_stop"}) {
+    SCOPED_TRACE(training);
+    const SuiteSpec train = LoadSuite(training);
+    EXPECT_GE(train.scenarios.size(), 1000u);
+    std::set<std::pair<std::string, uint64_t>> seeds;
+    std::set<std::string> families;
+    for (const ScenarioSpec& s : train.scenarios) {
+      seeds.insert({s.family, s.seed});
+      families.insert(s.family);
+    }
+    EXPECT_EQ(families.size(), training == std::string("navtrain") ? 12u : 13u);  // every family
+    EXPECT_EQ(seeds.size(), train.scenarios.size());
+    for (const char* bench : {"navmini", "hard", "smoke", "navtest", "probe_stopped_ahead"}) {
+      if (bench == std::string("navtest") &&
+          !std::filesystem::exists(ScenariosDir() + "/suites/navtest.yaml"))
+        continue;
+      for (const ScenarioSpec& s : LoadSuite(bench).scenarios) {
+        EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << bench << " " << s.name;
+        // The probe's families are not training families (their seeds differ as well).
+        if (bench == std::string("probe_stopped_ahead")) EXPECT_EQ(families.count(s.family), 0u);
+      }
     }
   }
 }
@@ -226,7 +233,8 @@ TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
   }
   EXPECT_EQ(val.size(), 108u);
   EXPECT_EQ(families.size(), 12u);
-  for (const char* other : {"navtrain", "navtrain_dagger", "navmini", "hard", "smoke", "navtest"}) {
+  for (const char* other :
+       {"navtrain", "navtrain_dagger", "navtrain_stop", "navmini", "hard", "smoke", "navtest"}) {
     for (const ScenarioSpec& s : LoadSuite(other).scenarios)
       EXPECT_EQ(val.count({s.family, s.seed}), 0u) << other << " " << s.name;
   }
