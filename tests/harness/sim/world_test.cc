@@ -605,6 +605,14 @@ TEST(ScenarioEvents, StoppedVehicleStandsFromItsTimeInBothWorldsOrFailsTheScenar
     }
     // It departs in the step after the event's (RunEvents sees it at 0.5 s).
     EXPECT_NEAR(first_seen_s, 0.6, 1e-6);
+    // SUMO lights the brake lamps of a standing car from its first move on (the step after it
+    // appears).
+    world->Step();
+    bool lit = false;
+    for (const AgentBox& a : world->Snapshot().agents) {
+      lit = lit || (a.id == "event0" && a.brake_lights_on);
+    }
+    EXPECT_TRUE(lit);
   }
   // On the ego's own spot (SUMO's ego front bumper is at 64 m).
   s.events[0].position_m = 63.0;
@@ -618,6 +626,28 @@ TEST(ScenarioEvents, StoppedVehicleStandsFromItsTimeInBothWorldsOrFailsTheScenar
   }
   EXPECT_THAT(why, HasSubstr("test.yaml: events[0] (stopped_vehicle at 0 s): SUMO could not "
                              "place the car at 63 m on lane 'east_0'"));
+}
+
+// Snapshots carry SUMO's brake-light signal (the renderer draws it): off on cars driving on,
+// on where SUMO's driver brakes or stands.
+TEST(ScenarioEvents, BrakeLightsFollowSumosSignal) {
+  const scenarios::ScenarioSpec s = FamilyScenario("stop_and_go");
+  std::unique_ptr<World> world = World::Open(s, s.seed);
+  int cruising_unlit = 0, cruising_lit = 0, standing_lit = 0, standing_unlit = 0;
+  Drive(*world, 12.0, [&](World& w) {
+    for (const AgentBox& a : w.Snapshot().agents) {
+      if (a.cls != AgentClass::kCar) continue;
+      const bool standing = a.SpeedMps() < 0.05;
+      if (standing) (a.brake_lights_on ? standing_lit : standing_unlit)++;
+      if (!standing) (a.brake_lights_on ? cruising_lit : cruising_unlit)++;
+    }
+  });
+  EXPECT_GT(cruising_unlit, 0);
+  EXPECT_GT(cruising_lit, 0);  // slowing for the queue
+  EXPECT_GT(standing_lit, 0);
+  EXPECT_EQ(standing_unlit, 0);
+  std::cout << "car samples: moving " << cruising_unlit << " unlit / " << cruising_lit
+            << " lit, standing " << standing_lit << " lit\n";
 }
 
 TEST(ScenarioEvents, ShippedScenariosHaveTraffic) {
