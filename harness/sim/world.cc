@@ -160,10 +160,15 @@ int WarmupSteps(const scenarios::ScenarioSpec& s, double step_s) {
   return static_cast<int>(std::lround(s.warmup_s / step_s));
 }
 
-// The episode time of the first step at or after an event's time: when RunEvents first sees it.
-double EventStepTimeS(double event_time_s, double step_s) {
-  return std::max(0.0, std::ceil(event_time_s / step_s - 1e-9)) * step_s;
+// The first step at or after an event's time (when RunEvents first sees it), in steps after the
+// ego appeared.
+int64_t EventStep(double event_time_s, double step_s) {
+  return static_cast<int64_t>(std::max(0.0, std::ceil(event_time_s / step_s - 1e-9)));
 }
+
+// How long SUMO may keep a stopped_vehicle car waiting because a vehicle is on its spot (one
+// driving over it clears a car's length in well under this) before the scenario fails.
+constexpr double kStoppedVehicleWaitS = 2.0;
 
 std::string StoppedVehicleId(size_t event_index) {
   return "event" + std::to_string(event_index);
@@ -220,12 +225,15 @@ void WriteTraffic(const scenarios::ScenarioSpec& s, uint64_t seed,
   // IDM ego at 19 m/s wants about 105 m) could not brake for it: it appeared 6.5-7 s late, next to
   // the ego. A scenario's standing car stands where it says from when it says; only a vehicle
   // physically on the spot can delay it, and RunEvents fails the scenario then.
-  const double t0_s = (static_cast<double>(WarmupSteps(s, step_s)) + 1.0) * step_s;
+  // In SUMO's whole milliseconds, as SUMO counts its time (a step of 0.1 s is 100 ms exactly).
+  const int64_t step_ms = std::llround(step_s * 1000.0);
+  const int64_t t0_ms = (WarmupSteps(s, step_s) + 1) * step_ms;
   for (size_t i = 0; i < s.events.size(); ++i) {
     const scenarios::EventSpec& e = s.events[i];
     if (e.type != "stopped_vehicle") continue;
     const size_t us = e.lane.rfind('_');
-    const double depart_s = t0_s + EventStepTimeS(e.time_s, step_s);
+    const double depart_s =
+        static_cast<double>(t0_ms + EventStep(e.time_s, step_s) * step_ms) / 1000.0;
     std::ostringstream x;
     x << "  <vehicle id=\"" << StoppedVehicleId(i) << "\" type=\"car\" depart=\"" << Num(depart_s)
       << "\" departLane=\"" << e.lane.substr(us + 1) << "\" departPos=\"" << Num(e.position_m)
@@ -695,13 +703,16 @@ void World::Impl::RunEvents() {
   for (FrozenVehicle& v : frozen_vehicles) {
     if (std::find(present.begin(), present.end(), v.id) == present.end()) {
       const scenarios::EventSpec& e = scenario.events[v.event_index];
-      // It departs in the step after the event's; a step more and SUMO is keeping it waiting.
-      if (!v.placed && t > EventStepTimeS(e.time_s, options.step_s) + 1.5 * options.step_s) {
+      // It departs in the step after the event's; later, SUMO is keeping it waiting because a
+      // vehicle is on its spot.
+      const double due_s = static_cast<double>(EventStep(e.time_s, options.step_s) + 1) * options.step_s;
+      if (!v.placed && t > due_s + kStoppedVehicleWaitS + 1e-9) {
         throw std::runtime_error(
             scenario.source + ": events[" + std::to_string(v.event_index) +
             "] (stopped_vehicle at " + Metres(e.time_s) + " s): SUMO could not place the car at " +
-            Metres(e.position_m) + " m on lane '" + e.lane +
-            "': another vehicle stands there; move position_m or time_s");
+            Metres(e.position_m) + " m on lane '" + e.lane + "' within " +
+            Metres(kStoppedVehicleWaitS) + " s: another vehicle stands there; move position_m or "
+            "time_s");
       }
       continue;
     }

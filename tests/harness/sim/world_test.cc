@@ -614,16 +614,19 @@ TEST(ScenarioEvents, StoppedVehicleStandsFromItsTimeInBothWorldsOrFailsTheScenar
     }
     EXPECT_TRUE(lit);
   }
-  // On the ego's own spot (SUMO's ego front bumper is at 64 m).
+  // On the ego's own spot (its front bumper is at 64 m; nobody drives it here): SUMO keeps the
+  // car waiting, and after 2 s of that the scenario fails.
   s.events[0].position_m = 63.0;
   s.events[0].time_s = 0.0;
   std::unique_ptr<World> world = World::Open(s, 3);
   std::string why;
+  int steps = 0;
   try {
-    for (int i = 0; i < 5; ++i) world->Step();
+    for (; steps < 40; ++steps) world->Step();
   } catch (const std::exception& e) {
     why = e.what();
   }
+  EXPECT_EQ(steps, 21);  // the step that reaches 2.2 s: 0.1 s (due) + 2 s of waiting, and one more
   EXPECT_THAT(why, HasSubstr("test.yaml: events[0] (stopped_vehicle at 0 s): SUMO could not "
                              "place the car at 63 m on lane 'east_0'"));
 }
@@ -634,9 +637,10 @@ TEST(ScenarioEvents, BrakeLightsFollowSumosSignal) {
   const scenarios::ScenarioSpec s = FamilyScenario("stop_and_go");
   std::unique_ptr<World> world = World::Open(s, s.seed);
   int cruising_unlit = 0, cruising_lit = 0, standing_lit = 0, standing_unlit = 0;
+  std::set<std::string> seen;  // SUMO sets a car's signals in its first move, after it appears
   Drive(*world, 12.0, [&](World& w) {
     for (const AgentBox& a : w.Snapshot().agents) {
-      if (a.cls != AgentClass::kCar) continue;
+      if (a.cls != AgentClass::kCar || seen.insert(a.id).second) continue;
       const bool standing = a.SpeedMps() < 0.05;
       if (standing) (a.brake_lights_on ? standing_lit : standing_unlit)++;
       if (!standing) (a.brake_lights_on ? cruising_lit : cruising_unlit)++;
