@@ -24,9 +24,6 @@ struct AgentBox {
   double width_m = 1.8;
   double height_m = 1.5;
   Point2 velocity_world_mps;  // (vx, vy) world frame
-  // Vehicles: the brake lamps are lit (SUMO's brake-light signal: slowing harder than rolling
-  // resistance would, or standing). Only drawn; scoring never reads it.
-  bool brake_lights_on = false;
 
   double SpeedMps() const;
   // Corners in world, order front-left, rear-left, rear-right, front-right.

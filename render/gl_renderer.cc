@@ -59,9 +59,7 @@ flat out uint v_instance;
 void main() {
   vec4 p_cam = u_view * vec4(a_pos, 1.0);
   gl_Position = u_proj * p_cam;
-  // A zero normal marks a surface that emits (lit lamps): its base colour whatever the sun.
-  float light = dot(a_normal, a_normal) < 0.25
-                    ? 1.0 : u_ambient + u_diffuse * max(dot(a_normal, u_sun), 0.0);
+  float light = u_ambient + u_diffuse * max(dot(a_normal, u_sun), 0.0);
   v_color = min(a_color * light, vec3(1.0));
   v_depth = p_cam.z;
   v_semantic = a_semantic;

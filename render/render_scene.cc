@@ -18,10 +18,6 @@ struct Rgb {
   uint8_t r, g, b;
 };
 
-// Tail lamps: off, shaded like paint; lit, drawn at this colour whatever the sun.
-constexpr Rgb kBrakeLampOffRgb{110, 22, 22};
-constexpr Rgb kBrakeLampLitRgb{255, 48, 36};
-
 struct V3 {
   double x, y, z;
 };
@@ -61,17 +57,6 @@ void AddBox(Mesh* mesh, const Pose2& X, double length, double width, double z0, 
   for (int i = 0; i < 4; ++i) {
     const int j = (i + 1) % 4;
     AddQuad(mesh, lo(j), lo(i), hi(i), hi(j), color, sem, instance);
-  }
-}
-
-// A box that emits light (a lit lamp): its faces carry a zero normal, which the shader draws at
-// the base colour whatever the sun.
-void AddLampBox(Mesh* mesh, const Pose2& X, double length, double width, double z0, double height,
-                Rgb color, SemanticClass sem, uint32_t instance) {
-  const size_t first = mesh->vertices.size();
-  AddBox(mesh, X, length, width, z0, height, color, sem, instance);
-  for (size_t i = first; i < mesh->vertices.size(); ++i) {
-    mesh->vertices[i].nx = mesh->vertices[i].ny = mesh->vertices[i].nz = 0.0f;
   }
 }
 
@@ -331,21 +316,6 @@ Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
           for (double sy : {0.5 * W - 0.1, -0.5 * W + 0.1}) {
             AddBox(&mesh, X * Pose2{sx, sy, 0.0}, wheel, 0.25, 0.0, wheel, {25, 25, 25},
                    SemanticClass::kVehicle, inst);
-          }
-        }
-        // Two tail lamps in the upper half of the body's rear, 3 cm proud of it: dark red, or
-        // lit (emitting) while SUMO shows the brake light (slowing, or standing). From one frame
-        // they tell a standing or braking car ahead from one driving on.
-        const double body_z0 = 0.5 * wheel, body_h = 0.45 * H;
-        const double lamp_w = 0.3 * W, lamp_y = 0.5 * W - 0.5 * lamp_w - 0.05;
-        for (double sy : {lamp_y, -lamp_y}) {
-          const Pose2 X_lamp = X * Pose2{-0.5 * L + 0.02, sy, 0.0};
-          if (a.brake_lights_on) {
-            AddLampBox(&mesh, X_lamp, 0.1, lamp_w, body_z0 + 0.55 * body_h, 0.4 * body_h,
-                       kBrakeLampLitRgb, SemanticClass::kVehicle, inst);
-          } else {
-            AddBox(&mesh, X_lamp, 0.1, lamp_w, body_z0 + 0.55 * body_h, 0.4 * body_h,
-                   kBrakeLampOffRgb, SemanticClass::kVehicle, inst);
           }
         }
       }

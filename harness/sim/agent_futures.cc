@@ -147,7 +147,6 @@ std::string Serialize(const WhatIfLog& log) {
                        a.X_W_center.yaw_rad, a.velocity_world_mps.x, a.velocity_world_mps.y}) {
         Put(&out, v);
       }
-      Put(&out, static_cast<uint8_t>(a.brake_lights_on));
     }
   }
   Put(&out, static_cast<uint64_t>(log.traffic_lights.size()));
@@ -174,7 +173,6 @@ WhatIfLog Deserialize(const std::string& in) {
                         &a.X_W_center.yaw_rad, &a.velocity_world_mps.x, &a.velocity_world_mps.y}) {
         *v = Take<double>(in, &at);
       }
-      a.brake_lights_on = Take<uint8_t>(in, &at) != 0;
     }
   }
   log.traffic_lights.resize(Take<uint64_t>(in, &at));

@@ -23,7 +23,6 @@ struct SumoObjectState {
   Point2 position;
   double angle_deg = 0.0;
   double speed_mps = 0.0;
-  bool brake_lights_on = false;  // vehicles: SUMO's brake-light signal (libsumo VEH_SIGNAL_BRAKELIGHT)
 };
 
 struct SumoLaneLink {

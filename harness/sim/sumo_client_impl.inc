@@ -17,10 +17,6 @@ namespace {
 
 namespace api = LIBSUMO_NAMESPACE;
 
-// Bit 3 of a SUMO vehicle's signals: the brake lamps (SUMO's MSVehicle::VEH_SIGNAL_BRAKELIGHT;
-// libsumo 1.15 exports no name for it).
-constexpr int kSumoBrakeLightBit = 1 << 3;
-
 std::vector<Point2> ToPoints(const libsumo::TraCIPositionVector& v) {
   std::vector<Point2> out;
   out.reserve(v.value.size());
@@ -127,7 +123,6 @@ class Client final : public SumoClient {
     s.position = {p.x, p.y};
     s.angle_deg = api::Vehicle::getAngle(id);
     s.speed_mps = api::Vehicle::getSpeed(id);
-    s.brake_lights_on = (api::Vehicle::getSignals(id) & kSumoBrakeLightBit) != 0;
     return s;
   }
   void AddVehicle(const std::string& id, const std::string& route_id, const std::string& type_id,

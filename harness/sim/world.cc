@@ -845,7 +845,6 @@ WorldSnapshot World::Snapshot() const {
     a.X_W_center = {o.position.x - center_back_m * std::cos(yaw),
                     o.position.y - center_back_m * std::sin(yaw), yaw};
     a.velocity_world_mps = {o.speed_mps * std::cos(yaw), o.speed_mps * std::sin(yaw)};
-    a.brake_lights_on = o.brake_lights_on;
     snap.agents.push_back(a);
   };
   // A vehicle's position is its front bumper, a person's its centre.

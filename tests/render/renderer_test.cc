@@ -249,44 +249,6 @@ TEST_F(RendererTest, TrafficLightShowsWithAndWithoutTrafficAroundIt) {
   EXPECT_EQ(light_pixels({CarAt({10.0, 1.75})}), alone);
 }
 
-// A car ahead shows its tail lamps: dark red, or lit (bright whatever the sun, the rear even in
-// its own shade) while its brake lights are on; only the lamps change.
-TEST_F(RendererTest, BrakeLampsLightUpOnTheRearOfACarAhead) {
-  const Map map = StraightRoad();
-  StaticSceneParams params;
-  params.roadside_objects = false;
-  renderer_->SetStaticScene(BuildStaticMesh(map, params));
-  auto front_view = [&](bool lit, double sun_azimuth_rad) {
-    AgentBox car = CarAt({13.0, 0.0});  // heading +x: its rear 10.75 m ahead of the front camera
-    car.brake_lights_on = lit;
-    RenderOptions options;
-    options.lighting.sun_azimuth_rad = sun_azimuth_rad;
-    return renderer_->Render(BuildDynamicMesh({car}, {}, map), Pose2{}, TestRig(), options)
-        .cameras[1];
-  };
-  for (const double sun : {0.0, kPi}) {  // the sun ahead (the rear in shade), then behind
-    SCOPED_TRACE(sun);
-    const CameraFrame off = front_view(false, sun), on = front_view(true, sun);
-    int lamp_red = 0, lamp_red_off = 0, changed = 0, changed_elsewhere = 0;
-    for (size_t i = 0; i < off.semantic.size(); ++i) {
-      const uint8_t* a = &off.rgb[3 * i];
-      const uint8_t* b = &on.rgb[3 * i];
-      lamp_red += b[0] >= 240 && b[1] <= 60 && b[2] <= 50;
-      lamp_red_off += a[0] >= 240 && a[1] <= 60 && a[2] <= 50;
-      if (a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) continue;
-      ++changed;
-      // Every changed pixel is the car's (the lamps belong to it) in its upper body half.
-      changed_elsewhere += on.semantic[i] != static_cast<uint8_t>(SemanticClass::kVehicle);
-    }
-    // Two lamps 0.54 x 0.27 m at 10.75 m with f = 200 px: about 10 x 5 px each.
-    EXPECT_GT(lamp_red, 60);
-    EXPECT_EQ(lamp_red_off, 0);
-    EXPECT_GE(changed, lamp_red);
-    EXPECT_EQ(changed_elsewhere, 0);
-    EXPECT_EQ(on.semantic, off.semantic);
-  }
-}
-
 TEST_F(RendererTest, EmptySceneManyVehiclesAndCameraInsideAVehicle) {
   renderer_->SetStaticScene(Mesh{});
   EXPECT_NO_THROW(renderer_->Render({}, Pose2{}, TestRig(), {}));

@@ -605,14 +605,6 @@ TEST(ScenarioEvents, StoppedVehicleStandsFromItsTimeInBothWorldsOrFailsTheScenar
     }
     // It departs in the step after the event's (RunEvents sees it at 0.5 s).
     EXPECT_NEAR(first_seen_s, 0.6, 1e-6);
-    // SUMO lights the brake lamps of a standing car from its first move on (the step after it
-    // appears).
-    world->Step();
-    bool lit = false;
-    for (const AgentBox& a : world->Snapshot().agents) {
-      lit = lit || (a.id == "event0" && a.brake_lights_on);
-    }
-    EXPECT_TRUE(lit);
   }
   // On the ego's own spot (its front bumper is at 64 m; nobody drives it here): SUMO keeps the
   // car waiting, and after 2 s of that the scenario fails.
@@ -629,29 +621,6 @@ TEST(ScenarioEvents, StoppedVehicleStandsFromItsTimeInBothWorldsOrFailsTheScenar
   EXPECT_EQ(steps, 21);  // the step that reaches 2.2 s: 0.1 s (due) + 2 s of waiting, and one more
   EXPECT_THAT(why, HasSubstr("test.yaml: events[0] (stopped_vehicle at 0 s): SUMO could not "
                              "place the car at 63 m on lane 'east_0'"));
-}
-
-// Snapshots carry SUMO's brake-light signal (the renderer draws it): off on cars driving on,
-// on where SUMO's driver brakes or stands.
-TEST(ScenarioEvents, BrakeLightsFollowSumosSignal) {
-  const scenarios::ScenarioSpec s = FamilyScenario("stop_and_go");
-  std::unique_ptr<World> world = World::Open(s, s.seed);
-  int cruising_unlit = 0, cruising_lit = 0, standing_lit = 0, standing_unlit = 0;
-  std::set<std::string> seen;  // SUMO sets a car's signals in its first move, after it appears
-  Drive(*world, 12.0, [&](World& w) {
-    for (const AgentBox& a : w.Snapshot().agents) {
-      if (a.cls != AgentClass::kCar || seen.insert(a.id).second) continue;
-      const bool standing = a.SpeedMps() < 0.05;
-      if (standing) (a.brake_lights_on ? standing_lit : standing_unlit)++;
-      if (!standing) (a.brake_lights_on ? cruising_lit : cruising_unlit)++;
-    }
-  });
-  EXPECT_GT(cruising_unlit, 0);
-  EXPECT_GT(cruising_lit, 0);  // slowing for the queue
-  EXPECT_GT(standing_lit, 0);
-  EXPECT_EQ(standing_unlit, 0);
-  std::cout << "car samples: moving " << cruising_unlit << " unlit / " << cruising_lit
-            << " lit, standing " << standing_lit << " lit\n";
 }
 
 TEST(ScenarioEvents, ShippedScenariosHaveTraffic) {
