@@ -97,9 +97,10 @@ int RunScenariosCheck(const std::string& suite, double run_s, std::ostream& out)
       }
     }
   }
-  out << checked << " scenarios checked";
-  if (run_s > 0.0) out << " and run (" << repeated << " held by an earlier suite too, run once)";
-  out << ", " << problems << " problems\n";
+  out << checked << " scenarios checked" << (run_s > 0.0 ? " and run" : "") << ", " << problems
+      << " problems";
+  if (repeated > 0) out << " (" << repeated << " held by an earlier suite too, run once)";
+  out << "\n";
   return problems;
 }
 

@@ -151,10 +151,6 @@ AgentClass ClassOfVehicle(const std::string& vclass) {
   return AgentClass::kCar;
 }
 
-// The traffic drawn with wrft's own seeded generator, written as explicit trips and persons:
-// Poisson arrivals per flow, a departure lane and a speed factor per vehicle, a walking speed per
-// pedestrian. SUMO itself draws no random numbers (sigma = 0, speedDev = 0), so the seed alone
-// decides the traffic and the same seed gives the same run, bit for bit.
 // The warm-up in whole SUMO steps; the ego appears one step after it (StartSimulation).
 int WarmupSteps(const scenarios::ScenarioSpec& s, double step_s) {
   return static_cast<int>(std::lround(s.warmup_s / step_s));
@@ -174,6 +170,11 @@ std::string StoppedVehicleId(size_t event_index) {
   return "event" + std::to_string(event_index);
 }
 
+// The traffic drawn with wrft's own seeded generator, written as explicit trips and persons (and
+// the standing cars of stopped_vehicle events):
+// Poisson arrivals per flow, a departure lane and a speed factor per vehicle, a walking speed per
+// pedestrian. SUMO itself draws no random numbers (sigma = 0, speedDev = 0), so the seed alone
+// decides the traffic and the same seed gives the same run, bit for bit.
 void WriteTraffic(const scenarios::ScenarioSpec& s, uint64_t seed,
                   const std::map<std::string, std::vector<int>>& edges, double step_s,
                   const fs::path& route_file) {
@@ -224,7 +225,7 @@ void WriteTraffic(const scenarios::ScenarioSpec& s, uint64_t seed,
   // that time, SUMO ran its full insertion checks and kept the car waiting while any follower (an
   // IDM ego at 19 m/s wants about 105 m) could not brake for it: it appeared 6.5-7 s late, next to
   // the ego. A scenario's standing car stands where it says from when it says; only a vehicle
-  // physically on the spot can delay it, and RunEvents fails the scenario then.
+  // physically on the spot can delay it, and RunEvents fails the scenario after 2 s of that.
   // In SUMO's whole milliseconds, as SUMO counts its time (a step of 0.1 s is 100 ms exactly).
   const int64_t step_ms = std::llround(step_s * 1000.0);
   const int64_t t0_ms = (WarmupSteps(s, step_s) + 1) * step_ms;
