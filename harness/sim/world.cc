@@ -166,8 +166,20 @@ int64_t EventStep(double event_time_s, double step_s) {
 // driving over it clears a car's length in well under this) before the scenario fails.
 constexpr double kStoppedVehicleWaitS = 2.0;
 
-std::string StoppedVehicleId(size_t event_index) {
+// The SUMO id of the vehicle or person an event adds ("event<i>").
+std::string EventObjectId(size_t event_index) {
   return "event" + std::to_string(event_index);
+}
+
+// A lane id "<edge>_<index>" split at its last '_' (index empty when there is none).
+struct LaneIdParts {
+  std::string edge;
+  std::string index;
+};
+LaneIdParts SplitLaneId(const std::string& lane_id) {
+  const size_t us = lane_id.rfind('_');
+  if (us == std::string::npos) return {lane_id, ""};
+  return {lane_id.substr(0, us), lane_id.substr(us + 1)};
 }
 
 // The traffic drawn with wrft's own seeded generator, written as explicit trips and persons (and
@@ -232,14 +244,14 @@ void WriteTraffic(const scenarios::ScenarioSpec& s, uint64_t seed,
   for (size_t i = 0; i < s.events.size(); ++i) {
     const scenarios::EventSpec& e = s.events[i];
     if (e.type != "stopped_vehicle") continue;
-    const size_t us = e.lane.rfind('_');
+    const LaneIdParts lane = SplitLaneId(e.lane);
     const double depart_s =
         static_cast<double>(t0_ms + EventStep(e.time_s, step_s) * step_ms) / 1000.0;
     std::ostringstream x;
-    x << "  <vehicle id=\"" << StoppedVehicleId(i) << "\" type=\"car\" depart=\"" << Num(depart_s)
-      << "\" departLane=\"" << e.lane.substr(us + 1) << "\" departPos=\"" << Num(e.position_m)
-      << "\" departSpeed=\"0\" insertionChecks=\"collision\">\n    <route edges=\""
-      << e.lane.substr(0, us) << "\"/>\n  </vehicle>\n";
+    x << "  <vehicle id=\"" << EventObjectId(i) << "\" type=\"car\" depart=\"" << Num(depart_s)
+      << "\" departLane=\"" << lane.index << "\" departPos=\"" << Num(e.position_m)
+      << "\" departSpeed=\"0\" insertionChecks=\"collision\">\n    <route edges=\"" << lane.edge
+      << "\"/>\n  </vehicle>\n";
     entries.push_back({depart_s, x.str()});
   }
   std::stable_sort(entries.begin(), entries.end(),
@@ -401,10 +413,8 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
       const scenarios::EventSpec& e = s.events[i];
       const std::string where = s.source + ": events[" + std::to_string(i) + "]";
       if (e.type == "stopped_vehicle") {
-        const size_t us = e.lane.rfind('_');
-        const std::string edge = us == std::string::npos ? e.lane : e.lane.substr(0, us);
+        const auto [edge, index] = SplitLaneId(e.lane);
         CheckEdge(edges, edge, where + ".lane '" + e.lane + "'");
-        const std::string index = us == std::string::npos ? "" : e.lane.substr(us + 1);
         const std::vector<int>& car_lanes = edges.at(edge);
         if (index.empty() || index.size() > 4 ||
             index.find_first_not_of("0123456789") != std::string::npos ||
@@ -656,11 +666,11 @@ void World::Impl::RunEvents() {
   for (size_t i = 0; i < scenario.events.size(); ++i) {
     const scenarios::EventSpec& e = scenario.events[i];
     if (events_done[i] == 2 || e.time_s > t + 1e-9) continue;
-    const std::string id = "event" + std::to_string(i);
+    const std::string id = EventObjectId(i);
     try {
       if (e.type == "stopped_vehicle" && events_done[i] == 0) {
         // The car itself departs from the route file (WriteTraffic) in the coming step.
-        frozen_vehicles.push_back({StoppedVehicleId(i), i, false});
+        frozen_vehicles.push_back({id, i, false});
         events_done[i] = 2;
       } else if (e.type == "cut_in" && events_done[i] == 0) {
         events_done[i] = 2;
@@ -706,7 +716,8 @@ void World::Impl::RunEvents() {
       const scenarios::EventSpec& e = scenario.events[v.event_index];
       // It departs in the step after the event's; later, SUMO is keeping it waiting because a
       // vehicle is on its spot.
-      const double due_s = static_cast<double>(EventStep(e.time_s, options.step_s) + 1) * options.step_s;
+      const double due_s =
+          static_cast<double>(EventStep(e.time_s, options.step_s) + 1) * options.step_s;
       if (!v.placed && t > due_s + kStoppedVehicleWaitS + 1e-9) {
         throw std::runtime_error(
             scenario.source + ": events[" + std::to_string(v.event_index) +
