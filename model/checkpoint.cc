@@ -108,9 +108,9 @@ WorldRftConfig ReadCheckpointConfigUnchecked(const std::string& path) {
 // The backbone's first convolution: the one parameter previous_frame_input widens.
 constexpr const char* kStemWeight = "backbone.stem.0.weight";
 
-// widen_previous_frame: the checkpoint may lack previous_frame_input where `model` has it; its
-// stem weights then fill the current frame's 3 input channels and the difference channels start
-// at zero (InitFromCheckpoint).
+// widen: the checkpoint may lack previous_frame_input where `model` has it (its stem weights then
+// fill the current frame's 3 input channels and the difference channels start at zero), and may
+// lack lead_head (the head keeps its initial weights) (InitFromCheckpoint).
 void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model,
                                  bool widen_previous_frame = false) {
   torch::serialize::InputArchive archive = OpenArchive(path);
@@ -122,6 +122,9 @@ void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model,
   const bool widen = widen_previous_frame && !stored_config.previous_frame_input &&
                      model->config.previous_frame_input;
   if (widen) stored_config.previous_frame_input = true;
+  const bool add_lead_head =
+      widen_previous_frame && !stored_config.lead_head && model->config.lead_head;
+  if (add_lead_head) stored_config.lead_head = true;
   const std::string stored = ConfigToYaml(stored_config), mine = ConfigToYaml(model->config);
   if (!ConfigDiff(stored, mine).empty()) {
     throw CheckpointError(
@@ -130,8 +133,10 @@ void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model,
   torch::NoGradGuard no_grad;
   for (auto& p : model->named_parameters()) {
     torch::Tensor t;
-    if (!archive.try_read("param." + p.key(), t))
+    if (!archive.try_read("param." + p.key(), t)) {
+      if (add_lead_head && p.key().rfind("lead_head.", 0) == 0) continue;
       throw CheckpointError(path + ": missing parameter " + p.key());
+    }
     if (widen && p.key() == kStemWeight && t.dim() == 4 && p.value().dim() == 4 &&
         t.size(1) * 2 == p.value().size(1)) {
       p.value().zero_();
@@ -160,7 +165,7 @@ void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model,
   // Checkpoints written since the checksum exists carry it; older ones load unchecked (and a
   // widened model no longer holds the checkpoint's tensors).
   torch::Tensor checksum;
-  if (!widen && archive.try_read("tensor_checksum", checksum) &&
+  if (!widen && !add_lead_head && archive.try_read("tensor_checksum", checksum) &&
       checksum.item<int64_t>() != TensorChecksum(ModelTensors(model))) {
     throw CheckpointError(path +
                           ": the weights do not match their checksum (the file was modified or "

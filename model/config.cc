@@ -66,6 +66,8 @@ const std::vector<Field>& Fields() {
       MakeField("ego_acceleration_input", &WorldRftConfig::ego_acceleration_input),
       MakeField("trajectory_prior", &WorldRftConfig::trajectory_prior),
       MakeField("previous_frame_input", &WorldRftConfig::previous_frame_input),
+      MakeField("lead_head", &WorldRftConfig::lead_head),
+      MakeField("weight_lead", &WorldRftConfig::weight_lead),
   };
   return fields;
 }
@@ -76,7 +78,7 @@ bool IsTrainingOnlyField(const std::string& field) {
   static const char* const kFields[] = {
       "weight_semantic", "weight_reconstruction", "weight_target", "weight_trajectory",
       "grpo_clip_eps",   "kl_coef",               "reference_coef", "entropy_coef",
-      "group_size",      "deep_supervision"};
+      "group_size",      "deep_supervision",      "weight_lead"};
   for (const char* f : kFields) {
     if (field == f) return true;
   }
@@ -103,6 +105,7 @@ void WorldRftConfig::ValidateOrThrow() const {
   demand(world_decoder_layers > 0, "world_decoder_layers must be > 0");
   demand(log_std_min < log_std_max, "log_std_min must be < log_std_max");
   demand(grpo_clip_eps > 0.0 && grpo_clip_eps < 1.0, "grpo_clip_eps must be in (0, 1)");
+  demand(weight_lead >= 0.0, "weight_lead must be >= 0");
   demand(group_size >= 2, "group_size must be >= 2");
   demand(rig_scale > 0.0, "rig_scale must be > 0");
   demand(trajectory_prior == "straight" || trajectory_prior == "path",

@@ -88,6 +88,13 @@ struct WorldRftConfig {
   // alone. Last field: checkpoints written before it existed load as false.
   bool previous_frame_input = false;
 
+  // An auxiliary head on the trajectory query that predicts the object the ego follows: whether
+  // one is in the path within 60 m, the gap to its rear and its ground speed (docs/worldrft.md,
+  // "The lead head"). Its loss asks the planning query to carry what the trajectory must react
+  // to; plans do not read the head. Last field: checkpoints written before it load as false.
+  bool lead_head = false;
+  double weight_lead = 0.5;  // the lead head's loss weight (training only)
+
   // Throws ConfigError naming the field and the valid range.
   void ValidateOrThrow() const;
 };

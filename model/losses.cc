@@ -40,6 +40,16 @@ torch::Tensor TurnWeights(const torch::Tensor& traj, double extra) {
   return 1.0 + extra * (lateral_m.abs() / 5.0).clamp_max(1.0);
 }
 
+torch::Tensor LeadLoss(const torch::Tensor& out, const torch::Tensor& label) {
+  const torch::Tensor present = label.select(1, 0);
+  const torch::Tensor speed_known = label.select(1, 3) * present;
+  const torch::Tensor presence = F::binary_cross_entropy_with_logits(out.select(1, 0), present);
+  const torch::Tensor gap_l1 = (out.select(1, 1) - label.select(1, 1) / kLeadGapScaleM).abs();
+  const torch::Tensor speed_l1 = (out.select(1, 2) - label.select(1, 2) / kLeadSpeedScaleMps).abs();
+  return presence + (gap_l1 * present).sum() / present.sum().clamp_min(1.0) +
+         (speed_l1 * speed_known).sum() / speed_known.sum().clamp_min(1.0);
+}
+
 std::map<std::string, torch::Tensor> Losses(const PlanOutputs& out, const PlanTargets& tg,
                                             const WorldRftConfig& cfg) {
   std::map<std::string, torch::Tensor> l;
@@ -77,13 +87,17 @@ std::map<std::string, torch::Tensor> Losses(const PlanOutputs& out, const PlanTa
   if (cfg.use_world_model && tg.next_latent.defined() && out.next_latent.defined()) {
     reconstruction = F::mse_loss(out.next_latent, tg.next_latent.detach());
   }
+  torch::Tensor lead = zero;
+  if (cfg.lead_head && out.lead.defined() && tg.lead.defined()) lead = LeadLoss(out.lead, tg.lead);
   l["trajectory"] = traj_loss;
   l["path"] = path_loss;
   l["target"] = target_loss;
   l["semantic"] = semantic;
   l["reconstruction"] = reconstruction;
   l["total"] = cfg.weight_semantic * semantic + cfg.weight_reconstruction * reconstruction +
-               cfg.weight_target * target_loss + cfg.weight_trajectory * (traj_loss + path_loss);
+               cfg.weight_target * target_loss + cfg.weight_trajectory * (traj_loss + path_loss) +
+               cfg.weight_lead * lead;
+  if (cfg.lead_head) l["lead"] = lead;
   return l;
 }
 

@@ -14,6 +14,9 @@ struct PlanTargets {
   torch::Tensor path_mask;    // [B, N] 1 where the path exists
   torch::Tensor semantic;     // [B * V, H, W] int64 class ids, 255 = ignore; undefined: no L_sem
   torch::Tensor next_latent;  // [B, L, D] encoder latent of the next frame (detached); optional
+  // [B, 4] the lead head's label (harness/train/lead_label.h): present (0 / 1), gap (m), speed
+  // (m/s), speed known (0 / 1); undefined: no lead loss.
+  torch::Tensor lead;
   // [B] weight of each sample's trajectory term (a weighted mean over the batch); undefined: 1.
   torch::Tensor trajectory_weight;
 };
@@ -43,7 +46,13 @@ torch::Tensor MaskedL1(const torch::Tensor& pred, const torch::Tensor& target,
 // average-pooled to the prediction's resolution over finite pixels.
 torch::Tensor DepthLoss(const torch::Tensor& predicted_log_depth, const torch::Tensor& depth_m);
 
-// Keys: semantic, reconstruction, target, path, trajectory, total (weights from the config;
+// The lead head's loss: binary cross-entropy on presence, plus where a lead is present the L1 of
+// its gap (in kLeadGapScaleM) and, where known, its speed (in kLeadSpeedScaleMps); the L1 terms
+// are means over the samples that have them. outputs_lead [B, 3] as PlanOutputs::lead.
+torch::Tensor LeadLoss(const torch::Tensor& outputs_lead, const torch::Tensor& label);
+
+// Keys: semantic, reconstruction, target, path, trajectory, total (and lead, with config.lead_head
+// and a lead label) (weights from the config;
 // with deep supervision the path / trajectory / target terms average over all iterations).
 std::map<std::string, torch::Tensor> Losses(const PlanOutputs& outputs, const PlanTargets& targets,
                                             const WorldRftConfig& config);

@@ -346,6 +346,8 @@ WorldRftImpl::WorldRftImpl(const WorldRftConfig& cfg, const CameraLayout& lay)
                                  .dropout(0.0),
                              config.world_decoder_layers)));
   }
+  // Registered last, so that models without it draw the same initial weights as before it existed.
+  if (config.lead_head) lead_head = register_module("lead_head", Mlp(D, D, 3));
 }
 
 void WorldRftImpl::FreezeGeometry() {
@@ -610,6 +612,7 @@ PlanOutputs WorldRftImpl::PlanFromScene(const EncodedScene& scene,
     b = torch::ones_like(b);
   }
   torch::Tensor traj = traj_prior + traj_head->forward(q.select(1, 2)).view({B, T, 3}) * pose_scale;
+  if (config.lead_head) out.lead = lead_head->forward(q.select(1, 2));
   out.target_iterations.push_back(mu);
   out.path_iterations.push_back(path);
   out.traj_iterations.push_back(traj);

@@ -53,6 +53,9 @@ struct PlanOutputs {
   torch::Tensor latent;           // [B, L, D]
   torch::Tensor next_latent;      // [B, L, D] world decoder's prediction (undefined if off)
   torch::Tensor semantic_logits;  // [B * V, classes, H / 4, W / 4], decoded from the fused tokens
+  // [B, 3] the lead head's raw outputs (config.lead_head; undefined otherwise): the logit that an
+  // object is in the path within 60 m, its gap / kLeadGapScaleM and its speed / kLeadSpeedScaleMps.
+  torch::Tensor lead;
   // Per refinement iteration (index 0 = before refinement) for deep supervision.
   std::vector<torch::Tensor> traj_iterations, path_iterations, target_iterations;
 };
@@ -132,6 +135,7 @@ struct WorldRftImpl : torch::nn::Module {
   torch::nn::LayerNorm task_norm1{nullptr}, task_norm2{nullptr};
   torch::nn::Sequential target_head{nullptr}, path_head{nullptr}, traj_head{nullptr};
   torch::nn::Sequential variance_head{nullptr};
+  torch::nn::Sequential lead_head{nullptr};  // config.lead_head only (registered last)
 
   // Refinement, one set of modules per task (0 target, 1 path, 2 trajectory), shared by the K
   // iterations.
@@ -171,6 +175,9 @@ inline constexpr double kAccelScaleMps2 = 3.0;
 inline constexpr double kPositionScaleM = 20.0;
 // Output scale: the heads' and refinement's position residuals are in units of this.
 inline constexpr double kResidualScaleM = 10.0;
+// The lead head's gap and speed outputs are in units of these.
+inline constexpr double kLeadGapScaleM = 20.0;
+inline constexpr double kLeadSpeedScaleMps = 10.0;
 
 // The images the network reads from the current frames [B, V, 3, H, W] in [0, 1] and the previous
 // planning tick's (same shape; undefined at an episode's first tick): with

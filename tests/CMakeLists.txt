@@ -146,7 +146,7 @@ wrft_add_test(render_test
   LIBS wrft_render)
 
 wrft_add_test(model_test
-  SOURCES model/model_test.cc model/previous_frame_test.cc
+  SOURCES model/model_test.cc model/previous_frame_test.cc model/lead_head_test.cc
   LIBS wrft_model wrft_render)
 
 # Suites ranked by measured difficulty.

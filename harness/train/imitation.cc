@@ -137,10 +137,11 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
   const std::string stem = fs::path(o.out_path).replace_extension("").string();
   std::optional<CurveLog> log;
   if (dp.is_root()) {
-    log.emplace(stem + ".train.csv",
-                std::vector<std::string>{"lr", "total", "trajectory", "path", "target", "semantic",
-                                         "reconstruction", "val_trajectory", "samples_per_s"},
-                o.resume, step);
+    std::vector<std::string> columns{"lr",       "total",          "trajectory",
+                                     "path",     "target",         "semantic",
+                                     "reconstruction", "val_trajectory", "samples_per_s"};
+    if (cfg.lead_head) columns.push_back("lead");
+    log.emplace(stem + ".train.csv", columns, o.resume, step);
   }
   out << "wrft train: " << data.train_ids.size() << " training and " << data.val_ids.size()
       << " validation samples, " << model::CountParameters(*net, true) << " trainable parameters, "
@@ -241,6 +242,7 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
       out << "step " << step << "/" << o.steps << "  loss " << std::fixed << std::setprecision(4)
           << row["total"] << "  traj " << row["trajectory"] << "  path " << row["path"] << "  sem "
           << row["semantic"] << "  rec " << row["reconstruction"];
+      if (cfg.lead_head) out << "  lead " << row["lead"];
       if (save && std::isfinite(row["val_trajectory"])) out << "  val traj " << row["val_trajectory"];
       out << "  " << std::setprecision(1) << row["samples_per_s"] << " samples/s  ETA "
           << Eta(elapsed / (step - first) * (o.steps - step)) << "\n"

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "harness/train/lead_label.h"
+
 namespace wrft::train {
 
 namespace fs = std::filesystem;
@@ -20,7 +22,7 @@ TensorDataset LoadTensorDatasets(const std::vector<std::string>& dirs, int val_e
   if (parts.size() == 1) return std::move(parts.front());
   TensorDataset d;
   d.index = parts.front().index;
-  std::vector<torch::Tensor> rgb, sem, depth, ego, plan, path, mask, next;
+  std::vector<torch::Tensor> rgb, sem, depth, ego, plan, path, mask, lead, next;
   int64_t offset = 0;
   for (TensorDataset& p : parts) {
     rgb.push_back(p.rgb);
@@ -30,6 +32,7 @@ TensorDataset LoadTensorDatasets(const std::vector<std::string>& dirs, int val_e
     plan.push_back(p.plan);
     path.push_back(p.path);
     mask.push_back(p.path_mask);
+    lead.push_back(p.lead);
     next.push_back(torch::where(p.next >= 0, p.next + offset, p.next));
     d.scenario.insert(d.scenario.end(), p.scenario.begin(), p.scenario.end());
     for (int64_t id : p.train_ids) d.train_ids.push_back(id + offset);
@@ -43,6 +46,7 @@ TensorDataset LoadTensorDatasets(const std::vector<std::string>& dirs, int val_e
   d.plan = torch::cat(plan);
   d.path = torch::cat(path);
   d.path_mask = torch::cat(mask);
+  d.lead = torch::cat(lead);
   d.next = torch::cat(next);
   return d;
 }
@@ -62,6 +66,7 @@ TensorDataset LoadTensorDataset(const std::string& dir, int val_every) {
   d.plan = torch::empty({S, T, 3}, torch::kFloat);
   d.path = torch::empty({S, N, 2}, torch::kFloat);
   d.path_mask = torch::empty({S, N}, torch::kFloat);
+  d.lead = torch::zeros({S, 4}, torch::kFloat);
   d.next = torch::empty({S}, torch::kLong);
   int64_t at = 0;
   for (const ShardEntry& e : d.index.shards) {
@@ -83,6 +88,12 @@ TensorDataset LoadTensorDataset(const std::string& dir, int val_every) {
       std::memcpy(d.plan[at].data_ptr<float>(), s.plan.data(), s.plan.size() * sizeof(float));
       std::memcpy(d.path[at].data_ptr<float>(), s.path.data(), s.path.size() * sizeof(float));
       for (int64_t i = 0; i < N; ++i) d.path_mask[at][i] = static_cast<float>(s.path_mask[i]);
+      const LeadLabel lead = LeadOf(s);
+      float* lead_row = d.lead[at].data_ptr<float>();
+      lead_row[0] = lead.present ? 1.0f : 0.0f;
+      lead_row[1] = lead.gap_m;
+      lead_row[2] = lead.speed_mps;
+      lead_row[3] = lead.speed_known ? 1.0f : 0.0f;
       d.ego_status[at][s.command] = 1.0;
       d.ego_status[at][3] = s.speed_mps;
       d.ego_status[at][4] = s.accel_mps2;
@@ -131,6 +142,7 @@ model::PlanTargets BatchTargets(const TensorDataset& d, const torch::Tensor& ids
   t.traj = d.plan.index_select(0, ids);
   t.path = d.path.index_select(0, ids);
   t.path_mask = d.path_mask.index_select(0, ids);
+  t.lead = d.lead.index_select(0, ids);
   t.semantic = d.semantic_q.index_select(0, ids).flatten(0, 1).to(torch::kLong);
   return t;
 }

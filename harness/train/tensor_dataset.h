@@ -22,6 +22,8 @@ struct TensorDataset {
   torch::Tensor plan;         // [S, T, 3] ego frame
   torch::Tensor path;         // [S, N, 2] ego frame
   torch::Tensor path_mask;    // [S, N]
+  torch::Tensor lead;         // [S, 4] the lead label (lead_label.h): present, gap m, speed m/s,
+                              // speed known
   torch::Tensor next;         // [S] int64 global index of the next tick's sample, -1 at the end
   std::vector<int> scenario;  // [S] scenario index of each sample
   std::vector<int64_t> train_ids, val_ids;
@@ -39,7 +41,7 @@ TensorDataset LoadTensorDatasets(const std::vector<std::string>& dirs, int val_e
 // previous tick's sample of the same episode.
 model::PlanInputs BatchInputs(const TensorDataset& d, const torch::Tensor& ids,
                               bool previous_frame = false);
-// Imitation targets for samples `ids` (semantic at 1/4 resolution, 255 = ignore).
+// Imitation targets for samples `ids` (semantic at 1/4 resolution, 255 = ignore; the lead label).
 model::PlanTargets BatchTargets(const TensorDataset& d, const torch::Tensor& ids);
 // The ids of the next tick's samples (the sample itself where the episode ends).
 torch::Tensor NextIds(const TensorDataset& d, const torch::Tensor& ids);

@@ -223,6 +223,17 @@ TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
   }
 }
 
+// navtrain_dagger_stop (a DAgger round on the standing car) draws only training scenarios: each of
+// its scenarios is one of navtrain_stop's.
+TEST(ShippedSuites, StandingCarDaggerSuiteIsPartOfTheTrainingSuites) {
+  std::set<std::pair<std::string, uint64_t>> train;
+  for (const ScenarioSpec& s : LoadSuite("navtrain_stop").scenarios) train.insert({s.family, s.seed});
+  const SuiteSpec dagger = LoadSuite("navtrain_dagger_stop");
+  EXPECT_EQ(dagger.scenarios.size(), 270u);
+  for (const ScenarioSpec& s : dagger.scenarios)
+    EXPECT_EQ(train.count({s.family, s.seed}), 1u) << s.name;
+}
+
 // navval (choosing among training runs) shares no seed with the training suites or any benchmark.
 TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
   std::set<std::pair<std::string, uint64_t>> val;
@@ -234,7 +245,8 @@ TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
   EXPECT_EQ(val.size(), 108u);
   EXPECT_EQ(families.size(), 12u);
   for (const char* other :
-       {"navtrain", "navtrain_dagger", "navtrain_stop", "navmini", "hard", "smoke", "navtest"}) {
+       {"navtrain", "navtrain_dagger", "navtrain_stop", "navtrain_dagger_stop", "navmini", "hard",
+        "smoke", "navtest"}) {
     for (const ScenarioSpec& s : LoadSuite(other).scenarios)
       EXPECT_EQ(val.count({s.family, s.seed}), 0u) << other << " " << s.name;
   }

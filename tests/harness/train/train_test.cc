@@ -22,6 +22,7 @@
 #include "harness/train/progress_reward.h"
 #include "harness/train/dataset.h"
 #include "harness/train/imitation.h"
+#include "harness/train/lead_label.h"
 #include "harness/train/rft.h"
 #include "harness/train/tensor_dataset.h"
 #include "model/checkpoint.h"
@@ -172,6 +173,79 @@ TEST(Collect, SpatialPathFollowsTheDriveThenTheRoute) {
   EXPECT_NEAR(path[2 * 6 + 1], -4.0, 1e-4);
   // The route ends 30 m past the corner: 40 m in all, so 20 points exist and 5 are masked.
   for (int i = 0; i < 25; ++i) EXPECT_EQ(mask[i], i < 20 ? 1 : 0) << i;
+}
+
+// A car standing or driving at `speed_mps` along x from (x, y) in the ego frame, recorded for
+// `steps` steps.
+AgentFuture CarAt(float x, float y, float speed_mps, int steps = kFutureSteps) {
+  AgentFuture a;
+  a.length_m = 4.0f;
+  a.width_m = 2.0f;
+  a.present.assign(kFutureSteps, 0);
+  for (int j = 0; j < kFutureSteps; ++j) {
+    a.present[j] = j < steps ? 1 : 0;
+    a.pose.insert(a.pose.end(), {x + 0.1f * j * speed_mps, y, 0.0f});
+  }
+  return a;
+}
+
+TEST(LeadLabel, NearestAgentInThePathAlongItsCurveWithGapAndSpeed) {
+  Sample s;
+  // A path straight ahead for 20 m, a left quarter circle of radius 20 m, then straight along y.
+  const double bend_end = 20.0 + 10.0 * M_PI;
+  for (int i = 1; i <= 50; ++i) {
+    const double arc = 2.0 * i;
+    double x = arc, y = 0.0;
+    if (arc > bend_end) {
+      x = 40.0;
+      y = 20.0 + (arc - bend_end);
+    } else if (arc > 20.0) {
+      const double phi = (arc - 20.0) / 20.0;
+      x = 20.0 + 20.0 * std::sin(phi);
+      y = 20.0 - 20.0 * std::cos(phi);
+    }
+    s.path.insert(s.path.end(), {static_cast<float>(x), static_cast<float>(y)});
+  }
+  s.path_mask.assign(50, 1);
+  EXPECT_FALSE(LeadOf(s).present);  // nobody there
+
+  s.agents = {CarAt(-6.0f, 0.0f, 0.0f),   // behind the ego
+              CarAt(12.0f, 3.5f, 0.0f),   // in the next lane
+              CarAt(45.0f, 0.0f, 0.0f),   // straight ahead, but the path has turned left
+              CarAt(38.0f, 13.0f, 5.0f)}; // on the bend, driving 5 m/s
+  LeadLabel lead = LeadOf(s);
+  ASSERT_TRUE(lead.present);
+  // (38, 13) lies 0.7 m inside the arc at phi = atan2(18, 7): 20 + 20 phi m along, less half its
+  // length (the 2 m chords shorten the arc by under 0.1 m).
+  EXPECT_NEAR(lead.gap_m, 20.0 + 20.0 * std::atan2(18.0, 7.0) - 2.0, 0.3);
+  EXPECT_NEAR(lead.speed_mps, 5.0, 1e-4);
+  EXPECT_TRUE(lead.speed_known);
+
+  // A nearer car standing in the path wins; its speed is 0 and known.
+  s.agents.push_back(CarAt(15.0f, -0.8f, 0.0f));
+  lead = LeadOf(s);
+  ASSERT_TRUE(lead.present);
+  EXPECT_NEAR(lead.gap_m, 13.0, 1e-4);
+  EXPECT_EQ(lead.speed_mps, 0.0f);
+  EXPECT_TRUE(lead.speed_known);
+
+  // Recorded at the tick alone, its speed is unknown; recorded 3 steps, measured over those.
+  s.agents.back() = CarAt(15.0f, -0.8f, 8.0f, 1);
+  EXPECT_FALSE(LeadOf(s).speed_known);
+  s.agents.back() = CarAt(15.0f, -0.8f, 8.0f, 3);
+  EXPECT_NEAR(LeadOf(s).speed_mps, 8.0, 1e-4);
+
+  // At the ego's origin (not ahead), 62 m along the path (beyond 60 m), or with no path at all,
+  // there is no lead.
+  s.agents = {CarAt(0.0f, 0.0f, 0.0f)};
+  EXPECT_FALSE(LeadOf(s).present);
+  s.agents = {CarAt(40.0f, static_cast<float>(20.0 + 64.0 - bend_end), 0.0f)};
+  EXPECT_FALSE(LeadOf(s).present);
+  s.agents = {CarAt(40.0f, static_cast<float>(20.0 + 60.0 - bend_end), 0.0f)};
+  EXPECT_TRUE(LeadOf(s).present);  // 58 m: still a lead
+  s.agents = {CarAt(38.0f, 13.0f, 5.0f)};
+  s.path_mask.assign(50, 0);
+  EXPECT_FALSE(LeadOf(s).present);
 }
 
 TEST(CollisionReward, DrivingIntoAStoppedCarIsMinusOneFromFirstContactStoppingShortIsZero) {
