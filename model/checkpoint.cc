@@ -108,22 +108,21 @@ WorldRftConfig ReadCheckpointConfigUnchecked(const std::string& path) {
 // The backbone's first convolution: the one parameter previous_frame_input widens.
 constexpr const char* kStemWeight = "backbone.stem.0.weight";
 
-// widen: the checkpoint may lack previous_frame_input where `model` has it (its stem weights then
-// fill the current frame's 3 input channels and the difference channels start at zero), and may
-// lack lead_head (the head keeps its initial weights) (InitFromCheckpoint).
-void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model,
-                                 bool widen_previous_frame = false) {
+// for_init (InitFromCheckpoint): the checkpoint may lack previous_frame_input where `model` has
+// it (its stem weights then fill the current frame's 3 input channels and the difference
+// channels start at zero), and may lack lead_head (the head keeps its initial weights).
+void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model, bool for_init = false) {
   torch::serialize::InputArchive archive = OpenArchive(path);
   torch::Tensor yaml;
   if (!archive.try_read("config_yaml", yaml)) throw CheckpointError(path + ": no config stored");
   // Re-written from its parsed form, so a field newer than the checkpoint reads as its default.
   WorldRftConfig stored_config =
       ParseConfigYaml(TensorString(yaml), path + " (embedded config)");
-  const bool widen = widen_previous_frame && !stored_config.previous_frame_input &&
+  const bool widen = for_init && !stored_config.previous_frame_input &&
                      model->config.previous_frame_input;
   if (widen) stored_config.previous_frame_input = true;
   const bool add_lead_head =
-      widen_previous_frame && !stored_config.lead_head && model->config.lead_head;
+      for_init && !stored_config.lead_head && model->config.lead_head;
   if (add_lead_head) stored_config.lead_head = true;
   const std::string stored = ConfigToYaml(stored_config), mine = ConfigToYaml(model->config);
   if (!ConfigDiff(stored, mine).empty()) {
@@ -163,7 +162,7 @@ void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model,
     b.value().copy_(t);
   }
   // Checkpoints written since the checksum exists carry it; older ones load unchecked (and a
-  // widened model no longer holds the checkpoint's tensors).
+  // widened model, or one with a new lead head, no longer holds the checkpoint's tensors).
   torch::Tensor checksum;
   if (!widen && !add_lead_head && archive.try_read("tensor_checksum", checksum) &&
       checksum.item<int64_t>() != TensorChecksum(ModelTensors(model))) {
