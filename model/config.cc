@@ -169,7 +169,7 @@ WorldRftConfig LoadConfig(const std::string& name_or_path) {
   const std::string shipped = ConfigsDir() + "/" + name_or_path + ".yaml";
   if (std::filesystem::exists(shipped)) return LoadConfigFile(shipped);
   throw ConfigError("unknown model config '" + name_or_path +
-                    "' (shipped: tiny, tiny_previous_frame, paper)");
+                    "' (shipped: tiny, tiny_previous_frame, tiny_previous_frame_lead, paper)");
 }
 
 }  // namespace wrft::model

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include <filesystem>
 #include <fstream>
@@ -217,7 +219,9 @@ TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
       for (const ScenarioSpec& s : LoadSuite(bench).scenarios) {
         EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << bench << " " << s.name;
         // The probe's families are not training families (their seeds differ as well).
-        if (bench == std::string("probe_stopped_ahead")) EXPECT_EQ(families.count(s.family), 0u);
+        if (bench == std::string("probe_stopped_ahead")) {
+          EXPECT_EQ(families.count(s.family), 0u);
+        }
       }
     }
   }
@@ -234,21 +238,31 @@ TEST(ShippedSuites, StandingCarDaggerSuiteIsPartOfTheTrainingSuites) {
     EXPECT_EQ(train.count({s.family, s.seed}), 1u) << s.name;
 }
 
-// navval (choosing among training runs) shares no seed with the training suites or any benchmark.
+// navval and navval_large (choosing among training runs) share no seed with each other, the
+// training suites or any benchmark.
 TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
-  std::set<std::pair<std::string, uint64_t>> val;
-  std::set<std::string> families;
-  for (const ScenarioSpec& s : LoadSuite("navval").scenarios) {
-    val.insert({s.family, s.seed});
-    families.insert(s.family);
-  }
-  EXPECT_EQ(val.size(), 108u);
-  EXPECT_EQ(families.size(), 12u);
-  for (const char* other :
-       {"navtrain", "navtrain_dagger", "navtrain_stop", "navtrain_dagger_stop", "navmini", "hard",
-        "smoke", "navtest"}) {
-    for (const ScenarioSpec& s : LoadSuite(other).scenarios)
-      EXPECT_EQ(val.count({s.family, s.seed}), 0u) << other << " " << s.name;
+  const std::vector<const char*> others = {"navtrain", "navtrain_dagger", "navtrain_stop",
+                                           "navtrain_dagger_stop", "navmini", "hard", "smoke",
+                                           "navtest", "probe_stopped_ahead"};
+  std::set<std::pair<std::string, uint64_t>> navval;
+  for (const auto& [suite, per_family] : {std::pair{"navval", 9u}, std::pair{"navval_large", 30u}}) {
+    std::set<std::pair<std::string, uint64_t>> val;
+    std::set<std::string> families;
+    for (const ScenarioSpec& s : LoadSuite(suite).scenarios) {
+      val.insert({s.family, s.seed});
+      families.insert(s.family);
+    }
+    EXPECT_EQ(val.size(), 12u * per_family) << suite;
+    EXPECT_EQ(families.size(), 12u) << suite;
+    for (const char* other : others) {
+      for (const ScenarioSpec& s : LoadSuite(other).scenarios)
+        EXPECT_EQ(val.count({s.family, s.seed}), 0u) << suite << " meets " << other << " " << s.name;
+    }
+    if (navval.empty()) {
+      navval = val;
+    } else {
+      for (const auto& key : val) EXPECT_EQ(navval.count(key), 0u) << key.first << " " << key.second;
+    }
   }
 }
 
