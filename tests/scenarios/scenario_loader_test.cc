@@ -241,11 +241,12 @@ TEST(ShippedSuites, StandingCarDaggerSuiteIsPartOfTheTrainingSuites) {
 // navval and navval_large (choosing among training runs) share no seed with each other, the
 // training suites or any benchmark.
 TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
-  const std::vector<const char*> others = {"navtrain", "navtrain_dagger", "navtrain_stop",
-                                           "navtrain_dagger_stop", "navmini", "hard", "smoke",
-                                           "navtest", "probe_stopped_ahead"};
+  const std::vector<const char*> others = {
+      "navtrain", "navtrain_dagger", "navtrain_stop", "navtrain_dagger_stop", "navmini",
+      "hard",     "smoke",           "navtest",       "probe_stopped_ahead"};
   std::set<std::pair<std::string, uint64_t>> navval;
-  for (const auto& [suite, per_family] : {std::pair{"navval", 9u}, std::pair{"navval_large", 30u}}) {
+  for (const auto& [suite, per_family] :
+       {std::pair{"navval", 9u}, std::pair{"navval_large", 30u}}) {
     std::set<std::pair<std::string, uint64_t>> val;
     std::set<std::string> families;
     for (const ScenarioSpec& s : LoadSuite(suite).scenarios) {
@@ -256,12 +257,14 @@ TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
     EXPECT_EQ(families.size(), 12u) << suite;
     for (const char* other : others) {
       for (const ScenarioSpec& s : LoadSuite(other).scenarios)
-        EXPECT_EQ(val.count({s.family, s.seed}), 0u) << suite << " meets " << other << " " << s.name;
+        EXPECT_EQ(val.count({s.family, s.seed}), 0u)
+            << suite << " meets " << other << " " << s.name;
     }
     if (navval.empty()) {
       navval = val;
     } else {
-      for (const auto& key : val) EXPECT_EQ(navval.count(key), 0u) << key.first << " " << key.second;
+      for (const auto& key : val)
+        EXPECT_EQ(navval.count(key), 0u) << key.first << " " << key.second;
     }
   }
 }
