@@ -147,7 +147,9 @@ int main(int argc, char** argv) {
       "compare", "Runs side by side: overall, per family and tag, episode figures, what changed");
   compare->add_option("runs", compare_options.run_dirs, "Run folders (the first is the reference)")
       ->required();
-  compare->add_option("--out", compare_options.out_dir, "Folder for compare.md and pictures")
+  compare
+      ->add_option("--out", compare_options.out_dir,
+                   "Folder for compare.md and pictures (its changed/ is emptied first)")
       ->required();
   compare->add_option("--top", compare_options.top_changed, "Changed scenarios shown with BEVs");
 

@@ -190,6 +190,9 @@ CompareResult CompareRuns(const CompareOptions& o, std::ostream& out) {
   if (o.out_dir.empty()) throw std::invalid_argument("wrft compare: --out is required");
   std::vector<Run> runs;
   for (const std::string& d : o.run_dirs) runs.push_back(LoadRun(d));
+  // changed/ holds only this comparison's pictures: those of an earlier compare into the same
+  // --out would otherwise stay beside them, for scenarios this compare.md does not show.
+  fs::remove_all(fs::path(o.out_dir) / "changed");
   fs::create_directories(fs::path(o.out_dir) / "changed");
   std::ostringstream md;
   md << "# wrft compare\n\nRuns (the first is the reference):\n\n";

@@ -20,7 +20,8 @@ struct CompareResult {
   std::vector<std::string> changed_scenarios;  // |PDMS difference| > 1e-9, largest first
 };
 
-// Writes out_dir/compare.md, compare.json, per_family.png and changed/<scenario>_<run>.png.
+// Writes out_dir/compare.md, compare.json, per_family.png and changed/<scenario>_<run>.png;
+// changed/ is emptied first (it holds this comparison's pictures only), nothing else in out_dir is.
 CompareResult CompareRuns(const CompareOptions& options, std::ostream& out);
 
 }  // namespace wrft::harness
