@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <utility>
-#include <vector>
 
 #include <filesystem>
 #include <fstream>
@@ -241,30 +241,25 @@ TEST(ShippedSuites, StandingCarDaggerSuiteIsPartOfTheTrainingSuites) {
 // navval and navval_large (choosing among training runs) share no seed with each other, the
 // training suites or any benchmark.
 TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
-  const std::vector<const char*> others = {
-      "navtrain", "navtrain_dagger", "navtrain_stop", "navtrain_dagger_stop", "navmini",
-      "hard",     "smoke",           "navtest",       "probe_stopped_ahead"};
-  std::set<std::pair<std::string, uint64_t>> navval;
+  std::map<std::string, std::set<std::pair<std::string, uint64_t>>> val;  // by validation suite
   for (const auto& [suite, per_family] :
        {std::pair{"navval", 9u}, std::pair{"navval_large", 30u}}) {
-    std::set<std::pair<std::string, uint64_t>> val;
     std::set<std::string> families;
     for (const ScenarioSpec& s : LoadSuite(suite).scenarios) {
-      val.insert({s.family, s.seed});
+      val[suite].insert({s.family, s.seed});
       families.insert(s.family);
     }
-    EXPECT_EQ(val.size(), 12u * per_family) << suite;
+    EXPECT_EQ(val[suite].size(), 12u * per_family) << suite;
     EXPECT_EQ(families.size(), 12u) << suite;
-    for (const char* other : others) {
-      for (const ScenarioSpec& s : LoadSuite(other).scenarios)
-        EXPECT_EQ(val.count({s.family, s.seed}), 0u)
+  }
+  for (const auto& key : val["navval_large"])
+    EXPECT_EQ(val["navval"].count(key), 0u) << key.first << " " << key.second;
+  for (const char* other : {"navtrain", "navtrain_dagger", "navtrain_stop", "navtrain_dagger_stop",
+                            "navmini", "hard", "smoke", "navtest", "probe_stopped_ahead"}) {
+    for (const ScenarioSpec& s : LoadSuite(other).scenarios) {
+      for (const auto& [suite, keys] : val)
+        EXPECT_EQ(keys.count({s.family, s.seed}), 0u)
             << suite << " meets " << other << " " << s.name;
-    }
-    if (navval.empty()) {
-      navval = val;
-    } else {
-      for (const auto& key : val)
-        EXPECT_EQ(navval.count(key), 0u) << key.first << " " << key.second;
     }
   }
 }
