@@ -123,6 +123,11 @@ std::function<int()> AddRftCommand(CLI::App& app) {
                 "A sample also costs -this from the first point NAVSIM's time-to-collision test "
                 "fails (not the paper's; non-reactive only)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--expert-anchor", o->expert_anchor,
+                "Add this x the mean squared distance (m^2) of the plan from PDM-Closed's plan from "
+                "the same state: the expert labels the states GRPO drives to (not the paper's; "
+                "non-reactive only; 0: off)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--lateral-spread", o->lateral_spread,
                 "Also shift each sample sideways by N(0, this^2) m, reached over the first 2 s "
                 "(with --offroad-reward: plans nearer to and further from the road's edge; needs "

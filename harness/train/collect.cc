@@ -65,26 +65,6 @@ class MixedPolicy final : public Policy {
   std::mt19937_64 rng_;
 };
 
-// The plan's pose at time t_s (linear between its points, yaw along the shorter arc); throws
-// when the plan ends before t_s.
-TrajectoryPoint PoseAtTime(const Trajectory& plan, double t_s) {
-  const auto& pts = plan.points();
-  double t0 = 0.0, x0 = 0.0, y0 = 0.0, yaw0 = 0.0;  // the plan starts at the ego, t = 0
-  for (const TrajectoryPoint& p : pts) {
-    if (p.t_s >= t_s - 1e-9) {
-      const double u = p.t_s - t0 > 1e-12 ? (t_s - t0) / (p.t_s - t0) : 1.0;
-      const double dyaw = std::remainder(p.yaw_rad - yaw0, 2.0 * M_PI);
-      return {t_s, x0 + u * (p.x_m - x0), y0 + u * (p.y_m - y0), yaw0 + u * dyaw};
-    }
-    t0 = p.t_s;
-    x0 = p.x_m;
-    y0 = p.y_m;
-    yaw0 = p.yaw_rad;
-  }
-  throw std::runtime_error("collect: the label plan ends at " + std::to_string(t0) +
-                           " s, the model needs poses up to " + std::to_string(t_s) + " s");
-}
-
 uint8_t CommandIndex(DrivingCommand c) {
   return c == DrivingCommand::kLeft ? 0 : c == DrivingCommand::kRight ? 2 : 1;
 }
@@ -131,7 +111,7 @@ class Recorder final : public EpisodeObserver {
     }
     // The label at the model's poses, t = (i + 1) x interval (PDM-Closed plans at 0.1 s).
     for (int i = 0; i < shape_.traj_points; ++i) {
-      const TrajectoryPoint p = PoseAtTime(plan, (i + 1) * traj_interval_s_);
+      const TrajectoryPoint p = PlanPoseAtTime(plan, (i + 1) * traj_interval_s_);
       s.plan.insert(s.plan.end(), {static_cast<float>(p.x_m), static_cast<float>(p.y_m),
                                    static_cast<float>(p.yaw_rad)});
     }

@@ -50,6 +50,9 @@ struct RftState {
   std::vector<float> samples_xy;  // [G, T, 2]
   std::vector<float> rewards;     // [G, T]
   bool mean_collided = false;
+  // --expert-anchor: the privileged expert's plan from this state at the model's poses, [T, 2] m
+  // (ego frame); empty without it.
+  std::vector<float> expert_xy;
 };
 
 // The seed of one state's group noise: the job's seed, the iteration and the state's index in the
@@ -216,19 +219,42 @@ class LivePolicy final : public harness::Policy {
   std::vector<uint8_t> previous_rgb_;
 };
 
-// Keeps every tick's views, ego status and futures; with `drivable_area`, also the ego's pose and
-// the episode's drivable polygons (built from the first tick's map, the world's whole map).
+// What a StateRecorder labels each tick with, beside what it always keeps.
+struct StateLabels {
+  bool drivable_area = false;  // the ego's pose and the episode's drivable polygons
+  bool previous_frame = false;  // previous_frame_input: the previous tick's views
+  // The privileged expert whose plan from each tick's scene is kept at the model's poses
+  // ((i + 1) x interval_s, i < T), as DAgger labels the learner's states; null: none.
+  harness::Policy* expert = nullptr;
+  int T = 8;
+  double interval_s = 0.5;
+};
+
+// Keeps every tick's views, ego status and futures; with the labels' drivable_area, also the
+// ego's pose and the episode's drivable polygons (built from the first tick's map, the world's
+// whole map); with an expert, its plan from the tick's scene.
 class StateRecorder final : public harness::EpisodeObserver {
  public:
   StateRecorder(const render::RigSpec& rig, const model::CameraLayout& layout,
-                std::vector<RftState>* states, bool drivable_area, bool previous_frame)
+                std::vector<RftState>* states, const StateLabels& labels)
       : rig_(rig),
         layout_(layout),
         states_(states),
-        drivable_area_(drivable_area),
-        previous_frame_(previous_frame) {}
+        drivable_area_(labels.drivable_area),
+        previous_frame_(labels.previous_frame),
+        labels_(labels) {}
   void OnTick(const harness::TickView& t) override {
     RftState s;
+    if (labels_.expert) {
+      harness::Observation o = *t.observation;
+      o.scene = t.scene;
+      const Trajectory plan = labels_.expert->Plan(o).traj_ego;
+      for (int i = 0; i < labels_.T; ++i) {
+        const TrajectoryPoint p = PlanPoseAtTime(plan, (i + 1) * labels_.interval_s);
+        s.expert_xy.push_back(static_cast<float>(p.x_m));
+        s.expert_xy.push_back(static_cast<float>(p.y_m));
+      }
+    }
     if (drivable_area_) {
       if (!drivable_) {
         drivable_ = std::make_shared<const scoring::PolygonLayer>(
@@ -252,6 +278,7 @@ class StateRecorder final : public harness::EpisodeObserver {
   std::vector<RftState>* states_;
   bool drivable_area_;
   bool previous_frame_;  // previous_frame_input: each state keeps the previous tick's views
+  StateLabels labels_;
   std::shared_ptr<const scoring::PolygonLayer> drivable_;
 };
 
@@ -279,6 +306,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --ttc-reward is implemented for the non-reactive reward only; drop "
         "--reactive or --ttc-reward");
+  if (o.expert_anchor > 0.0 && o.reactive)
+    throw std::invalid_argument(
+        "wrft rft: --expert-anchor labels the recorded states of the non-reactive episodes only; "
+        "drop --reactive or --expert-anchor");
   if (o.lateral_spread > 0.0 && !o.along_plan_ratio)
     throw std::invalid_argument(
         "wrft rft: --lateral-spread credits its shifts through the marginal across the plan, "
@@ -288,7 +319,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                     {"--std-floor", o.std_floor},
                                     {"--reference-across", o.reference_across},
                                     {"--lateral-spread", o.lateral_spread},
-                                    {"--ttc-reward", o.ttc_reward}}) {
+                                    {"--ttc-reward", o.ttc_reward},
+                                    {"--expert-anchor", o.expert_anchor}}) {
     if (!(value >= 0.0 && std::isfinite(value)))
       throw std::invalid_argument(std::string("wrft rft: ") + flag + " must be a finite number >= 0");
   }
@@ -355,12 +387,14 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   const std::string stem = fs::path(o.out_path).replace_extension("").string();
   std::optional<CurveLog> log;
   if (dp.is_root()) {
-    log.emplace(
-        stem + ".rft.csv",
-        std::vector<std::string>{"mean_reward", "sample_collision_rate", "mean_collision_rate",
-                                 "kl", "entropy", "reference_l2", "clip_fraction", "mean_log_std",
-                                 "last_point_spread_m", "episode_pdms", "groups_per_s", "grad_norm"},
-        o.resume, iteration + 1);
+    std::vector<std::string> columns{"mean_reward", "sample_collision_rate", "mean_collision_rate",
+                                     "kl", "entropy", "reference_l2", "clip_fraction", "mean_log_std",
+                                     "last_point_spread_m", "episode_pdms", "groups_per_s", "grad_norm"};
+    if (o.expert_anchor > 0.0) {  // runs without it keep their CSV
+      columns.push_back("expert_l2");
+      columns.push_back("expert_l2_last_epoch");
+    }
+    log.emplace(stem + ".rft.csv", columns, o.resume, iteration + 1);
   }
   const int G = cfg.group_size, T = cfg.traj_points;
   const CollisionRule rule = o.at_fault_reward ? CollisionRule::kAtFault : CollisionRule::kAnyOverlap;
@@ -382,10 +416,17 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.progress_reward > 0.0) out << "; reward + " << o.progress_reward << " x EP";
   if (o.std_floor > 0.0) out << ", group std floored at " << o.std_floor;
   if (o.reference_across > 0.0) out << "; + " << o.reference_across << " x the offset across the reference path";
+  if (o.expert_anchor > 0.0) out << "; + " << o.expert_anchor << " x the squared distance to PDM-Closed's plan";
   out << (o.tune_encoder ? "; every parameter trains\n"
                          : "; the planner trains, the encoder stays --init's\n");
   net->eval();  // BatchNorm statistics stay those of imitation; gradients still flow
   reference->eval();
+  // --expert-anchor: the privileged expert that labels every recorded state (one per process;
+  // PDM-Closed plans from the scene alone, so one serves every episode).
+  std::unique_ptr<harness::Policy> expert;
+  if (o.expert_anchor > 0.0) expert = harness::MakePolicy("pdm-closed");
+  const StateLabels labels{o.offroad_reward, cfg.previous_frame_input, expert.get(), T,
+                           cfg.traj_interval_s};
   while (iteration < o.iterations) {
     // States from closed-loop episodes of the current policy: the job draws the iteration's
     // scenarios from (seed, iteration); rank r drives episodes r, r + W, ... and keeps
@@ -401,7 +442,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       const scenarios::ScenarioSpec& s = suite.scenarios[pick(rng)];
       if (e % where.world_size != where.rank) continue;
       std::vector<RftState> ticks;
-      StateRecorder recorder(rig, layout, &ticks, o.offroad_reward, cfg.previous_frame_input);
+      StateRecorder recorder(rig, layout, &ticks, labels);
       ReactiveGroups groups;
       groups.seed = o.seed;
       groups.iteration = iteration;
@@ -458,6 +499,17 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         std::memcpy(previous_rgb[i].data_ptr<uint8_t>(), p.data(), p.size());
       }
       egos.push_back(states[i].ego);
+    }
+    // --expert-anchor: the expert's plans from the states, [S, T, 2] m.
+    torch::Tensor expert_xy;
+    if (expert) {
+      expert_xy = torch::empty({S, T, 2});
+      for (int64_t i = 0; i < S; ++i) {
+        if (states[i].expert_xy.size() != static_cast<size_t>(T) * 2)
+          throw std::logic_error("wrft rft: a recorded state has no expert plan");
+        std::memcpy(expert_xy[i].data_ptr<float>(), states[i].expert_xy.data(),
+                    states[i].expert_xy.size() * sizeof(float));
+      }
     }
     auto as_images = [](const torch::Tensor& u8) {
       return u8.permute({0, 1, 4, 2, 3}).to(torch::kFloat).div_(255.0);
@@ -581,6 +633,14 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         loss = coef.reference * (po.traj.select(-1, 2) - heading_ref).pow(2).mean();
       }
       if (o.reference_across > 0.0) loss = loss + o.reference_across * model::AcrossPlanL2(mu, mu_ref);
+      // --expert-anchor: the mean plan pulled towards the expert's plan from the same state
+      // (m^2, mean over states and points), DAgger's imitation of the states the policy reaches.
+      double expert_l2 = 0.0;
+      if (expert_xy.defined()) {
+        const torch::Tensor d2 = (mu - expert_xy).pow(2).sum(-1).mean();
+        loss = loss + o.expert_anchor * d2;
+        expert_l2 = d2.item<double>();
+      }
       double kl = 0, entropy = 0, ref = 0, clip = 0;
       for (int64_t i = 0; i < S; ++i) {
         const torch::Tensor mu_g = mu[i].unsqueeze(0).expand({G, T, 2});
@@ -617,6 +677,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         row["entropy"] = entropy / S;
         row["reference_l2"] = ref / S;
         row["mean_log_std"] = po.traj_log_std.mean().item<double>();
+        if (expert_xy.defined()) row["expert_l2"] = expert_l2;
+      }
+      // The same states after epochs - 1 updates: how far the anchor pulls within an iteration
+      // (the next iteration's states are other states).
+      if (epoch == o.epochs - 1 && expert_xy.defined()) {
+        row["expert_l2_last_epoch"] = expert_l2;
       }
       row["clip_fraction"] = clip / S;  // of the last epoch
     }

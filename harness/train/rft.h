@@ -105,6 +105,12 @@ struct RftOptions {
   // point where NAVSIM's TTC test fails (TimeToCollisionRewards, collision_reward.h), the rewards
   // combined by their minimum, so a collision still costs -1. Non-reactive reward only.
   double ttc_reward = 0.0;
+  // An expert anchor (not the paper's): + expert_anchor * the mean squared distance (m^2) of the
+  // executed plan from PDM-Closed's plan from the same state, each recorded state labelled by the
+  // privileged expert as DAgger labels the learner's states. The KL and the reference term hold
+  // the policy to the imitation policy it started from, mistakes included; this holds it to the
+  // expert on the states GRPO's own driving reaches. Non-reactive only. 0: off.
+  double expert_anchor = 0.0;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

@@ -33,7 +33,8 @@ nlohmann::json Settings(const RftOptions& o) {
           {"--std-floor", o.std_floor},
           {"--reference-across", o.reference_across},
           {"--lateral-spread", o.lateral_spread},
-          {"--ttc-reward", o.ttc_reward}};
+          {"--ttc-reward", o.ttc_reward},
+          {"--expert-anchor", o.expert_anchor}};
 }
 
 }  // namespace
@@ -58,8 +59,13 @@ bool CheckRftSettings(const RftOptions& o, const std::string& path) {
   }
   std::string diff;
   const nlohmann::json given = Settings(o);  // held: items() refers to it
+  // A flag added after the run started was not recorded; the run had its default then.
+  const nlohmann::json defaults = Settings(RftOptions{});
   for (const auto& [flag, now] : given.items()) {
-    const std::string was = started.contains(flag) ? started[flag].dump() : "(not recorded)";
+    const std::string was = started.contains(flag) ? started[flag].dump()
+                            : defaults.contains(flag) && flag != "--init"
+                                ? defaults[flag].dump()
+                                : "(not recorded)";
     if (was != now.dump()) diff += "\n  " + flag + ": " + was + " when it started, " + now.dump() + " now";
   }
   if (!diff.empty()) {

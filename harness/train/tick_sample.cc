@@ -1,5 +1,6 @@
 #include "harness/train/tick_sample.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -48,6 +49,26 @@ std::vector<AgentFuture> FuturesInEgoFrame(const std::vector<scoring::AgentTrack
     out.push_back(std::move(f));
   }
   return out;
+}
+
+// The plan's pose at time t_s (linear between its points, yaw along the shorter arc); throws
+// when the plan ends before t_s.
+TrajectoryPoint PlanPoseAtTime(const Trajectory& plan, double t_s) {
+  const auto& pts = plan.points();
+  double t0 = 0.0, x0 = 0.0, y0 = 0.0, yaw0 = 0.0;  // the plan starts at the ego, t = 0
+  for (const TrajectoryPoint& p : pts) {
+    if (p.t_s >= t_s - 1e-9) {
+      const double u = p.t_s - t0 > 1e-12 ? (t_s - t0) / (p.t_s - t0) : 1.0;
+      const double dyaw = std::remainder(p.yaw_rad - yaw0, 2.0 * M_PI);
+      return {t_s, x0 + u * (p.x_m - x0), y0 + u * (p.y_m - y0), yaw0 + u * dyaw};
+    }
+    t0 = p.t_s;
+    x0 = p.x_m;
+    y0 = p.y_m;
+    yaw0 = p.yaw_rad;
+  }
+  throw std::runtime_error("the label plan ends at " + std::to_string(t0) +
+                           " s, the model needs poses up to " + std::to_string(t_s) + " s");
 }
 
 }  // namespace wrft::train

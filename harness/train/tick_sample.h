@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/pose2.h"
+#include "core/trajectory.h"
 #include "harness/train/dataset.h"
 #include "render/renderer.h"
 #include "scoring/scene.h"
@@ -21,5 +22,9 @@ std::vector<AgentFuture> FuturesInEgoFrame(const scoring::ScoringScene& scene, c
 // The same for tracks (e.g. a what-if's futures).
 std::vector<AgentFuture> FuturesInEgoFrame(const std::vector<scoring::AgentTrack>& tracks,
                                            const Pose2& X_W_ego);
+
+// The plan's pose at time t_s (linear between its points, from the ego at t = 0; yaw along the
+// shorter arc): a label at the model's poses. Throws when the plan ends before t_s.
+TrajectoryPoint PlanPoseAtTime(const Trajectory& plan, double t_s);
 
 }  // namespace wrft::train

@@ -24,6 +24,7 @@
 #include "harness/train/imitation.h"
 #include "harness/train/lead_label.h"
 #include "harness/train/rft.h"
+#include "harness/train/rft_settings.h"
 #include "harness/train/tensor_dataset.h"
 #include "model/checkpoint.h"
 #include "model/grpo.h"
@@ -408,6 +409,39 @@ TEST(CollisionReward, AtFaultRuleIgnoresCarsFromBehindAndContactsWhileStandingNo
             -1.0f);
 }
 
+// A settings file written before a flag existed does not record it: the run had the flag's
+// default, so resuming with the default is accepted and with another value refused, by flag.
+TEST(RftSettings, AFlagTheRunDidNotRecordIsItsDefault) {
+  const fs::path dir = TempDir("rft_settings");
+  RftOptions o;
+  o.init_path = (dir / "init.ckpt").string();
+  o.out_path = (dir / "rft.ckpt").string();
+  const std::string path = RftSettingsPath(o.out_path);
+  WriteRftSettings(o, path);
+  std::string json;
+  {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    json = ss.str();
+  }
+  const size_t at = json.find("\"--ttc-reward\"");
+  ASSERT_NE(at, std::string::npos) << json;
+  json.erase(at, json.find('\n', at) + 1 - at);  // its line, as an older wrft wrote it
+  ASSERT_EQ(json.find("--ttc-reward"), std::string::npos);
+  std::ofstream(path) << json;
+  EXPECT_TRUE(CheckRftSettings(o, path));
+  RftOptions other = o;
+  other.ttc_reward = 0.5;
+  try {
+    CheckRftSettings(other, path);
+    ADD_FAILURE() << "accepted --ttc-reward 0.5 against a run that had none";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--ttc-reward: 0.0 when it started, 0.5 now"));
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Grpo, OneStepMovesTheMeanTowardsThePositiveAdvantageSample) {
   // A group of two samples of one point in 2D: one left of the mean (no collision), one right of
   // it (collision). One gradient step on the GRPO loss must move the mean to the left.
@@ -747,6 +781,34 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     EXPECT_THAT(same_log.str(), HasSubstr("iteration 3/3"));
   }
   EXPECT_TRUE(fs::exists(dir / "rft.rft.png"));
+  // --expert-anchor: PDM-Closed labels every recorded state and the plan is pulled to its plan:
+  // over one iteration's epochs (the same states) the logged distance falls. Without the term
+  // nothing would move the mean plan there: no sample collides on smoke's first scenario and the
+  // plan starts at the reference. Refused with --reactive, by flag.
+  {
+    RftOptions anchored = r;
+    anchored.out_path = (dir / "rft_anchor.ckpt").string();
+    anchored.iterations = 1;
+    anchored.epochs = 4;
+    anchored.lr = 1e-3;
+    anchored.expert_anchor = 10.0;
+    std::ostringstream anchored_log;
+    ASSERT_EQ(RunRft(anchored, anchored_log), 0) << anchored_log.str();
+    EXPECT_THAT(anchored_log.str(), HasSubstr("squared distance to PDM-Closed's plan"));
+    const CurveRows curve =
+        ReadCurve(fs::path(anchored.out_path).replace_extension("").string() + ".rft.csv");
+    ASSERT_EQ(curve.size(), 1u);
+    EXPECT_EQ(curve[0].at("sample_collision_rate"), 0.0);
+    const double first = curve[0].at("expert_l2"), last = curve[0].at("expert_l2_last_epoch");
+    EXPECT_GT(first, 0.0);
+    EXPECT_LT(last, 0.99 * first) << first << " -> " << last;
+    EXPECT_EQ(ReadCurve(dir / "rft.rft.csv")[0].count("expert_l2"), 0u);
+    RftOptions reactive_anchor = anchored;
+    reactive_anchor.reactive = true;
+    reactive_anchor.out_path = (dir / "rft_anchor_r.ckpt").string();
+    std::ostringstream refused_log;
+    EXPECT_THAT(RftRefusal(reactive_anchor, refused_log), HasSubstr("--expert-anchor"));
+  }
   // --reactive: states in reactive traffic, each sample rewarded against its own SUMO fork
   // (G + 1 = 11 forks per state); the same seed gives the same checkpoint, bit for bit.
   RftOptions reactive = r;
