@@ -240,8 +240,6 @@ class StateRecorder final : public harness::EpisodeObserver {
       : rig_(rig),
         layout_(layout),
         states_(states),
-        drivable_area_(labels.drivable_area),
-        previous_frame_(labels.previous_frame),
         labels_(labels) {}
   void OnTick(const harness::TickView& t) override {
     RftState s;
@@ -255,7 +253,7 @@ class StateRecorder final : public harness::EpisodeObserver {
         s.expert_xy.push_back(static_cast<float>(p.y_m));
       }
     }
-    if (drivable_area_) {
+    if (labels_.drivable_area) {
       if (!drivable_) {
         drivable_ = std::make_shared<const scoring::PolygonLayer>(
             scoring::BuildMapIndex(t.scene->map, t.scene->route).drivable);
@@ -265,7 +263,7 @@ class StateRecorder final : public harness::EpisodeObserver {
     }
     AppendViewsRgb(*t.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &s.rgb);
     // One recorder, one episode.
-    if (previous_frame_ && !states_->empty()) s.previous_rgb = states_->back().rgb;
+    if (labels_.previous_frame && !states_->empty()) s.previous_rgb = states_->back().rgb;
     const EgoState& ego = t.observation->ego;
     s.ego = {t.observation->command, ego.velocity_body_mps.x, ego.acceleration_body_mps2.x};
     s.agents = FuturesInEgoFrame(*t.scene, ego.X_W_rear_axle);
@@ -276,8 +274,6 @@ class StateRecorder final : public harness::EpisodeObserver {
   const render::RigSpec& rig_;
   const model::CameraLayout& layout_;
   std::vector<RftState>* states_;
-  bool drivable_area_;
-  bool previous_frame_;  // previous_frame_input: each state keeps the previous tick's views
   StateLabels labels_;
   std::shared_ptr<const scoring::PolygonLayer> drivable_;
 };
