@@ -59,13 +59,13 @@ bool CheckRftSettings(const RftOptions& o, const std::string& path) {
   }
   std::string diff;
   const nlohmann::json given = Settings(o);  // held: items() refers to it
-  // A flag added after the run started was not recorded; the run had its default then.
+  // A flag added after the run started was not recorded; the run had its default then (every
+  // run records --init, which has none).
   const nlohmann::json defaults = Settings(RftOptions{});
   for (const auto& [flag, now] : given.items()) {
     const std::string was = started.contains(flag) ? started[flag].dump()
-                            : defaults.contains(flag) && flag != "--init"
-                                ? defaults[flag].dump()
-                                : "(not recorded)";
+                            : flag == "--init"     ? "(not recorded)"
+                                                   : defaults[flag].dump();
     if (was != now.dump()) diff += "\n  " + flag + ": " + was + " when it started, " + now.dump() + " now";
   }
   if (!diff.empty()) {
