@@ -128,6 +128,9 @@ std::function<int()> AddRftCommand(CLI::App& app) {
                 "the same state: the expert labels the states GRPO drives to (not the paper's; "
                 "non-reactive only; 0: off)")
       ->check(CLI::NonNegativeNumber);
+  c->add_flag("--informative-states", o->informative_states,
+              "Keep first the states whose group's rewards differ, among every window of the "
+              "iteration's episodes (DAPO's dynamic sampling; not the paper's; non-reactive only)");
   c->add_option("--lateral-spread", o->lateral_spread,
                 "Also shift each sample sideways by N(0, this^2) m, reached over the first 2 s "
                 "(with --offroad-reward: plans nearer to and further from the road's edge; needs "

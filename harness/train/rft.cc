@@ -1,6 +1,7 @@
 // The RFT loop: gather closed-loop states with the current policy, GRPO on groups sampled there.
 #include "harness/train/rft.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "harness/train/offroad_reward.h"
 #include "harness/train/progress_reward.h"
 #include "harness/train/rft_settings.h"
+#include "harness/train/state_pick.h"
 #include "harness/train/tick_sample.h"
 #include "model/camera_layout.h"
 #include "model/checkpoint.h"
@@ -65,6 +67,35 @@ uint64_t StateNoiseSeed(uint64_t seed, int64_t iteration, int64_t state_in_job) 
 // The window of slot j of `per_episode` evenly spaced slots over `windows` windows.
 int SlotWindow(int j, int per_episode, int windows) {
   return static_cast<int>(static_cast<int64_t>(j) * windows / per_episode);
+}
+
+// What a sample's non-reactive reward is made of (RftOptions).
+struct RewardTerms {
+  CollisionRule rule = CollisionRule::kAnyOverlap;
+  double interval_s = 0.5;
+  double ttc_reward = 0.0;  // RftOptions::ttc_reward
+  bool offroad = false;     // RftOptions::offroad_reward
+};
+
+// The non-reactive rewards [G * T] of G samples xy [G, T, 2] from state s: the collision reward
+// against the recorded futures, combined with the TTC and off-road terms by their minimum. With
+// `collided`, adds the samples whose collision reward alone fails at their last point.
+std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftState& s,
+                                      const RewardTerms& terms, int* collided = nullptr) {
+  std::vector<float> r = CollisionRewards(xy, G, T, terms.interval_s, s.agents, {}, terms.rule);
+  if (collided) {
+    for (int g = 0; g < G; ++g) *collided += r[g * T + T - 1] < 0;
+  }
+  if (terms.ttc_reward > 0.0) {
+    const std::vector<float> ttc = TimeToCollisionRewards(xy, G, T, terms.interval_s, s.agents);
+    for (size_t k = 0; k < r.size(); ++k)
+      r[k] = std::min(r[k], static_cast<float>(terms.ttc_reward) * ttc[k]);
+  }
+  if (terms.offroad) {
+    const std::vector<float> off = OffRoadRewards(xy, G, T, s.X_W_ego, *s.drivable);
+    for (size_t k = 0; k < r.size(); ++k) r[k] = std::min(r[k], off[k]);
+  }
+  return r;
 }
 
 // A sampled trajectory as a plan the episode can execute: poses at (i + 1) * interval_s with the
@@ -143,6 +174,8 @@ class LivePolicy final : public harness::Policy {
   std::string Name() const override { return "worldrft:rft"; }
   bool NeedsImages() const override { return true; }
   const render::RigSpec* Rig() const override { return &rig_; }
+  // Keep each window's mean plan [T, 2] and log std [T, 2] in *heads, in window order.
+  void RecordHeads(std::vector<std::pair<torch::Tensor, torch::Tensor>>* heads) { heads_ = heads; }
   harness::PolicyPlan Plan(const harness::Observation& o) override {
     std::vector<uint8_t> rgb;
     AppendViewsRgb(*o.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &rgb);
@@ -156,6 +189,7 @@ class LivePolicy final : public harness::Policy {
     in.images = model::ModelImages(net_->config, in.images, previous_images_);
     const model::PlanOutputs out = net_->forward(in, model::kPlanOnly);
     const model::WorldRftPlan p = model::PlanFromOutputs(out, net_->config);
+    if (heads_) heads_->push_back({out.traj[0].narrow(-1, 0, 2).clone(), out.traj_log_std[0].clone()});
     if (groups_) {
       for (size_t slot = 0; slot < groups_->windows.size(); ++slot) {
         if (groups_->windows[slot] == window_) DrawGroup(o, out, rgb, slot, p.traj_ego);
@@ -213,6 +247,7 @@ class LivePolicy final : public harness::Policy {
   const render::RigSpec& rig_;
   const model::CameraLayout& layout_;
   ReactiveGroups* groups_;
+  std::vector<std::pair<torch::Tensor, torch::Tensor>>* heads_ = nullptr;
   int window_ = 0;
   // previous_frame_input: the last plan's views (one LivePolicy drives one episode).
   torch::Tensor previous_images_;
@@ -306,6 +341,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --expert-anchor labels the recorded states of the non-reactive episodes only; "
         "drop --reactive or --expert-anchor");
+  if (o.informative_states && o.reactive)
+    throw std::invalid_argument(
+        "wrft rft: --informative-states chooses among the recorded states of the non-reactive "
+        "episodes only; drop --reactive or --informative-states");
   if (o.lateral_spread > 0.0 && !o.along_plan_ratio)
     throw std::invalid_argument(
         "wrft rft: --lateral-spread credits its shifts through the marginal across the plan, "
@@ -390,6 +429,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       columns.push_back("expert_l2");
       columns.push_back("expert_l2_last_epoch");
     }
+    if (o.informative_states) {  // the kept groups with an advantage; all the ticks' share
+      columns.push_back("informative_share");
+      columns.push_back("candidate_informative_share");
+    }
     log.emplace(stem + ".rft.csv", columns, o.resume, iteration + 1);
   }
   const int G = cfg.group_size, T = cfg.traj_points;
@@ -423,6 +466,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.expert_anchor > 0.0) expert = harness::MakePolicy("pdm-closed");
   const StateLabels labels{o.offroad_reward, cfg.previous_frame_input, expert.get(), T,
                            cfg.traj_interval_s};
+  const RewardTerms reward_terms{rule, cfg.traj_interval_s, o.ttc_reward, o.offroad_reward};
+  // --informative-states: a candidate's id in the job is episode * kTickStride + its window.
+  constexpr int64_t kTickStride = int64_t{1} << 20;
   while (iteration < o.iterations) {
     // States from closed-loop episodes of the current policy: the job draws the iteration's
     // scenarios from (seed, iteration); rank r drives episodes r, r + W, ... and keeps
@@ -434,6 +480,11 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     double pdms_sum = 0.0;
     int episodes = 0;
     int64_t forks = 0;
+    // --informative-states: every recorded tick of this rank's episodes, its id and whether its
+    // group's rewards differ.
+    std::vector<RftState> candidates;
+    std::vector<int64_t> candidate_ids;
+    std::vector<bool> candidate_informative;
     for (int e = 0; e < episodes_per_iteration; ++e) {
       const scenarios::ScenarioSpec& s = suite.scenarios[pick(rng)];
       if (e % where.world_size != where.rank) continue;
@@ -454,6 +505,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         groups.state_ids.push_back(static_cast<int64_t>(e) * o.states_per_episode + j);
       }
       LivePolicy live(net, rig, layout, o.reactive ? &groups : nullptr);
+      std::vector<std::pair<torch::Tensor, torch::Tensor>> heads;  // per window: mean, log std
+      if (o.informative_states) live.RecordHeads(&heads);
       harness::EpisodeOptions eo;
       eo.planning_period_s = s.planning_period_s;
       eo.keep_mosaic = false;
@@ -470,15 +523,48 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       } else {
         if (ticks.empty())
           throw std::runtime_error("wrft rft: episode " + s.name + " has no window");
-        for (int j = 0; j < o.states_per_episode; ++j) {
-          states.push_back(
-              ticks[SlotWindow(j, o.states_per_episode, static_cast<int>(ticks.size()))]);
+        if (o.informative_states) {
+          if (heads.size() != ticks.size())
+            throw std::logic_error("wrft rft: episode " + s.name + " planned " +
+                                   std::to_string(heads.size()) + " windows and recorded " +
+                                   std::to_string(ticks.size()));
+          for (size_t k = 0; k < ticks.size(); ++k) {
+            const int64_t id = static_cast<int64_t>(e) * kTickStride + static_cast<int64_t>(k);
+            const torch::Tensor group =
+                DrawSamples(heads[k].first, heads[k].second, G, exploration,
+                            StateNoiseSeed(o.seed, iteration, id));
+            const std::vector<float> r =
+                NonReactiveRewards(group.data_ptr<float>(), G, T, ticks[k], reward_terms);
+            candidate_informative.push_back(RewardsDiffer(r.data(), G, T));
+            candidate_ids.push_back(id);
+            candidates.push_back(std::move(ticks[k]));
+          }
+        } else {
+          for (int j = 0; j < o.states_per_episode; ++j) {
+            states.push_back(
+                ticks[SlotWindow(j, o.states_per_episode, static_cast<int>(ticks.size()))]);
+          }
         }
       }
-      for (int j = 0; j < o.states_per_episode; ++j)
-        state_in_job.push_back(static_cast<int64_t>(e) * o.states_per_episode + j);
+      if (!o.informative_states) {
+        for (int j = 0; j < o.states_per_episode; ++j)
+          state_in_job.push_back(static_cast<int64_t>(e) * o.states_per_episode + j);
+      }
       pdms_sum += r.mean_pdms;
       ++episodes;
+    }
+    double candidate_informative_share = 0.0;
+    if (o.informative_states) {
+      const std::vector<size_t> keep = PickInformativeStates(
+          candidate_informative, static_cast<size_t>(o.states_per_iteration / where.world_size));
+      for (size_t i : keep) {
+        states.push_back(candidates[i]);
+        state_in_job.push_back(candidate_ids[i]);
+      }
+      candidate_informative_share =
+          static_cast<double>(std::count(candidate_informative.begin(),
+                                         candidate_informative.end(), true)) /
+          static_cast<double>(std::max<size_t>(1, candidate_informative.size()));
     }
     const auto t_update = std::chrono::steady_clock::now();
     const int64_t S = static_cast<int64_t>(states.size());
@@ -594,21 +680,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         mean_collided += r[T - 1] < 0;
       }
       for (int64_t i = 0; i < S; ++i) {
-        std::vector<float> r = CollisionRewards(samples[i].data_ptr<float>(), G, T,
-                                                cfg.traj_interval_s, states[i].agents, {}, rule);
-        // Collisions alone (the log's column); the other terms join the reward below.
-        for (int g = 0; g < G; ++g) collided += r[g * T + T - 1] < 0;
-        if (o.ttc_reward > 0.0) {
-          const std::vector<float> ttc = TimeToCollisionRewards(
-              samples[i].data_ptr<float>(), G, T, cfg.traj_interval_s, states[i].agents);
-          for (size_t k = 0; k < r.size(); ++k)
-            r[k] = std::min(r[k], static_cast<float>(o.ttc_reward) * ttc[k]);
-        }
-        if (o.offroad_reward) {
-          const std::vector<float> off = OffRoadRewards(samples[i].data_ptr<float>(), G, T,
-                                                        states[i].X_W_ego, *states[i].drivable);
-          for (size_t k = 0; k < r.size(); ++k) r[k] = std::min(r[k], off[k]);
-        }
+        // `collided` counts collisions alone (the log's column).
+        const std::vector<float> r = NonReactiveRewards(samples[i].data_ptr<float>(), G, T,
+                                                        states[i], reward_terms, &collided);
         std::memcpy(rewards[i].data_ptr<float>(), r.data(), r.size() * sizeof(float));
       }
     }
@@ -618,7 +692,14 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                            o.progress_reward, rewards[i].data_ptr<float>());
       }
     }
+    // The groups with an advantage: some point where two samples' rewards differ.
+    int informative = 0;
+    for (int64_t i = 0; i < S; ++i) informative += RewardsDiffer(rewards[i].data_ptr<float>(), G, T);
     std::map<std::string, double> row;
+    if (o.informative_states) {
+      row["informative_share"] = static_cast<double>(informative) / S;
+      row["candidate_informative_share"] = candidate_informative_share;
+    }
     for (int epoch = 0; epoch < o.epochs; ++epoch) {
       const model::PlanOutputs po = epoch == 0 ? first_pass : plan_of(net);
       const torch::Tensor mu = po.traj.narrow(-1, 0, 2);
@@ -702,8 +783,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         << std::setprecision(4) << row["mean_reward"] << "  collided samples "
         << row["sample_collision_rate"] << "  KL " << row["kl"] << "  entropy " << row["entropy"]
         << "  log_std " << row["mean_log_std"] << "  clip " << row["clip_fraction"]
-        << "  episode PDMS " << row["episode_pdms"] << "  " << std::setprecision(1)
-        << row["groups_per_s"] << " groups/s";
+        << "  episode PDMS " << row["episode_pdms"] << "  informative groups " << informative
+        << "/" << S << "  " << std::setprecision(1) << row["groups_per_s"] << " groups/s";
     if (o.reactive) out << "  " << forks << " forks (rank 0)";
     out << "\n" << std::flush;
     if (iteration % o.checkpoint_every == 0 || iteration == o.iterations) {

@@ -22,7 +22,8 @@ struct RftOptions {
   int iterations = 100;
   int states_per_iteration = 64;  // closed-loop states gathered per update
   // States kept per episode, evenly spaced over its windows (repeated when it has fewer), so an
-  // iteration drives states_per_iteration / states_per_episode episodes.
+  // iteration drives states_per_iteration / states_per_episode episodes (with
+  // informative_states, the iteration's states are chosen among all of their windows).
   int states_per_episode = 16;
   int epochs = 2;                 // GRPO passes over one iteration's groups (ratio != 1 after 1)
   double lr = 3e-6;               // the paper's
@@ -111,6 +112,14 @@ struct RftOptions {
   // the policy to the imitation policy it started from, mistakes included; this holds it to the
   // expert on the states GRPO's own driving reaches. Non-reactive only. 0: off.
   double expert_anchor = 0.0;
+  // Informative states first (not the paper's; DAPO's dynamic sampling, by state): every tick of
+  // the iteration's episodes is a candidate, its group drawn from the plan the policy made there
+  // (with the seed the update uses) and rewarded; the states kept are first those whose group's
+  // rewards differ (by the collision, TTC and off-road terms), evenly spaced among them, then
+  // evenly spaced among the rest. A group whose samples all score the same has no advantage and
+  // only dilutes the objective against the KL and reference terms. Non-reactive only. false: the
+  // states_per_episode evenly spaced windows of each episode.
+  bool informative_states = false;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "harness/eval/episode.h"
 #include "harness/eval/rig_layout.h"
 #include "harness/train/average.h"
 #include "harness/train/collect.h"
@@ -25,11 +26,13 @@
 #include "harness/train/lead_label.h"
 #include "harness/train/rft.h"
 #include "harness/train/rft_settings.h"
+#include "harness/train/state_pick.h"
 #include "harness/train/tensor_dataset.h"
 #include "model/checkpoint.h"
 #include "model/grpo.h"
 #include "model/networks.h"
 #include "render/rig.h"
+#include "scenarios/scenario_loader.h"
 
 namespace wrft::train {
 namespace {
@@ -407,6 +410,27 @@ TEST(CollisionReward, AtFaultRuleIgnoresCarsFromBehindAndContactsWhileStandingNo
             CollisionRewards(into.data(), 1, T, 0.5, {parked}, {}, CollisionRule::kAtFault));
   EXPECT_EQ(CollisionRewards(into.data(), 1, T, 0.5, {parked}, {}, CollisionRule::kAtFault)[3],
             -1.0f);
+}
+
+// --informative-states: a group has an advantage where two samples score differently at a point;
+// the informative states are kept first, evenly spaced, then the rest; short lists repeat.
+TEST(StatePick, InformativeStatesComeFirstEvenlySpaced) {
+  const std::vector<float> same{-1, -1, 0, -1, -1, 0};       // G = 2, T = 3: equal rows
+  const std::vector<float> differ{-1, -1, -1, 0, -1, -1};     // the second sample later
+  EXPECT_FALSE(RewardsDiffer(same.data(), 2, 3));
+  EXPECT_TRUE(RewardsDiffer(differ.data(), 2, 3));
+  EXPECT_FALSE(RewardsDiffer(differ.data(), 1, 3));  // one sample: nothing to compare
+  //                                 0     1      2     3      4     5     6      7
+  const std::vector<bool> informative{false, true, false, true, true, true, false, false};
+  // More informative (1, 3, 4, 5) than kept: evenly spaced among them.
+  EXPECT_EQ(PickInformativeStates(informative, 2), (std::vector<size_t>{1, 4}));
+  // Fewer: all of them, then the others (0, 2, 6, 7) evenly spaced.
+  EXPECT_EQ(PickInformativeStates(informative, 6), (std::vector<size_t>{0, 1, 3, 4, 5, 6}));
+  // Fewer candidates than kept: each list repeats.
+  EXPECT_EQ(PickInformativeStates(informative, 8).size(), 8u);
+  EXPECT_EQ(PickInformativeStates({true, true}, 4), (std::vector<size_t>{0, 0, 1, 1}));
+  EXPECT_EQ(PickInformativeStates({false, true}, 3), (std::vector<size_t>{0, 0, 1}));
+  EXPECT_TRUE(PickInformativeStates({}, 4).empty());
 }
 
 // A settings file written before a flag existed does not record it: the run had the flag's
@@ -808,6 +832,39 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     reactive_anchor.out_path = (dir / "rft_anchor_r.ckpt").string();
     std::ostringstream refused_log;
     EXPECT_THAT(RftRefusal(reactive_anchor, refused_log), HasSubstr("--expert-anchor"));
+  }
+  // --informative-states: every window of the iteration's episodes is a candidate, its group drawn
+  // and rewarded as the update will; the kept groups have an advantage at least as often as the
+  // candidates do (with more informative candidates than states kept: all of them), and the
+  // update's groups are the ones judged at the pick. Refused with --reactive, by flag.
+  {
+    RftOptions picky = r;
+    picky.out_path = (dir / "rft_informative.ckpt").string();
+    picky.iterations = 1;
+    picky.speed_spread = 0.8;
+    picky.ttc_reward = 0.5;
+    picky.informative_states = true;
+    std::ostringstream picky_log;
+    ASSERT_EQ(RunRft(picky, picky_log), 0) << picky_log.str();
+    const CurveRows curve =
+        ReadCurve(fs::path(picky.out_path).replace_extension("").string() + ".rft.csv");
+    ASSERT_EQ(curve.size(), 1u);
+    const double kept = curve[0].at("informative_share");
+    const double candidates = curve[0].at("candidate_informative_share");
+    std::cerr << "informative: kept " << kept << ", candidates " << candidates << "\n";
+    EXPECT_GT(candidates, 0.0);
+    EXPECT_LT(candidates, 1.0);
+    EXPECT_GE(kept, candidates);
+    const scenarios::ScenarioSpec first = scenarios::LoadSuite("smoke", 1).scenarios.at(0);
+    const int windows = harness::PlanningWindows(first.duration_s, first.planning_period_s);
+    if (candidates * windows >= picky.states_per_iteration) EXPECT_EQ(kept, 1.0) << windows;
+    EXPECT_EQ(ReadCurve(dir / "rft.rft.csv")[0].count("informative_share"), 0u);
+    RftOptions reactive_picky = picky;
+    reactive_picky.reactive = true;
+    reactive_picky.ttc_reward = 0.0;  // refused with --reactive on its own
+    reactive_picky.out_path = (dir / "rft_informative_r.ckpt").string();
+    std::ostringstream refused_log;
+    EXPECT_THAT(RftRefusal(reactive_picky, refused_log), HasSubstr("--informative-states"));
   }
   // --reactive: states in reactive traffic, each sample rewarded against its own SUMO fork
   // (G + 1 = 11 forks per state); the same seed gives the same checkpoint, bit for bit.
