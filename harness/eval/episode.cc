@@ -33,11 +33,13 @@ namespace wrft::harness {
 
 namespace {
 
-// One renderer per process, its static scene rebuilt when the network changes.
+// One renderer per process, its static scene rebuilt when the network changes. Never destroyed:
+// Mesa registers its own exit handlers when the first context is made, after this function's
+// statics, so they run first at exit, and a renderer destroyed after them crashed inside
+// libOSMesa (SIGSEGV after `wrft rft` had written its checkpoint, 1 run in 6 on 2026-12-21).
 render::Renderer& ProcessRenderer(const Map& map, const std::string& network, uint64_t seed) {
-  static std::unique_ptr<render::Renderer> renderer;
+  static render::Renderer* const renderer = render::MakeRenderer().release();
   static std::string loaded;
-  if (!renderer) renderer = render::MakeRenderer();
   const std::string key = network + "#" + std::to_string(seed);
   if (loaded != key) {
     render::StaticSceneParams params;
