@@ -117,8 +117,10 @@ struct RftOptions {
   // (with the seed the update uses) and rewarded; the states kept are first those whose group's
   // rewards differ (by the collision, TTC and off-road terms), evenly spaced among them, then
   // evenly spaced among the rest. A group whose samples all score the same has no advantage and
-  // only dilutes the objective against the KL and reference terms. Non-reactive only. false: the
-  // states_per_episode evenly spaced windows of each episode.
+  // only dilutes the objective against the KL and reference terms. Non-reactive only. With W
+  // ranks each picks states_per_iteration / W among its own episodes' windows, so unlike the
+  // default W ranks do not update exactly as one process. false: the states_per_episode evenly
+  // spaced windows of each episode.
   bool informative_states = false;
 };
 
