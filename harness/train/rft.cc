@@ -64,11 +64,6 @@ uint64_t StateNoiseSeed(uint64_t seed, int64_t iteration, int64_t state_in_job) 
          0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(state_in_job + 1);
 }
 
-// The window of slot j of `per_episode` evenly spaced slots over `windows` windows.
-int SlotWindow(int j, int per_episode, int windows) {
-  return static_cast<int>(static_cast<int64_t>(j) * windows / per_episode);
-}
-
 // What a sample's non-reactive reward is made of (RftOptions).
 struct RewardTerms {
   CollisionRule rule = CollisionRule::kAnyOverlap;

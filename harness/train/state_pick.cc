@@ -1,8 +1,13 @@
 #include "harness/train/state_pick.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace wrft::train {
+
+int SlotWindow(int j, int per_episode, int windows) {
+  return static_cast<int>(static_cast<int64_t>(j) * windows / per_episode);
+}
 
 bool RewardsDiffer(const float* r, int G, int T) {
   for (int j = 0; j < T; ++j) {
@@ -18,7 +23,10 @@ std::vector<size_t> PickInformativeStates(const std::vector<bool>& informative, 
   for (size_t i = 0; i < informative.size(); ++i) (informative[i] ? yes : no).push_back(i);
   if (informative.empty()) return picked;
   auto take = [&picked](const std::vector<size_t>& from, size_t n) {
-    for (size_t j = 0; j < n; ++j) picked.push_back(from[j * from.size() / n]);
+    for (size_t j = 0; j < n; ++j) {
+      picked.push_back(from[SlotWindow(static_cast<int>(j), static_cast<int>(n),
+                                       static_cast<int>(from.size()))]);
+    }
   };
   const size_t from_yes = no.empty() ? keep : std::min(keep, yes.size());
   if (from_yes > 0) take(yes, from_yes);

@@ -6,6 +6,10 @@
 
 namespace wrft::train {
 
+// The window of slot j of `per_episode` evenly spaced slots over `windows` windows (a window
+// repeats when there are fewer windows than slots): j * windows / per_episode.
+int SlotWindow(int j, int per_episode, int windows);
+
 // Whether a group's rewards r [G, T] (row-major, sample by sample) give any advantage: some point
 // where two samples score differently (the group-relative reward is 0 wherever a point's rewards
 // are all equal, and so is every advantage that sums only such points).

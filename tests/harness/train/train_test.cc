@@ -857,7 +857,9 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     EXPECT_GE(kept, candidates);
     const scenarios::ScenarioSpec first = scenarios::LoadSuite("smoke", 1).scenarios.at(0);
     const int windows = harness::PlanningWindows(first.duration_s, first.planning_period_s);
-    if (candidates * windows >= picky.states_per_iteration) EXPECT_EQ(kept, 1.0) << windows;
+    if (candidates * windows >= picky.states_per_iteration) {
+      EXPECT_EQ(kept, 1.0) << windows;
+    }
     EXPECT_EQ(ReadCurve(dir / "rft.rft.csv")[0].count("informative_share"), 0u);
     RftOptions reactive_picky = picky;
     reactive_picky.reactive = true;
