@@ -111,6 +111,9 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_flag("--offroad-reward", o->offroad_reward,
               "A sample also costs -1 from the first point its box leaves the drivable area (not "
               "the paper's; non-reactive only; docs/worldrft.md)");
+  c->add_option("--offroad-weight", o->offroad_weight,
+                "With --offroad-reward: a point off the drivable area costs -this (1); combined "
+                "with the collision reward by their minimum, so a collision still costs 1");
   c->add_option("--progress-reward", o->progress_reward,
                 "Add this x each sample's ego progress (EP) among its group's samples that do not "
                 "fail to its last point's reward (not the paper's; 0: collisions only)")

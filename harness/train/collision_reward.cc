@@ -3,7 +3,10 @@
 #include <cmath>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
+#include <algorithm>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "scoring/geometry2.h"
@@ -190,6 +193,14 @@ std::vector<float> TimeToCollisionRewards(const float* xy, int G, int T, double 
     }
   }
   return rewards;
+}
+
+void CombineByMinimum(std::vector<float>& rewards, const std::vector<float>& term, double weight) {
+  if (rewards.size() != term.size())
+    throw std::invalid_argument("CombineByMinimum: " + std::to_string(term.size()) +
+                                " term rewards for " + std::to_string(rewards.size()) + " points");
+  const float w = static_cast<float>(weight);
+  for (size_t k = 0; k < rewards.size(); ++k) rewards[k] = std::min(rewards[k], w * term[k]);
 }
 
 }  // namespace wrft::train

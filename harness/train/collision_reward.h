@@ -45,4 +45,10 @@ std::vector<float> TimeToCollisionRewards(const float* samples_xy, int G, int T,
                                           const std::vector<AgentFuture>& agents,
                                           const scoring::VehicleParams& vehicle = {});
 
+// A reward term combined into `rewards` (G x T) by the minimum, point by point: rewards[k] =
+// min(rewards[k], weight x term[k]). The terms are 0 or -1 per point, so a point costs the
+// largest weight among the terms that fail there: a collision (weight 1) still costs 1 where a
+// term of weight 0.5 fails too. Throws std::invalid_argument when the sizes differ.
+void CombineByMinimum(std::vector<float>& rewards, const std::vector<float>& term, double weight);
+
 }  // namespace wrft::train

@@ -68,8 +68,8 @@ uint64_t StateNoiseSeed(uint64_t seed, int64_t iteration, int64_t state_in_job) 
 struct RewardTerms {
   CollisionRule rule = CollisionRule::kAnyOverlap;
   double interval_s = 0.5;
-  double ttc_reward = 0.0;  // RftOptions::ttc_reward
-  bool offroad = false;     // RftOptions::offroad_reward
+  double ttc_reward = 0.0;      // RftOptions::ttc_reward
+  double offroad_weight = 0.0;  // RftOptions::offroad_weight with offroad_reward, else 0 (off)
 };
 
 // The non-reactive rewards [G * T] of G samples xy [G, T, 2] from state s: the collision reward
@@ -81,15 +81,10 @@ std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftSt
   if (collided) {
     for (int g = 0; g < G; ++g) *collided += r[g * T + T - 1] < 0;
   }
-  if (terms.ttc_reward > 0.0) {
-    const std::vector<float> ttc = TimeToCollisionRewards(xy, G, T, terms.interval_s, s.agents);
-    for (size_t k = 0; k < r.size(); ++k)
-      r[k] = std::min(r[k], static_cast<float>(terms.ttc_reward) * ttc[k]);
-  }
-  if (terms.offroad) {
-    const std::vector<float> off = OffRoadRewards(xy, G, T, s.X_W_ego, *s.drivable);
-    for (size_t k = 0; k < r.size(); ++k) r[k] = std::min(r[k], off[k]);
-  }
+  if (terms.ttc_reward > 0.0)
+    CombineByMinimum(r, TimeToCollisionRewards(xy, G, T, terms.interval_s, s.agents), terms.ttc_reward);
+  if (terms.offroad_weight > 0.0)
+    CombineByMinimum(r, OffRoadRewards(xy, G, T, s.X_W_ego, *s.drivable), terms.offroad_weight);
   return r;
 }
 
@@ -320,6 +315,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --offroad-reward is implemented for the non-reactive reward only; drop "
         "--reactive or --offroad-reward");
+  if (o.offroad_weight != 1.0 && !o.offroad_reward)
+    throw std::invalid_argument(
+        "wrft rft: --offroad-weight sets what --offroad-reward costs; add --offroad-reward or drop "
+        "--offroad-weight");
+  if (!(o.offroad_weight > 0.0 && std::isfinite(o.offroad_weight)))
+    throw std::invalid_argument("wrft rft: --offroad-weight must be a finite number > 0");
   if (o.along_plan_ratio && o.step_noise)
     throw std::invalid_argument(
         "wrft rft: --along-plan-ratio takes each point's marginal along the plan; it does not "
@@ -439,8 +440,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       << o.states_per_iteration << " states per iteration, lr " << o.lr << ", KL " << coef.kl
       << ", reference " << coef.reference << ", entropy " << coef.entropy
       << (o.at_fault_reward ? "; reward: at-fault overlaps" : "; reward: every overlap")
-      << (o.offroad_reward ? " and leaving the drivable area" : "")
-      << (o.step_noise ? "; samples: Gaussian steps" : "; samples: Gaussian points");
+      << (o.offroad_reward ? " and leaving the drivable area" : "");
+  if (o.offroad_reward && o.offroad_weight != 1.0) out << " (costing " << o.offroad_weight << ")";
+  out << (o.step_noise ? "; samples: Gaussian steps" : "; samples: Gaussian points");
   if (o.speed_spread > 0.0) out << ", speed scaled by 1 + N(0, " << o.speed_spread << "^2) per sample";
   if (o.exact_retime) out << " (re-timed along the path)";
   if (o.along_plan_ratio) out << "; ratios along the plan";
@@ -461,7 +463,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.expert_anchor > 0.0) expert = harness::MakePolicy("pdm-closed");
   const StateLabels labels{o.offroad_reward, cfg.previous_frame_input, expert.get(), T,
                            cfg.traj_interval_s};
-  const RewardTerms reward_terms{rule, cfg.traj_interval_s, o.ttc_reward, o.offroad_reward};
+  const RewardTerms reward_terms{rule, cfg.traj_interval_s, o.ttc_reward,
+                                 o.offroad_reward ? o.offroad_weight : 0.0};
   // --informative-states: a candidate's id in the job is episode * kTickStride + its window.
   constexpr int64_t kTickStride = int64_t{1} << 20;
   while (iteration < o.iterations) {

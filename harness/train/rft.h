@@ -54,6 +54,10 @@ struct RftOptions {
   // area (OffRoadRewards, offroad_reward.h; not the paper's): the collision reward alone rewards
   // any escape from traffic, the road's edge included. Non-reactive reward only.
   bool offroad_reward = false;
+  // With offroad_reward: a point off the drivable area costs -this instead of -1. The terms are
+  // combined by their minimum, so below 1 a sample that leaves the road to avoid a collision
+  // scores better than one that collides, and one that stays on it better still.
+  double offroad_weight = 1.0;
   // How a group's samples are drawn from the Gaussian head. false (the paper's): each point is
   // its own Gaussian around the mean plan. true: the head's spread is that of each step between
   // consecutive points, and a sample is the mean plan plus the running sum of its steps' noise:

@@ -24,6 +24,7 @@ nlohmann::json Settings(const RftOptions& o) {
           {"--tune-encoder", o.tune_encoder},
           {"--at-fault-reward", o.at_fault_reward},
           {"--offroad-reward", o.offroad_reward},
+          {"--offroad-weight", o.offroad_weight},
           {"--exploration steps", o.step_noise},
           {"--speed-spread", o.speed_spread},
           {"--along-plan-ratio", o.along_plan_ratio},

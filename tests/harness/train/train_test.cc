@@ -293,6 +293,17 @@ TEST(OffRoadReward, DriftingOffARoadIsMinusOneFromTheFirstCornerOutsideStayingOn
   for (int j = 0; j < T; ++j) EXPECT_EQ(end[j], j >= 7 ? -1.0f : 0.0f) << j;
 }
 
+TEST(CombineByMinimum, APointCostsTheLargestWeightAmongTheTermsThatFailThere) {
+  // Three points: none fails, only the weighted term fails, both fail.
+  std::vector<float> rewards = {0.0f, 0.0f, -1.0f};
+  CombineByMinimum(rewards, {0.0f, -1.0f, -1.0f}, 0.5);
+  EXPECT_EQ(rewards, (std::vector<float>{0.0f, -0.5f, -1.0f}));
+  // A weight above 1 makes the term the larger cost where both fail.
+  CombineByMinimum(rewards, {0.0f, 0.0f, -1.0f}, 2.0);
+  EXPECT_EQ(rewards, (std::vector<float>{0.0f, -0.5f, -2.0f}));
+  EXPECT_THROW(CombineByMinimum(rewards, {0.0f}, 1.0), std::invalid_argument);
+}
+
 TEST(ProgressReward, EpOfEachSampleAgainstTheBestThatDidNotFailOnTheLastPointOnly) {
   // The mean plan bends: 5 m per point along +x for 4 points, then 5 m per point along +y (arc
   // 20 m at point 3, 40 m at point 7).
@@ -1034,14 +1045,24 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     progress.reference_across = 1.0;
     progress.lateral_spread = 0.5;
     progress.offroad_reward = true;
+    progress.offroad_weight = 0.5;
     progress.ttc_reward = 0.5;
     run_variant(progress, "rft_progress.ckpt", "x EP, group std floored at 0.3");
+    EXPECT_THAT(speed_log.str(), HasSubstr("leaving the drivable area (costing 0.5)"));
     EXPECT_THAT(speed_log.str(), HasSubstr("min -0.5 where NAVSIM's TTC fails"));
     EXPECT_THAT(speed_log.str(), HasSubstr("x the offset across the reference path"));
     EXPECT_THAT(speed_log.str(), HasSubstr("samples shifted sideways by N(0, 0.5^2) m"));
+    // --offroad-weight without --offroad-reward, or not above 0: refused, by name.
+    RftOptions weight_alone = progress;
+    weight_alone.offroad_reward = false;
+    EXPECT_THAT(RftRefusal(weight_alone, speed_log), HasSubstr("--offroad-weight"));
+    weight_alone.offroad_reward = true;
+    weight_alone.offroad_weight = 0.0;
+    EXPECT_THAT(RftRefusal(weight_alone, speed_log), HasSubstr("--offroad-weight"));
     // --ttc-reward reads the log's futures: refused with --reactive, by name.
     RftOptions ttc_reactive = progress;
     ttc_reactive.offroad_reward = false;
+    ttc_reactive.offroad_weight = 1.0;
     ttc_reactive.reactive = true;
     EXPECT_THAT(RftRefusal(ttc_reactive, speed_log), HasSubstr("--ttc-reward"));
     // --lateral-spread credits its shifts across the plan: refused without the along-plan ratio.
