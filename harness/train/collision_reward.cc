@@ -1,9 +1,9 @@
 #include "harness/train/collision_reward.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
-#include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <string>
