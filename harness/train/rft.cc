@@ -82,7 +82,8 @@ std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftSt
     for (int g = 0; g < G; ++g) *collided += r[g * T + T - 1] < 0;
   }
   if (terms.ttc_reward > 0.0)
-    CombineByMinimum(r, TimeToCollisionRewards(xy, G, T, terms.interval_s, s.agents), terms.ttc_reward);
+    CombineByMinimum(r, TimeToCollisionRewards(xy, G, T, terms.interval_s, s.agents),
+                     terms.ttc_reward);
   if (terms.offroad_weight > 0.0)
     CombineByMinimum(r, OffRoadRewards(xy, G, T, s.X_W_ego, *s.drivable), terms.offroad_weight);
   return r;
