@@ -212,14 +212,15 @@ TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
     }
     EXPECT_EQ(families.size(), training == std::string("navtrain") ? 12u : 13u);  // every family
     EXPECT_EQ(seeds.size(), train.scenarios.size());
-    for (const char* bench : {"navmini", "hard", "smoke", "navtest", "probe_stopped_ahead"}) {
+    for (const char* bench :
+         {"navmini", "hard", "smoke", "navtest", "probe_stopped_ahead", "probe_stopped_ahead_fast"}) {
       if (bench == std::string("navtest") &&
           !std::filesystem::exists(ScenariosDir() + "/suites/navtest.yaml"))
         continue;
       for (const ScenarioSpec& s : LoadSuite(bench).scenarios) {
         EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << bench << " " << s.name;
         // The probe's families are not training families (their seeds differ as well).
-        if (bench == std::string("probe_stopped_ahead")) {
+        if (std::string(bench).rfind("probe_", 0) == 0) {
           EXPECT_EQ(families.count(s.family), 0u);
         }
       }
@@ -236,6 +237,25 @@ TEST(ShippedSuites, StandingCarDaggerSuiteIsPartOfTheTrainingSuites) {
   EXPECT_EQ(dagger.scenarios.size(), 270u);
   for (const ScenarioSpec& s : dagger.scenarios)
     EXPECT_EQ(train.count({s.family, s.seed}), 1u) << s.name;
+}
+
+// navtrain_speed_stop (a DAgger round on the standing car met at speed) draws training instances
+// that no other suite draws: its seeds meet no benchmark, probe or other training suite.
+TEST(ShippedSuites, SpeedStopDaggerSuiteMeetsNoOtherSuite) {
+  const SuiteSpec dagger = LoadSuite("navtrain_speed_stop");
+  EXPECT_EQ(dagger.scenarios.size(), 270u);
+  std::set<std::pair<std::string, uint64_t>> seeds;
+  for (const ScenarioSpec& s : dagger.scenarios) seeds.insert({s.family, s.seed});
+  EXPECT_EQ(seeds.size(), 270u);
+  for (const char* other : {"navtrain", "navtrain_dagger", "navtrain_stop", "navval",
+                            "navval_large", "navmini", "hard", "smoke", "navtest",
+                            "probe_stopped_ahead", "probe_stopped_ahead_fast"}) {
+    if (other == std::string("navtest") &&
+        !std::filesystem::exists(ScenariosDir() + "/suites/navtest.yaml"))
+      continue;
+    for (const ScenarioSpec& s : LoadSuite(other).scenarios)
+      EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << other << " " << s.name;
+  }
 }
 
 // navval and navval_large (choosing among training runs) share no seed with each other, the
@@ -255,7 +275,8 @@ TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
   for (const auto& key : val["navval_large"])
     EXPECT_EQ(val["navval"].count(key), 0u) << key.first << " " << key.second;
   for (const char* other : {"navtrain", "navtrain_dagger", "navtrain_stop", "navtrain_dagger_stop",
-                            "navmini", "hard", "smoke", "navtest", "probe_stopped_ahead"}) {
+                            "navmini", "hard", "smoke", "navtest", "probe_stopped_ahead",
+                            "probe_stopped_ahead_fast"}) {
     for (const ScenarioSpec& s : LoadSuite(other).scenarios) {
       for (const auto& [suite, keys] : val)
         EXPECT_EQ(keys.count({s.family, s.seed}), 0u)
