@@ -110,7 +110,8 @@ constexpr const char* kStemWeight = "backbone.stem.0.weight";
 
 // for_init (InitFromCheckpoint): the checkpoint may lack previous_frame_input where `model` has
 // it (its stem weights then fill the current frame's 3 input channels and the difference
-// channels start at zero), and may lack lead_head (the head keeps its initial weights).
+// channels start at zero), may lack lead_head (the head keeps its initial weights), and may
+// differ in ego_speed_input (no parameter depends on it: the embedding's speed column is kept).
 void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model, bool for_init = false) {
   torch::serialize::InputArchive archive = OpenArchive(path);
   torch::Tensor yaml;
@@ -124,6 +125,7 @@ void LoadCheckpointIntoUnchecked(const std::string& path, WorldRft& model, bool 
   const bool add_lead_head =
       for_init && !stored_config.lead_head && model->config.lead_head;
   if (add_lead_head) stored_config.lead_head = true;
+  if (for_init) stored_config.ego_speed_input = model->config.ego_speed_input;
   const std::string stored = ConfigToYaml(stored_config), mine = ConfigToYaml(model->config);
   if (!ConfigDiff(stored, mine).empty()) {
     throw CheckpointError(

@@ -64,6 +64,7 @@ const std::vector<Field>& Fields() {
       MakeField("entropy_coef", &WorldRftConfig::entropy_coef),
       MakeField("group_size", &WorldRftConfig::group_size),
       MakeField("ego_acceleration_input", &WorldRftConfig::ego_acceleration_input),
+      MakeField("ego_speed_input", &WorldRftConfig::ego_speed_input),
       MakeField("trajectory_prior", &WorldRftConfig::trajectory_prior),
       MakeField("previous_frame_input", &WorldRftConfig::previous_frame_input),
       MakeField("lead_head", &WorldRftConfig::lead_head),

@@ -74,6 +74,13 @@ struct WorldRftConfig {
   // field: checkpoints written before it existed load as true.
   bool ego_acceleration_input = true;
 
+  // Whether the ego status's speed enters the ego embedding. false: it is zeroed there, in training
+  // and driving alike; the kinematic priors still extend the current speed (the plan's residuals
+  // start from it), but what the planner makes of the scene cannot be keyed on the speed it
+  // already drives (docs/worldrft.md, "Inputs"). Checkpoints written before it existed load as
+  // true.
+  bool ego_speed_input = true;
+
   // The prior the trajectory and target heads predict residuals over. "straight": constant speed
   // straight ahead (the first design). "path": constant speed along the spatial path the path
   // head predicted in the same pass (detached), yaw along its tangent, so that a bend the path

@@ -565,8 +565,10 @@ PlanOutputs WorldRftImpl::PlanFromScene(const EncodedScene& scene,
 
   ProfileRange planner_range("wrft::planner_heads");
   torch::Tensor ego_in = ScaledEgoStatus(ego_status);
-  if (!config.ego_acceleration_input) {
-    ego_in = ego_in * torch::tensor({1.0, 1.0, 1.0, 1.0, 0.0}, ego_in.options());
+  if (!config.ego_acceleration_input || !config.ego_speed_input) {
+    ego_in = ego_in * torch::tensor({1.0, 1.0, 1.0, config.ego_speed_input ? 1.0 : 0.0,
+                                     config.ego_acceleration_input ? 1.0 : 0.0},
+                                    ego_in.options());
   }
   torch::Tensor q = task_queries.unsqueeze(0).expand({B, 3, D}) +
                     ego_embedding->forward(ego_in).unsqueeze(1);

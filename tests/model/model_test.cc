@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <utility>
 #include <chrono>
 #include <unistd.h>
 #include <cstdlib>
@@ -492,14 +493,21 @@ TEST(Projection, PointAheadHitsTheFrontColumnCoreProjectsAndBehindIsMasked) {
   for (int c = 0; c < 3; ++c) EXPECT_FALSE(p.valid[0][1][c].item<bool>()) << "behind, camera " << c;
 }
 
+// One random sample (seed 5) and a copy whose ego status holds `value` in `column`.
+std::pair<PlanInputs, PlanInputs> InputsAndEgoStatusChange(const CameraLayout& layout, int column,
+                                                           double value) {
+  torch::manual_seed(5);
+  const PlanInputs in = RandomInputs(layout, 1);
+  PlanInputs changed = in;
+  changed.ego_status = in.ego_status.clone();
+  changed.ego_status.index_put_({0, column}, value);
+  return {in, changed};
+}
+
 TEST(WorldRft, WithoutTheAccelerationInputThePlanIgnoresIt) {
   WorldRftConfig cfg = LoadConfig("tiny");
   const CameraLayout layout = NavsimLayout(cfg.rig_scale);
-  torch::manual_seed(5);
-  const PlanInputs in = RandomInputs(layout, 1);
-  PlanInputs braking = in;
-  braking.ego_status = in.ego_status.clone();
-  braking.ego_status.index_put_({0, 4}, -3.0);
+  const auto [in, braking] = InputsAndEgoStatusChange(layout, 4, -3.0);
   for (bool use : {true, false}) {
     cfg.ego_acceleration_input = use;
     torch::manual_seed(6);
@@ -517,6 +525,60 @@ TEST(WorldRft, WithoutTheAccelerationInputThePlanIgnoresIt) {
   // The field is saved with the config and read back.
   cfg.ego_acceleration_input = false;
   EXPECT_FALSE(ParseConfigYaml(ConfigToYaml(cfg), "test").ego_acceleration_input);
+}
+
+// Without the speed input, two ego speeds change the unrefined trajectory only through its
+// constant-speed prior: the first iteration's poses differ by the speed difference times each
+// pose's time along x, and not at all across or in yaw. With it, the residuals change too.
+TEST(WorldRft, WithoutTheSpeedInputOnlyThePriorReadsTheSpeed) {
+  WorldRftConfig cfg = LoadConfig("tiny");
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  const auto [in, faster] = InputsAndEgoStatusChange(layout, 3, 25.0);
+  const double dv_mps = 25.0 - in.ego_status[0][3].item<double>();
+  const torch::Tensor times =
+      torch::arange(1, cfg.traj_points + 1, torch::kFloat32) * cfg.traj_interval_s;
+  for (bool use : {true, false}) {
+    cfg.ego_speed_input = use;
+    torch::manual_seed(6);
+    WorldRft model(cfg, layout);
+    model->eval();
+    torch::NoGradGuard no_grad;
+    const torch::Tensor slow = model->forward(in).traj_iterations.front()[0];
+    const torch::Tensor fast = model->forward(faster).traj_iterations.front()[0];  // [T, 3]
+    const torch::Tensor residual_change = (fast - slow).select(1, 0) - dv_mps * times;
+    const double across = (fast - slow).narrow(1, 1, 2).abs().max().item<double>();
+    if (use) {
+      EXPECT_GT(residual_change.abs().max().item<double>() + across, 1e-4);
+    } else {
+      EXPECT_LT(residual_change.abs().max().item<double>(), 1e-4);
+      EXPECT_EQ(across, 0.0);
+    }
+  }
+  cfg.ego_speed_input = false;
+  EXPECT_FALSE(ParseConfigYaml(ConfigToYaml(cfg), "test").ego_speed_input);
+  EXPECT_TRUE(ParseConfigYaml(ConfigToYaml(LoadConfig("tiny")), "test").ego_speed_input);
+
+  // A checkpoint with the input initialises a model without it (wrft train --init: no parameter
+  // depends on the field, every one is copied); a strict load names the field.
+  torch::manual_seed(7);
+  WorldRft with_speed(LoadConfig("tiny"), layout);
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("wrft_speed_input_" + std::to_string(getpid()) + ".ckpt"))
+                               .string();
+  SaveCheckpoint(path, with_speed);
+  WorldRft without_speed(cfg, layout);
+  try {
+    LoadCheckpointInto(path, without_speed);
+    ADD_FAILURE() << "a checkpoint with another ego_speed_input loaded strictly";
+  } catch (const CheckpointError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("ego_speed_input"));
+  }
+  InitFromCheckpoint(path, without_speed);
+  EXPECT_FALSE(without_speed->config.ego_speed_input);
+  const auto copied = without_speed->named_parameters();
+  for (const auto& p : with_speed->named_parameters())
+    EXPECT_TRUE(torch::equal(p.value(), copied[p.key()])) << p.key();
+  std::filesystem::remove(path);
 }
 
 TEST(WorldRft, PosesAlongPathFollowACircleAndExtendItsEnd) {

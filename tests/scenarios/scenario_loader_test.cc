@@ -212,8 +212,8 @@ TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
     }
     EXPECT_EQ(families.size(), training == std::string("navtrain") ? 12u : 13u);  // every family
     EXPECT_EQ(seeds.size(), train.scenarios.size());
-    for (const char* bench :
-         {"navmini", "hard", "smoke", "navtest", "probe_stopped_ahead", "probe_stopped_ahead_fast"}) {
+    for (const char* bench : {"navmini", "hard", "smoke", "navtest", "probe_stopped_ahead",
+                              "probe_stopped_ahead_speed"}) {
       if (bench == std::string("navtest") &&
           !std::filesystem::exists(ScenariosDir() + "/suites/navtest.yaml"))
         continue;
@@ -249,7 +249,7 @@ TEST(ShippedSuites, SpeedStopDaggerSuiteMeetsNoOtherSuite) {
   EXPECT_EQ(seeds.size(), 270u);
   for (const char* other : {"navtrain", "navtrain_dagger", "navtrain_stop", "navval",
                             "navval_large", "navmini", "hard", "smoke", "navtest",
-                            "probe_stopped_ahead", "probe_stopped_ahead_fast"}) {
+                            "probe_stopped_ahead", "probe_stopped_ahead_speed"}) {
     if (other == std::string("navtest") &&
         !std::filesystem::exists(ScenariosDir() + "/suites/navtest.yaml"))
       continue;
@@ -276,7 +276,7 @@ TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
     EXPECT_EQ(val["navval"].count(key), 0u) << key.first << " " << key.second;
   for (const char* other : {"navtrain", "navtrain_dagger", "navtrain_stop", "navtrain_dagger_stop",
                             "navmini", "hard", "smoke", "navtest", "probe_stopped_ahead",
-                            "probe_stopped_ahead_fast"}) {
+                            "probe_stopped_ahead_speed"}) {
     for (const ScenarioSpec& s : LoadSuite(other).scenarios) {
       for (const auto& [suite, keys] : val)
         EXPECT_EQ(keys.count({s.family, s.seed}), 0u)
