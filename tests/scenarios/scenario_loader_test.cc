@@ -198,25 +198,33 @@ TEST(ShippedSuites, NamesAreNotShadowedByFolders) {
   std::filesystem::current_path(before);
 }
 
+// A suite's scenarios as (family, seed): what two suites must not share.
+std::set<std::pair<std::string, uint64_t>> SeedsOf(const SuiteSpec& suite) {
+  std::set<std::pair<std::string, uint64_t>> seeds;
+  for (const ScenarioSpec& s : suite.scenarios) seeds.insert({s.family, s.seed});
+  return seeds;
+}
+
+// navtest's suite file may be missing from a checkout; the seed checks then skip it.
+bool SkippedAsMissing(const char* suite) {
+  return suite == std::string("navtest") &&
+         !std::filesystem::exists(ScenariosDir() + "/suites/navtest.yaml");
+}
+
 TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
   // navtrain_stop: navtrain plus GRPO states of a car standing ahead (stopped_ahead_train).
   for (const char* training : {"navtrain", "navtrain_stop"}) {
     SCOPED_TRACE(training);
     const SuiteSpec train = LoadSuite(training);
     EXPECT_GE(train.scenarios.size(), 1000u);
-    std::set<std::pair<std::string, uint64_t>> seeds;
+    const std::set<std::pair<std::string, uint64_t>> seeds = SeedsOf(train);
     std::set<std::string> families;
-    for (const ScenarioSpec& s : train.scenarios) {
-      seeds.insert({s.family, s.seed});
-      families.insert(s.family);
-    }
+    for (const ScenarioSpec& s : train.scenarios) families.insert(s.family);
     EXPECT_EQ(families.size(), training == std::string("navtrain") ? 12u : 13u);  // every family
     EXPECT_EQ(seeds.size(), train.scenarios.size());
     for (const char* bench : {"navmini", "hard", "smoke", "navtest", "probe_stopped_ahead",
                               "probe_stopped_ahead_speed"}) {
-      if (bench == std::string("navtest") &&
-          !std::filesystem::exists(ScenariosDir() + "/suites/navtest.yaml"))
-        continue;
+      if (SkippedAsMissing(bench)) continue;
       for (const ScenarioSpec& s : LoadSuite(bench).scenarios) {
         EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << bench << " " << s.name;
         // The probe's families are not training families (their seeds differ as well).
@@ -231,8 +239,7 @@ TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
 // navtrain_dagger_stop (a DAgger round on the standing car) draws only training scenarios: each of
 // its scenarios is one of navtrain_stop's.
 TEST(ShippedSuites, StandingCarDaggerSuiteIsPartOfTheTrainingSuites) {
-  std::set<std::pair<std::string, uint64_t>> train;
-  for (const ScenarioSpec& s : LoadSuite("navtrain_stop").scenarios) train.insert({s.family, s.seed});
+  const std::set<std::pair<std::string, uint64_t>> train = SeedsOf(LoadSuite("navtrain_stop"));
   const SuiteSpec dagger = LoadSuite("navtrain_dagger_stop");
   EXPECT_EQ(dagger.scenarios.size(), 270u);
   for (const ScenarioSpec& s : dagger.scenarios)
@@ -244,15 +251,12 @@ TEST(ShippedSuites, StandingCarDaggerSuiteIsPartOfTheTrainingSuites) {
 TEST(ShippedSuites, SpeedStopDaggerSuiteMeetsNoOtherSuite) {
   const SuiteSpec dagger = LoadSuite("navtrain_speed_stop");
   EXPECT_EQ(dagger.scenarios.size(), 270u);
-  std::set<std::pair<std::string, uint64_t>> seeds;
-  for (const ScenarioSpec& s : dagger.scenarios) seeds.insert({s.family, s.seed});
+  const std::set<std::pair<std::string, uint64_t>> seeds = SeedsOf(dagger);
   EXPECT_EQ(seeds.size(), 270u);
   for (const char* other : {"navtrain", "navtrain_dagger", "navtrain_stop", "navval",
                             "navval_large", "navmini", "hard", "smoke", "navtest",
                             "probe_stopped_ahead", "probe_stopped_ahead_speed"}) {
-    if (other == std::string("navtest") &&
-        !std::filesystem::exists(ScenariosDir() + "/suites/navtest.yaml"))
-      continue;
+    if (SkippedAsMissing(other)) continue;
     for (const ScenarioSpec& s : LoadSuite(other).scenarios)
       EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << other << " " << s.name;
   }
