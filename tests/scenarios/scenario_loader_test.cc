@@ -262,6 +262,22 @@ TEST(ShippedSuites, SpeedStopDaggerSuiteMeetsNoOtherSuite) {
   }
 }
 
+// navtrain_mix (GRPO states weighted towards stopping) is navtrain plus navtrain_speed_stop,
+// scenario for scenario, so it inherits their disjointness from every benchmark and probe.
+TEST(ShippedSuites, StoppingMixIsNavtrainAndTheSpeedStopSuite) {
+  const SuiteSpec mix = LoadSuite("navtrain_mix");
+  const std::set<std::pair<std::string, uint64_t>> navtrain = SeedsOf(LoadSuite("navtrain"));
+  const std::set<std::pair<std::string, uint64_t>> speed_stop =
+      SeedsOf(LoadSuite("navtrain_speed_stop"));
+  std::set<std::pair<std::string, uint64_t>> both = navtrain;
+  both.insert(speed_stop.begin(), speed_stop.end());
+  EXPECT_EQ(mix.scenarios.size(), navtrain.size() + speed_stop.size());
+  EXPECT_EQ(SeedsOf(mix), both);
+  std::set<std::string> names;
+  for (const ScenarioSpec& s : mix.scenarios) names.insert(s.name);
+  EXPECT_EQ(names.size(), mix.scenarios.size());  // the two stopped_vehicle ranges do not collide
+}
+
 // navval and navval_large (choosing among training runs) share no seed with each other, the
 // training suites or any benchmark.
 TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
