@@ -1,7 +1,8 @@
 # GRPO states weighted towards stopping (model/weights/README.md, stage U): navtrain's 1,080
 # scenarios plus navtrain_speed_stop's 270 (180 stopped_vehicle and 90 stop_and_go on instances
-# 1100.., which no other suite draws), so a fifth of its scenarios meet a standing car and an
-# eighth a lead that stops and goes. Its seeds are exactly those two suites' (a test checks it).
+# 1100.., which no other suite draws), so 270 of its 1,350 scenarios meet a standing car and 180
+# a lead that stops and goes (navtrain: 90 and 90 of 1,080). Its seeds are exactly those two
+# suites' (a test checks it).
 name: navtrain_mix
 families:
   - {file: ../families/lane_follow_dense.yaml, count: 90, first_index: 1000}
