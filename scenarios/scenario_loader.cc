@@ -449,35 +449,63 @@ int FamilyCount(const std::string& path) {
   });
 }
 
-SuiteSpec LoadSuiteFileUnchecked(const std::string& path, int limit) {
-  const YAML::Node doc = LoadYaml(path);
-  const Fields f = FieldsFor(path);
-  f.OnlyKeys(doc, "", {"name", "scenarios", "families", "mode"});
-  SuiteSpec suite;
-  suite.source = path;
-  suite.name = f.String(f.Required(doc, "name", ""), "name");
-  // Every entry is checked and counted before anything is built, so a suite too large is refused
-  // up front and a limit stops the building, not only the running.
-  std::vector<std::string> scenario_files;
-  if (const YAML::Node n = doc["scenarios"]; n.IsDefined() && !n.IsNull()) {
-    if (!n.IsSequence()) f.Fail(n, "scenarios", "expected a list of scenario files");
-    for (size_t i = 0; i < n.size(); ++i) {
-      scenario_files.push_back(f.ExistingPath(n[i], Fields::Index("scenarios", i), "scenario file"));
-    }
-  }
+// A suite file checked and counted, with the suites it includes, before anything is built: a
+// suite too large is refused up front, and a limit stops the building, not only the running.
+struct SuitePlan {
   struct FamilyEntry {
     std::string file;
     int count = 0, first_index = 0;
     std::vector<std::string> extra_tags;
   };
+  std::string path;
+  std::vector<SuitePlan> includes;  // built first, in order, each with its own mode
+  std::vector<std::string> scenario_files;
   std::vector<FamilyEntry> families;
-  int64_t planned = static_cast<int64_t>(scenario_files.size());
+  bool has_mode = false;
+  EvalMode mode = EvalMode::kClosedLoopNonReactive;
+  int64_t planned = 0;  // scenarios in all, the included suites' too
+};
+
+// `chain`: the suite files that include this one, outermost first (a cycle is an error).
+SuitePlan PlanSuite(const std::string& path, std::vector<std::string>& chain, std::string* name) {
+  const YAML::Node doc = LoadYaml(path);
+  const Fields f = FieldsFor(path);
+  f.OnlyKeys(doc, "", {"name", "include", "scenarios", "families", "mode"});
+  const std::string suite_name = f.String(f.Required(doc, "name", ""), "name");
+  if (name) *name = suite_name;
+  SuitePlan plan;
+  plan.path = path;
+  if (const YAML::Node n = doc["include"]; n.IsDefined() && !n.IsNull()) {
+    if (!n.IsSequence()) f.Fail(n, "include", "expected a list of suite files");
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string p = Fields::Index("include", i);
+      const std::string file = f.ExistingPath(n[i], p, "suite file");  // canonical
+      chain.push_back(fs::weakly_canonical(path).string());
+      for (size_t k = 0; k < chain.size(); ++k) {
+        if (chain[k] != file) continue;
+        std::string loop;
+        for (size_t j = k; j < chain.size(); ++j) loop += chain[j] + " -> ";
+        f.Fail(n[i], p, "the suite includes itself (" + loop + file + ")");
+      }
+      plan.includes.push_back(NamingTheFile(file, [&] { return PlanSuite(file, chain, nullptr); }));
+      chain.pop_back();
+      plan.planned += plan.includes.back().planned;
+    }
+  }
+  if (const YAML::Node n = doc["scenarios"]; n.IsDefined() && !n.IsNull()) {
+    if (!n.IsSequence()) f.Fail(n, "scenarios", "expected a list of scenario files");
+    for (size_t i = 0; i < n.size(); ++i) {
+      plan.scenario_files.push_back(
+          f.ExistingPath(n[i], Fields::Index("scenarios", i), "scenario file"));
+    }
+    plan.planned += static_cast<int64_t>(plan.scenario_files.size());
+  }
   if (const YAML::Node fam = doc["families"]; fam.IsDefined() && !fam.IsNull()) {
     if (!fam.IsSequence()) f.Fail(fam, "families", "expected a list of {file, count}");
     for (size_t i = 0; i < fam.size(); ++i) {
       const std::string p = Fields::Index("families", i);
       f.OnlyKeys(fam[i], p, {"file", "count", "first_index", "tags"});
-      FamilyEntry e;
+      SuitePlan::FamilyEntry e;
       e.file = f.ExistingPath(f.Required(fam[i], "file", p), Fields::Join(p, "file"), "family file");
       // Absent: the family's own count. Given: checked, never silently replaced.
       e.count = fam[i]["count"].IsDefined() ? f.WholeInRangeOr(fam[i], "count", p, 1, 1, kMaxCount)
@@ -490,42 +518,64 @@ SuiteSpec LoadSuiteFileUnchecked(const std::string& path, int limit) {
       e.first_index = static_cast<int>(first);
       // Extra tags for these instances (e.g. a measured difficulty), after the family's own.
       if (fam[i]["tags"].IsDefined()) e.extra_tags = f.Strings(fam[i]["tags"], Fields::Join(p, "tags"));
-      planned += e.count;
-      families.push_back(std::move(e));
-    }
-  }
-  if (planned > kMaxCount) {
-    throw ScenarioError(path + ": the suite lists " + std::to_string(planned) +
-                        " scenarios in all; at most " + std::to_string(kMaxCount) +
-                        " (split it into several suites)");
-  }
-  const auto room = [&] {
-    return limit > 0 ? limit - static_cast<int>(suite.scenarios.size()) : kMaxCount;
-  };
-  for (const std::string& file : scenario_files) {
-    if (room() <= 0) break;
-    suite.scenarios.push_back(LoadScenarioFile(file));
-  }
-  for (const FamilyEntry& e : families) {
-    if (room() <= 0) break;
-    for (ScenarioSpec& s : LoadFamilyFile(e.file, std::min(e.count, room()), e.first_index)) {
-      s.tags.insert(s.tags.end(), e.extra_tags.begin(), e.extra_tags.end());
-      suite.scenarios.push_back(std::move(s));
+      plan.planned += e.count;
+      plan.families.push_back(std::move(e));
     }
   }
   if (doc["mode"].IsDefined()) {
-    EvalMode mode;
     try {
-      mode = EvalModeFromString(f.String(doc["mode"], "mode"));
+      plan.mode = EvalModeFromString(f.String(doc["mode"], "mode"));
     } catch (const std::invalid_argument& e) {
       f.Fail(doc["mode"], "mode", e.what());
     }
-    for (ScenarioSpec& s : suite.scenarios) s.mode = mode;
+    plan.has_mode = true;
   }
+  return plan;
+}
+
+// Appends the plan's scenarios to `out` until it holds `max_total`: the included suites', then
+// the scenario files', then the families'. A suite's mode covers what it includes.
+void BuildSuite(const SuitePlan& plan, size_t max_total, std::vector<ScenarioSpec>& out) {
+  const size_t first = out.size();
+  const auto room = [&] { return max_total > out.size() ? max_total - out.size() : 0; };
+  for (const SuitePlan& inc : plan.includes) {
+    if (room() == 0) break;
+    NamingTheFile(inc.path, [&] { BuildSuite(inc, max_total, out); });
+  }
+  for (const std::string& file : plan.scenario_files) {
+    if (room() == 0) break;
+    out.push_back(LoadScenarioFile(file));
+  }
+  for (const SuitePlan::FamilyEntry& e : plan.families) {
+    if (room() == 0) break;
+    const int count = static_cast<int>(std::min<size_t>(static_cast<size_t>(e.count), room()));
+    for (ScenarioSpec& s : LoadFamilyFile(e.file, count, e.first_index)) {
+      s.tags.insert(s.tags.end(), e.extra_tags.begin(), e.extra_tags.end());
+      out.push_back(std::move(s));
+    }
+  }
+  if (plan.has_mode) {
+    for (size_t i = first; i < out.size(); ++i) out[i].mode = plan.mode;
+  }
+}
+
+SuiteSpec LoadSuiteFileUnchecked(const std::string& path, int limit) {
+  SuiteSpec suite;
+  suite.source = path;
+  std::vector<std::string> chain;
+  const SuitePlan plan = PlanSuite(path, chain, &suite.name);
+  if (plan.planned > kMaxCount) {
+    throw ScenarioError(path + ": the suite lists " + std::to_string(plan.planned) +
+                        " scenarios in all" + (plan.includes.empty() ? "" : ", with its includes") +
+                        "; at most " + std::to_string(kMaxCount) + " (split it into several suites)");
+  }
+  BuildSuite(plan, limit > 0 ? static_cast<size_t>(limit) : static_cast<size_t>(kMaxCount),
+             suite.scenarios);
   std::set<std::string> names;
   for (const ScenarioSpec& s : suite.scenarios) {
     if (!names.insert(s.name).second) {
-      throw ScenarioError(path + ": scenario name '" + s.name + "' appears twice");
+      throw ScenarioError(path + ": scenario name '" + s.name + "' appears twice" +
+                          (plan.includes.empty() ? "" : " (its included suites count too)"));
     }
   }
   if (suite.scenarios.empty()) throw ScenarioError(path + ": the suite lists no scenarios");

@@ -22,8 +22,12 @@ ScenarioSpec LoadScenarioFile(const std::string& path);
 // takes instances first_index .. first_index + count - 1 (named <family>_<i>).
 std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_override = -1,
                                          int first_index = 0);
+// A suite: `name`, then any of `include` (suite files whose scenarios come first, in order, each
+// with its own `mode`), `scenarios` (scenario files) and `families` ({file, count, first_index,
+// tags}); `mode` sets every scenario's mode, the included ones' too. A suite that includes itself,
+// directly or not, and a name that appears twice (across includes too) are errors.
 // limit > 0: only the first `limit` scenarios are built (entries are still all checked). A suite
-// listing more than 100,000 scenarios in all is refused before any is built.
+// listing more than 100,000 scenarios in all, with its includes, is refused before any is built.
 SuiteSpec LoadSuiteFile(const std::string& path, int limit = 0);
 // A suite by name from the shipped folder (smoke, navmini, hard), or a path to a suite file.
 SuiteSpec LoadSuite(const std::string& name_or_path, int limit = 0);

@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include <filesystem>
 #include <fstream>
@@ -188,6 +190,74 @@ TEST_F(ScenarioFiles, SuiteCountsAreCheckedNotReplaced) {
             3u);
 }
 
+// `include`: the included suites' scenarios first, in order, each keeping its own mode unless the
+// including suite sets one; the limit and the size check count them; cycles, a missing file and a
+// name repeated across includes are errors naming the file and the field.
+TEST_F(ScenarioFiles, SuitesIncludeOtherSuites) {
+  std::ofstream(dir_ / "fam.yaml") << "family: fam\ncount: 3\nbase:\n  network: road.net.xml\n"
+                                      "  ego: {route: [e0]}\n";
+  Write("a.yaml", "name: a\nmode: closed-loop-reactive\nfamilies:\n  - {file: fam.yaml, count: 2}\n");
+  Write("b.yaml", "name: b\nfamilies:\n  - {file: fam.yaml, count: 3, first_index: 10}\n");
+  const SuiteSpec ab = LoadSuite(
+      Write("ab.yaml", "name: ab\ninclude: [a.yaml, b.yaml]\n"
+                       "families:\n  - {file: fam.yaml, count: 1, first_index: 20}\n"));
+  EXPECT_EQ(ab.name, "ab");
+  std::vector<std::string> names;
+  for (const ScenarioSpec& s : ab.scenarios) names.push_back(s.name);
+  EXPECT_THAT(names, ::testing::ElementsAre("fam_000", "fam_001", "fam_010", "fam_011", "fam_012",
+                                            "fam_020"));
+  EXPECT_EQ(ab.scenarios[1].mode, EvalMode::kClosedLoopReactive);  // a's own mode
+  EXPECT_EQ(ab.scenarios[2].mode, EvalMode::kClosedLoopNonReactive);
+  const SuiteSpec open = LoadSuite(Write("open.yaml", "name: o\nmode: open-loop\ninclude: [a.yaml]\n"));
+  ASSERT_EQ(open.scenarios.size(), 2u);
+  EXPECT_EQ(open.scenarios[0].mode, EvalMode::kOpenLoop);  // the including suite's mode wins
+  // A limit stops inside an included suite.
+  EXPECT_EQ(LoadSuite((dir_ / "ab.yaml").string(), 3).scenarios.back().name, "fam_010");
+  const auto error_of = [&](const std::string& file) -> std::string {
+    try {
+      LoadSuite((dir_ / file).string());
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  Write("self.yaml", "name: s\ninclude: [self.yaml]\n");
+  EXPECT_THAT(error_of("self.yaml"), HasSubstr("self.yaml:2: include[0]: the suite includes itself"));
+  Write("x.yaml", "name: x\ninclude: [y.yaml]\n");
+  Write("y.yaml", "name: y\nfamilies:\n  - {file: fam.yaml}\ninclude: [x.yaml]\n");
+  EXPECT_THAT(error_of("x.yaml"), HasSubstr("y.yaml:4: include[0]: the suite includes itself ("));
+  Write("gone.yaml", "name: g\ninclude: [a.yaml, nowhere.yaml]\n");
+  EXPECT_THAT(error_of("gone.yaml"), HasSubstr("include[1]: suite file"));
+  EXPECT_THAT(error_of("gone.yaml"), HasSubstr("nowhere.yaml' does not exist"));
+  Write("twice.yaml", "name: t\ninclude: [a.yaml, a.yaml]\n");
+  EXPECT_THAT(error_of("twice.yaml"),
+              HasSubstr("scenario name 'fam_000' appears twice (its included suites count too)"));
+  Write("notlist.yaml", "name: n\ninclude: a.yaml\n");
+  EXPECT_THAT(error_of("notlist.yaml"), HasSubstr("include: expected a list of suite files"));
+  // A bad field inside an included suite names that suite's file.
+  Write("bad.yaml", "name: bad\nfamilies:\n  - {file: fam.yaml, count: -1}\n");
+  Write("outer.yaml", "name: o\ninclude: [bad.yaml]\n");
+  EXPECT_THAT(error_of("outer.yaml"), HasSubstr("bad.yaml:3: families[0].count"));
+}
+
+TEST(ShippedSuites, AnIncludedHugeSuiteIsRefusedUpFront) {
+  const fs::path dir = fs::temp_directory_path() / ("wrft_scen_inc_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string family = ScenariosDir() + "/families/lane_follow_dense.yaml";
+  std::ofstream(dir / "big.yaml") << "name: big\nfamilies:\n  - {file: " << family
+                                  << ", count: 60000}\n";
+  std::ofstream(dir / "both.yaml") << "name: both\ninclude: [big.yaml]\nfamilies:\n  - {file: "
+                                   << family << ", count: 60000, first_index: 60000}\n";
+  try {
+    LoadSuite((dir / "both.yaml").string(), 5);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("both.yaml: the suite lists 120000 scenarios in all, with its "
+                                    "includes; at most 100000"));
+  }
+  fs::remove_all(dir);
+}
+
 TEST(ShippedSuites, NamesAreNotShadowedByFolders) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wrft_suite_cwd";
   std::filesystem::create_directories(dir / "smoke");
@@ -276,6 +346,14 @@ TEST(ShippedSuites, StoppingMixIsNavtrainAndTheSpeedStopSuite) {
   std::set<std::string> names;
   for (const ScenarioSpec& s : mix.scenarios) names.insert(s.name);
   EXPECT_EQ(names.size(), mix.scenarios.size());  // the two stopped_vehicle ranges do not collide
+  // In order too (GRPO draws its episodes from the suite's order): navtrain's, then the others.
+  std::vector<ScenarioSpec> in_order = LoadSuite("navtrain").scenarios;
+  for (ScenarioSpec& s : LoadSuite("navtrain_speed_stop").scenarios) in_order.push_back(s);
+  ASSERT_EQ(in_order.size(), mix.scenarios.size());
+  for (size_t i = 0; i < in_order.size(); ++i) {
+    EXPECT_EQ(mix.scenarios[i].name, in_order[i].name) << i;
+    EXPECT_EQ(mix.scenarios[i].seed, in_order[i].seed) << i;
+  }
 }
 
 // navval and navval_large (choosing among training runs) share no seed with each other, the
