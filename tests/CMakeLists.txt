@@ -10,7 +10,7 @@ endfunction()
 
 wrft_add_test(core_test
   SOURCES core/pose2_test.cc core/sumo_angle_test.cc core/trajectory_test.cc
-          core/camera_rig_test.cc core/agent_box_test.cc core/atomic_file_test.cc
+          core/camera_rig_test.cc core/agent_box_test.cc core/atomic_file_test.cc core/fnv1a_test.cc
   LIBS wrft_core)
 
 # The doctor proves every real dependency (libsumo, OSMesa, LibTorch and an optimised BLAS, FCL, GEOS, OpenCV) works.

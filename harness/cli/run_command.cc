@@ -17,6 +17,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "core/fnv1a.h"
 #include "harness/cli/doctor.h"
 #include "harness/eval/policy.h"
 #include "harness/eval/report.h"
@@ -220,6 +221,17 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
   for (size_t i = 0; i < suite.scenarios.size(); ++i)
     mine += static_cast<int>(i % shard_n) == shard_i;
   info.scenarios = mine;
+  for (const std::string& file : policy->WeightFiles())
+    info.policy_files[fs::path(file).filename().string()] = FileFnv1a64Hex(file);
+  // A resumed run must be the run it continues: episodes of two checkpoints, suites or modes
+  // in one folder would make one mean of two experiments.
+  if (o.resume && fs::exists(fs::path(o.out_dir) / "run.json")) {
+    if (const std::string m = ResultsMismatch(ReadRunInfo(o.out_dir), info); !m.empty()) {
+      throw std::invalid_argument("wrft run --resume: '" + o.out_dir +
+                                  "/run.json' was written by another run: it differs in " + m +
+                                  "; resume with the same settings, or choose another --out");
+    }
+  }
   WriteRunInfo(o.out_dir, info);
   if (o.sumo_gui && o.jobs > 1) {
     out << "wrft run: --sumo-gui shows one episode at a time; running in this process only (--jobs "

@@ -70,8 +70,10 @@ class TorchScriptPolicyAdapter final : public Policy {
   TorchScriptPolicyAdapter(const std::string& file, const std::string& rig, double scale)
       : rig_(render::LoadRig(rig, scale)),
         policy_(model::TorchScriptPolicy::Load(file, TorchThreads())),
-        name_("torchscript:" + std::filesystem::path(file).filename().string()) {}
+        name_("torchscript:" + std::filesystem::path(file).filename().string()),
+        file_(file) {}
   std::string Name() const override { return name_; }
+  std::vector<std::string> WeightFiles() const override { return {file_}; }
   bool NeedsImages() const override { return true; }
   const render::RigSpec* Rig() const override { return &rig_; }
   PolicyPlan Plan(const Observation& o) override {
@@ -96,7 +98,7 @@ class TorchScriptPolicyAdapter final : public Policy {
  private:
   render::RigSpec rig_;
   std::unique_ptr<model::TorchScriptPolicy> policy_;
-  std::string name_;
+  std::string name_, file_;
 };
 
 // A testing aid: another policy's plans shifted sideways by offset_m x (t / 4 s), so a run can
@@ -109,6 +111,7 @@ class PerturbedPolicy final : public Policy {
   bool NeedsImages() const override { return base_->NeedsImages(); }
   bool Privileged() const override { return base_->Privileged(); }
   const render::RigSpec* Rig() const override { return base_->Rig(); }
+  std::vector<std::string> WeightFiles() const override { return base_->WeightFiles(); }
   PolicyPlan Plan(const Observation& o) override {
     PolicyPlan p = base_->Plan(o);
     std::vector<TrajectoryPoint> pts = p.traj_ego.points();
@@ -130,8 +133,10 @@ class WorldRftPolicyAdapter final : public Policy {
     layout_ = LayoutForRig(rig_);
     policy_ = model::WorldRftPolicy::Load(checkpoint, layout_, TorchThreads());
     name_ = "worldrft:" + std::filesystem::path(checkpoint).filename().string();
+    checkpoint_ = checkpoint;
   }
   std::string Name() const override { return name_; }
+  std::vector<std::string> WeightFiles() const override { return {checkpoint_}; }
   bool NeedsImages() const override { return true; }
   const render::RigSpec* Rig() const override { return &rig_; }
   PolicyPlan Plan(const Observation& o) override {
@@ -152,7 +157,7 @@ class WorldRftPolicyAdapter final : public Policy {
 
  private:
   double last_time_s_ = std::numeric_limits<double>::infinity();
-  std::string name_;
+  std::string name_, checkpoint_;
   render::RigSpec rig_;
   model::CameraLayout layout_;
   std::unique_ptr<model::WorldRftPolicy> policy_;

@@ -49,6 +49,9 @@ class Policy {
   // SUMO drives the ego (sumo-expert): the episode records the drive, then scores each window's
   // next 4 s as the plan.
   virtual bool DrivenBySumo() const { return false; }
+  // The files whose bytes make the plans (a checkpoint, a TorchScript module): a run records
+  // their checksums, so a result names the weights it came from and a resume cannot mix two.
+  virtual std::vector<std::string> WeightFiles() const { return {}; }
 };
 
 // "constant-velocity", "pdm-closed", "sumo-expert", "worldrft" (the shipped RFT checkpoint),

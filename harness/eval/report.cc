@@ -126,6 +126,21 @@ std::string Fmt(const json& v, int digits = 3) {
   return os.str();
 }
 
+// " Weights: worldrft_tiny_rft.ckpt (FNV-1a 64 0123456789abcdef)." or "" without weight files.
+std::string WeightsLine(const json& summary) {
+  if (!summary.contains("policy_files") || !summary["policy_files"].is_object() ||
+      summary["policy_files"].empty())
+    return "";
+  std::string line = " Weights:";
+  bool first = true;
+  for (const auto& [file, sum] : summary["policy_files"].items()) {
+    line += std::string(first ? " " : ", ") + std::filesystem::path(file).filename().string() +
+            " (FNV-1a 64 " + (sum.is_string() ? sum.get<std::string>() : std::string("?")) + ")";
+    first = false;
+  }
+  return line + ".";
+}
+
 std::string Escape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -200,7 +215,8 @@ void WriteReports(const std::string& out_dir, const json& summary,
      << "Mode: **" << summary.value("mode", "") << "**. Git revision "
      << summary.value("git_revision", "")
      << ". Scenarios finished: " << summary["scenarios_finished"] << " of "
-     << summary["scenarios_planned"] << ", failed: " << summary["failures"].size() << ".\n\n";
+     << summary["scenarios_planned"] << ", failed: " << summary["failures"].size() << ".";
+  md << WeightsLine(summary) << "\n\n";
   md << "Headline: **" << headline << "**; " << other << ". " << cls_line << filter_note << "\n\n";
   md << "| |";
   for (const Column& c : columns) md << " " << c.label << " |";
@@ -253,7 +269,7 @@ void WriteReports(const std::string& out_dir, const json& summary,
     << Escape(summary.value("mode", "")) << "</b>, git "
     << Escape(summary.value("git_revision", "")) << ", " << summary["scenarios_finished"] << " of "
     << summary["scenarios_planned"] << " scenarios, " << summary["failures"].size()
-    << " failed.</p><p>Headline <b>" << headline << "</b>; " << Escape(other) << ". "
+    << " failed." << Escape(WeightsLine(summary)) << "</p><p>Headline <b>" << headline << "</b>; " << Escape(other) << ". "
     << Escape(cls_line)
     << Escape(filter_note) << "</p><table><tr><th></th>";
   for (const Column& c : columns) h << "<th>" << c.label << "</th>";

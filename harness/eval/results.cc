@@ -10,6 +10,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/atomic_file.h"
 #include "harness/eval/report.h"
@@ -187,7 +188,7 @@ void WriteRunInfo(const std::string& out_dir, const RunInfo& info) {
             {"mode", info.mode},           {"seed", info.seed},
             {"scenarios", info.scenarios}, {"git_revision", info.git_revision},
             {"versions", info.versions},   {"scorer", {{"lqr_velocity_fit", info.lqr_velocity_fit}}},
-            {"metric", info.metric}};
+            {"metric", info.metric},       {"policy_files", info.policy_files}};
   WriteAtomically(fs::path(out_dir) / "run.json", j.dump(1));
 }
 
@@ -205,7 +206,31 @@ RunInfo ReadRunInfo(const std::string& out_dir) {
   info.versions = j.value("versions", std::map<std::string, std::string>{});
   if (j.contains("scorer")) info.lqr_velocity_fit = j["scorer"].value("lqr_velocity_fit", "navsim");
   info.metric = j.value("metric", "pdms");
+  info.policy_files = j.value("policy_files", std::map<std::string, std::string>{});
   return info;
+}
+
+std::string ResultsMismatch(const RunInfo& recorded, const RunInfo& now) {
+  const auto differ = [](const std::string& field, const std::string& a, const std::string& b) {
+    return a == b ? std::string() : field + " ('" + a + "' against '" + b + "')";
+  };
+  const auto files = [](const std::map<std::string, std::string>& m) {
+    std::string out;
+    for (const auto& [file, sum] : m) out += (out.empty() ? "" : ", ") + file + " fnv1a64 " + sum;
+    return out;
+  };
+  for (const std::string& d :
+       {differ("suite", recorded.suite, now.suite), differ("policy", recorded.policy, now.policy),
+        recorded.policy_files.empty() || now.policy_files.empty()
+            ? std::string()
+            : differ("policy_files", files(recorded.policy_files), files(now.policy_files)),
+        differ("mode", recorded.mode, now.mode),
+        differ("seed", std::to_string(recorded.seed), std::to_string(now.seed)),
+        differ("scorer.lqr_velocity_fit", recorded.lqr_velocity_fit, now.lqr_velocity_fit),
+        differ("metric", recorded.metric, now.metric)}) {
+    if (!d.empty()) return d;
+  }
+  return "";
 }
 
 std::string RunTotals::Describe() const {
@@ -364,6 +389,7 @@ RunTotals Finalize(const std::string& out_dir) {
   summary["git_revision"] = info.git_revision;
   summary["versions"] = info.versions;
   summary["scorer"] = {{"lqr_velocity_fit", info.lqr_velocity_fit}};
+  summary["policy_files"] = info.policy_files;
   summary["scenarios_planned"] = info.scenarios;
   summary["scenarios_finished"] = episodes.size();
   summary["mean"] = all.Mean();
@@ -431,13 +457,23 @@ RunTotals Finalize(const std::string& out_dir) {
 }
 
 RunTotals MergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
-  fs::create_directories(fs::path(out_dir) / "episodes");
+  // Every shard is checked before anything is copied: a refused merge leaves no partial run.
   RunInfo info;
+  std::string first_dir;
   int planned = 0;
   for (const std::string& d : shard_dirs) {
     const RunInfo shard = ReadRunInfo(d);
-    if (info.policy.empty()) info = shard;
+    if (info.policy.empty()) {
+      info = shard;
+      first_dir = d;
+    } else if (const std::string m = ResultsMismatch(info, shard); !m.empty()) {
+      throw std::invalid_argument("wrft merge: shard '" + d + "' is not a shard of the run of '" +
+                                  first_dir + "': its run.json differs in " + m);
+    }
     planned += shard.scenarios;
+  }
+  fs::create_directories(fs::path(out_dir) / "episodes");
+  for (const std::string& d : shard_dirs) {
     if (!fs::exists(fs::path(d) / "episodes")) continue;
     for (const auto& e : fs::directory_iterator(fs::path(d) / "episodes")) {
       if (e.path().extension() == ".json") {

@@ -24,7 +24,16 @@ struct RunInfo {
   std::map<std::string, std::string> versions;
   std::string lqr_velocity_fit = "navsim";  // the scorer config's scoring::VelocityFit
   std::string metric = "pdms";              // the headline of reports: pdms | epdms
+  // The policy's weight files (Policy::WeightFiles), by file name -> FNV-1a 64 of their bytes
+  // (the name only, as in `policy`: the same file reached by another path is the same run).
+  std::map<std::string, std::string> policy_files;
 };
+
+// The first field in which two runs' infos differ such that their episodes must not be joined
+// (suite, policy, its weight files' checksums, mode, seed, scorer, metric), as "policy
+// ('a' against 'b')"; "" when they agree. git revision and versions are not compared. A run that
+// recorded no weight files (made before wrft recorded them) agrees with any.
+std::string ResultsMismatch(const RunInfo& recorded, const RunInfo& now);
 
 // `index` is the scenario's position in the suite; bev_png is the scenario's BEV picture.
 void WriteEpisode(const std::string& out_dir, int index, const EpisodeResult& episode,

@@ -94,15 +94,6 @@ bool DatasetShape::operator==(const DatasetShape& o) const {
          path_spacing_m == o.path_spacing_m;
 }
 
-uint64_t Fnv1a64(const void* data, size_t size, uint64_t hash) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < size; ++i) {
-    hash ^= p[i];
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
-
 int DatasetIndex::TotalSamples() const {
   int n = 0;
   for (const ShardEntry& s : shards) n += s.samples;

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/fnv1a.h"
+
 namespace wrft::train {
 
 inline constexpr int kDatasetFormatVersion = 1;
@@ -93,7 +95,7 @@ void WriteIndex(const std::string& dir, const DatasetIndex& index);
 // Throws DatasetError naming the file and the field.
 DatasetIndex ReadIndex(const std::string& dir);
 
-// FNV-1a 64 of a byte range, continuing from `hash`.
-uint64_t Fnv1a64(const void* data, size_t size, uint64_t hash = 0xcbf29ce484222325ULL);
+// FNV-1a 64 of a byte range, continuing from `hash` (core/fnv1a.h).
+using ::wrft::Fnv1a64;
 
 }  // namespace wrft::train

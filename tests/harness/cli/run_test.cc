@@ -82,8 +82,26 @@ TEST(RunSuite, InterruptedRunResumes) {
             0);  // "interrupted" after 2
   // Without --resume an existing run is not overwritten.
   EXPECT_THROW(RunSuiteIn("smoke", "constant-velocity", part), std::invalid_argument);
+  // Resuming with another policy would mix two runs in one mean: refused, naming the field.
+  try {
+    RunSuiteIn("smoke", "pdm-closed", part, "", true);
+    FAIL() << "resumed with another policy";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("differs in policy ('constant-velocity' against 'pdm-closed')"));
+  }
   ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", part, "", true), 0);
   EXPECT_EQ(Slurp(full / "scores.csv"), Slurp(part / "scores.csv"));
+  // Shards of two runs do not merge into one.
+  const fs::path other = Fresh("other_shard");
+  ASSERT_EQ(RunSuiteIn("smoke", "pdm-closed", other, "1/2", false, 2), 0);
+  std::ostringstream log;
+  try {
+    MergeCommand({part.string(), other.string()}, Fresh("mixed_merge").string(), log);
+    FAIL() << "merged shards of two policies";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("is not a shard of the run of"));
+    EXPECT_THAT(e.what(), HasSubstr("differs in policy"));
+  }
 }
 
 TEST(RunSuite, FailingScenarioIsRecordedAndTheSuiteGoesOn) {
@@ -156,6 +174,34 @@ TEST(RunSuite, WorldRftPolicyRunsInTheLoopWithRenderedCameras) {
   EXPECT_THAT(Slurp(out / "report.html"), HasSubstr("data:image/png;base64,"));
   EXPECT_THROW(RunSuiteIn("smoke", "worldrft:/nonexistent.ckpt", Fresh("bad_ckpt")),
                std::exception);
+  // The run names the checkpoint's bytes: FNV-1a 64 of the file, in the summary and the report.
+  const std::string path = (ckpt / "untrained.ckpt").string();
+  const std::string bytes = Slurp(path);
+  uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+  EXPECT_EQ(summary["policy_files"]["untrained.ckpt"], hex);
+  EXPECT_THAT(Slurp(out / "report.md"), HasSubstr(std::string("untrained.ckpt (FNV-1a 64 ") + hex));
+  // The same file by another path resumes; other weights under the same name are refused, and
+  // nothing is lost.
+  ASSERT_EQ(RunSuiteIn("smoke", "worldrft:" + (ckpt / "." / "untrained.ckpt").string(), out, "",
+                       true, 2),
+            0);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(out / "summary.json"))["scenarios_finished"], 2);
+  {
+    torch::NoGradGuard no_grad;
+    for (torch::Tensor& p : net->parameters()) p.add_(0.01);
+  }
+  model::SaveCheckpoint(path, net);
+  try {
+    RunSuiteIn("smoke", "worldrft:" + path, out, "", true, 3);
+    FAIL() << "resumed with another checkpoint";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("run.json' was written by another run: it differs in "
+                                    "policy_files"));
+  }
+  EXPECT_EQ(nlohmann::json::parse(Slurp(out / "summary.json"))["scenarios_finished"], 2);
 }
 
 }  // namespace
