@@ -47,6 +47,21 @@ add_test(NAME wrft_import_osm
 set_tests_properties(wrft_import_osm PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
   "lane ':1_[01]_0' has fewer than two distinct shape points.*4 scenarios checked and run, 0 problems.*mean PDMS [0-9.]+ over 2 scenario")
 
+# A real OpenStreetMap extract that nobody here wrote: SUMO's own Spreewaldring (sumo-tools,
+# which scripts/install-deps.sh installs) imports, every scenario checks and runs, and PDM-Closed
+# drives three of them well (0.988 over all five when this test was written).
+find_file(WRFT_SPREEWALD_OSM spreewaldring.osm
+          PATHS /usr/share/sumo/tools/game/racing $ENV{SUMO_HOME}/tools/game/racing NO_DEFAULT_PATH)
+if(WRFT_SPREEWALD_OSM)
+  add_test(NAME wrft_import_osm_spreewaldring
+           COMMAND ${CMAKE_COMMAND} -E env bash -c
+             "rm -rf ${CMAKE_BINARY_DIR}/osm-spreewald && $<TARGET_FILE:wrft> scenarios import-osm ${WRFT_SPREEWALD_OSM} --out ${CMAKE_BINARY_DIR}/osm-spreewald --count 5 2>&1 && $<TARGET_FILE:wrft> run --suite ${CMAKE_BINARY_DIR}/osm-spreewald/spreewaldring.suite.yaml --policy pdm-closed --limit 3 --out ${CMAKE_BINARY_DIR}/osm-spreewald/run 2>&1")
+  set_tests_properties(wrft_import_osm_spreewaldring PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+    "5 scenarios checked and run, 0 problems.*mean PDMS (0[.][89][0-9]*|1[.]0*) over 3 scenario")
+else()
+  message(WARNING "sumo-tools' spreewaldring.osm not found: wrft_import_osm_spreewaldring is not run (scripts/install-deps.sh installs it)")
+endif()
+
 # A full disk while a scenario's result is written: that scenario fails with "disk full at PATH",
 # the others are written, the run exits 4; --resume once there is room redoes only that one.
 add_test(NAME wrft_run_disk_full
