@@ -62,6 +62,25 @@ else()
   message(WARNING "sumo-tools' spreewaldring.osm not found: wrft_import_osm_spreewaldring is not run (scripts/install-deps.sh installs it)")
 endif()
 
+# Two real-world SUMO networks that SUMO's authors converted from OpenStreetMap (sumo-tools), used
+# as they are (`import-osm` of a .net.xml): Bologna's Pasubio area, whose edge ids hold brackets
+# ("38[0]a", which the suite's YAML must quote), and the A10 near Berlin, whose ramps are slower
+# than the ego's 8 m/s start (SUMO refused the departure). Both failed before those fixes.
+find_file(WRFT_PASUBIO_NET pasubio_buslanes.net.xml
+          PATHS /usr/share/sumo/tools/sumolib/scenario/scenarios/RealWorld/pasubio
+                $ENV{SUMO_HOME}/tools/sumolib/scenario/scenarios/RealWorld/pasubio NO_DEFAULT_PATH)
+find_file(WRFT_A10KW_NET osm.net.xml
+          PATHS /usr/share/sumo/tools/game/A10KW $ENV{SUMO_HOME}/tools/game/A10KW NO_DEFAULT_PATH)
+if(WRFT_PASUBIO_NET AND WRFT_A10KW_NET)
+  add_test(NAME wrft_import_real_sumo_networks
+           COMMAND ${CMAKE_COMMAND} -E env bash -c
+             "rm -rf ${CMAKE_BINARY_DIR}/net-import && $<TARGET_FILE:wrft> scenarios import-osm ${WRFT_PASUBIO_NET} --out ${CMAKE_BINARY_DIR}/net-import/pasubio --count 8 2>&1 && $<TARGET_FILE:wrft> scenarios import-osm ${WRFT_A10KW_NET} --out ${CMAKE_BINARY_DIR}/net-import/a10kw --count 8 2>&1")
+  set_tests_properties(wrft_import_real_sumo_networks PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+    "pasubio_buslanes.suite.yaml [(]8 scenarios[)].*8 scenarios checked and run, 0 problems.*osm.suite.yaml [(]8 scenarios[)].*8 scenarios checked and run, 0 problems")
+else()
+  message(WARNING "sumo-tools' real-world networks not found: wrft_import_real_sumo_networks is not run")
+endif()
+
 # A full disk while a scenario's result is written: that scenario fails with "disk full at PATH",
 # the others are written, the run exits 4; --resume once there is room redoes only that one.
 add_test(NAME wrft_run_disk_full

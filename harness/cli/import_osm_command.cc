@@ -2,6 +2,7 @@
 #include "harness/cli/import_osm_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -29,6 +30,10 @@ const char* const kNetconvertOptions =
     "--geometry.remove --ramps.guess --junctions.join --tls.guess-signals --tls.discard-simple "
     "--tls.join --no-turnarounds --no-warnings";
 
+bool IsSumoNetworkName(const std::string& file_name) {
+  return file_name.size() > 8 && file_name.compare(file_name.size() - 8, 8, ".net.xml") == 0;
+}
+
 std::string ShellQuote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -45,6 +50,7 @@ struct CarGraph {
   struct Edge {
     double length_m = 0.0;
     int car_lane = -1;
+    double car_lane_speed_mps = 0.0;  // the speed limit of car_lane
     std::set<std::string> next;
   };
   std::map<std::string, Edge> edges;
@@ -58,7 +64,10 @@ CarGraph ReadCarGraph(SumoClient& sumo) {
     CarGraph::Edge& e = g.edges[edge];
     e.length_m = sumo.LaneLength(lane);
     const int index = std::stoi(lane.substr(lane.rfind('_') + 1));
-    if (e.car_lane < 0 || index < e.car_lane) e.car_lane = index;
+    if (e.car_lane < 0 || index < e.car_lane) {
+      e.car_lane = index;
+      e.car_lane_speed_mps = sumo.LaneMaxSpeed(lane);
+    }
     for (const SumoLaneLink& link : sumo.LaneLinks(lane)) {
       if (link.direction == "t" || !AllowsCars(sumo.LaneAllowed(link.approached_lane))) continue;
       e.next.insert(sumo.LaneEdge(link.approached_lane));
@@ -94,17 +103,32 @@ std::vector<std::string> SampleRoute(const CarGraph& g, std::mt19937_64& rng) {
   return {};
 }
 
+// A YAML single-quoted scalar: OSM-derived edge ids hold '[', ']', '#', ':' and the like
+// (e.g. "38[0]a"), which a plain scalar in a flow sequence cannot.
+std::string YamlQuoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
 std::string Join(const std::vector<std::string>& v) {
   std::string out;
-  for (const std::string& s : v) out += (out.empty() ? "" : ", ") + s;
+  for (const std::string& s : v) out += (out.empty() ? "" : ", ") + YamlQuoted(s);
   return out;
+}
+
+// The ego's start speed: 8 m/s, or less where the first lane's limit is lower (SUMO refuses a
+// departure above the lane's limit times the car's speed factor, which may be below 1).
+double StartSpeedMps(const CarGraph::Edge& first) {
+  const double limited = std::floor(0.8 * first.car_lane_speed_mps * 100.0) / 100.0;
+  return first.car_lane_speed_mps > 0.0 ? std::min(8.0, limited) : 8.0;
 }
 
 }  // namespace
 
 int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
   if (!fs::is_regular_file(o.osm_path)) {
-    throw std::invalid_argument(o.osm_path + ": no such OpenStreetMap file");
+    throw std::invalid_argument(o.osm_path + ": no such OpenStreetMap or SUMO network file");
   }
   if (o.out_dir.empty()) throw std::invalid_argument("wrft scenarios import-osm: --out is required");
   if (o.count < 1 || o.count > 10000) {
@@ -112,17 +136,28 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
                                 " is outside 1 .. 10000");
   }
   EnsureSumoHome();
-  const std::string stem = fs::path(o.osm_path).stem().string();
+  // A SUMO network already converted (e.g. from OSM by someone else's netconvert run) is copied
+  // as it is; an .osm extract is converted here.
+  const std::string file_name = fs::path(o.osm_path).filename().string();
+  const bool is_net = IsSumoNetworkName(file_name);
+  const std::string stem =
+      is_net ? file_name.substr(0, file_name.size() - 8) : fs::path(o.osm_path).stem().string();
   const fs::path dir = fs::absolute(o.out_dir);
   fs::create_directories(dir / "scenarios");
   const fs::path net = dir / (stem + ".net.xml");
-  const fs::path log = dir / "netconvert.log";
-  const std::string cmd = "netconvert --osm-files " + ShellQuote(fs::absolute(o.osm_path).string()) +
-                          " " + kNetconvertOptions + " -o " + ShellQuote(net.string()) + " > " +
-                          ShellQuote(log.string()) + " 2>&1";
-  if (std::system(cmd.c_str()) != 0 || !fs::is_regular_file(net)) {
-    throw std::runtime_error(o.osm_path + ": netconvert failed (its output is in " + log.string() +
-                             ")");
+  if (is_net) {
+    if (fs::weakly_canonical(o.osm_path) != fs::weakly_canonical(net))
+      fs::copy_file(o.osm_path, net, fs::copy_options::overwrite_existing);
+  } else {
+    const fs::path log = dir / "netconvert.log";
+    const std::string cmd = "netconvert --osm-files " +
+                            ShellQuote(fs::absolute(o.osm_path).string()) + " " +
+                            kNetconvertOptions + " -o " + ShellQuote(net.string()) + " > " +
+                            ShellQuote(log.string()) + " 2>&1";
+    if (std::system(cmd.c_str()) != 0 || !fs::is_regular_file(net)) {
+      throw std::runtime_error(o.osm_path + ": netconvert failed (its output is in " +
+                               log.string() + ")");
+    }
   }
   out << "network " << net.string() << "\n";
 
@@ -151,10 +186,11 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
     f << "# A random route through " << stem << " with light traffic along it.\n"
       << "name: " << name << "\nnetwork: ../" << net.filename().string() << "\nduration_s: "
       << o.duration_s << "\nseed: " << (o.seed * 1000 + k) << "\ntags: [osm, " << stem << "]\n"
-      << "traffic:\n  warmup_s: 20\n  flows:\n    - {from: " << route.front()
-      << ", to: " << route.back() << ", vehicles_per_hour: 300}\n"
+      << "traffic:\n  warmup_s: 20\n  flows:\n    - {from: " << YamlQuoted(route.front())
+      << ", to: " << YamlQuoted(route.back()) << ", vehicles_per_hour: 300}\n"
       << "ego:\n  route: [" << Join(route) << "]\n  start: {lane: " << first.car_lane
-      << ", position_m: " << std::min(10.0, 0.25 * first.length_m) << ", speed_mps: 8}\n";
+      << ", position_m: " << std::min(10.0, 0.25 * first.length_m)
+      << ", speed_mps: " << StartSpeedMps(first) << "}\n";
     suite << "  - scenarios/" << name << ".yaml\n";
     ++written;
   }

@@ -555,6 +555,15 @@ std::unique_ptr<World> World::Open(const scenarios::ScenarioSpec& s, uint64_t se
                                " m long; the rear axle can be at most " +
                                Metres(lane_length - vehicle.front_length_m) + " m)");
     }
+    // SUMO refuses to insert its ego (reactive runs, the human's log) faster than the lane's
+    // limit; the scenario is refused in every mode, so that it does not pass in one and fail in
+    // another.
+    if (const double limit = impl->sumo->LaneMaxSpeed(lane_id); s.ego.start_speed_mps > limit) {
+      throw std::runtime_error(s.source + ": ego.start.speed_mps: " + Metres(s.ego.start_speed_mps) +
+                               " m/s is above the speed limit of lane '" + lane_id + "' (" +
+                               Metres(limit) + " m/s), where SUMO refuses the ego's departure; "
+                               "start at most at the limit");
+    }
     impl->warmup_steps = WarmupSteps(s, options.step_s);
     impl->ego_depart_lane = std::to_string(s.ego.start_lane_index);
     impl->ego_depart_pos = Num(s.ego.start_position_m + vehicle.front_length_m);

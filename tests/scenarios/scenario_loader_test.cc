@@ -356,6 +356,18 @@ TEST(ShippedSuites, StoppingMixIsNavtrainAndTheSpeedStopSuite) {
   }
 }
 
+// navtrain_mix_noturns (stage X2's GRPO states) is navtrain_mix without ramp_merge and
+// unprotected_left, so it too meets no benchmark, probe or validation scenario.
+TEST(ShippedSuites, MixWithoutTurnsIsTheMixLessTwoFamilies) {
+  std::set<std::pair<std::string, uint64_t>> want;
+  for (const auto& key : SeedsOf(LoadSuite("navtrain_mix"))) {
+    if (key.first != "ramp_merge" && key.first != "unprotected_left") want.insert(key);
+  }
+  const SuiteSpec noturns = LoadSuite("navtrain_mix_noturns");
+  EXPECT_EQ(noturns.scenarios.size(), 1170u);
+  EXPECT_EQ(SeedsOf(noturns), want);
+}
+
 // navval and navval_large (choosing among training runs) share no seed with each other, the
 // training suites or any benchmark.
 TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {

@@ -349,6 +349,12 @@ TEST(World, BadInputErrorsNameFileAndField) {
   EXPECT_THAT(beyond,
               HasSubstr("ego.start.position_m: 500 m puts the ego's front beyond lane 'w_in_0'"));
   EXPECT_THAT(beyond, ::testing::ContainsRegex("lane 'w_in_0' \\([0-9]+(\\.[0-9]{1,2})? m long"));
+  // Above the lane's limit SUMO refuses the ego's departure (reactive runs, the human's log):
+  // refused in every mode, naming the field and the limit (w_in_0: 13.89 m/s).
+  EXPECT_THAT(OpenError(Simple("tjunction", {"w_in", "e_out"}, 20.0, 14.5)),
+              HasSubstr("test.yaml: ego.start.speed_mps: 14.5 m/s is above the speed limit of lane "
+                        "'w_in_0' (13.89 m/s)"));
+  EXPECT_EQ(OpenError(Simple("tjunction", {"w_in", "e_out"}, 20.0, 13.89)), "no error");
   scenarios::ScenarioSpec lanes = Simple("tjunction", {"w_in", "e_out"});
   lanes.ego.start_lane_index = 3;
   EXPECT_THAT(OpenError(lanes), HasSubstr("ego.start.lane: edge 'w_in' has 1 lanes"));
