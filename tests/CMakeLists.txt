@@ -64,8 +64,9 @@ endif()
 
 # Two real-world SUMO networks that SUMO's authors converted from OpenStreetMap (sumo-tools), used
 # as they are (`import-osm` of a .net.xml): Bologna's Pasubio area, whose edge ids hold brackets
-# ("38[0]a", which the suite's YAML must quote), and the A10 near Berlin, whose ramps are slower
-# than the ego's 8 m/s start (SUMO refused the departure). Both failed before those fixes.
+# ("38[0]a", which the suite's YAML must quote; here under a file name with brackets, '#' and a
+# space too), and the A10 near Berlin, whose ramps are slower than the ego's 8 m/s start (SUMO
+# refused the departure). Both failed before those fixes.
 find_file(WRFT_PASUBIO_NET pasubio_buslanes.net.xml
           PATHS /usr/share/sumo/tools/sumolib/scenario/scenarios/RealWorld/pasubio
                 $ENV{SUMO_HOME}/tools/sumolib/scenario/scenarios/RealWorld/pasubio NO_DEFAULT_PATH)
@@ -74,9 +75,9 @@ find_file(WRFT_A10KW_NET osm.net.xml
 if(WRFT_PASUBIO_NET AND WRFT_A10KW_NET)
   add_test(NAME wrft_import_real_sumo_networks
            COMMAND ${CMAKE_COMMAND} -E env bash -c
-             "rm -rf ${CMAKE_BINARY_DIR}/net-import && $<TARGET_FILE:wrft> scenarios import-osm ${WRFT_PASUBIO_NET} --out ${CMAKE_BINARY_DIR}/net-import/pasubio --count 8 2>&1 && $<TARGET_FILE:wrft> scenarios import-osm ${WRFT_A10KW_NET} --out ${CMAKE_BINARY_DIR}/net-import/a10kw --count 8 2>&1")
+             "rm -rf ${CMAKE_BINARY_DIR}/net-import && mkdir -p ${CMAKE_BINARY_DIR}/net-import && cp ${WRFT_PASUBIO_NET} \"${CMAKE_BINARY_DIR}/net-import/pasubio [bus]#1.net.xml\" && $<TARGET_FILE:wrft> scenarios import-osm \"${CMAKE_BINARY_DIR}/net-import/pasubio [bus]#1.net.xml\" --out ${CMAKE_BINARY_DIR}/net-import/pasubio --count 8 2>&1 && $<TARGET_FILE:wrft> scenarios import-osm ${WRFT_A10KW_NET} --out ${CMAKE_BINARY_DIR}/net-import/a10kw --count 8 2>&1")
   set_tests_properties(wrft_import_real_sumo_networks PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
-    "pasubio_buslanes.suite.yaml [(]8 scenarios[)].*8 scenarios checked and run, 0 problems.*osm.suite.yaml [(]8 scenarios[)].*8 scenarios checked and run, 0 problems")
+    "pasubio [[]bus[]]#1.suite.yaml [(]8 scenarios[)].*8 scenarios checked and run, 0 problems.*osm.suite.yaml [(]8 scenarios[)].*8 scenarios checked and run, 0 problems")
 else()
   message(WARNING "sumo-tools' real-world networks not found: wrft_import_real_sumo_networks is not run")
 endif()

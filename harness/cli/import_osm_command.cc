@@ -117,8 +117,8 @@ std::string Join(const std::vector<std::string>& v) {
   return out;
 }
 
-// The ego's start speed: 8 m/s, or less where the first lane's limit is lower (SUMO refuses a
-// departure above the lane's limit times the car's speed factor, which may be below 1).
+// The ego's start speed: 8 m/s, or 0.8x the first lane's limit where that is lower (SUMO refuses
+// a departure above the limit, and wrft refuses such a scenario in every mode).
 double StartSpeedMps(const CarGraph::Edge& first) {
   const double limited = std::floor(0.8 * first.car_lane_speed_mps * 100.0) / 100.0;
   return first.car_lane_speed_mps > 0.0 ? std::min(8.0, limited) : 8.0;
@@ -174,7 +174,7 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
   std::mt19937_64 rng(o.seed);
   std::ostringstream suite;
   suite << "# Scenarios on random routes through " << fs::path(o.osm_path).filename().string()
-        << ", written by wrft scenarios import-osm (seed " << o.seed << ").\nname: " << stem
+        << ", written by wrft scenarios import-osm (seed " << o.seed << ").\nname: " << YamlQuoted(stem)
         << "\nscenarios:\n";
   int written = 0;
   for (int k = 0; k < o.count; ++k) {
@@ -184,14 +184,15 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
     const std::string name = stem + "_" + std::to_string(k);
     std::ofstream f(dir / "scenarios" / (name + ".yaml"));
     f << "# A random route through " << stem << " with light traffic along it.\n"
-      << "name: " << name << "\nnetwork: ../" << net.filename().string() << "\nduration_s: "
-      << o.duration_s << "\nseed: " << (o.seed * 1000 + k) << "\ntags: [osm, " << stem << "]\n"
+      << "name: " << YamlQuoted(name) << "\nnetwork: " << YamlQuoted("../" + net.filename().string())
+      << "\nduration_s: " << o.duration_s << "\nseed: " << (o.seed * 1000 + k)
+      << "\ntags: [osm, " << YamlQuoted(stem) << "]\n"
       << "traffic:\n  warmup_s: 20\n  flows:\n    - {from: " << YamlQuoted(route.front())
       << ", to: " << YamlQuoted(route.back()) << ", vehicles_per_hour: 300}\n"
       << "ego:\n  route: [" << Join(route) << "]\n  start: {lane: " << first.car_lane
       << ", position_m: " << std::min(10.0, 0.25 * first.length_m)
       << ", speed_mps: " << StartSpeedMps(first) << "}\n";
-    suite << "  - scenarios/" << name << ".yaml\n";
+    suite << "  - " << YamlQuoted("scenarios/" + name + ".yaml") << "\n";
     ++written;
   }
   if (written == 0) {
