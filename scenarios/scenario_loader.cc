@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
 #include <sstream>
@@ -458,7 +459,7 @@ struct SuitePlan {
     std::vector<std::string> extra_tags;
   };
   std::string path;
-  std::vector<SuitePlan> includes;  // built first, in order, each with its own mode
+  std::vector<std::shared_ptr<const SuitePlan>> includes;  // built first, in order, own modes
   std::vector<std::string> scenario_files;
   std::vector<FamilyEntry> families;
   bool has_mode = false;
@@ -466,8 +467,14 @@ struct SuitePlan {
   int64_t planned = 0;  // scenarios in all, the included suites' too
 };
 
+constexpr size_t kMaxIncludeDepth = 32;
+
 // `chain`: the suite files that include this one, outermost first (a cycle is an error).
-SuitePlan PlanSuite(const std::string& path, std::vector<std::string>& chain, std::string* name) {
+// `planned`: the files planned so far by canonical path, so a suite included many times is read
+// once.
+using PlanCache = std::map<std::string, std::shared_ptr<const SuitePlan>>;
+SuitePlan PlanSuite(const std::string& path, std::vector<std::string>& chain, PlanCache& cache,
+                    std::string* name) {
   const YAML::Node doc = LoadYaml(path);
   const Fields f = FieldsFor(path);
   f.OnlyKeys(doc, "", {"name", "include", "scenarios", "families", "mode"});
@@ -487,9 +494,21 @@ SuitePlan PlanSuite(const std::string& path, std::vector<std::string>& chain, st
         for (size_t j = k; j < chain.size(); ++j) loop += chain[j] + " -> ";
         f.Fail(n[i], p, "the suite includes itself (" + loop + file + ")");
       }
-      plan.includes.push_back(NamingTheFile(file, [&] { return PlanSuite(file, chain, nullptr); }));
+      if (chain.size() > kMaxIncludeDepth)
+        f.Fail(n[i], p, "includes nest deeper than " + std::to_string(kMaxIncludeDepth) + " suites");
+      auto& cached = cache[file];
+      if (!cached) {
+        cached = std::make_shared<const SuitePlan>(
+            NamingTheFile(file, [&] { return PlanSuite(file, chain, cache, nullptr); }));
+      }
       chain.pop_back();
-      plan.planned += plan.includes.back().planned;
+      if (cached->planned == 0) f.Fail(n[i], p, "the suite '" + file + "' lists no scenarios");
+      plan.includes.push_back(cached);
+      plan.planned += cached->planned;
+      if (plan.planned > kMaxCount) {
+        throw ScenarioError(path + ": the suite lists more than " + std::to_string(kMaxCount) +
+                            " scenarios with its includes (split it into several suites)");
+      }
     }
   }
   if (const YAML::Node n = doc["scenarios"]; n.IsDefined() && !n.IsNull()) {
@@ -538,9 +557,9 @@ SuitePlan PlanSuite(const std::string& path, std::vector<std::string>& chain, st
 void BuildSuite(const SuitePlan& plan, size_t max_total, std::vector<ScenarioSpec>& out) {
   const size_t first = out.size();
   const auto room = [&] { return max_total > out.size() ? max_total - out.size() : 0; };
-  for (const SuitePlan& inc : plan.includes) {
+  for (const std::shared_ptr<const SuitePlan>& inc : plan.includes) {
     if (room() == 0) break;
-    NamingTheFile(inc.path, [&] { BuildSuite(inc, max_total, out); });
+    NamingTheFile(inc->path, [&] { BuildSuite(*inc, max_total, out); });
   }
   for (const std::string& file : plan.scenario_files) {
     if (room() == 0) break;
@@ -563,7 +582,8 @@ SuiteSpec LoadSuiteFileUnchecked(const std::string& path, int limit) {
   SuiteSpec suite;
   suite.source = path;
   std::vector<std::string> chain;
-  const SuitePlan plan = PlanSuite(path, chain, &suite.name);
+  PlanCache cache;
+  const SuitePlan plan = PlanSuite(path, chain, cache, &suite.name);
   if (plan.planned > kMaxCount) {
     throw ScenarioError(path + ": the suite lists " + std::to_string(plan.planned) +
                         " scenarios in all" + (plan.includes.empty() ? "" : ", with its includes") +
@@ -571,11 +591,14 @@ SuiteSpec LoadSuiteFileUnchecked(const std::string& path, int limit) {
   }
   BuildSuite(plan, limit > 0 ? static_cast<size_t>(limit) : static_cast<size_t>(kMaxCount),
              suite.scenarios);
-  std::set<std::string> names;
+  std::map<std::string, std::string> names;  // name -> the file it came from
   for (const ScenarioSpec& s : suite.scenarios) {
-    if (!names.insert(s.name).second) {
+    const auto [it, fresh] = names.emplace(s.name, s.source);
+    if (!fresh) {
       throw ScenarioError(path + ": scenario name '" + s.name + "' appears twice" +
-                          (plan.includes.empty() ? "" : " (its included suites count too)"));
+                          (plan.includes.empty() ? std::string()
+                                                 : " (its included suites count too: from " +
+                                                       it->second + " and " + s.source + ")"));
     }
   }
   if (suite.scenarios.empty()) throw ScenarioError(path + ": the suite lists no scenarios");

@@ -173,6 +173,16 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
   return totals.failed > 0 && !o.allow_failures ? kExitScenariosFailed : 0;
 }
 
+// The suite's mode, or "mixed: a, b" when its scenarios (e.g. of included suites) differ.
+std::string SuiteModeLabel(const scenarios::SuiteSpec& suite) {
+  std::set<std::string> modes;
+  for (const scenarios::ScenarioSpec& s : suite.scenarios) modes.insert(scenarios::EvalModeName(s.mode));
+  if (modes.size() == 1) return *modes.begin();
+  std::string label = "mixed:";
+  for (const std::string& m : modes) label += (label.size() > 6 ? ", " : " ") + m;
+  return label;
+}
+
 }  // namespace
 
 int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
@@ -205,7 +215,7 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
   RunInfo info;
   info.suite = suite.name;
   info.policy = policy->Name();
-  info.mode = o.mode.empty() ? scenarios::EvalModeName(suite.scenarios.front().mode) : o.mode;
+  info.mode = o.mode.empty() ? SuiteModeLabel(suite) : o.mode;
   info.git_revision = GitRevision();
   info.lqr_velocity_fit = scoring::VelocityFitName(scorer_config.lqr.velocity_fit);
   if (o.metric != "pdms" && o.metric != "epdms") {

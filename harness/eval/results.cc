@@ -211,6 +211,8 @@ RunInfo ReadRunInfo(const std::string& out_dir) {
 }
 
 std::string ResultsMismatch(const RunInfo& recorded, const RunInfo& now) {
+  // Nothing recorded (a worker that died before writing its run.json): nothing to disagree with.
+  if (recorded.suite.empty() && recorded.policy.empty()) return "";
   const auto differ = [](const std::string& field, const std::string& a, const std::string& b) {
     return a == b ? std::string() : field + " ('" + a + "' against '" + b + "')";
   };
@@ -225,7 +227,6 @@ std::string ResultsMismatch(const RunInfo& recorded, const RunInfo& now) {
             ? std::string()
             : differ("policy_files", files(recorded.policy_files), files(now.policy_files)),
         differ("mode", recorded.mode, now.mode),
-        differ("seed", std::to_string(recorded.seed), std::to_string(now.seed)),
         differ("scorer.lqr_velocity_fit", recorded.lqr_velocity_fit, now.lqr_velocity_fit),
         differ("metric", recorded.metric, now.metric)}) {
     if (!d.empty()) return d;
@@ -462,6 +463,8 @@ RunTotals MergeRuns(const std::vector<std::string>& shard_dirs, const std::strin
   std::string first_dir;
   int planned = 0;
   for (const std::string& d : shard_dirs) {
+    // A worker that died before it wrote its run.json has no episodes either: nothing to check.
+    if (!fs::exists(fs::path(d) / "run.json")) continue;
     const RunInfo shard = ReadRunInfo(d);
     if (info.policy.empty()) {
       info = shard;
@@ -482,8 +485,11 @@ RunTotals MergeRuns(const std::vector<std::string>& shard_dirs, const std::strin
       }
     }
   }
-  info.scenarios = planned;
-  WriteRunInfo(out_dir, info);
+  // No shard wrote a run.json: keep what out_dir holds (the parent's), so the run resumes.
+  if (!info.policy.empty() || !fs::exists(fs::path(out_dir) / "run.json")) {
+    info.scenarios = planned;
+    WriteRunInfo(out_dir, info);
+  }
   return Finalize(out_dir);
 }
 

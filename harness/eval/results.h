@@ -30,9 +30,10 @@ struct RunInfo {
 };
 
 // The first field in which two runs' infos differ such that their episodes must not be joined
-// (suite, policy, its weight files' checksums, mode, seed, scorer, metric), as "policy
-// ('a' against 'b')"; "" when they agree. git revision and versions are not compared. A run that
-// recorded no weight files (made before wrft recorded them) agrees with any.
+// (suite, policy, its weight files' checksums, mode, scorer, metric), as "policy ('a' against
+// 'b')"; "" when they agree. git revision and versions are not compared. A run that recorded no
+// weight files (made before wrft recorded them) agrees with any, and so does an empty info (no
+// run.json was written).
 std::string ResultsMismatch(const RunInfo& recorded, const RunInfo& now);
 
 // `index` is the scenario's position in the suite; bev_png is the scenario's BEV picture.

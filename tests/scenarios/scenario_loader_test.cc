@@ -231,7 +231,22 @@ TEST_F(ScenarioFiles, SuitesIncludeOtherSuites) {
   EXPECT_THAT(error_of("gone.yaml"), HasSubstr("nowhere.yaml' does not exist"));
   Write("twice.yaml", "name: t\ninclude: [a.yaml, a.yaml]\n");
   EXPECT_THAT(error_of("twice.yaml"),
-              HasSubstr("scenario name 'fam_000' appears twice (its included suites count too)"));
+              HasSubstr("scenario name 'fam_000' appears twice (its included suites count too: "
+                        "from "));
+  Write("empty.yaml", "name: e\n");
+  Write("with_empty.yaml", "name: w\ninclude: [a.yaml, empty.yaml]\n");
+  EXPECT_THAT(error_of("with_empty.yaml"), HasSubstr("with_empty.yaml:2: include[1]: the suite '"));
+  EXPECT_THAT(error_of("with_empty.yaml"), HasSubstr("empty.yaml' lists no scenarios"));
+  // A suite included twice at every level of a deep chain is read once per file: 30 levels
+  // would be 2^30 reads without that; 33 levels are refused by depth.
+  for (int k = 0; k < 34; ++k) {
+    Write("chain" + std::to_string(k) + ".yaml",
+          k == 0 ? std::string("name: c0\nfamilies:\n  - {file: fam.yaml, count: 1}\n")
+                 : "name: c" + std::to_string(k) + "\ninclude: [chain" + std::to_string(k - 1) +
+                       ".yaml, chain" + std::to_string(k - 1) + ".yaml]\n");
+  }
+  EXPECT_THAT(error_of("chain30.yaml"), HasSubstr("scenarios with its includes"));
+  EXPECT_THAT(error_of("chain33.yaml"), HasSubstr("includes nest deeper than 32 suites"));
   Write("notlist.yaml", "name: n\ninclude: a.yaml\n");
   EXPECT_THAT(error_of("notlist.yaml"), HasSubstr("include: expected a list of suite files"));
   // A bad field inside an included suite names that suite's file.
@@ -356,8 +371,9 @@ TEST(ShippedSuites, StoppingMixIsNavtrainAndTheSpeedStopSuite) {
   }
 }
 
-// navtrain_mix_noturns (stage X2's GRPO states) is navtrain_mix without ramp_merge and
-// unprotected_left, so it too meets no benchmark, probe or validation scenario.
+// navtrain_mix_noturns (stage X2's GRPO states) holds the scenarios of navtrain_mix without
+// ramp_merge and unprotected_left (as a set), so it too meets no benchmark, probe or validation
+// scenario.
 TEST(ShippedSuites, MixWithoutTurnsIsTheMixLessTwoFamilies) {
   std::set<std::pair<std::string, uint64_t>> want;
   for (const auto& key : SeedsOf(LoadSuite("navtrain_mix"))) {

@@ -91,6 +91,14 @@ TEST(RunSuite, InterruptedRunResumes) {
   }
   ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", part, "", true), 0);
   EXPECT_EQ(Slurp(full / "scores.csv"), Slurp(part / "scores.csv"));
+  // A shard whose worker died before writing anything (no run.json) does not stop the merge.
+  {
+    const fs::path dead = Fresh("dead_shard"), merged = Fresh("merged_with_dead");
+    fs::create_directories(dead);
+    std::ostringstream log;
+    ASSERT_EQ(MergeCommand({part.string(), dead.string()}, merged.string(), log), 0);
+    EXPECT_EQ(nlohmann::json::parse(Slurp(merged / "summary.json"))["scenarios_finished"], 5);
+  }
   // Shards of two runs do not merge into one.
   const fs::path other = Fresh("other_shard");
   ASSERT_EQ(RunSuiteIn("smoke", "pdm-closed", other, "1/2", false, 2), 0);
@@ -138,6 +146,23 @@ TEST(RunSuite, FailingScenarioIsRecordedAndTheSuiteGoesOn) {
   EXPECT_GT(summary["mean"]["windows"].get<int>(), 10);
 }
 
+// A suite whose included suites set other modes is labelled with all of them, not the first one.
+TEST(RunSuite, MixedModesAreLabelledAsSuch) {
+  const fs::path dir = Fresh("mixed_modes");
+  fs::create_directories(dir);
+  const std::string fam = scenarios::ScenariosDir() + "/families/red_light.yaml";
+  std::ofstream(dir / "open.yaml") << "name: open\nmode: open-loop\nfamilies:\n  - {file: " << fam
+                                   << ", count: 1}\n";
+  std::ofstream(dir / "both.yaml") << "name: both\ninclude: [open.yaml]\nfamilies:\n  - {file: "
+                                   << fam << ", count: 1, first_index: 1}\n";
+  const fs::path out = Fresh("mixed_modes_out");
+  ASSERT_EQ(RunSuiteIn((dir / "both.yaml").string(), "constant-velocity", out), 0);
+  const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
+  EXPECT_EQ(summary["mode"], "mixed: closed-loop-nonreactive, open-loop");
+  EXPECT_EQ(summary["epdms_human_filter"], false);
+  EXPECT_THAT(Slurp(out / "report.md"), HasSubstr("Mode: **mixed: closed-loop-nonreactive, open-loop**"));
+}
+
 // --jobs 2: one progress line for the whole suite reaching the total, and the merged run equals
 // one process's.
 TEST(RunSuite, WorkersPrintOneMergedProgressLine) {
@@ -183,8 +208,14 @@ TEST(RunSuite, WorldRftPolicyRunsInTheLoopWithRenderedCameras) {
   std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
   EXPECT_EQ(summary["policy_files"]["untrained.ckpt"], hex);
   EXPECT_THAT(Slurp(out / "report.md"), HasSubstr(std::string("untrained.ckpt (FNV-1a 64 ") + hex));
-  // The same file by another path resumes; other weights under the same name are refused, and
-  // nothing is lost.
+  // A folder from before wrft recorded weights (no policy_files) resumes; so does the same file
+  // by another path; other weights under the same name are refused, and nothing is lost.
+  {
+    auto run = nlohmann::json::parse(Slurp(out / "run.json"));
+    ASSERT_TRUE(run.contains("policy_files"));
+    run.erase("policy_files");
+    std::ofstream(out / "run.json") << run.dump();
+  }
   ASSERT_EQ(RunSuiteIn("smoke", "worldrft:" + (ckpt / "." / "untrained.ckpt").string(), out, "",
                        true, 2),
             0);
