@@ -220,6 +220,21 @@ target_include_directories(harness_train_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(harness_train_test PRIVATE WRFT_EXECUTABLE="$<TARGET_FILE:wrft>")
 add_dependencies(harness_train_test wrft)
 
+# A process that dies inside a scenario (here a Python policy that aborts once, as a segfault in a
+# user's model or an assertion inside libsumo would) loses nothing: with --jobs 2 the parent
+# restarts the worker, that scenario is recorded as failed and the rest run; with one process,
+# --resume records it as failed and goes on. Both end with 4 scenarios scored and 1 failed.
+if(WRFT_PYTHON_EXECUTABLE)
+  set(crash_policy "python:${CMAKE_CURRENT_SOURCE_DIR}/fixtures/policies/crash_once.py:CrashOnce")
+  add_test(NAME wrft_run_worker_crash
+           COMMAND ${CMAKE_COMMAND} -E env bash -c
+             "D=${CMAKE_BINARY_DIR}/worker-crash && rm -rf $D && mkdir -p $D && export CRASH_FLAG=$D/flag && touch $CRASH_FLAG && $<TARGET_FILE:wrft> run --suite smoke --policy ${crash_policy} --jobs 2 --out $D/two 2>&1; echo rc=$? && touch $CRASH_FLAG && ($<TARGET_FILE:wrft> run --suite smoke --policy ${crash_policy} --out $D/one > $D/one.log 2>&1); echo rc1=$? && $<TARGET_FILE:wrft> run --suite smoke --policy ${crash_policy} --out $D/one --resume 2>&1; echo rc2=$?")
+  set_tests_properties(wrft_run_worker_crash PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WRFT_TORCH_THREADS=1"
+    PASS_REGULAR_EXPRESSION
+    "died [(]signal 6[)] inside a scenario; restarting it.*over 4 scenario[(]s[)] [(]1 failed[)].*rc=3.*rc1=134.*recorded as failed on --resume.*over 4 scenario[(]s[)] [(]1 failed[)].*rc2=3")
+endif()
+
 # The Python API (python/): wrft.score against `wrft score`, an Env episode against `wrft run`,
 # Python policies in `wrft run` (two workers equal one; a raising policy fails its scenario).
 # Registered when the module was built (Debian's python3 with pybind11 and numpy).

@@ -5,7 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +20,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
 #include "core/fnv1a.h"
 #include "harness/cli/doctor.h"
 #include "harness/eval/policy.h"
@@ -89,6 +93,8 @@ class ShardProgress {
 int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
   std::vector<pid_t> pids;
   std::vector<std::string> dirs;
+  std::vector<std::vector<std::string>> worker_args;
+  int restarts = 0;
   // Never oversubscribe: each worker's LibTorch gets cores / jobs intra-op threads.
   setenv("WRFT_TORCH_THREADS", std::to_string(ThreadsPerWorker(o.jobs)).c_str(), 1);
   for (int k = 0; k < o.jobs; ++k) {
@@ -110,6 +116,7 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
     out.flush();
     const pid_t pid = SpawnProcess(o.self_exe, args, log);
     pids.push_back(pid);
+    worker_args.push_back(args);
   }
   const bool tty = isatty(STDOUT_FILENO);
   ShardProgress progress(dirs);
@@ -128,7 +135,27 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
         } else if (WIFEXITED(status) && WEXITSTATUS(status) == kExitPolicyBroken) {
           ++broken;
         } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-          ++failed;
+          // Died inside a scenario (running.json names it): restarted with --resume, which
+          // records that scenario as failed and runs the rest of the shard. Each restart
+          // finishes one scenario, so a shard restarts at most once per scenario.
+          const fs::path crashed = fs::path(dirs[i]) / "crashed.json";
+          if (fs::exists(crashed) && restarts < total) {
+            ++restarts;
+            std::vector<std::string> args = worker_args[i];
+            if (std::find(args.begin(), args.end(), "--resume") == args.end())
+              args.push_back("--resume");
+            out << (tty ? "\n" : "") << "wrft run: worker " << i << " died ("
+                << (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
+                                        : "exit " + std::to_string(WEXITSTATUS(status)))
+                << ") inside a scenario; restarting it, that scenario recorded as failed (see "
+                << dirs[i] << "/worker.log)\n";
+            out.flush();
+            pids[i] = SpawnProcess(o.self_exe, args, (fs::path(dirs[i]) / "worker.log").string());
+            alive[i] = true;
+            ++running;
+          } else {
+            ++failed;
+          }
         }
       }
     }
@@ -171,6 +198,91 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
   if (failed) return 1;
   if (unwritten) return kExitResultsNotWritten;
   return totals.failed > 0 && !o.allow_failures ? kExitScenariosFailed : 0;
+}
+
+// A fatal signal inside a scenario (an abort in libsumo, a segfault in a policy) writes
+// crashed.json naming the scenario and the signal before the process dies; a process killed from
+// outside (SIGKILL, SIGTERM) writes nothing, so --resume runs its scenario again, as before.
+// The handler uses only open/write/close/signal/raise, which are async-signal-safe.
+char g_crash_path[4096];
+char g_crash_text[2048];
+size_t g_crash_len = 0;
+
+void OnFatalSignal(int sig) {
+  if (g_crash_len > 0) {
+    const int fd = ::open(g_crash_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      char digits[16];
+      int n = 0;
+      for (int v = sig; v > 0 && n < 15; v /= 10) digits[n++] = static_cast<char>('0' + v % 10);
+      ssize_t ignored = ::write(fd, g_crash_text, g_crash_len);
+      for (int j = n - 1; j >= 0; --j) ignored = ::write(fd, &digits[j], 1);
+      ignored = ::write(fd, "}", 1);
+      (void)ignored;
+      ::close(fd);
+    }
+  }
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+void ArmCrashRecord(const fs::path& crashed, const std::string& scenario) {
+  static const bool installed = [] {
+    for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) ::signal(sig, OnFatalSignal);
+    return true;
+  }();
+  (void)installed;
+  const std::string path = crashed.string();
+  const std::string text = "{\"scenario\": " + json(scenario).dump() + ", \"signal\": ";
+  g_crash_len = 0;  // not armed while the buffers change
+  if (path.size() >= sizeof(g_crash_path) || text.size() >= sizeof(g_crash_text)) return;
+  std::memcpy(g_crash_path, path.c_str(), path.size() + 1);
+  std::memcpy(g_crash_text, text.data(), text.size());
+  g_crash_len = text.size();
+}
+
+void DisarmCrashRecord() { g_crash_len = 0; }
+
+// After a process died inside a scenario (running.json names it): if it crashed there
+// (crashed.json names it too), records that scenario as failed, unless its result exists;
+// either way the markers are removed, so a scenario killed from outside simply runs again.
+void RecordCrashedScenario(const std::string& out_dir, const fs::path& marker,
+                           const scenarios::SuiteSpec& suite, const Policy& policy,
+                           std::ostream& out) {
+  const fs::path crashed = fs::path(out_dir) / "crashed.json";
+  std::string name;
+  int signal_number = 0;
+  try {
+    name = json::parse(std::ifstream(marker)).at("scenario").get<std::string>();
+    const json c = json::parse(std::ifstream(crashed));
+    if (c.at("scenario").get<std::string>() != name) name.clear();
+    signal_number = c.at("signal").get<int>();
+  } catch (const std::exception&) {
+    name.clear();  // no crash record (killed from outside) or unreadable: the scenario runs again
+  }
+  std::error_code ignored;
+  if (!name.empty() && !FinishedScenarios(out_dir).count(name)) {
+    for (size_t i = 0; i < suite.scenarios.size(); ++i) {
+      const scenarios::ScenarioSpec& s = suite.scenarios[i];
+      if (s.name != name) continue;
+      EpisodeResult e;
+      e.scenario = s.name;
+      e.family = s.family;
+      e.tags = s.tags;
+      e.mode = scenarios::EvalModeName(s.mode);
+      e.policy = policy.Name();
+      e.ok = false;
+      e.error = "the process running this scenario crashed (signal " +
+                std::to_string(signal_number) + " (" + strsignal(signal_number) +
+                "), inside SUMO, the policy or a library; its log is the run's or "
+                "shards/*/worker.log); recorded as failed on --resume";
+      WriteEpisode(out_dir, static_cast<int>(i), e, {});
+      out << s.name << ": " << e.error << "\n";
+      break;
+    }
+  }
+  fs::remove(marker, ignored);
+  fs::remove(crashed, ignored);
 }
 
 // The suite's mode, or "mixed: a, b" when its scenarios (e.g. of included suites) differ.
@@ -252,6 +364,12 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
     return RunWorkers(o, static_cast<int>(suite.scenarios.size()), out);
   }
 
+  // A process that died inside a scenario (an abort in SUMO, a policy's segfault) leaves
+  // running.json naming it: --resume records that scenario as failed and goes on, so one crash
+  // cannot stop the suite forever.
+  const fs::path marker = fs::path(o.out_dir) / "running.json";
+  if (o.resume && fs::exists(marker)) RecordCrashedScenario(o.out_dir, marker, suite, *policy, out);
+  const fs::path crash_record = fs::path(o.out_dir) / "crashed.json";
   const std::set<std::string> done = FinishedScenarios(o.out_dir);
   const bool tty = isatty(STDOUT_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
@@ -270,7 +388,14 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
       fs::create_directories(fs::path(o.out_dir) / "videos");
       eo.video_path = (fs::path(o.out_dir) / "videos" / (s.name + ".mp4")).string();
     }
+    try {
+      WriteFileAtomically(marker.string(), json{{"scenario", s.name}, {"index", i}}.dump());
+      ArmCrashRecord(crash_record, s.name);
+    } catch (const std::runtime_error&) {
+      // Best effort: without the marker a crash here is only not named on --resume.
+    }
     const EpisodeResult e = RunEpisode(s, *policy, eo);
+    DisarmCrashRecord();
     std::vector<uint8_t> bev;
     const Map* map = e.ok ? CachedSumoMap(s.network_path) : nullptr;
     if (map) bev = BevPng(*map, e);
@@ -285,6 +410,8 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
       continue;
     }
     ++ran;
+    std::error_code ignored;
+    fs::remove(marker, ignored);
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const int left = mine - k;
