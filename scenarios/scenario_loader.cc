@@ -470,7 +470,7 @@ struct SuitePlan {
 constexpr size_t kMaxIncludeDepth = 32;
 
 // `chain`: the suite files that include this one, outermost first (a cycle is an error).
-// `planned`: the files planned so far by canonical path, so a suite included many times is read
+// `cache`: the files planned so far by canonical path, so a suite included many times is read
 // once.
 using PlanCache = std::map<std::string, std::shared_ptr<const SuitePlan>>;
 SuitePlan PlanSuite(const std::string& path, std::vector<std::string>& chain, PlanCache& cache,
@@ -484,10 +484,11 @@ SuitePlan PlanSuite(const std::string& path, std::vector<std::string>& chain, Pl
   plan.path = path;
   if (const YAML::Node n = doc["include"]; n.IsDefined() && !n.IsNull()) {
     if (!n.IsSequence()) f.Fail(n, "include", "expected a list of suite files");
+    const std::string canonical = fs::weakly_canonical(path).string();
     for (size_t i = 0; i < n.size(); ++i) {
       const std::string p = Fields::Index("include", i);
       const std::string file = f.ExistingPath(n[i], p, "suite file");  // canonical
-      chain.push_back(fs::weakly_canonical(path).string());
+      chain.push_back(canonical);
       for (size_t k = 0; k < chain.size(); ++k) {
         if (chain[k] != file) continue;
         std::string loop;

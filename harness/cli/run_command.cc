@@ -135,7 +135,7 @@ int RunWorkers(const RunOptions& o, int total, std::ostream& out) {
         } else if (WIFEXITED(status) && WEXITSTATUS(status) == kExitPolicyBroken) {
           ++broken;
         } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-          // Died inside a scenario (running.json names it): restarted with --resume, which
+          // Crashed inside a scenario (crashed.json names it): restarted with --resume, which
           // records that scenario as failed and runs the rest of the shard. Each restart
           // finishes one scenario, so a shard restarts at most once per scenario.
           const fs::path crashed = fs::path(dirs[i]) / "crashed.json";
@@ -244,11 +244,12 @@ void ArmCrashRecord(const fs::path& crashed, const std::string& scenario) {
 void DisarmCrashRecord() { g_crash_len = 0; }
 
 // After a process died inside a scenario (running.json names it): if it crashed there
-// (crashed.json names it too), records that scenario as failed, unless its result exists;
+// (crashed.json names it too), records that scenario as failed and adds it to `done`, unless its
+// result exists (it is in `done`);
 // either way the markers are removed, so a scenario killed from outside simply runs again.
 void RecordCrashedScenario(const std::string& out_dir, const fs::path& marker,
                            const scenarios::SuiteSpec& suite, const Policy& policy,
-                           std::ostream& out) {
+                           std::set<std::string>& done, std::ostream& out) {
   const fs::path crashed = fs::path(out_dir) / "crashed.json";
   std::string name;
   int signal_number = 0;
@@ -261,22 +262,18 @@ void RecordCrashedScenario(const std::string& out_dir, const fs::path& marker,
     name.clear();  // no crash record (killed from outside) or unreadable: the scenario runs again
   }
   std::error_code ignored;
-  if (!name.empty() && !FinishedScenarios(out_dir).count(name)) {
+  if (!name.empty() && !done.count(name)) {
     for (size_t i = 0; i < suite.scenarios.size(); ++i) {
       const scenarios::ScenarioSpec& s = suite.scenarios[i];
       if (s.name != name) continue;
-      EpisodeResult e;
-      e.scenario = s.name;
-      e.family = s.family;
-      e.tags = s.tags;
-      e.mode = scenarios::EvalModeName(s.mode);
-      e.policy = policy.Name();
+      EpisodeResult e = EpisodeResultFor(s, policy);
       e.ok = false;
       e.error = "the process running this scenario crashed (signal " +
                 std::to_string(signal_number) + " (" + strsignal(signal_number) +
                 "), inside SUMO, the policy or a library; its log is the run's or "
                 "shards/*/worker.log); recorded as failed on --resume";
       WriteEpisode(out_dir, static_cast<int>(i), e, {});
+      done.insert(s.name);
       out << s.name << ": " << e.error << "\n";
       break;
     }
@@ -368,9 +365,10 @@ int RunSuiteCommand(const RunOptions& o, std::ostream& out) {
   // running.json naming it: --resume records that scenario as failed and goes on, so one crash
   // cannot stop the suite forever.
   const fs::path marker = fs::path(o.out_dir) / "running.json";
-  if (o.resume && fs::exists(marker)) RecordCrashedScenario(o.out_dir, marker, suite, *policy, out);
   const fs::path crash_record = fs::path(o.out_dir) / "crashed.json";
-  const std::set<std::string> done = FinishedScenarios(o.out_dir);
+  std::set<std::string> done = FinishedScenarios(o.out_dir);
+  if (o.resume && fs::exists(marker))
+    RecordCrashedScenario(o.out_dir, marker, suite, *policy, done, out);
   const bool tty = isatty(STDOUT_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   int ran = 0, k = 0, write_failures = 0;

@@ -751,15 +751,20 @@ int PlanningWindows(double duration_s, double planning_period_s) {
   return (steps + every - 1) / every;
 }
 
-EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
-                         const EpisodeOptions& opt) {
-  const auto wall0 = std::chrono::steady_clock::now();
+EpisodeResult EpisodeResultFor(const scenarios::ScenarioSpec& s, const Policy& policy) {
   EpisodeResult r;
   r.scenario = s.name;
   r.family = s.family;
   r.tags = s.tags;
   r.mode = scenarios::EvalModeName(s.mode);
   r.policy = policy.Name();
+  return r;
+}
+
+EpisodeResult RunEpisode(const scenarios::ScenarioSpec& s, Policy& policy,
+                         const EpisodeOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  EpisodeResult r = EpisodeResultFor(s, policy);
   try {
     if (policy.DrivenBySumo() || s.mode == scenarios::EvalMode::kOpenLoop) {
       RunLoggedEpisode(s, policy.DrivenBySumo() ? nullptr : &policy, opt, &r);

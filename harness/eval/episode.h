@@ -104,6 +104,8 @@ int EpisodeSteps(double duration_s);
 int StepsPerWindow(double planning_period_s);
 int PlanningWindows(double duration_s, double planning_period_s);
 
+// A result that names the scenario (name, family, tags, mode) and the policy, before it runs.
+EpisodeResult EpisodeResultFor(const scenarios::ScenarioSpec& scenario, const Policy& policy);
 // Never throws for a bad scenario: the error is recorded in the result.
 EpisodeResult RunEpisode(const scenarios::ScenarioSpec& scenario, Policy& policy,
                          const EpisodeOptions& options = {});

@@ -126,7 +126,8 @@ std::string Fmt(const json& v, int digits = 3) {
   return os.str();
 }
 
-// " Weights: worldrft_tiny_rft.ckpt (FNV-1a 64 0123456789abcdef)." or "" without weight files.
+// " Weights: worldrft_tiny_rft.ckpt (FNV-1a 64 0123456789abcdef)." or "" without weight files
+// (policy_files is keyed by file name already).
 std::string WeightsLine(const json& summary) {
   if (!summary.contains("policy_files") || !summary["policy_files"].is_object() ||
       summary["policy_files"].empty())
@@ -134,8 +135,7 @@ std::string WeightsLine(const json& summary) {
   std::string line = " Weights:";
   bool first = true;
   for (const auto& [file, sum] : summary["policy_files"].items()) {
-    line += std::string(first ? " " : ", ") + std::filesystem::path(file).filename().string() +
-            " (FNV-1a 64 " + (sum.is_string() ? sum.get<std::string>() : std::string("?")) + ")";
+    line += std::string(first ? " " : ", ") + file + " (FNV-1a 64 " + (sum.is_string() ? sum.get<std::string>() : std::string("?")) + ")";
     first = false;
   }
   return line + ".";
