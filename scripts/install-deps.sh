@@ -6,6 +6,9 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config git ccache
   sumo sumo-tools
+  # import-osm reads OpenStreetMap PBF and bzip2 extracts through these; python-osmnx-doc holds
+  # two real OSM extracts (West Oakland, a German village) that a CTest imports.
+  osmium-tool bzip2 python-osmnx-doc
   libtorch-dev libgloo-dev
   # LibTorch's matrix products go through libblas.so.3; Debian's default is the reference BLAS,
   # 5x slower for WorldRFT's inference. OpenBLAS (OpenMP build: it obeys torch's thread count)

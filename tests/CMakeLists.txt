@@ -62,6 +62,34 @@ else()
   message(WARNING "sumo-tools' spreewaldring.osm not found: wrft_import_osm_spreewaldring is not run (scripts/install-deps.sh installs it)")
 endif()
 
+# Real OpenStreetMap extracts nobody here wrote, in the formats OSM is handed out in: osmnx's
+# test extracts (python-osmnx-doc, which scripts/install-deps.sh installs): West Oakland as .osm.bz2
+# and a German village's .osm turned into PBF here (osmium). Each imports, every scenario checks
+# and runs, and PDM-Closed drives three of them (West Oakland 0.889, the village 0.700 when this
+# test was written; the floor is 0.6).
+find_file(WRFT_OAKLAND_OSM West-Oakland.osm.bz2
+          PATHS /usr/share/doc/python-osmnx-doc/examples/tests/input_data NO_DEFAULT_PATH)
+find_file(WRFT_VILLAGE_OSM "planet_10.068,48.135_10.071,48.137.osm"
+          PATHS /usr/share/doc/python-osmnx-doc/examples/tests/input_data NO_DEFAULT_PATH)
+find_program(WRFT_OSMIUM osmium)
+if(WRFT_OAKLAND_OSM AND WRFT_VILLAGE_OSM AND WRFT_OSMIUM)
+  add_test(NAME wrft_import_osm_compressed_real_extracts
+           COMMAND ${CMAKE_COMMAND} -E env bash -c
+             "D=${CMAKE_BINARY_DIR}/osm-real && rm -rf $D && mkdir -p $D && ${WRFT_OSMIUM} cat '${WRFT_VILLAGE_OSM}' -o $D/village.osm.pbf && $<TARGET_FILE:wrft> scenarios import-osm ${WRFT_OAKLAND_OSM} --out $D/oakland --count 4 2>&1 && $<TARGET_FILE:wrft> run --suite $D/oakland/West-Oakland.suite.yaml --policy pdm-closed --limit 3 --out $D/oakland/run 2>&1 && $<TARGET_FILE:wrft> scenarios import-osm $D/village.osm.pbf --out $D/village --count 4 2>&1 && $<TARGET_FILE:wrft> run --suite $D/village/village.suite.yaml --policy pdm-closed --limit 3 --out $D/village/run 2>&1")
+  set_tests_properties(wrft_import_osm_compressed_real_extracts PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+    "West-Oakland.suite.yaml [(]4 scenarios[)].*4 scenarios checked and run, 0 problems.*mean PDMS (0[.][6-9][0-9]*|1[.]0*) over 3 scenario.*village.suite.yaml [(]4 scenarios[)].*4 scenarios checked and run, 0 problems.*mean PDMS (0[.][6-9][0-9]*|1[.]0*) over 3 scenario")
+else()
+  message(WARNING "python-osmnx-doc's OSM extracts or osmium not found: wrft_import_osm_compressed_real_extracts is not run (scripts/install-deps.sh installs them)")
+endif()
+
+# What is not a road network gets one error naming the file and netconvert's (or osmium's) own
+# complaint: an empty file, XML cut off mid-way, bytes that are not PBF, footways only.
+add_test(NAME wrft_import_osm_bad_input
+         COMMAND ${CMAKE_COMMAND} -E env bash -c
+           "D=${CMAKE_BINARY_DIR}/osm-bad && rm -rf $D && mkdir -p $D && : > $D/empty.osm && head -c 600 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/osm/tiny.osm > $D/cut.osm && echo garbage > $D/bad.osm.pbf && sed 's/k=\\\"highway\\\" v=\\\"[a-z_]*\\\"/k=\\\"highway\\\" v=\\\"footway\\\"/' ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/osm/tiny.osm > $D/foot.osm && for f in empty.osm cut.osm bad.osm.pbf foot.osm; do $<TARGET_FILE:wrft> scenarios import-osm $D/$f --out $D/out-$f 2>&1; echo rc=$?; done")
+set_tests_properties(wrft_import_osm_bad_input PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
+  "empty.osm: netconvert could not make a road network of it [(]Error: [^)]+[)].*rc=2.*cut.osm: netconvert could not make a road network of it [(]Error: [^)]+[)].*rc=2.*bad.osm.pbf: osmium could not read it as OpenStreetMap PBF.*rc=2.*foot.net.xml: no lane of this network allows cars.*rc=2")
+
 # Two real-world SUMO networks that SUMO's authors converted from OpenStreetMap (sumo-tools), used
 # as they are (`import-osm` of a .net.xml): Bologna's Pasubio area, whose edge ids hold brackets
 # ("38[0]a", which the suite's YAML must quote; here under a file name with brackets, '#' and a

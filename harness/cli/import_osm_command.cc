@@ -30,14 +30,87 @@ const char* const kNetconvertOptions =
     "--geometry.remove --ramps.guess --junctions.join --tls.guess-signals --tls.discard-simple "
     "--tls.join --no-turnarounds --no-warnings";
 
-bool IsSumoNetworkName(const std::string& file_name) {
-  return file_name.size() > 8 && file_name.compare(file_name.size() - 8, 8, ".net.xml") == 0;
-}
-
 std::string ShellQuote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
+}
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() > suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// What the input is, from its name: a SUMO network used as it is, or an OpenStreetMap extract as
+// XML or gzipped XML (netconvert reads both), bzip2 XML or PBF (Geofabrik's and the planet's
+// formats; turned into XML first). The stem names the network and the suite.
+enum class InputFormat { kSumoNetwork, kOsmXml, kOsmBzip2, kOsmPbf };
+struct InputName {
+  InputFormat format;
+  std::string stem;
+};
+
+InputName ClassifyInput(const std::string& file_name) {
+  struct Suffix {
+    const char* text;
+    InputFormat format;
+  };
+  // Longest first: "x.osm.pbf" is PBF named "x", not something named "x.osm".
+  static const Suffix kSuffixes[] = {
+      {".net.xml", InputFormat::kSumoNetwork}, {".osm.pbf", InputFormat::kOsmPbf},
+      {".osm.bz2", InputFormat::kOsmBzip2},    {".osm.gz", InputFormat::kOsmXml},
+      {".osm.xml", InputFormat::kOsmXml},      {".pbf", InputFormat::kOsmPbf},
+      {".bz2", InputFormat::kOsmBzip2},        {".gz", InputFormat::kOsmXml},
+      {".osm", InputFormat::kOsmXml},          {".xml", InputFormat::kOsmXml},
+  };
+  for (const Suffix& s : kSuffixes) {
+    if (EndsWith(file_name, s.text)) {
+      return {s.format, file_name.substr(0, file_name.size() - std::string(s.text).size())};
+    }
+  }
+  return {InputFormat::kOsmXml, fs::path(file_name).stem().string()};
+}
+
+// The first "Error: ..." line netconvert wrote (with the line after it, which names the file or
+// the position), or "" when there is none.
+std::string FirstNetconvertError(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("Error:", 0) != 0) continue;
+    std::string next;
+    if (std::getline(in, next) && !next.empty() && next[0] == ' ') line += ";" + next;
+    return line;
+  }
+  return "";
+}
+
+bool HaveProgram(const std::string& name) {
+  return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+// A bzip2 or PBF extract as plain OSM XML at `xml`; throws naming the input and what to install.
+void DecodeToOsmXml(const std::string& input, InputFormat format, const fs::path& xml,
+                    const fs::path& log) {
+  const bool pbf = format == InputFormat::kOsmPbf;
+  const std::string program = pbf ? "osmium" : "bzip2";
+  if (!HaveProgram(program)) {
+    throw std::runtime_error(input + ": reading " + (pbf ? "PBF" : "a .bz2 file") + " needs " +
+                             program + " (apt-get install " + (pbf ? "osmium-tool" : "bzip2") +
+                             "; scripts/install-deps.sh installs it)");
+  }
+  const std::string in = ShellQuote(fs::absolute(input).string());
+  const std::string cmd = (pbf ? "osmium cat --overwrite -o " + ShellQuote(xml.string()) + " " + in
+                               : "bzip2 -dc " + in + " > " + ShellQuote(xml.string())) +
+                          " 2> " + ShellQuote(log.string());
+  if (std::system(cmd.c_str()) != 0 || !fs::is_regular_file(xml) || fs::file_size(xml) == 0) {
+    std::ifstream l(log);
+    std::string first;
+    std::getline(l, first);
+    throw std::runtime_error(input + ": " + program + " could not read it as " +
+                             (pbf ? "OpenStreetMap PBF" : "bzip2") +
+                             (first.empty() ? "" : " (" + first + ")"));
+  }
 }
 
 bool AllowsCars(const std::vector<std::string>& allowed) {
@@ -130,7 +203,8 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
   if (!fs::is_regular_file(o.osm_path)) {
     throw std::invalid_argument(o.osm_path + ": no such OpenStreetMap or SUMO network file");
   }
-  if (o.out_dir.empty()) throw std::invalid_argument("wrft scenarios import-osm: --out is required");
+  if (o.out_dir.empty())
+    throw std::invalid_argument("wrft scenarios import-osm: --out is required");
   if (o.count < 1 || o.count > 10000) {
     throw std::invalid_argument("wrft scenarios import-osm --count: " + std::to_string(o.count) +
                                 " is outside 1 .. 10000");
@@ -138,25 +212,33 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
   EnsureSumoHome();
   // A SUMO network already converted (e.g. from OSM by someone else's netconvert run) is copied
   // as it is; an .osm extract is converted here.
-  const std::string file_name = fs::path(o.osm_path).filename().string();
-  const bool is_net = IsSumoNetworkName(file_name);
-  const std::string stem =
-      is_net ? file_name.substr(0, file_name.size() - 8) : fs::path(o.osm_path).stem().string();
+  const InputName input = ClassifyInput(fs::path(o.osm_path).filename().string());
+  const std::string& stem = input.stem;
   const fs::path dir = fs::absolute(o.out_dir);
   fs::create_directories(dir / "scenarios");
   const fs::path net = dir / (stem + ".net.xml");
-  if (is_net) {
+  if (input.format == InputFormat::kSumoNetwork) {
     if (fs::weakly_canonical(o.osm_path) != fs::weakly_canonical(net))
       fs::copy_file(o.osm_path, net, fs::copy_options::overwrite_existing);
   } else {
+    std::string osm_xml = fs::absolute(o.osm_path).string();
+    if (input.format != InputFormat::kOsmXml) {
+      const fs::path decoded = dir / (stem + ".osm");
+      DecodeToOsmXml(o.osm_path, input.format, decoded, dir / "decode.log");
+      osm_xml = decoded.string();
+    }
     const fs::path log = dir / "netconvert.log";
-    const std::string cmd = "netconvert --osm-files " +
-                            ShellQuote(fs::absolute(o.osm_path).string()) + " " +
+    const std::string cmd = "netconvert --osm-files " + ShellQuote(osm_xml) + " " +
                             kNetconvertOptions + " -o " + ShellQuote(net.string()) + " > " +
                             ShellQuote(log.string()) + " 2>&1";
     if (std::system(cmd.c_str()) != 0 || !fs::is_regular_file(net)) {
-      throw std::runtime_error(o.osm_path + ": netconvert failed (its output is in " +
-                               log.string() + ")");
+      const std::string error = FirstNetconvertError(log);
+      throw std::runtime_error(
+          o.osm_path + ": netconvert could not make a road network of it" +
+          (error.empty() ? "" : " (" + error + ")") +
+          "; an OpenStreetMap extract (.osm, .osm.gz, .osm.bz2, .osm.pbf) with highways is needed "
+          "(netconvert's output is in " +
+          log.string() + ")");
     }
   }
   out << "network " << net.string() << "\n";
@@ -174,8 +256,8 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
   std::mt19937_64 rng(o.seed);
   std::ostringstream suite;
   suite << "# Scenarios on random routes through " << fs::path(o.osm_path).filename().string()
-        << ", written by wrft scenarios import-osm (seed " << o.seed << ").\nname: " << YamlQuoted(stem)
-        << "\nscenarios:\n";
+        << ", written by wrft scenarios import-osm (seed " << o.seed
+        << ").\nname: " << YamlQuoted(stem) << "\nscenarios:\n";
   int written = 0;
   for (int k = 0; k < o.count; ++k) {
     const std::vector<std::string> route = SampleRoute(graph, rng);
@@ -184,9 +266,10 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
     const std::string name = stem + "_" + std::to_string(k);
     std::ofstream f(dir / "scenarios" / (name + ".yaml"));
     f << "# A random route through " << stem << " with light traffic along it.\n"
-      << "name: " << YamlQuoted(name) << "\nnetwork: " << YamlQuoted("../" + net.filename().string())
-      << "\nduration_s: " << o.duration_s << "\nseed: " << (o.seed * 1000 + k)
-      << "\ntags: [osm, " << YamlQuoted(stem) << "]\n"
+      << "name: " << YamlQuoted(name)
+      << "\nnetwork: " << YamlQuoted("../" + net.filename().string())
+      << "\nduration_s: " << o.duration_s << "\nseed: " << (o.seed * 1000 + k) << "\ntags: [osm, "
+      << YamlQuoted(stem) << "]\n"
       << "traffic:\n  warmup_s: 20\n  flows:\n    - {from: " << YamlQuoted(route.front())
       << ", to: " << YamlQuoted(route.back()) << ", vehicles_per_hour: 300}\n"
       << "ego:\n  route: [" << Join(route) << "]\n  start: {lane: " << first.car_lane
@@ -195,9 +278,13 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
     suite << "  - " << YamlQuoted("scenarios/" + name + ".yaml") << "\n";
     ++written;
   }
+  if (graph.edges.empty()) {
+    throw std::runtime_error(net.string() + ": no lane of this network allows cars (from " +
+                             o.osm_path + ": footways, cycleways or rail only?)");
+  }
   if (written == 0) {
-    throw std::runtime_error(net.string() +
-                             ": no route of 2+ edges and 120 m for a car (is the extract too small?)");
+    throw std::runtime_error(
+        net.string() + ": no route of 2+ edges and 120 m for a car (is the extract too small?)");
   }
   const fs::path suite_path = dir / (stem + ".suite.yaml");
   std::ofstream(suite_path) << suite.str();
