@@ -83,18 +83,19 @@ else()
 endif()
 
 # What is not a road network gets one error naming the file and netconvert's (or osmium's) own
-# complaint: an empty file, XML cut off mid-way, bytes that are not PBF, footways only.
+# complaint: an empty file, XML cut off mid-way, bytes that are not PBF or not gzip, footways only.
 add_test(NAME wrft_import_osm_bad_input
          COMMAND ${CMAKE_COMMAND} -E env bash -c
-           "D=${CMAKE_BINARY_DIR}/osm-bad && rm -rf $D && mkdir -p $D && : > $D/empty.osm && head -c 600 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/osm/tiny.osm > $D/cut.osm && echo garbage > $D/bad.osm.pbf && sed 's/k=\\\"highway\\\" v=\\\"[a-z_]*\\\"/k=\\\"highway\\\" v=\\\"footway\\\"/' ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/osm/tiny.osm > $D/foot.osm && for f in empty.osm cut.osm bad.osm.pbf foot.osm; do $<TARGET_FILE:wrft> scenarios import-osm $D/$f --out $D/out-$f 2>&1; echo rc=$?; done")
+           "D=${CMAKE_BINARY_DIR}/osm-bad && rm -rf $D && mkdir -p $D && : > $D/empty.osm && head -c 600 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/osm/tiny.osm > $D/cut.osm && echo garbage > $D/bad.osm.pbf && echo garbage > $D/bad.net.xml.gz && sed 's/k=\\\"highway\\\" v=\\\"[a-z_]*\\\"/k=\\\"highway\\\" v=\\\"footway\\\"/' ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/osm/tiny.osm > $D/foot.osm && for f in empty.osm cut.osm bad.osm.pbf bad.net.xml.gz foot.osm; do $<TARGET_FILE:wrft> scenarios import-osm $D/$f --out $D/out-$f 2>&1; echo rc=$?; done")
 set_tests_properties(wrft_import_osm_bad_input PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
-  "empty.osm: netconvert could not make a road network of it [(]Error: [^)]+[)].*rc=2.*cut.osm: netconvert could not make a road network of it [(]Error: [^)]+[)].*rc=2.*bad.osm.pbf: osmium could not read it as OpenStreetMap PBF.*rc=2.*foot.net.xml: no lane of this network allows cars.*rc=2")
+  "empty.osm: netconvert could not make a road network of it [(]Error: [^)]+[)].*rc=2.*cut.osm: netconvert could not make a road network of it [(]Error: [^)]+[)].*rc=2.*bad.osm.pbf: osmium could not read it as OpenStreetMap PBF.*rc=2.*bad.net.xml.gz: gzip could not read it as gzip [(]gzip: [^)]*not in gzip format[)].*rc=2.*foot.net.xml: no lane of this network allows cars.*rc=2")
 
 # Two real-world SUMO networks that SUMO's authors converted from OpenStreetMap (sumo-tools), used
 # as they are (`import-osm` of a .net.xml): Bologna's Pasubio area, whose edge ids hold brackets
 # ("38[0]a", which the suite's YAML must quote; here under a file name with brackets, '#' and a
 # space too), and the A10 near Berlin, whose ramps are slower than the ego's 8 m/s start (SUMO
-# refused the departure). Both failed before those fixes.
+# refused the departure; here gzipped, as SUMO networks are often handed out). Both failed before
+# those fixes.
 find_file(WRFT_PASUBIO_NET pasubio_buslanes.net.xml
           PATHS /usr/share/sumo/tools/sumolib/scenario/scenarios/RealWorld/pasubio
                 $ENV{SUMO_HOME}/tools/sumolib/scenario/scenarios/RealWorld/pasubio NO_DEFAULT_PATH)
@@ -103,9 +104,9 @@ find_file(WRFT_A10KW_NET osm.net.xml
 if(WRFT_PASUBIO_NET AND WRFT_A10KW_NET)
   add_test(NAME wrft_import_real_sumo_networks
            COMMAND ${CMAKE_COMMAND} -E env bash -c
-             "rm -rf ${CMAKE_BINARY_DIR}/net-import && mkdir -p ${CMAKE_BINARY_DIR}/net-import && cp ${WRFT_PASUBIO_NET} \"${CMAKE_BINARY_DIR}/net-import/pasubio [bus]#1.net.xml\" && $<TARGET_FILE:wrft> scenarios import-osm \"${CMAKE_BINARY_DIR}/net-import/pasubio [bus]#1.net.xml\" --out ${CMAKE_BINARY_DIR}/net-import/pasubio --count 8 2>&1 && $<TARGET_FILE:wrft> scenarios import-osm ${WRFT_A10KW_NET} --out ${CMAKE_BINARY_DIR}/net-import/a10kw --count 8 2>&1")
+             "rm -rf ${CMAKE_BINARY_DIR}/net-import && mkdir -p ${CMAKE_BINARY_DIR}/net-import && cp ${WRFT_PASUBIO_NET} \"${CMAKE_BINARY_DIR}/net-import/pasubio [bus]#1.net.xml\" && $<TARGET_FILE:wrft> scenarios import-osm \"${CMAKE_BINARY_DIR}/net-import/pasubio [bus]#1.net.xml\" --out ${CMAKE_BINARY_DIR}/net-import/pasubio --count 8 2>&1 && gzip -c ${WRFT_A10KW_NET} > ${CMAKE_BINARY_DIR}/net-import/a10kw.net.xml.gz && $<TARGET_FILE:wrft> scenarios import-osm ${CMAKE_BINARY_DIR}/net-import/a10kw.net.xml.gz --out ${CMAKE_BINARY_DIR}/net-import/a10kw --count 8 2>&1")
   set_tests_properties(wrft_import_real_sumo_networks PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
-    "pasubio [[]bus[]]#1.suite.yaml [(]8 scenarios[)].*8 scenarios checked and run, 0 problems.*osm.suite.yaml [(]8 scenarios[)].*8 scenarios checked and run, 0 problems")
+    "pasubio [[]bus[]]#1.suite.yaml [(]8 scenarios[)].*8 scenarios checked and run, 0 problems.*a10kw.suite.yaml [(]8 scenarios[)].*8 scenarios checked and run, 0 problems")
 else()
   message(WARNING "sumo-tools' real-world networks not found: wrft_import_real_sumo_networks is not run")
 endif()

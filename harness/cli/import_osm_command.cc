@@ -41,10 +41,11 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// What the input is, from its name: a SUMO network used as it is, or an OpenStreetMap extract as
-// XML or gzipped XML (netconvert reads both), bzip2 XML or PBF (Geofabrik's and the planet's
-// formats; turned into XML first). The stem names the network and the suite.
-enum class InputFormat { kSumoNetwork, kOsmXml, kOsmBzip2, kOsmPbf };
+// What the input is, from its name: a SUMO network used as it is (or gzipped), or an
+// OpenStreetMap extract as XML or gzipped XML (netconvert reads both), bzip2 XML or PBF
+// (Geofabrik's and the planet's formats). Packed inputs are unpacked into XML first. The stem
+// names the network and the suite.
+enum class InputFormat { kSumoNetwork, kSumoNetworkGzip, kOsmXml, kOsmBzip2, kOsmPbf };
 struct InputName {
   InputFormat format;
   std::string stem;
@@ -57,11 +58,17 @@ InputName ClassifyInput(const std::string& file_name) {
   };
   // Longest first: "x.osm.pbf" is PBF named "x", not something named "x.osm".
   static const Suffix kSuffixes[] = {
-      {".net.xml", InputFormat::kSumoNetwork}, {".osm.pbf", InputFormat::kOsmPbf},
-      {".osm.bz2", InputFormat::kOsmBzip2},    {".osm.gz", InputFormat::kOsmXml},
-      {".osm.xml", InputFormat::kOsmXml},      {".pbf", InputFormat::kOsmPbf},
-      {".bz2", InputFormat::kOsmBzip2},        {".gz", InputFormat::kOsmXml},
-      {".osm", InputFormat::kOsmXml},          {".xml", InputFormat::kOsmXml},
+      {".net.xml.gz", InputFormat::kSumoNetworkGzip},
+      {".net.xml", InputFormat::kSumoNetwork},
+      {".osm.pbf", InputFormat::kOsmPbf},
+      {".osm.bz2", InputFormat::kOsmBzip2},
+      {".osm.gz", InputFormat::kOsmXml},
+      {".osm.xml", InputFormat::kOsmXml},
+      {".pbf", InputFormat::kOsmPbf},
+      {".bz2", InputFormat::kOsmBzip2},
+      {".gz", InputFormat::kOsmXml},
+      {".osm", InputFormat::kOsmXml},
+      {".xml", InputFormat::kOsmXml},
   };
   for (const Suffix& s : kSuffixes) {
     if (EndsWith(file_name, s.text)) {
@@ -89,26 +96,32 @@ bool HaveProgram(const std::string& name) {
   return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0;
 }
 
-// A bzip2 or PBF extract as plain OSM XML at `xml`; throws naming the input and what to install.
-void DecodeToOsmXml(const std::string& input, InputFormat format, const fs::path& xml,
-                    const fs::path& log) {
-  const bool pbf = format == InputFormat::kOsmPbf;
-  const std::string program = pbf ? "osmium" : "bzip2";
-  if (!HaveProgram(program)) {
-    throw std::runtime_error(input + ": reading " + (pbf ? "PBF" : "a .bz2 file") + " needs " +
-                             program + " (apt-get install " + (pbf ? "osmium-tool" : "bzip2") +
-                             "; scripts/install-deps.sh installs it)");
-  }
+// Unpacks a gzipped network, a bzip2 or a PBF extract into plain XML at `xml`; throws naming the
+// input and the program's complaint, or what to install.
+void UnpackToXml(const std::string& input, InputFormat format, const fs::path& xml,
+                 const fs::path& log) {
   const std::string in = ShellQuote(fs::absolute(input).string());
-  const std::string cmd = (pbf ? "osmium cat --overwrite -o " + ShellQuote(xml.string()) + " " + in
-                               : "bzip2 -dc " + in + " > " + ShellQuote(xml.string())) +
-                          " 2> " + ShellQuote(log.string());
+  const std::string to = ShellQuote(xml.string());
+  struct Unpacker {
+    std::string program, package, what, command;
+  };
+  const Unpacker u = format == InputFormat::kOsmPbf
+                         ? Unpacker{"osmium", "osmium-tool", "OpenStreetMap PBF",
+                                    "osmium cat --overwrite -o " + to + " " + in}
+                     : format == InputFormat::kOsmBzip2
+                         ? Unpacker{"bzip2", "bzip2", "bzip2", "bzip2 -dc " + in + " > " + to}
+                         : Unpacker{"gzip", "gzip", "gzip", "gzip -dc " + in + " > " + to};
+  if (!HaveProgram(u.program)) {
+    throw std::runtime_error(input + ": reading it needs " + u.program + " (apt-get install " +
+                             u.package + "; scripts/install-deps.sh installs it)");
+  }
+  const std::string cmd = u.command + " 2> " + ShellQuote(log.string());
   if (std::system(cmd.c_str()) != 0 || !fs::is_regular_file(xml) || fs::file_size(xml) == 0) {
     std::ifstream l(log);
     std::string first;
-    std::getline(l, first);
-    throw std::runtime_error(input + ": " + program + " could not read it as " +
-                             (pbf ? "OpenStreetMap PBF" : "bzip2") +
+    while (first.empty() && std::getline(l, first)) {
+    }
+    throw std::runtime_error(input + ": " + u.program + " could not read it as " + u.what +
                              (first.empty() ? "" : " (" + first + ")"));
   }
 }
@@ -220,12 +233,14 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
   if (input.format == InputFormat::kSumoNetwork) {
     if (fs::weakly_canonical(o.osm_path) != fs::weakly_canonical(net))
       fs::copy_file(o.osm_path, net, fs::copy_options::overwrite_existing);
+  } else if (input.format == InputFormat::kSumoNetworkGzip) {
+    UnpackToXml(o.osm_path, input.format, net, dir / "unpack.log");
   } else {
     std::string osm_xml = fs::absolute(o.osm_path).string();
     if (input.format != InputFormat::kOsmXml) {
-      const fs::path decoded = dir / (stem + ".osm");
-      DecodeToOsmXml(o.osm_path, input.format, decoded, dir / "decode.log");
-      osm_xml = decoded.string();
+      const fs::path unpacked = dir / (stem + ".osm");
+      UnpackToXml(o.osm_path, input.format, unpacked, dir / "unpack.log");
+      osm_xml = unpacked.string();
     }
     const fs::path log = dir / "netconvert.log";
     const std::string cmd = "netconvert --osm-files " + ShellQuote(osm_xml) + " " +

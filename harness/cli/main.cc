@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
   CLI::App* scen_osm = scen->add_subcommand(
       "import-osm", "OpenStreetMap file (or a SUMO .net.xml) -> SUMO network + random-route suite, then check --run");
   scen_osm->add_option("osm", osm_options.osm_path,
-                       "The OpenStreetMap extract (.osm, .osm.gz, .osm.bz2, .osm.pbf), or a SUMO network (*.net.xml) used as it is")->required();
+                       "The OpenStreetMap extract (.osm, .osm.gz, .osm.bz2, .osm.pbf), or a SUMO network (*.net.xml, *.net.xml.gz) used as it is")->required();
   scen_osm->add_option("--out", osm_options.out_dir, "Folder for the network and suite")->required();
   scen_osm->add_option("--count", osm_options.count, "Scenarios (random routes), default 10");
   scen_osm->add_option("--seed", osm_options.seed, "Route sampling seed, default 1");
