@@ -16,12 +16,56 @@ namespace {
 
 bool IsInternal(const std::string& id) { return !id.empty() && id[0] == ':'; }
 
-// Road surface: every lane a vehicle of some class may use (buses, taxis, bicycles included, as
-// nuPlan's roadblocks hold every lane); sidewalks are the lanes that allow pedestrians only.
-bool IsRoadSurface(SumoClient& sumo, const std::string& lane_id) {
-  const std::vector<std::string> allowed = sumo.LaneAllowed(lane_id);
-  return allowed.empty() ||
-         std::any_of(allowed.begin(), allowed.end(), [](const std::string& c) { return c != "pedestrian"; });
+// SUMO's vehicle classes that do not drive on roads, or do not drive (rail, water, air, feet);
+// with bicycles and scooters, which ride on roads only where a road's edge has their lane.
+bool IsRoadVehicleClass(const std::string& c) {
+  static const std::set<std::string> kNotRoad = {
+      "pedestrian", "wheelchair", "bicycle",       "scooter",   "tram",
+      "rail_urban", "rail",       "rail_electric", "rail_fast", "subway",
+      "cable_car",  "ship",       "aircraft",      "drone",     "container"};
+  return kNotRoad.count(c) == 0;
+}
+
+// What a lane is to the map layer (docs/scoring.md, "Map layers in wrft"):
+// - road surface: a lane some road vehicle may use (cars, buses, taxis, delivery, motorcycles),
+//   or a bicycle lane of an edge that has such a lane (nuPlan's roadblocks hold every lane of a
+//   road);
+// - path: the other lanes for pedestrians or cyclists (sidewalks, footways, cycle tracks,
+//   crossings), drawn as walkways, never drivable;
+// - neither: rail, tram, water (OpenStreetMap's railways and waterways), left out of the map.
+enum class LaneUse { kRoad, kPath, kNone };
+
+struct LaneClasses {
+  std::map<std::string, LaneUse> use_of_lane;
+  std::set<std::string> edges_with_road_lanes;
+};
+
+LaneClasses ClassifyLanes(SumoClient& sumo, const std::vector<std::string>& lane_ids) {
+  LaneClasses out;
+  std::map<std::string, std::vector<std::string>> allowed_of_lane;
+  for (const std::string& id : lane_ids) {
+    std::vector<std::string> allowed = sumo.LaneAllowed(id);
+    if (allowed.empty() || std::any_of(allowed.begin(), allowed.end(), IsRoadVehicleClass)) {
+      out.edges_with_road_lanes.insert(sumo.LaneEdge(id));
+      out.use_of_lane[id] = LaneUse::kRoad;
+    }
+    allowed_of_lane[id] = std::move(allowed);
+  }
+  for (const std::string& id : lane_ids) {
+    if (out.use_of_lane.count(id)) continue;
+    const std::vector<std::string>& a = allowed_of_lane[id];
+    const auto allows = [&](const char* c) { return std::find(a.begin(), a.end(), c) != a.end(); };
+    const bool bike = allows("bicycle") || allows("scooter");
+    const bool walk = allows("pedestrian") || allows("wheelchair");
+    if (bike && !IsInternal(id) && out.edges_with_road_lanes.count(sumo.LaneEdge(id))) {
+      out.use_of_lane[id] = LaneUse::kRoad;
+    } else if (walk || (bike && !IsInternal(id))) {
+      out.use_of_lane[id] = LaneUse::kPath;
+    } else {
+      out.use_of_lane[id] = LaneUse::kNone;
+    }
+  }
+  return out;
 }
 
 // The junction of an internal edge ":<junction>_<index>".
@@ -33,10 +77,27 @@ std::string JunctionOfInternalEdge(const std::string& edge_id) {
 Map Extract(const std::string& network_path, SumoClient& sumo) {
   Map map;
   std::map<std::string, size_t> segment_of_edge;
-  for (const std::string& lane_id : sumo.LaneIds()) {
+  const std::vector<std::string> lane_ids = sumo.LaneIds();
+  const LaneClasses classes = ClassifyLanes(sumo, lane_ids);
+  const auto is_road = [&](const std::string& id) {
+    auto it = classes.use_of_lane.find(id);
+    return it != classes.use_of_lane.end() && it->second == LaneUse::kRoad;
+  };
+  // Junctions that some lane connector passes through, and those a road or path connector does:
+  // a junction of railways or waterways alone is no intersection (a level crossing is one).
+  std::set<std::string> junctions_with_connectors, junctions_kept;
+  for (const std::string& lane_id : lane_ids) {
+    if (!IsInternal(lane_id)) continue;
+    const std::string junction = JunctionOfInternalEdge(sumo.LaneEdge(lane_id));
+    junctions_with_connectors.insert(junction);
+    if (classes.use_of_lane.at(lane_id) != LaneUse::kNone) junctions_kept.insert(junction);
+  }
+  for (const std::string& lane_id : lane_ids) {
+    const LaneUse use = classes.use_of_lane.at(lane_id);
+    if (use == LaneUse::kNone) continue;
     std::vector<Point2> centerline = sumo.LaneShape(lane_id);
     const double width = sumo.LaneWidth(lane_id);
-    if (!IsRoadSurface(sumo, lane_id)) {
+    if (use == LaneUse::kPath) {
       Lane walk;
       walk.centerline = centerline;
       walk.width_m = width;
@@ -61,7 +122,7 @@ Map Extract(const std::string& network_path, SumoClient& sumo) {
     for (const SumoLaneLink& link : sumo.LaneLinks(lane_id)) {
       const std::string next =
           link.approached_internal.empty() ? link.approached_lane : link.approached_internal;
-      if (IsRoadSurface(sumo, next)) lane.successor_ids.push_back(next);
+      if (is_road(next)) lane.successor_ids.push_back(next);
     }
     if (!lane.is_connector) {
       auto it = segment_of_edge.find(lane.road_segment_id);
@@ -87,6 +148,9 @@ Map Extract(const std::string& network_path, SumoClient& sumo) {
   std::map<std::string, std::vector<std::vector<Point2>>> rings_of_junction;
   for (const std::string& junction_id : sumo.JunctionIds()) {
     if (IsInternal(junction_id)) continue;
+    if (junctions_with_connectors.count(junction_id) && !junctions_kept.count(junction_id)) {
+      continue;
+    }
     std::vector<Point2> ring = sumo.JunctionShape(junction_id);
     if (ring.size() > 3 && ring.front().x == ring.back().x && ring.front().y == ring.back().y) {
       ring.pop_back();

@@ -1,7 +1,7 @@
 // Reads the loaded SUMO network through a SumoClient into core's Map (docs/scoring.md, "Map
 // layers in wrft"): each edge's drivable lanes -> lanes of a road segment, internal junction lanes
-// -> lane connectors, junction shapes -> intersections, sidewalks and crossings -> walkways. Needs
-// a loaded simulation. Lane polygons are the lane shape buffered by width / 2 (GEOS).
+// -> lane connectors, junction shapes -> intersections, sidewalks, cycle tracks and crossings ->
+// walkways; rail, tram and water lanes are left out. Needs a loaded simulation. Lane polygons are the lane shape buffered by width / 2 (GEOS).
 #pragma once
 
 #include <string>

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -151,6 +152,48 @@ TEST(SumoMap, BusAndBicycleLanesAreRoadAndPedestrianLanesAreSidewalk) {
   EXPECT_EQ(map.walkways.size(), 2u);
   // The middle of the 2 m sidewalk right of the bus lane is not drivable.
   EXPECT_FALSE(index.drivable.AnyContains(AlongLane(LaneById(map, "AB_1"), -(0.5 * 3.2 + 1.0))));
+}
+
+// OpenStreetMap's railways, tram lines and cycle tracks become SUMO edges beside the road; none of
+// them is road surface. A bicycle lane of the road's own edge still is (the test above).
+TEST(SumoMap, RailwaysTramLinesAndCycleTracksAreNotDrivable) {
+  const NetDir dir;
+  const std::string net = dir.Build(
+      "rail",
+      R"(<node id="A" x="0" y="0"/><node id="B" x="100" y="0"/><node id="C" x="200" y="-8"/>
+         <node id="D" x="0" y="20"/><node id="E" x="100" y="20"/><node id="F" x="200" y="20"/>
+         <node id="G" x="0" y="-15"/><node id="H" x="200" y="-15"/>
+         <node id="J" x="0" y="-30"/><node id="K" x="200" y="-30"/>
+         <node id="L" x="0" y="40"/><node id="M" x="200" y="40"/>)",
+      R"(<edge id="AB" from="A" to="B" numLanes="1" speed="13.89"/>
+         <edge id="BC" from="B" to="C" numLanes="1" speed="13.89"/>
+         <edge id="DE" from="D" to="E" numLanes="1" speed="30" allow="rail"/>
+         <edge id="EF" from="E" to="F" numLanes="1" speed="30" allow="rail"/>
+         <edge id="GH" from="G" to="H" numLanes="1" speed="5" allow="bicycle" width="2.5"/>
+         <edge id="JK" from="J" to="K" numLanes="1" speed="5" allow="pedestrian bicycle" width="3"/>
+         <edge id="LM" from="L" to="M" numLanes="1" speed="14" allow="tram"/>)",
+      "--no-turnarounds");
+  std::unique_ptr<World> world = World::Open(On(net, {"AB", "BC"}), 1);
+  const Map& map = world->map();
+  const scoring::MapIndex index = scoring::BuildMapIndex(map, world->route());
+  for (const char* id : {"AB_0", "BC_0"}) {
+    ASSERT_NE(map.FindLane(id), nullptr) << id;
+    EXPECT_TRUE(index.drivable.AnyContains(AlongLane(LaneById(map, id)))) << id;
+  }
+  for (const char* id : {"DE_0", "EF_0", "GH_0", "JK_0", "LM_0"}) {
+    EXPECT_EQ(map.FindLane(id), nullptr) << id;
+  }
+  for (const Point2 p : {Point2{50, 20}, Point2{100, 20}, Point2{150, 20}, Point2{100, -15},
+                         Point2{100, -30}, Point2{100, 40}}) {
+    EXPECT_FALSE(index.drivable.AnyContains(p)) << p.x << ", " << p.y;
+  }
+  // The rail junction E joins two rail edges only: no intersection there. B joins the road (bent
+  // there, so that its junction has an area).
+  for (const Intersection& i : map.intersections) EXPECT_NE(i.id, "E");
+  EXPECT_TRUE(std::any_of(map.intersections.begin(), map.intersections.end(),
+                          [](const Intersection& i) { return i.id == "B"; }));
+  // The cycle track and the shared path are drawn as paths; the rails and the tram are not drawn.
+  EXPECT_EQ(map.walkways.size(), 2u);
 }
 
 TEST(SumoMap, RoundaboutConnectorsLieInsideTheirIntersection) {
