@@ -87,6 +87,12 @@ std::vector<std::vector<Point2>> UnionRingsWith(GEOSContextHandle_t h,
   for (const std::vector<Point2>& ring : rings) {
     if (ring.size() < 3) continue;
     GeomPtr polygon(PolygonOf(h, ring), GeomDeleter{h});
+    // A self-intersecting ring (netconvert writes some junction shapes so: 46 of Braunschweig's
+    // 205) keeps every lobe; buffering it as it is drops some (up to 10 m^2 a network).
+    if (GEOSisValid_r(h, polygon.get()) != 1) {
+      GEOSGeometry* valid = GEOSMakeValid_r(h, polygon.get());
+      if (valid) polygon.reset(valid);
+    }
     GEOSGeometry* grown = GEOSBufferWithStyle_r(h, polygon.get(), kMergeToleranceM, 1,
                                                 GEOSBUF_CAP_FLAT, GEOSBUF_JOIN_MITRE, 5.0);
     if (grown) parts.push_back(grown);
