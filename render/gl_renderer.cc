@@ -206,11 +206,19 @@ class GlRenderer final : public Renderer {
     glBindBuffer(GL_ARRAY_BUFFER, vbo_[0]);
     glBufferData(GL_ARRAY_BUFFER, ordered.size() * sizeof(Vertex), ordered.data(), GL_STATIC_DRAW);
     static_count_ = static_cast<GLsizei>(ordered.size());
+    origin_x_m_ = mesh.origin_x_m;
+    origin_y_m_ = mesh.origin_y_m;
   }
 
   Frames Render(const Mesh& dynamic_mesh, const Pose2& X_W_ego, const RigSpec& rig,
                 const RenderOptions& options) override {
     context_->MakeCurrent();
+    if (!dynamic_mesh.vertices.empty() &&
+        (dynamic_mesh.origin_x_m != origin_x_m_ || dynamic_mesh.origin_y_m != origin_y_m_)) {
+      throw std::logic_error(
+          "Renderer::Render: the dynamic mesh was built about another origin than the static "
+          "scene (build both from the same map)");
+    }
     const int total_w = rig.StitchedWidth();
     const int body_h = rig.StitchedHeight() - rig.pad_top_px - rig.pad_bottom_px;
     EnsureTargets(total_w, body_h);
@@ -257,7 +265,7 @@ class GlRenderer final : public Renderer {
     // World pose of the ego at ground level, as a 3D rigid transform.
     Rigid3 X_WE;
     X_WE.R = RotationZ(X_W_ego.yaw_rad);
-    X_WE.t = {X_W_ego.x, X_W_ego.y, 0.0};
+    X_WE.t = {X_W_ego.x - origin_x_m_, X_W_ego.y - origin_y_m_, 0.0};  // about the mesh origin
     int x0 = 0;
     for (const Camera& cam : rig.rig.cameras) {
       // GL's window origin is bottom-left; rows are flipped on read-back, so a camera whose image
@@ -469,13 +477,14 @@ class GlRenderer final : public Renderer {
   std::vector<Chunk> dynamic_chunks_;
   std::vector<GLint> firsts_;
   std::vector<GLsizei> counts_;
-  std::vector<uint8_t> readback_rgba_;  // the strip as GL returns it, bottom row first
+  std::vector<uint8_t> readback_rgba_;             // the strip as GL returns it, bottom row first
   std::vector<uint32_t> readback_depth_instance_;  // per pixel: depth's float bits, instance
   GLuint program_ = 0;
   GLuint vao_[2] = {0, 0}, vbo_[2] = {0, 0};
   GLsizei static_count_ = 0;
   GLuint fbo_ = 0, depth_rb_ = 0, tex_[2] = {0, 0};
   int width_ = 0, height_ = 0;
+  double origin_x_m_ = 0.0, origin_y_m_ = 0.0;  // the static scene's Mesh origin
   GLint u_proj_ = -1, u_view_ = -1, u_sun_ = -1, u_ambient_ = -1, u_diffuse_ = -1;
 };
 

@@ -31,10 +31,10 @@ void AddTriangle(Mesh* mesh, const V3& a, const V3& b, const V3& c, Rgb color, S
   if (len < 1e-12) return;
   nx /= len, ny /= len, nz /= len;
   for (const V3& p : {a, b, c}) {
-    mesh->vertices.push_back({static_cast<float>(p.x), static_cast<float>(p.y),
-                              static_cast<float>(p.z), static_cast<float>(nx),
-                              static_cast<float>(ny), static_cast<float>(nz), color.r, color.g,
-                              color.b, static_cast<uint8_t>(sem), instance});
+    mesh->vertices.push_back(
+        {static_cast<float>(p.x - mesh->origin_x_m), static_cast<float>(p.y - mesh->origin_y_m),
+         static_cast<float>(p.z), static_cast<float>(nx), static_cast<float>(ny),
+         static_cast<float>(nz), color.r, color.g, color.b, static_cast<uint8_t>(sem), instance});
   }
 }
 
@@ -138,17 +138,8 @@ struct Placed {
   }
 };
 
-uint32_t HashId(const std::string& id) {
-  uint32_t h = 2166136261u;
-  for (char c : id) h = (h ^ static_cast<uint8_t>(c)) * 16777619u;
-  return h;
-}
-
-}  // namespace
-
-Mesh BuildStaticMesh(const Map& map, const StaticSceneParams& params) {
-  Mesh mesh;
-  // Terrain below everything.
+// The bounds of every lane and junction polygon (all zero for a map without any).
+Box2 RoadBounds(const Map& map) {
   Box2 all{0, 0, 0, 0};
   bool first = true;
   auto grow = [&](const std::vector<Point2>& ring) {
@@ -161,6 +152,34 @@ Mesh BuildStaticMesh(const Map& map, const StaticSceneParams& params) {
   };
   for (const Lane& l : map.lanes) grow(l.polygon.ring);
   for (const Intersection& i : map.intersections) grow(i.polygon.ring);
+  return all;
+}
+
+uint32_t HashId(const std::string& id) {
+  uint32_t h = 2166136261u;
+  for (char c : id) h = (h ^ static_cast<uint8_t>(c)) * 16777619u;
+  return h;
+}
+
+}  // namespace
+
+Point2 MeshOrigin(const Map& map) {
+  const Box2 all = RoadBounds(map);
+  constexpr double kFloatExactM = 8000.0;  // a float's step is under 1 mm up to 8,192 m
+  if (std::max({std::abs(all.min_x), std::abs(all.max_x), std::abs(all.min_y),
+                std::abs(all.max_y)}) <= kFloatExactM) {
+    return {0.0, 0.0};
+  }
+  return {std::round(0.5 * (all.min_x + all.max_x)), std::round(0.5 * (all.min_y + all.max_y))};
+}
+
+Mesh BuildStaticMesh(const Map& map, const StaticSceneParams& params) {
+  Mesh mesh;
+  const Point2 origin = MeshOrigin(map);
+  mesh.origin_x_m = origin.x;
+  mesh.origin_y_m = origin.y;
+  // Terrain below everything.
+  const Box2 all = RoadBounds(map);
   const double m = params.terrain_margin_m;
   AddQuad(&mesh, {all.min_x - m, all.min_y - m, -0.05}, {all.max_x + m, all.min_y - m, -0.05},
           {all.max_x + m, all.max_y + m, -0.05}, {all.min_x - m, all.max_y + m, -0.05},
@@ -281,6 +300,9 @@ Mesh BuildStaticMesh(const Map& map, const StaticSceneParams& params) {
 Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
                       const std::vector<TrafficLightState>& lights, const Map& map) {
   Mesh mesh;
+  const Point2 origin = MeshOrigin(map);
+  mesh.origin_x_m = origin.x;
+  mesh.origin_y_m = origin.y;
   for (size_t i = 0; i < agents.size(); ++i) {
     const AgentBox& a = agents[i];
     const uint32_t part_first = static_cast<uint32_t>(mesh.vertices.size());
@@ -323,8 +345,8 @@ Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
     MeshPart part;
     part.first = part_first;
     part.count = static_cast<uint32_t>(mesh.vertices.size()) - part_first;
-    part.center[0] = static_cast<float>(X.x);
-    part.center[1] = static_cast<float>(X.y);
+    part.center[0] = static_cast<float>(X.x - mesh.origin_x_m);
+    part.center[1] = static_cast<float>(X.y - mesh.origin_y_m);
     part.center[2] = static_cast<float>(0.5 * H);
     part.radius_m = static_cast<float>(0.5 * std::sqrt(L * L + W * W + H * H) + 0.5);
     mesh.parts.push_back(part);
@@ -354,8 +376,8 @@ Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
     MeshPart part;
     part.first = part_first;
     part.count = static_cast<uint32_t>(mesh.vertices.size()) - part_first;
-    part.center[0] = static_cast<float>(X.x);
-    part.center[1] = static_cast<float>(X.y);
+    part.center[0] = static_cast<float>(X.x - mesh.origin_x_m);
+    part.center[1] = static_cast<float>(X.y - mesh.origin_y_m);
     part.center[2] = 1.95f;  // the pole's and housing's vertical middle (0 .. 3.9 m)
     part.radius_m = 2.5f;    // covers 3.9 m of height and the housing's 0.35 m square
     mesh.parts.push_back(part);

@@ -15,7 +15,7 @@
 namespace wrft::render {
 
 struct Vertex {
-  float x, y, z;      // world, m
+  float x, y, z;      // world, m, less the mesh's origin
   float nx, ny, nz;   // unit normal
   uint8_t r, g, b;    // base colour
   uint8_t semantic;   // SemanticClass
@@ -26,11 +26,16 @@ struct Vertex {
 struct MeshPart {
   uint32_t first = 0;
   uint32_t count = 0;
-  float center[3] = {0, 0, 0};  // world, m
+  float center[3] = {0, 0, 0};  // world, m, less the mesh's origin
   float radius_m = 0.0f;
 };
 
 struct Mesh {
+  // The world point (m) that vertices and part centres are relative to: (0, 0) for a map within
+  // 8 km of it, else the map's centre (MeshOrigin), so that float vertices keep millimetres on a
+  // network in UTM coordinates (4e6 m, where a float's step is 0.5 m and lane markings vanish).
+  double origin_x_m = 0.0;
+  double origin_y_m = 0.0;
   std::vector<Vertex> vertices;  // triangles: every 3 vertices one face
   // Optional: objects. Empty means one part, never culled; otherwise only the vertices of some
   // part are drawn, so every object must have one.
@@ -47,6 +52,10 @@ struct StaticSceneParams {
   bool roadside_objects = true;
   double terrain_margin_m = 200.0;  // ground plane extends this far beyond the map
 };
+
+// The origin both meshes of `map` are built about (Mesh::origin_x_m): (0, 0) when every lane and
+// junction lies within 8 km of it, else the centre of their bounds rounded to the metre.
+Point2 MeshOrigin(const Map& map);
 
 // Roads, junctions, sidewalks, markings, stop lines, terrain and roadside objects of `map`.
 Mesh BuildStaticMesh(const Map& map, const StaticSceneParams& params);

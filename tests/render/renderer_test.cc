@@ -151,6 +151,46 @@ TEST_F(RendererTest, DashedMarkingAndTheGapBetweenDashes) {
   }
 }
 
+// A network in UTM coordinates (OpenStreetMap converted without netconvert's normalisation: x
+// 5.6e5 m, y 4.2e6 m, where a float's step is 0.06 and 0.5 m) draws as the same network at 0:
+// the meshes are built about the map's centre. Drawn in world floats, the 0.15 m lane markings
+// and the car's edges came apart.
+TEST_F(RendererTest, NetworkFarFromTheOriginDrawsAsItDoesAtTheOrigin) {
+  const Map near = StraightRoad();
+  Map far = near;
+  const double sx = 560000.0, sy = 4180000.0;
+  for (Lane& l : far.lanes) {
+    for (Point2& p : l.centerline) p = {p.x + sx, p.y + sy};
+    for (Point2& p : l.polygon.ring) p = {p.x + sx, p.y + sy};
+  }
+  far.IndexLanes();
+  EXPECT_EQ(MeshOrigin(near).x, 0.0);
+  EXPECT_EQ(MeshOrigin(far).x, sx + 100.0);
+  EXPECT_EQ(MeshOrigin(far).y, sy);
+  const auto render = [&](const Map& map, double dx, double dy) {
+    renderer_->SetStaticScene(BuildStaticMesh(map, StaticSceneParams{7, false, 200.0}));
+    return renderer_->Render(BuildDynamicMesh({CarAt({15.0 + dx, 1.75 + dy})}, {}, map),
+                             Pose2{dx, dy, 0.0}, TestRig(), {});
+  };
+  const Frames a = render(near, 0.0, 0.0);
+  const Frames b = render(far, sx, sy);
+  size_t pixels = 0, differ = 0, marking = 0;
+  for (size_t c = 0; c < a.cameras.size(); ++c) {
+    for (size_t i = 0; i < a.cameras[c].semantic.size(); ++i) {
+      ++pixels;
+      differ += a.cameras[c].semantic[i] != b.cameras[c].semantic[i];
+      marking += a.cameras[c].semantic[i] == static_cast<uint8_t>(SemanticClass::kLaneMarking);
+    }
+  }
+  EXPECT_GT(marking, 500u);           // the markings are in view
+  EXPECT_LE(differ, pixels / 10000);  // at most one pixel in 10,000 changes class
+  // Another origin for the dynamic part than the static scene's is a programming error.
+  renderer_->SetStaticScene(BuildStaticMesh(near, StaticSceneParams{7, false, 200.0}));
+  EXPECT_THROW(
+      renderer_->Render(BuildDynamicMesh({CarAt({sx, sy})}, {}, far), Pose2{}, TestRig(), {}),
+      std::logic_error);
+}
+
 TEST_F(RendererTest, TwoRendersAreByteIdentical) {
   const Map map = StraightRoad();
   renderer_->SetStaticScene(BuildStaticMesh(map, StaticSceneParams{7, true, 200.0}));
