@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <unordered_map>
 #include <memory>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace wrft::scoring {
 
@@ -90,7 +90,12 @@ std::vector<std::vector<Point2>> UnionRingsWith(GEOSContextHandle_t h,
     // A self-intersecting ring (netconvert writes some junction shapes so: 46 of Braunschweig's
     // 205) keeps every lobe; buffering it as it is drops some (up to 10 m^2 a network).
     if (GEOSisValid_r(h, polygon.get()) != 1) {
-      GEOSGeometry* valid = GEOSMakeValid_r(h, polygon.get());
+      // The structure method without collapsed parts: polygons only, no zero-width spikes.
+      GEOSMakeValidParams* params = GEOSMakeValidParams_create_r(h);
+      GEOSMakeValidParams_setMethod_r(h, params, GEOS_MAKE_VALID_STRUCTURE);
+      GEOSMakeValidParams_setKeepCollapsed_r(h, params, 0);
+      GEOSGeometry* valid = GEOSMakeValidWithParams_r(h, polygon.get(), params);
+      GEOSMakeValidParams_destroy_r(h, params);
       if (valid) polygon.reset(valid);
     }
     GEOSGeometry* grown = GEOSBufferWithStyle_r(h, polygon.get(), kMergeToleranceM, 1,
@@ -161,10 +166,11 @@ void RemoveDegenerateLanes(Map& map, const std::string& source) {
                                       [&](const std::string& id) { return removed.count(id) > 0; }),
                        seg.lane_ids.end());
   }
-  map.road_segments.erase(
-      std::remove_if(map.road_segments.begin(), map.road_segments.end(),
-                     [](const RoadSegment& s) { return s.lane_ids.empty() && s.polygon.ring.empty(); }),
-      map.road_segments.end());
+  map.road_segments.erase(std::remove_if(map.road_segments.begin(), map.road_segments.end(),
+                                         [](const RoadSegment& s) {
+                                           return s.lane_ids.empty() && s.polygon.ring.empty();
+                                         }),
+                          map.road_segments.end());
 }
 
 void CheckRing(const std::vector<Point2>& ring, const std::string& what) {

@@ -64,6 +64,7 @@ endif()
 
 # Real OpenStreetMap extracts nobody here wrote, in the formats OSM is handed out in: osmnx's
 # test extracts (python-osmnx-doc, which scripts/install-deps.sh installs): West Oakland as .osm.bz2
+# (named in capitals here: suffixes match in any case; the unpacked XML is removed after use)
 # and a German village's .osm turned into PBF here (osmium). Each imports, every scenario checks
 # and runs, and PDM-Closed drives three of them (West Oakland 0.889, the village 0.700 when this
 # test was written; the floor is 0.6).
@@ -75,9 +76,9 @@ find_program(WRFT_OSMIUM osmium)
 if(WRFT_OAKLAND_OSM AND WRFT_VILLAGE_OSM AND WRFT_OSMIUM)
   add_test(NAME wrft_import_osm_compressed_real_extracts
            COMMAND ${CMAKE_COMMAND} -E env bash -c
-             "D=${CMAKE_BINARY_DIR}/osm-real && rm -rf $D && mkdir -p $D && ${WRFT_OSMIUM} cat '${WRFT_VILLAGE_OSM}' -o $D/village.osm.pbf && $<TARGET_FILE:wrft> scenarios import-osm ${WRFT_OAKLAND_OSM} --out $D/oakland --count 4 2>&1 && $<TARGET_FILE:wrft> run --suite $D/oakland/West-Oakland.suite.yaml --policy pdm-closed --limit 3 --out $D/oakland/run 2>&1 && $<TARGET_FILE:wrft> scenarios import-osm $D/village.osm.pbf --out $D/village --count 4 2>&1 && $<TARGET_FILE:wrft> run --suite $D/village/village.suite.yaml --policy pdm-closed --limit 3 --out $D/village/run 2>&1")
+             "D=${CMAKE_BINARY_DIR}/osm-real && rm -rf $D && mkdir -p $D && ${WRFT_OSMIUM} cat '${WRFT_VILLAGE_OSM}' -o $D/village.osm.pbf && cp ${WRFT_OAKLAND_OSM} $D/West-Oakland.OSM.BZ2 && $<TARGET_FILE:wrft> scenarios import-osm $D/West-Oakland.OSM.BZ2 --out $D/oakland --count 4 2>&1 && test ! -e $D/oakland/West-Oakland.unpacked.osm && echo unpacked-removed && $<TARGET_FILE:wrft> run --suite $D/oakland/West-Oakland.suite.yaml --policy pdm-closed --limit 3 --out $D/oakland/run 2>&1 && $<TARGET_FILE:wrft> scenarios import-osm $D/village.osm.pbf --out $D/village --count 4 2>&1 && $<TARGET_FILE:wrft> run --suite $D/village/village.suite.yaml --policy pdm-closed --limit 3 --out $D/village/run 2>&1")
   set_tests_properties(wrft_import_osm_compressed_real_extracts PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
-    "West-Oakland.suite.yaml [(]4 scenarios[)].*4 scenarios checked and run, 0 problems.*mean PDMS (0[.][6-9][0-9]*|1[.]0*) over 3 scenario.*village.suite.yaml [(]4 scenarios[)].*4 scenarios checked and run, 0 problems.*mean PDMS (0[.][6-9][0-9]*|1[.]0*) over 3 scenario")
+    "West-Oakland.suite.yaml [(]4 scenarios[)].*4 scenarios checked and run, 0 problems.*unpacked-removed.*mean PDMS (0[.][6-9][0-9]*|1[.]0*) over 3 scenario.*village.suite.yaml [(]4 scenarios[)].*4 scenarios checked and run, 0 problems.*mean PDMS (0[.][6-9][0-9]*|1[.]0*) over 3 scenario")
 else()
   message(WARNING "python-osmnx-doc's OSM extracts or osmium not found: wrft_import_osm_compressed_real_extracts is not run (scripts/install-deps.sh installs them)")
 endif()

@@ -1,7 +1,10 @@
 // netconvert, route sampling over the network's car lanes, scenario and suite files, the check.
 #include "harness/cli/import_osm_command.h"
 
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -36,11 +39,6 @@ std::string ShellQuote(const std::string& s) {
   return out + "'";
 }
 
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() > suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 // What the input is, from its name: a SUMO network used as it is (or gzipped), or an
 // OpenStreetMap extract as XML or gzipped XML (netconvert reads both), bzip2 XML or PBF
 // (Geofabrik's and the planet's formats). Packed inputs are unpacked into XML first. The stem
@@ -56,9 +54,12 @@ InputName ClassifyInput(const std::string& file_name) {
     const char* text;
     InputFormat format;
   };
-  // Longest first: "x.osm.pbf" is PBF named "x", not something named "x.osm".
+  // Longest first: "x.osm.pbf" is PBF named "x", not something named "x.osm". Matched in any
+  // case ("Berlin.OSM.PBF").
   static const Suffix kSuffixes[] = {
       {".net.xml.gz", InputFormat::kSumoNetworkGzip},
+      {".osm.xml.bz2", InputFormat::kOsmBzip2},
+      {".osm.xml.gz", InputFormat::kOsmXml},
       {".net.xml", InputFormat::kSumoNetwork},
       {".osm.pbf", InputFormat::kOsmPbf},
       {".osm.bz2", InputFormat::kOsmBzip2},
@@ -70,12 +71,20 @@ InputName ClassifyInput(const std::string& file_name) {
       {".osm", InputFormat::kOsmXml},
       {".xml", InputFormat::kOsmXml},
   };
+  std::string lower = file_name;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  InputName out{InputFormat::kOsmXml, fs::path(file_name).stem().string()};
   for (const Suffix& s : kSuffixes) {
-    if (EndsWith(file_name, s.text)) {
-      return {s.format, file_name.substr(0, file_name.size() - std::string(s.text).size())};
+    const std::string suffix = s.text;
+    if (lower.size() >= suffix.size() &&
+        lower.compare(lower.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      out = {s.format, file_name.substr(0, file_name.size() - suffix.size())};
+      break;
     }
   }
-  return {InputFormat::kOsmXml, fs::path(file_name).stem().string()};
+  if (out.stem.empty()) out.stem = "network";  // a file named just ".osm" or ".net.xml"
+  return out;
 }
 
 // The first "Error: ..." line netconvert wrote (with the line after it, which names the file or
@@ -115,14 +124,18 @@ void UnpackToXml(const std::string& input, InputFormat format, const fs::path& x
     throw std::runtime_error(input + ": reading it needs " + u.program + " (apt-get install " +
                              u.package + "; scripts/install-deps.sh installs it)");
   }
-  const std::string cmd = u.command + " 2> " + ShellQuote(log.string());
-  if (std::system(cmd.c_str()) != 0 || !fs::is_regular_file(xml) || fs::file_size(xml) == 0) {
+  // The redirections inside the shell, so that its own complaint (an unwritable --out) is logged.
+  const std::string cmd = "{ " + u.command + "; } 2> " + ShellQuote(log.string());
+  if (std::system(cmd.c_str()) != 0 || !fs::is_regular_file(xml)) {
     std::ifstream l(log);
     std::string first;
     while (first.empty() && std::getline(l, first)) {
     }
     throw std::runtime_error(input + ": " + u.program + " could not read it as " + u.what +
                              (first.empty() ? "" : " (" + first + ")"));
+  }
+  if (fs::file_size(xml) == 0) {
+    throw std::runtime_error(input + ": it is empty once unpacked (" + u.program + ")");
   }
 }
 
@@ -236,21 +249,38 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
   } else if (input.format == InputFormat::kSumoNetworkGzip) {
     UnpackToXml(o.osm_path, input.format, net, dir / "unpack.log");
   } else {
+    if (!HaveProgram("netconvert")) {
+      throw std::runtime_error(o.osm_path +
+                               ": converting it needs SUMO's netconvert, which is "
+                               "not on PATH (apt-get install sumo; scripts/install-deps.sh)");
+    }
     std::string osm_xml = fs::absolute(o.osm_path).string();
+    // An unpacked extract is 10-20x its PBF: a name of its own, removed once converted.
+    struct RemoveAfter {
+      fs::path path;
+      ~RemoveAfter() {
+        std::error_code ec;
+        if (!path.empty()) fs::remove(path, ec);
+      }
+    } unpacked;
     if (input.format != InputFormat::kOsmXml) {
-      const fs::path unpacked = dir / (stem + ".osm");
-      UnpackToXml(o.osm_path, input.format, unpacked, dir / "unpack.log");
-      osm_xml = unpacked.string();
+      unpacked.path = dir / (stem + ".unpacked.osm");
+      UnpackToXml(o.osm_path, input.format, unpacked.path, dir / "unpack.log");
+      osm_xml = unpacked.path.string();
     }
     const fs::path log = dir / "netconvert.log";
     const std::string cmd = "netconvert --osm-files " + ShellQuote(osm_xml) + " " +
                             kNetconvertOptions + " -o " + ShellQuote(net.string()) + " > " +
                             ShellQuote(log.string()) + " 2>&1";
-    if (std::system(cmd.c_str()) != 0 || !fs::is_regular_file(net)) {
+    const int status = std::system(cmd.c_str());
+    if (status != 0 || !fs::is_regular_file(net)) {
       const std::string error = FirstNetconvertError(log);
       throw std::runtime_error(
           o.osm_path + ": netconvert could not make a road network of it" +
-          (error.empty() ? "" : " (" + error + ")") +
+          (error.empty()
+               ? " (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                     ", no Error line)"
+               : " (" + error + ")") +
           "; an OpenStreetMap extract (.osm, .osm.gz, .osm.bz2, .osm.pbf) with highways is needed "
           "(netconvert's output is in " +
           log.string() + ")");

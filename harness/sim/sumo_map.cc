@@ -57,9 +57,11 @@ LaneClasses ClassifyLanes(SumoClient& sumo, const std::vector<std::string>& lane
     const auto allows = [&](const char* c) { return std::find(a.begin(), a.end(), c) != a.end(); };
     const bool bike = allows("bicycle") || allows("scooter");
     const bool walk = allows("pedestrian") || allows("wheelchair");
-    if (bike && !IsInternal(id) && out.edges_with_road_lanes.count(sumo.LaneEdge(id))) {
+    // A bicycle lane of a road's own edge is road; a shared foot and cycle lane beside it is a
+    // path (a pavement cyclists may use), as is every other foot or cycle lane and connector.
+    if (bike && !walk && !IsInternal(id) && out.edges_with_road_lanes.count(sumo.LaneEdge(id))) {
       out.use_of_lane[id] = LaneUse::kRoad;
-    } else if (walk || (bike && !IsInternal(id))) {
+    } else if (walk || bike) {
       out.use_of_lane[id] = LaneUse::kPath;
     } else {
       out.use_of_lane[id] = LaneUse::kNone;
@@ -83,14 +85,28 @@ Map Extract(const std::string& network_path, SumoClient& sumo) {
     auto it = classes.use_of_lane.find(id);
     return it != classes.use_of_lane.end() && it->second == LaneUse::kRoad;
   };
-  // Junctions that some lane connector passes through, and those a road or path connector does:
-  // a junction of railways or waterways alone is no intersection (a level crossing is one).
+  // Junctions that some lane connector passes through, and those a road or path enters or leaves
+  // or crosses: a junction of railways or waterways alone is no intersection (a level crossing
+  // is one, and so is the junction a road ends in even where only a tram line goes on).
   std::set<std::string> junctions_with_connectors, junctions_kept;
+  const auto kept = [&](const std::string& id) {
+    return classes.use_of_lane.at(id) != LaneUse::kNone;
+  };
   for (const std::string& lane_id : lane_ids) {
-    if (!IsInternal(lane_id)) continue;
-    const std::string junction = JunctionOfInternalEdge(sumo.LaneEdge(lane_id));
-    junctions_with_connectors.insert(junction);
-    if (classes.use_of_lane.at(lane_id) != LaneUse::kNone) junctions_kept.insert(junction);
+    if (IsInternal(lane_id)) {
+      const std::string junction = JunctionOfInternalEdge(sumo.LaneEdge(lane_id));
+      junctions_with_connectors.insert(junction);
+      if (kept(lane_id)) junctions_kept.insert(junction);
+      continue;
+    }
+    for (const SumoLaneLink& link : sumo.LaneLinks(lane_id)) {
+      if (link.approached_internal.empty() || !classes.use_of_lane.count(link.approached_lane)) {
+        continue;
+      }
+      if (kept(lane_id) || kept(link.approached_lane)) {
+        junctions_kept.insert(JunctionOfInternalEdge(sumo.LaneEdge(link.approached_internal)));
+      }
+    }
   }
   for (const std::string& lane_id : lane_ids) {
     const LaneUse use = classes.use_of_lane.at(lane_id);

@@ -1,6 +1,8 @@
 // The map layer on networks the way OpenStreetMap conversions make them, each built here with
 // netconvert from plain XML: a zero-length connector, a four-lane edge, bus / bicycle / sidewalk
 // lanes, and a roundabout whose junction shapes leave parts of their entries out.
+#include "harness/sim/sumo_map.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,14 +12,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
 #include "harness/sim/agent_futures.h"
 #include "harness/sim/sumo_client.h"
-#include "harness/sim/sumo_map.h"
 #include "harness/sim/world.h"
 #include "scoring/map_index.h"
+#include "scoring/map_polygons.h"
 
 namespace wrft::harness {
 namespace {
@@ -78,13 +81,13 @@ TEST(SumoMap, ZeroLengthConnectorIsSkippedWithAWarningAndTheRouteStillJoins) {
   const NetDir dir;
   // Two edges meeting straight at a priority node: netconvert gives the connector ':B_0_0' two
   // identical shape points.
-  const std::string net = dir.Build(
-      "zero",
-      R"(<node id="A" x="0" y="0"/><node id="B" x="100" y="0" type="priority"/>
+  const std::string net =
+      dir.Build("zero",
+                R"(<node id="A" x="0" y="0"/><node id="B" x="100" y="0" type="priority"/>
          <node id="C" x="200" y="0"/>)",
-      R"(<edge id="AB" from="A" to="B" numLanes="1" speed="13.89"/>
+                R"(<edge id="AB" from="A" to="B" numLanes="1" speed="13.89"/>
          <edge id="BC" from="B" to="C" numLanes="1" speed="13.89"/>)",
-      "--no-turnarounds");
+                "--no-turnarounds");
   testing::internal::CaptureStderr();
   std::unique_ptr<World> world = World::Open(On(net, {"AB", "BC"}), 1);
   const std::string log = testing::internal::GetCapturedStderr();
@@ -102,13 +105,12 @@ TEST(SumoMap, EveryLaneOfAFourLaneEdgeIsDrivable) {
   const NetDir dir;
   // Default 3.2 m lanes (their sides meet only up to rounding) and a diagonal edge whose
   // coordinates are written to 10 decimals.
-  const std::string net = dir.Build(
-      "four",
-      R"(<node id="A" x="0" y="0"/><node id="B" x="100" y="0"/>
+  const std::string net = dir.Build("four",
+                                    R"(<node id="A" x="0" y="0"/><node id="B" x="100" y="0"/>
          <node id="C" x="0" y="50"/><node id="D" x="86.6025403784" y="100"/>)",
-      R"(<edge id="W4" from="A" to="B" numLanes="4" speed="13.89"/>
+                                    R"(<edge id="W4" from="A" to="B" numLanes="4" speed="13.89"/>
          <edge id="D4" from="C" to="D" numLanes="4" speed="13.89"/>)",
-      "--precision 10");
+                                    "--precision 10");
   for (const char* edge : {"W4", "D4"}) {
     SCOPED_TRACE(edge);
     std::unique_ptr<World> world = World::Open(On(net, {edge}), 1);
@@ -154,46 +156,92 @@ TEST(SumoMap, BusAndBicycleLanesAreRoadAndPedestrianLanesAreSidewalk) {
   EXPECT_FALSE(index.drivable.AnyContains(AlongLane(LaneById(map, "AB_1"), -(0.5 * 3.2 + 1.0))));
 }
 
+// The area of junction `id`'s shape in a .net.xml (0 when it has none), read from the file.
+double JunctionShapeArea(const std::string& net, const std::string& id) {
+  std::ifstream in(net);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("<junction id=\"" + id + "\"");
+  if (at == std::string::npos) return 0.0;
+  const size_t shape = text.find("shape=\"", at);
+  if (shape == std::string::npos || shape > text.find('>', at)) return 0.0;
+  std::istringstream points(text.substr(shape + 7, text.find('"', shape + 7) - shape - 7));
+  std::vector<Point2> ring;
+  std::string xy;
+  while (points >> xy) ring.push_back({std::stod(xy), std::stod(xy.substr(xy.find(',') + 1))});
+  return std::abs(scoring::RingArea(ring));
+}
+
 // OpenStreetMap's railways, tram lines and cycle tracks become SUMO edges beside the road; none of
-// them is road surface. A bicycle lane of the road's own edge still is (the test above).
+// them is road surface. A bicycle lane of the road's own edge still is (the test above). Built
+// without netconvert's normalisation, so that the coordinates below are the ones written here.
 TEST(SumoMap, RailwaysTramLinesAndCycleTracksAreNotDrivable) {
   const NetDir dir;
   const std::string net = dir.Build(
       "rail",
       R"(<node id="A" x="0" y="0"/><node id="B" x="100" y="0"/><node id="C" x="200" y="-8"/>
-         <node id="D" x="0" y="20"/><node id="E" x="100" y="20"/><node id="F" x="200" y="20"/>
+         <node id="D" x="0" y="20"/><node id="E" x="100" y="20"/><node id="F" x="200" y="45"/>
          <node id="G" x="0" y="-15"/><node id="H" x="200" y="-15"/>
          <node id="J" x="0" y="-30"/><node id="K" x="200" y="-30"/>
-         <node id="L" x="0" y="40"/><node id="M" x="200" y="40"/>)",
+         <node id="L" x="0" y="60"/><node id="M" x="200" y="60"/>
+         <node id="P" x="0" y="90"/><node id="Q" x="100" y="90"/><node id="R" x="200" y="110"/>)",
       R"(<edge id="AB" from="A" to="B" numLanes="1" speed="13.89"/>
          <edge id="BC" from="B" to="C" numLanes="1" speed="13.89"/>
          <edge id="DE" from="D" to="E" numLanes="1" speed="30" allow="rail"/>
          <edge id="EF" from="E" to="F" numLanes="1" speed="30" allow="rail"/>
          <edge id="GH" from="G" to="H" numLanes="1" speed="5" allow="bicycle" width="2.5"/>
          <edge id="JK" from="J" to="K" numLanes="1" speed="5" allow="pedestrian bicycle" width="3"/>
-         <edge id="LM" from="L" to="M" numLanes="1" speed="14" allow="tram"/>)",
-      "--no-turnarounds");
+         <edge id="LM" from="L" to="M" numLanes="1" speed="14" allow="tram"/>
+         <edge id="PQ" from="P" to="Q" numLanes="1" speed="14" allow="passenger tram"/>
+         <edge id="QR" from="Q" to="R" numLanes="1" speed="14" allow="tram"/>)",
+      "--no-turnarounds --offset.disable-normalization");
   std::unique_ptr<World> world = World::Open(On(net, {"AB", "BC"}), 1);
   const Map& map = world->map();
   const scoring::MapIndex index = scoring::BuildMapIndex(map, world->route());
-  for (const char* id : {"AB_0", "BC_0"}) {
+  for (const char* id : {"AB_0", "BC_0", "PQ_0"}) {
     ASSERT_NE(map.FindLane(id), nullptr) << id;
     EXPECT_TRUE(index.drivable.AnyContains(AlongLane(LaneById(map, id)))) << id;
   }
-  for (const char* id : {"DE_0", "EF_0", "GH_0", "JK_0", "LM_0"}) {
+  for (const char* id : {"DE_0", "EF_0", "GH_0", "JK_0", "LM_0", "QR_0"}) {
     EXPECT_EQ(map.FindLane(id), nullptr) << id;
   }
-  for (const Point2 p : {Point2{50, 20}, Point2{100, 20}, Point2{150, 20}, Point2{100, -15},
-                         Point2{100, -30}, Point2{100, 40}}) {
+  // On each track's centreline (rail, rail after the bend, cycle track, shared path, tram, the
+  // tram line the street turns into): not drivable.
+  for (const Point2 p : {Point2{50, 20}, Point2{150, 32.5}, Point2{100, -15}, Point2{100, -30},
+                         Point2{100, 60}, Point2{150, 100}}) {
     EXPECT_FALSE(index.drivable.AnyContains(p)) << p.x << ", " << p.y;
   }
-  // The rail junction E joins two rail edges only: no intersection there. B joins the road (bent
-  // there, so that its junction has an area).
-  for (const Intersection& i : map.intersections) EXPECT_NE(i.id, "E");
-  EXPECT_TRUE(std::any_of(map.intersections.begin(), map.intersections.end(),
-                          [](const Intersection& i) { return i.id == "B"; }));
-  // The cycle track and the shared path are drawn as paths; the rails and the tram are not drawn.
+  // E joins two rail edges only (its shape has an area, so the old rule made it an intersection):
+  // none there. Q ends the street, though only the tram goes on: it stays, as does B.
+  ASSERT_GT(JunctionShapeArea(net, "E"), 1.0);
+  const auto has = [&](const char* id) {
+    return std::any_of(map.intersections.begin(), map.intersections.end(),
+                       [&](const Intersection& i) { return i.id == id; });
+  };
+  EXPECT_FALSE(has("E"));
+  EXPECT_TRUE(has("Q"));
+  EXPECT_TRUE(has("B"));
+  // The cycle track and the shared path are drawn as paths; the rails and the trams are not drawn.
   EXPECT_EQ(map.walkways.size(), 2u);
+}
+
+// A shared foot and cycle lane on a road's edge is a path; a bicycle lane there is road.
+TEST(SumoMap, SharedFootAndCycleLaneBesideTheRoadIsAPath) {
+  const NetDir dir;
+  const std::string net =
+      dir.Build("shared", R"(<node id="A" x="0" y="0"/><node id="B" x="100" y="0"/>)",
+                R"(<edge id="AB" from="A" to="B" numLanes="3" speed="13.89">
+           <lane index="0" allow="pedestrian bicycle" width="2.5"/>
+           <lane index="1" allow="bicycle" width="1.5"/></edge>)",
+                "--offset.disable-normalization");
+  scenarios::ScenarioSpec s = On(net, {"AB"});
+  s.ego.start_lane_index = 2;
+  std::unique_ptr<World> world = World::Open(s, 1);
+  const Map& map = world->map();
+  const scoring::MapIndex index = scoring::BuildMapIndex(map, world->route());
+  EXPECT_EQ(map.FindLane("AB_0"), nullptr);
+  ASSERT_NE(map.FindLane("AB_1"), nullptr);
+  EXPECT_EQ(map.walkways.size(), 1u);
+  EXPECT_TRUE(index.drivable.AnyContains(AlongLane(LaneById(map, "AB_1"))));
 }
 
 TEST(SumoMap, RoundaboutConnectorsLieInsideTheirIntersection) {
@@ -232,7 +280,8 @@ TEST(SumoMap, RoundaboutConnectorsLieInsideTheirIntersection) {
       SCOPED_TRACE(lane.id);
       EXPECT_TRUE(index.intersections.AnyContains(p) || index.drivable.AnyContains(p));
       // Where SUMO's own junction shape leaves the point out.
-      const std::string junction = lane.road_segment_id.substr(1, lane.road_segment_id.rfind('_') - 1);
+      const std::string junction =
+          lane.road_segment_id.substr(1, lane.road_segment_id.rfind('_') - 1);
       std::vector<Point2> shape;
       for (const auto& xy : world->sumo().JunctionShape(junction)) shape.push_back(xy);
       points_outside_shape += shape.size() >= 3 && !scoring::PointStrictlyInside(shape, p);
@@ -247,9 +296,9 @@ TEST(SumoMap, RoundaboutConnectorsLieInsideTheirIntersection) {
 // change jumps 3.2 m in one 0.1 s step: 32 m/s), and lane changes still happen.
 TEST(SumoLaneChanges, TakeTimeAndStillHappen) {
   const NetDir dir;
-  const std::string net = dir.Build(
-      "straight", R"(<node id="A" x="0" y="0"/><node id="B" x="1500" y="0"/>)",
-      R"(<edge id="AB" from="A" to="B" numLanes="3" speed="30"/>)", "--no-turnarounds");
+  const std::string net =
+      dir.Build("straight", R"(<node id="A" x="0" y="0"/><node id="B" x="1500" y="0"/>)",
+                R"(<edge id="AB" from="A" to="B" numLanes="3" speed="30"/>)", "--no-turnarounds");
   scenarios::ScenarioSpec s = On(net, {"AB"});
   s.duration_s = 40.0;
   s.warmup_s = 30.0;
@@ -284,8 +333,8 @@ TEST(SumoLaneChanges, TakeTimeAndStillHappen) {
             << "ego at step " << k;
       }
     }
-    std::cerr << (sumo_ego ? "with SUMO's ego: " : "no ego: ") << "fastest sideways "
-              << fastest_mps << " m/s, " << lane_changes << " agents changed lanes\n";
+    std::cerr << (sumo_ego ? "with SUMO's ego: " : "no ego: ") << "fastest sideways " << fastest_mps
+              << " m/s, " << lane_changes << " agents changed lanes\n";
   }
 }
 
