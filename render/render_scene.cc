@@ -299,8 +299,13 @@ Mesh BuildStaticMesh(const Map& map, const StaticSceneParams& params) {
 
 Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
                       const std::vector<TrafficLightState>& lights, const Map& map) {
+  return BuildDynamicMesh(agents, lights, map, MeshOrigin(map));
+}
+
+Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
+                      const std::vector<TrafficLightState>& lights, const Map& map,
+                      const Point2& origin) {
   Mesh mesh;
-  const Point2 origin = MeshOrigin(map);
   mesh.origin_x_m = origin.x;
   mesh.origin_y_m = origin.y;
   for (size_t i = 0; i < agents.size(); ++i) {

@@ -64,5 +64,10 @@ Mesh BuildStaticMesh(const Map& map, const StaticSceneParams& params);
 // instance ids: 1 + index into `agents`; traffic lights 100000 + index.
 Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
                       const std::vector<TrafficLightState>& lights, const Map& map);
+// The same about `origin`, the static mesh's (MeshOrigin(map), known already: no pass over the
+// map).
+Mesh BuildDynamicMesh(const std::vector<AgentBox>& agents,
+                      const std::vector<TrafficLightState>& lights, const Map& map,
+                      const Point2& origin);
 
 }  // namespace wrft::render

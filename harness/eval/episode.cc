@@ -37,17 +37,25 @@ namespace {
 // Mesa registers its own exit handlers when the first context is made, after this function's
 // statics, so they run first at exit, and a renderer destroyed after them crashed inside
 // libOSMesa (SIGSEGV after `wrft rft` had written its checkpoint, 1 run in 6 on 2026-12-21).
-render::Renderer& ProcessRenderer(const Map& map, const std::string& network, uint64_t seed) {
-  static render::Renderer* const renderer = render::MakeRenderer().release();
+// The origin the static scene was built about comes with it, so that each frame's dynamic mesh
+// is built about the same one without another pass over the map.
+struct ProcessScene {
+  render::Renderer* renderer = nullptr;
+  Point2 origin;
+};
+const ProcessScene& ProcessRenderer(const Map& map, const std::string& network, uint64_t seed) {
+  static ProcessScene scene{render::MakeRenderer().release(), {}};
   static std::string loaded;
   const std::string key = network + "#" + std::to_string(seed);
   if (loaded != key) {
     render::StaticSceneParams params;
     params.seed = seed;
-    renderer->SetStaticScene(render::BuildStaticMesh(map, params));
+    const render::Mesh mesh = render::BuildStaticMesh(map, params);
+    scene.renderer->SetStaticScene(mesh);
+    scene.origin = {mesh.origin_x_m, mesh.origin_y_m};
     loaded = key;
   }
-  return *renderer;
+  return scene;
 }
 
 // Smallest time (s, at 0.1 s, up to `horizon_s`) at which the ego and an agent, both holding
@@ -240,9 +248,10 @@ render::Frames RenderViews(const World& world, const scenarios::ScenarioSpec& s,
                            const Pose2& X_W_ego, const render::RigSpec& rig) {
   std::vector<render::TrafficLightState> lights;
   for (const TrafficLightLink& l : traffic_lights) lights.push_back({l.connector_lane_id, l.state});
-  render::Renderer& renderer = ProcessRenderer(world.map(), s.network_path, s.seed);
-  return renderer.Render(render::BuildDynamicMesh(agents, lights, world.map()), X_W_ego, rig,
-                         render::RenderOptions{});
+  const ProcessScene& scene = ProcessRenderer(world.map(), s.network_path, s.seed);
+  return scene.renderer->Render(
+      render::BuildDynamicMesh(agents, lights, world.map(), scene.origin), X_W_ego, rig,
+      render::RenderOptions{});
 }
 
 // Scores a window's plans against the scene as it is now (its agents the futures): PDM-Closed's
