@@ -161,10 +161,8 @@ uint32_t HashId(const std::string& id) {
   return h;
 }
 
-}  // namespace
-
-Point2 MeshOrigin(const Map& map) {
-  const Box2 all = RoadBounds(map);
+// MeshOrigin of a map whose roads have these bounds.
+Point2 OriginOfBounds(const Box2& all) {
   constexpr double kFloatExactM = 8000.0;  // a float's step is under 1 mm up to 8,192 m
   if (std::max({std::abs(all.min_x), std::abs(all.max_x), std::abs(all.min_y),
                 std::abs(all.max_y)}) <= kFloatExactM) {
@@ -173,13 +171,17 @@ Point2 MeshOrigin(const Map& map) {
   return {std::round(0.5 * (all.min_x + all.max_x)), std::round(0.5 * (all.min_y + all.max_y))};
 }
 
+}  // namespace
+
+Point2 MeshOrigin(const Map& map) { return OriginOfBounds(RoadBounds(map)); }
+
 Mesh BuildStaticMesh(const Map& map, const StaticSceneParams& params) {
   Mesh mesh;
-  const Point2 origin = MeshOrigin(map);
+  const Box2 all = RoadBounds(map);
+  const Point2 origin = OriginOfBounds(all);
   mesh.origin_x_m = origin.x;
   mesh.origin_y_m = origin.y;
   // Terrain below everything.
-  const Box2 all = RoadBounds(map);
   const double m = params.terrain_margin_m;
   AddQuad(&mesh, {all.min_x - m, all.min_y - m, -0.05}, {all.max_x + m, all.min_y - m, -0.05},
           {all.max_x + m, all.max_y + m, -0.05}, {all.min_x - m, all.max_y + m, -0.05},

@@ -101,10 +101,6 @@ std::string FirstNetconvertError(const fs::path& log) {
   return "";
 }
 
-bool HaveProgram(const std::string& name) {
-  return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0;
-}
-
 // Unpacks a gzipped network, a bzip2 or a PBF extract into plain XML at `xml`; throws naming the
 // input and the program's complaint, or what to install.
 void UnpackToXml(const std::string& input, InputFormat format, const fs::path& xml,
@@ -120,7 +116,7 @@ void UnpackToXml(const std::string& input, InputFormat format, const fs::path& x
                      : format == InputFormat::kOsmBzip2
                          ? Unpacker{"bzip2", "bzip2", "bzip2", "bzip2 -dc " + in + " > " + to}
                          : Unpacker{"gzip", "gzip", "gzip", "gzip -dc " + in + " > " + to};
-  if (!HaveProgram(u.program)) {
+  if (FindProgram(u.program).empty()) {
     throw std::runtime_error(input + ": reading it needs " + u.program + " (apt-get install " +
                              u.package + "; scripts/install-deps.sh installs it)");
   }
@@ -249,7 +245,7 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
   } else if (input.format == InputFormat::kSumoNetworkGzip) {
     UnpackToXml(o.osm_path, input.format, net, dir / "unpack.log");
   } else {
-    if (!HaveProgram("netconvert")) {
+    if (FindProgram("netconvert").empty()) {
       throw std::runtime_error(o.osm_path +
                                ": converting it needs SUMO's netconvert, which is "
                                "not on PATH (apt-get install sumo; scripts/install-deps.sh)");
@@ -298,6 +294,10 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
     ExtractSumoMap(net.string(), *sumo);
     sumo->Close();
   }
+  if (graph.edges.empty()) {
+    throw std::runtime_error(net.string() + ": no lane of this network allows cars (from " +
+                             o.osm_path + ": footways, cycleways or rail only?)");
+  }
   std::mt19937_64 rng(o.seed);
   std::ostringstream suite;
   suite << "# Scenarios on random routes through " << fs::path(o.osm_path).filename().string()
@@ -322,10 +322,6 @@ int RunImportOsm(const ImportOsmOptions& o, std::ostream& out) {
       << ", speed_mps: " << StartSpeedMps(first) << "}\n";
     suite << "  - " << YamlQuoted("scenarios/" + name + ".yaml") << "\n";
     ++written;
-  }
-  if (graph.edges.empty()) {
-    throw std::runtime_error(net.string() + ": no lane of this network allows cars (from " +
-                             o.osm_path + ": footways, cycleways or rail only?)");
   }
   if (written == 0) {
     throw std::runtime_error(

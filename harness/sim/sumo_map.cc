@@ -81,35 +81,34 @@ Map Extract(const std::string& network_path, SumoClient& sumo) {
   std::map<std::string, size_t> segment_of_edge;
   const std::vector<std::string> lane_ids = sumo.LaneIds();
   const LaneClasses classes = ClassifyLanes(sumo, lane_ids);
-  const auto is_road = [&](const std::string& id) {
+  const auto use_of = [&](const std::string& id) {
     auto it = classes.use_of_lane.find(id);
-    return it != classes.use_of_lane.end() && it->second == LaneUse::kRoad;
+    return it == classes.use_of_lane.end() ? LaneUse::kNone : it->second;
   };
   // Junctions that some lane connector passes through, and those a road or path enters or leaves
   // or crosses: a junction of railways or waterways alone is no intersection (a level crossing
   // is one, and so is the junction a road ends in even where only a tram line goes on).
   std::set<std::string> junctions_with_connectors, junctions_kept;
-  const auto kept = [&](const std::string& id) {
-    return classes.use_of_lane.at(id) != LaneUse::kNone;
-  };
   for (const std::string& lane_id : lane_ids) {
-    if (IsInternal(lane_id)) {
+    const LaneUse use = use_of(lane_id);
+    const bool internal = IsInternal(lane_id);
+    // Links are read once: for the junction a lane leads into, and a road lane's successors.
+    const std::vector<SumoLaneLink> links =
+        internal && use != LaneUse::kRoad ? std::vector<SumoLaneLink>{} : sumo.LaneLinks(lane_id);
+    if (internal) {
       const std::string junction = JunctionOfInternalEdge(sumo.LaneEdge(lane_id));
       junctions_with_connectors.insert(junction);
-      if (kept(lane_id)) junctions_kept.insert(junction);
-      continue;
-    }
-    for (const SumoLaneLink& link : sumo.LaneLinks(lane_id)) {
-      if (link.approached_internal.empty() || !classes.use_of_lane.count(link.approached_lane)) {
-        continue;
+      if (use != LaneUse::kNone) junctions_kept.insert(junction);
+    } else {
+      for (const SumoLaneLink& link : links) {
+        if (link.approached_internal.empty() || !classes.use_of_lane.count(link.approached_lane)) {
+          continue;
+        }
+        if (use != LaneUse::kNone || use_of(link.approached_lane) != LaneUse::kNone) {
+          junctions_kept.insert(JunctionOfInternalEdge(sumo.LaneEdge(link.approached_internal)));
+        }
       }
-      if (kept(lane_id) || kept(link.approached_lane)) {
-        junctions_kept.insert(JunctionOfInternalEdge(sumo.LaneEdge(link.approached_internal)));
-      }
     }
-  }
-  for (const std::string& lane_id : lane_ids) {
-    const LaneUse use = classes.use_of_lane.at(lane_id);
     if (use == LaneUse::kNone) continue;
     std::vector<Point2> centerline = sumo.LaneShape(lane_id);
     const double width = sumo.LaneWidth(lane_id);
@@ -135,10 +134,10 @@ Map Extract(const std::string& network_path, SumoClient& sumo) {
     lane.centerline = std::move(centerline);
     lane.width_m = width;
     lane.speed_limit_mps = sumo.LaneMaxSpeed(lane_id);
-    for (const SumoLaneLink& link : sumo.LaneLinks(lane_id)) {
+    for (const SumoLaneLink& link : links) {
       const std::string next =
           link.approached_internal.empty() ? link.approached_lane : link.approached_internal;
-      if (is_road(next)) lane.successor_ids.push_back(next);
+      if (use_of(next) == LaneUse::kRoad) lane.successor_ids.push_back(next);
     }
     if (!lane.is_connector) {
       auto it = segment_of_edge.find(lane.road_segment_id);
