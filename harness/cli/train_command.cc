@@ -126,6 +126,10 @@ std::function<int()> AddRftCommand(CLI::App& app) {
                 "A sample also costs -this from the first point NAVSIM's time-to-collision test "
                 "fails (not the paper's; non-reactive only)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--reverse-reward", o->reverse_reward,
+                "A sample also costs -this from its first point more than 0.25 m behind the plan's "
+                "start: no backing up (not the paper's; non-reactive only)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--expert-anchor", o->expert_anchor,
                 "Add this x the mean squared distance (m^2) of the plan from PDM-Closed's plan from "
                 "the same state: the expert labels the states GRPO drives to (not the paper's; "

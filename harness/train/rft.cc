@@ -22,6 +22,7 @@
 #include "harness/train/data_parallel.h"
 #include "harness/train/offroad_reward.h"
 #include "harness/train/progress_reward.h"
+#include "harness/train/reverse_reward.h"
 #include "harness/train/rft_settings.h"
 #include "harness/train/state_pick.h"
 #include "harness/train/tick_sample.h"
@@ -70,10 +71,11 @@ struct RewardTerms {
   double interval_s = 0.5;
   double ttc_reward = 0.0;      // RftOptions::ttc_reward
   double offroad_weight = 0.0;  // RftOptions::offroad_weight with offroad_reward, else 0 (off)
+  double reverse_reward = 0.0;  // RftOptions::reverse_reward
 };
 
 // The non-reactive rewards [G * T] of G samples xy [G, T, 2] from state s: the collision reward
-// against the recorded futures, combined with the TTC and off-road terms by their minimum. With
+// against the recorded futures, combined with the TTC, off-road and reversing terms by their minimum. With
 // `collided`, adds the samples whose collision reward alone fails at their last point.
 std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftState& s,
                                       const RewardTerms& terms, int* collided = nullptr) {
@@ -86,6 +88,8 @@ std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftSt
                      terms.ttc_reward);
   if (terms.offroad_weight > 0.0)
     CombineByMinimum(r, OffRoadRewards(xy, G, T, s.X_W_ego, *s.drivable), terms.offroad_weight);
+  if (terms.reverse_reward > 0.0)
+    CombineByMinimum(r, ReverseRewards(xy, G, T), terms.reverse_reward);
   return r;
 }
 
@@ -334,6 +338,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --ttc-reward is implemented for the non-reactive reward only; drop "
         "--reactive or --ttc-reward");
+  if (o.reverse_reward > 0.0 && o.reactive)
+    throw std::invalid_argument(
+        "wrft rft: --reverse-reward is implemented for the non-reactive reward only; drop "
+        "--reactive or --reverse-reward");
   if (o.expert_anchor > 0.0 && o.reactive)
     throw std::invalid_argument(
         "wrft rft: --expert-anchor labels the recorded states of the non-reactive episodes only; "
@@ -352,6 +360,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                     {"--reference-across", o.reference_across},
                                     {"--lateral-spread", o.lateral_spread},
                                     {"--ttc-reward", o.ttc_reward},
+                                    {"--reverse-reward", o.reverse_reward},
                                     {"--expert-anchor", o.expert_anchor}}) {
     if (!(value >= 0.0 && std::isfinite(value)))
       throw std::invalid_argument(std::string("wrft rft: ") + flag + " must be a finite number >= 0");
@@ -450,6 +459,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.lateral_spread > 0.0) out << "; samples shifted sideways by N(0, " << o.lateral_spread << "^2) m (ratios across too)";
   if (o.reference_heading) out << "; the reference term holds the headings too";
   if (o.ttc_reward > 0.0) out << "; reward min -" << o.ttc_reward << " where NAVSIM's TTC fails";
+  if (o.reverse_reward > 0.0) out << "; reward min -" << o.reverse_reward << " behind the start";
   if (o.progress_reward > 0.0) out << "; reward + " << o.progress_reward << " x EP";
   if (o.std_floor > 0.0) out << ", group std floored at " << o.std_floor;
   if (o.reference_across > 0.0) out << "; + " << o.reference_across << " x the offset across the reference path";
@@ -465,7 +475,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   const StateLabels labels{o.offroad_reward, cfg.previous_frame_input, expert.get(), T,
                            cfg.traj_interval_s};
   const RewardTerms reward_terms{rule, cfg.traj_interval_s, o.ttc_reward,
-                                 o.offroad_reward ? o.offroad_weight : 0.0};
+                                 o.offroad_reward ? o.offroad_weight : 0.0, o.reverse_reward};
   // --informative-states: a candidate's id in the job is episode * kTickStride + its window.
   constexpr int64_t kTickStride = int64_t{1} << 20;
   while (iteration < o.iterations) {

@@ -110,6 +110,10 @@ struct RftOptions {
   // point where NAVSIM's TTC test fails (TimeToCollisionRewards, collision_reward.h), the rewards
   // combined by their minimum, so a collision still costs -1. Non-reactive reward only.
   double ttc_reward = 0.0;
+  // A no-reversing term (not the paper's): a sample also costs -reverse_reward from its first
+  // point behind the plan's start (ReverseRewards, reverse_reward.h), combined by the minimum
+  // like the TTC term. Non-reactive reward only. 0: off.
+  double reverse_reward = 0.0;
   // An expert anchor (not the paper's): + expert_anchor * the mean squared distance (m^2) of the
   // executed plan from PDM-Closed's plan from the same state, each recorded state labelled by the
   // privileged expert as DAgger labels the learner's states. The KL and the reference term hold

@@ -35,6 +35,7 @@ nlohmann::json Settings(const RftOptions& o) {
           {"--reference-across", o.reference_across},
           {"--lateral-spread", o.lateral_spread},
           {"--ttc-reward", o.ttc_reward},
+          {"--reverse-reward", o.reverse_reward},
           {"--expert-anchor", o.expert_anchor},
           {"--informative-states", o.informative_states}};
 }

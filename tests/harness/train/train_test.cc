@@ -20,6 +20,7 @@
 #include "harness/train/collect.h"
 #include "harness/train/collision_reward.h"
 #include "harness/train/offroad_reward.h"
+#include "harness/train/reverse_reward.h"
 #include "harness/train/progress_reward.h"
 #include "harness/train/dataset.h"
 #include "harness/train/imitation.h"
@@ -291,6 +292,31 @@ TEST(OffRoadReward, DriftingOffARoadIsMinusOneFromTheFirstCornerOutsideStayingOn
   // The front bumper (4.049 m ahead of the axle) passes y = 120 when the axle passes 35.95 m
   // along: point 7 (40 m) and no earlier one.
   for (int j = 0; j < T; ++j) EXPECT_EQ(end[j], j >= 7 ? -1.0f : 0.0f) << j;
+}
+
+TEST(ReverseReward, BackingUpIsMinusOneFromTheFirstPointBehindTheStartDrivingOnIsZero) {
+  const int T = 8;
+  std::vector<float> xy;
+  // Sample 0 drives on at 1 m per point; sample 1 stands, then backs up 0.1 m per point from
+  // point 3 on (-0.1, -0.2, -0.3, ...); sample 2 stops and creeps back 0.2 m in all, within the
+  // tolerance; sample 3 turns more than 90 degrees but stays ahead of its start line.
+  for (int j = 0; j < T; ++j) xy.insert(xy.end(), {1.0f * (j + 1), 0.0f});
+  for (int j = 0; j < T; ++j) xy.insert(xy.end(), {j < 3 ? 0.0f : -0.1f * (j - 2), 0.05f});
+  for (int j = 0; j < T; ++j) xy.insert(xy.end(), {j < 4 ? 0.5f : 0.3f, 0.0f});
+  for (int j = 0; j < T; ++j) {
+    const float a = 0.3f * (j + 1);  // up to 2.4 rad on a 6 m radius
+    xy.insert(xy.end(), {6.0f * std::sin(a), 6.0f * (1.0f - std::cos(a))});
+  }
+  const std::vector<float> r = ReverseRewards(xy.data(), 4, T);
+  for (int j = 0; j < T; ++j) EXPECT_EQ(r[j], 0.0f) << j;
+  // Sample 1 passes 0.25 m behind its start at point 5 (-0.3 m).
+  for (int j = 0; j < T; ++j) EXPECT_EQ(r[T + j], j >= 5 ? -1.0f : 0.0f) << j;
+  for (int j = 0; j < T; ++j) EXPECT_EQ(r[2 * T + j], 0.0f) << j;
+  for (int j = 0; j < T; ++j) EXPECT_EQ(r[3 * T + j], 0.0f) << j;
+  // With no tolerance sample 1 fails from its first backward point.
+  const std::vector<float> strict = ReverseRewards(xy.data(), 4, T, 0.0);
+  for (int j = 0; j < T; ++j) EXPECT_EQ(strict[T + j], j >= 3 ? -1.0f : 0.0f) << j;
+  EXPECT_THROW(ReverseRewards(xy.data(), 4, T, std::nan("")), std::invalid_argument);
 }
 
 TEST(CombineByMinimum, APointCostsTheLargestWeightAmongTheTermsThatFailThere) {
