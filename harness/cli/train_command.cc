@@ -127,8 +127,11 @@ std::function<int()> AddRftCommand(CLI::App& app) {
                 "fails (not the paper's; non-reactive only)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--reverse-reward", o->reverse_reward,
-                "A sample also costs -this from its first point more than 0.25 m behind the plan's "
-                "start: no backing up (not the paper's; non-reactive only)")
+                "A sample also costs -this from its first point more than --reverse-tolerance "
+                "behind the plan's start: no backing up (not the paper's; non-reactive only)")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--reverse-tolerance", o->reverse_tolerance_m,
+                "With --reverse-reward: metres behind the start a point may lie (default 0.25)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--expert-anchor", o->expert_anchor,
                 "Add this x the mean squared distance (m^2) of the plan from PDM-Closed's plan from "

@@ -93,7 +93,8 @@ std::string Diff(double v, double ref) {
 // Episode figures of a run: at-fault collision windows per 100 windows, executed collision steps,
 // off-road seconds and route completion (means over ok episodes).
 std::map<std::string, double> EpisodeFigures(const Run& r) {
-  double windows = 0, at_fault = 0, executed = 0, off = 0, route = 0;
+  double windows = 0, at_fault = 0, executed = 0, off = 0, route = 0, reversing = 0;
+  int with_reversing = 0;
   int n = 0, failed = 0;
   for (const auto& [name, e] : r.episodes) {
     if (!e.value("ok", false)) {
@@ -105,11 +106,17 @@ std::map<std::string, double> EpisodeFigures(const Run& r) {
     at_fault += e.value("at_fault_collisions", 0);
     executed += e.value("executed_collisions", 0);
     off += e.value("off_road_s", 0.0);
+    if (e.contains("reversing_s")) {
+      reversing += e["reversing_s"].get<double>();
+      ++with_reversing;
+    }
     route += e.value("route_completion", 0.0);
   }
   return {{"at_fault_per_100_windows", windows > 0 ? 100.0 * at_fault / windows : NAN},
           {"executed_collision_steps", executed},
           {"off_road_s_per_episode", n ? off / n : NAN},
+          // NaN for runs made before wrft recorded it.
+          {"reversing_s_per_episode", with_reversing ? reversing / with_reversing : NAN},
           {"route_completion", n ? route / n : NAN},
           {"failed_scenarios", static_cast<double>(failed)}};
 }
@@ -221,12 +228,14 @@ CompareResult CompareRuns(const CompareOptions& o, std::ostream& out) {
     cj["runs"][i]["label"] = runs[i].label;
   }
   md << "\n## Episode figures\n\n| run | at-fault collision windows per 100 | executed collision "
-        "steps | off-road s per episode | route completion |\n|---|---|---|---|---|\n";
+        "steps | off-road s per episode | reversing s per episode | route completion "
+        "|\n|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < runs.size(); ++i) {
     const auto f = EpisodeFigures(runs[i]);
     md << "| " << runs[i].label << " | " << Num(f.at("at_fault_per_100_windows"), 2) << " | "
        << Num(f.at("executed_collision_steps"), 0) << " | " << Num(f.at("off_road_s_per_episode"), 2)
-       << " | " << Num(f.at("route_completion"), 3) << " |\n";
+       << " | " << Num(f.at("reversing_s_per_episode"), 2) << " | "
+       << Num(f.at("route_completion"), 3) << " |\n";
     for (const auto& [k, v] : f) cj["runs"][i]["episodes"][k] = v;
   }
   GroupTable(md, runs, "per_family", "family");

@@ -192,7 +192,11 @@ bool AddWindow(WindowResult&& w, EpisodeResult* r) {
   return worst;
 }
 
-// One executed 0.1 s step of the ego: off-road time, box overlaps, time to collision.
+// Below this body-frame speed the ego counts as reversing (m/s): the tracker's own stops settle
+// within a few centimetres per second of zero.
+constexpr double kReversingSpeedMps = -0.1;
+
+// One executed 0.1 s step of the ego: off-road and reversing time, box overlaps, time to collision.
 void AddExecutedStep(const EgoState& ego, const std::vector<AgentBox>& agents,
                      const scoring::MapIndex& index, const scoring::VehicleParams& vehicle,
                      double* ttc_min, EpisodeResult* r) {
@@ -200,6 +204,7 @@ void AddExecutedStep(const EgoState& ego, const std::vector<AgentBox>& agents,
   bool off = false;
   for (const Point2& c : corners) off = off || !index.drivable.AnyContains(c);
   if (off) r->off_road_s += 0.1;
+  if (ego.velocity_body_mps.x < kReversingSpeedMps) r->reversing_s += 0.1;
   for (const AgentBox& a : agents) {
     if (scoring::QuadsOverlap(corners, a.CornersWorld())) {
       ++r->executed_collisions;

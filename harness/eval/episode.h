@@ -45,6 +45,7 @@ struct EpisodeResult {
   std::string cls_name;
   ClosedLoopScore cls;
   double off_road_s = 0.0;        // time with an ego corner outside the drivable area
+  double reversing_s = 0.0;       // time the ego drove backwards (body speed below -0.1 m/s)
   double route_completion = 0.0;  // progress along the route centerline / its length, [0, 1]
   int comfort_violations = 0;     // windows with C = 0
   double min_ttc_s = 0.0;         // smallest time to collision seen (constant velocities), capped

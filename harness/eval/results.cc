@@ -119,6 +119,7 @@ void WriteEpisode(const std::string& out_dir, int index, const EpisodeResult& e,
   j["at_fault_collisions"] = e.at_fault_collisions;
   j["executed_collisions"] = e.executed_collisions;
   j["off_road_s"] = e.off_road_s;
+  j["reversing_s"] = e.reversing_s;
   j["route_completion"] = e.route_completion;
   j["comfort_violations"] = e.comfort_violations;
   j["min_ttc_s"] = e.min_ttc_s;
@@ -278,7 +279,7 @@ RunTotals Finalize(const std::string& out_dir) {
          "collision_overlap_s,collision_events,at_fault_collision_events,at_fault_vehicle_events,"
          "at_fault_vru_events,at_fault_static_events,not_at_fault_collision_events,cls_name,cls";
   for (const char* c : kClsColumns) eps << ",cls_" << c;
-  eps << "\n";
+  eps << ",reversing_s\n";
   std::setprecision(6);
   // Column means over windows; a null (EC without a previous plan) or absent column is skipped
   // for that window, as NAVSIM skips NaN.
@@ -340,6 +341,9 @@ RunTotals Finalize(const std::string& out_dir) {
       eps << ",";
       for (size_t i = 0; i < std::size(kClsColumns); ++i) eps << ",";
     }
+    // Episode files written before the column existed have none: left empty, not 0.
+    eps << ",";
+    if (e.contains("reversing_s")) eps << e["reversing_s"].get<double>();
     eps << "\n";
     for (const auto& t : e["tags"]) ++per_tag[t.get<std::string>()].scenarios;
     ++per_family[e["family"].get<std::string>()].scenarios;

@@ -72,6 +72,7 @@ struct RewardTerms {
   double ttc_reward = 0.0;      // RftOptions::ttc_reward
   double offroad_weight = 0.0;  // RftOptions::offroad_weight with offroad_reward, else 0 (off)
   double reverse_reward = 0.0;  // RftOptions::reverse_reward
+  double reverse_tolerance_m = kReverseToleranceM;  // RftOptions::reverse_tolerance_m
 };
 
 // The non-reactive rewards [G * T] of G samples xy [G, T, 2] from state s: the collision reward
@@ -89,7 +90,8 @@ std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftSt
   if (terms.offroad_weight > 0.0)
     CombineByMinimum(r, OffRoadRewards(xy, G, T, s.X_W_ego, *s.drivable), terms.offroad_weight);
   if (terms.reverse_reward > 0.0)
-    CombineByMinimum(r, ReverseRewards(xy, G, T), terms.reverse_reward);
+    CombineByMinimum(r, ReverseRewards(xy, G, T, terms.reverse_tolerance_m),
+                     terms.reverse_reward);
   return r;
 }
 
@@ -338,6 +340,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --ttc-reward is implemented for the non-reactive reward only; drop "
         "--reactive or --ttc-reward");
+  if (o.reverse_tolerance_m != kReverseToleranceM && !(o.reverse_reward > 0.0))
+    throw std::invalid_argument(
+        "wrft rft: --reverse-tolerance sets where --reverse-reward starts to cost; add "
+        "--reverse-reward or drop --reverse-tolerance");
   if (o.reverse_reward > 0.0 && o.reactive)
     throw std::invalid_argument(
         "wrft rft: --reverse-reward is implemented for the non-reactive reward only; drop "
@@ -361,6 +367,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                     {"--lateral-spread", o.lateral_spread},
                                     {"--ttc-reward", o.ttc_reward},
                                     {"--reverse-reward", o.reverse_reward},
+                                    {"--reverse-tolerance", o.reverse_tolerance_m},
                                     {"--expert-anchor", o.expert_anchor}}) {
     if (!(value >= 0.0 && std::isfinite(value)))
       throw std::invalid_argument(std::string("wrft rft: ") + flag + " must be a finite number >= 0");
@@ -459,7 +466,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.lateral_spread > 0.0) out << "; samples shifted sideways by N(0, " << o.lateral_spread << "^2) m (ratios across too)";
   if (o.reference_heading) out << "; the reference term holds the headings too";
   if (o.ttc_reward > 0.0) out << "; reward min -" << o.ttc_reward << " where NAVSIM's TTC fails";
-  if (o.reverse_reward > 0.0) out << "; reward min -" << o.reverse_reward << " behind the start";
+  if (o.reverse_reward > 0.0)
+    out << "; reward min -" << o.reverse_reward << " from " << o.reverse_tolerance_m
+        << " m behind the start";
   if (o.progress_reward > 0.0) out << "; reward + " << o.progress_reward << " x EP";
   if (o.std_floor > 0.0) out << ", group std floored at " << o.std_floor;
   if (o.reference_across > 0.0) out << "; + " << o.reference_across << " x the offset across the reference path";
@@ -475,7 +484,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   const StateLabels labels{o.offroad_reward, cfg.previous_frame_input, expert.get(), T,
                            cfg.traj_interval_s};
   const RewardTerms reward_terms{rule, cfg.traj_interval_s, o.ttc_reward,
-                                 o.offroad_reward ? o.offroad_weight : 0.0, o.reverse_reward};
+                                 o.offroad_reward ? o.offroad_weight : 0.0, o.reverse_reward,
+                                 o.reverse_tolerance_m};
   // --informative-states: a candidate's id in the job is episode * kTickStride + its window.
   constexpr int64_t kTickStride = int64_t{1} << 20;
   while (iteration < o.iterations) {

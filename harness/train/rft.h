@@ -12,6 +12,7 @@
 #include <string>
 
 #include "harness/train/distributed_options.h"
+#include "harness/train/reverse_reward.h"
 
 namespace wrft::train {
 
@@ -114,6 +115,8 @@ struct RftOptions {
   // point behind the plan's start (ReverseRewards, reverse_reward.h), combined by the minimum
   // like the TTC term. Non-reactive reward only. 0: off.
   double reverse_reward = 0.0;
+  // How far behind the start a point may lie before it counts as reversing (m; kReverseToleranceM).
+  double reverse_tolerance_m = kReverseToleranceM;
   // An expert anchor (not the paper's): + expert_anchor * the mean squared distance (m^2) of the
   // executed plan from PDM-Closed's plan from the same state, each recorded state labelled by the
   // privileged expert as DAgger labels the learner's states. The KL and the reference term hold

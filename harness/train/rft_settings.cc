@@ -36,6 +36,7 @@ nlohmann::json Settings(const RftOptions& o) {
           {"--lateral-spread", o.lateral_spread},
           {"--ttc-reward", o.ttc_reward},
           {"--reverse-reward", o.reverse_reward},
+          {"--reverse-tolerance", o.reverse_tolerance_m},
           {"--expert-anchor", o.expert_anchor},
           {"--informative-states", o.informative_states}};
 }

@@ -270,6 +270,35 @@ def forward(self, images, status):
   EXPECT_GT(e["mean"]["score"].get<double>(), 0.5);
 }
 
+// episodes.csv times the ego driving backwards: a plan that backs up at 1 m/s is reversing, one
+// that keeps the speed is not.
+TEST(RunSuite, ABackingUpPlanIsTimedReversing) {
+  torch::jit::Module m("BackUp");
+  m.define(R"(
+def forward(self, images, status):
+    t = torch.arange(1, 9).float() * 0.5
+    z = torch.zeros(8)
+    return torch.stack([-t, z, z], 1).unsqueeze(0)
+)");
+  const fs::path dir = Fresh("backup");
+  fs::create_directories(dir);
+  m.save((dir / "backup.pt").string());
+  const fs::path back = Fresh("backup_out"), cv = Fresh("backup_cv_out");
+  ASSERT_EQ(RunSuiteIn("smoke", "torchscript:" + (dir / "backup.pt").string(), back, "", false, 1), 0);
+  ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", cv, "", false, 1), 0);
+  auto reversing_s = [](const fs::path& run) {
+    std::istringstream lines(Slurp(run / "episodes.csv"));
+    std::string header, row;
+    std::getline(lines, header);
+    std::getline(lines, row);
+    EXPECT_EQ(header.substr(header.rfind(',') + 1), "reversing_s");
+    return std::stod(row.substr(row.rfind(',') + 1));
+  };
+  // The ego starts forwards, brakes through zero and backs up for most of the episode.
+  EXPECT_GT(reversing_s(back), 2.0);
+  EXPECT_EQ(reversing_s(cv), 0.0);
+}
+
 // A TorchScript model that breaks the contract stops the run after its first scenario, with
 // exit code 5, the scenario recorded as failed with the returned shape, no C++ backtrace.
 TEST(RunSuite, TorchScriptOfTheWrongShapeStopsTheRun) {
