@@ -91,7 +91,7 @@ std::string Diff(double v, double ref) {
 }
 
 // Episode figures of a run: at-fault collision windows per 100 windows, executed collision steps,
-// off-road seconds and route completion (means over ok episodes).
+// off-road and reversing seconds and route completion (means over ok episodes).
 std::map<std::string, double> EpisodeFigures(const Run& r) {
   double windows = 0, at_fault = 0, executed = 0, off = 0, route = 0, reversing = 0;
   int with_reversing = 0;

@@ -76,8 +76,8 @@ struct RewardTerms {
 };
 
 // The non-reactive rewards [G * T] of G samples xy [G, T, 2] from state s: the collision reward
-// against the recorded futures, combined with the TTC, off-road and reversing terms by their minimum. With
-// `collided`, adds the samples whose collision reward alone fails at their last point.
+// against the recorded futures, combined with the TTC, off-road and reversing terms by their
+// minimum. With `collided`, adds the samples whose collision reward alone fails at their last point.
 std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftState& s,
                                       const RewardTerms& terms, int* collided = nullptr) {
   std::vector<float> r = CollisionRewards(xy, G, T, terms.interval_s, s.agents, {}, terms.rule);
