@@ -235,18 +235,20 @@ void WriteReports(const std::string& out_dir, const json& summary,
      << headline << ".\n\n## Scenarios\n\n| scenario | mean " << headline
      << " | at-fault "
         "windows | "
-        "executed collisions | off-road s | route completion | comfort violations | min TTC s |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+        "executed collisions | off-road s | reversing s | route completion | comfort violations | "
+        "min TTC s |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   for (const json& e : episodes) {
     if (!e["ok"].get<bool>()) {
       md << "| " << e["scenario"].get<std::string>()
-         << " | FAILED: " << e["error"].get<std::string>() << " | | | | | | |\n";
+         << " | FAILED: " << e["error"].get<std::string>() << " | | | | | | | |\n";
       continue;
     }
     md << "| " << e["scenario"].get<std::string>() << " | " << Fmt(e.value(episode_key, json()))
        << " | "
        << e["at_fault_collisions"] << " | " << e["executed_collisions"] << " | "
-       << Fmt(e["off_road_s"], 1) << " | " << Fmt(e["route_completion"], 2) << " | "
+       << Fmt(e["off_road_s"], 1) << " | " << Fmt(e.value("reversing_s", json()), 1) << " | "
+       << Fmt(e["route_completion"], 2) << " | "
        << e["comfort_violations"] << " | " << Fmt(e["min_ttc_s"], 1) << " |\n";
   }
   WriteFileAtomically((fs::path(out_dir) / "report.md").string(), md.str());

@@ -11,6 +11,7 @@
 #include "harness/cli/merge_command.h"
 #include "harness/cli/regress_command.h"
 #include "harness/cli/run_command.h"
+#include "harness/eval/compare.h"
 #include "model/checkpoint.h"
 #include "model/networks.h"
 #include "render/rig.h"
@@ -295,8 +296,21 @@ def forward(self, images, status):
     return std::stod(row.substr(row.rfind(',') + 1));
   };
   // The ego starts forwards, brakes through zero and backs up for most of the episode.
-  EXPECT_GT(reversing_s(back), 2.0);
+  const double backing_s = reversing_s(back);
+  EXPECT_GT(backing_s, 2.0);
   EXPECT_EQ(reversing_s(cv), 0.0);
+  EXPECT_THAT(Slurp(back / "report.md"), HasSubstr("| reversing s |"));
+  // wrft compare's episode figures carry it per episode (one episode here).
+  CompareOptions compare;
+  compare.run_dirs = {cv.string(), back.string()};
+  compare.out_dir = Fresh("backup_compare").string();
+  std::ostringstream log;
+  CompareRuns(compare, log);
+  const auto figures = nlohmann::json::parse(Slurp(fs::path(compare.out_dir) / "compare.json"));
+  EXPECT_EQ(figures["runs"][0]["episodes"]["reversing_s_per_episode"].get<double>(), 0.0);
+  // episodes.csv prints 6 significant digits.
+  EXPECT_NEAR(figures["runs"][1]["episodes"]["reversing_s_per_episode"].get<double>(), backing_s,
+              1e-4);
 }
 
 // A TorchScript model that breaks the contract stops the run after its first scenario, with
