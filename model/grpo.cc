@@ -9,8 +9,8 @@ namespace {
 constexpr double kLog2Pi = 1.8378770664093453;  // log(2 pi)
 
 // Per point the unit normal left of the plan's tangent (PlanSpeedDirection's); 0 where it stands.
-torch::Tensor UnitLeftNormal(const torch::Tensor& points) {
-  const torch::Tensor direction = PlanSpeedDirection(points);
+torch::Tensor UnitLeftNormal(const torch::Tensor& points, double standing_chord_m = 0.0) {
+  const torch::Tensor direction = PlanSpeedDirection(points, standing_chord_m);
   const torch::Tensor tangent = direction / direction.norm(2, -1, true).clamp_min(1e-6);
   return torch::stack({-tangent.select(-1, 1), tangent.select(-1, 0)}, -1);
 }
@@ -92,7 +92,7 @@ torch::Tensor StepsFromPoints(const torch::Tensor& points) {
       {points.narrow(-2, 0, 1), points.narrow(-2, 1, T - 1) - points.narrow(-2, 0, T - 1)}, -2);
 }
 
-torch::Tensor PlanSpeedDirection(const torch::Tensor& points) {
+torch::Tensor PlanSpeedDirection(const torch::Tensor& points, double standing_chord_m) {
   const int64_t T = points.size(-2);
   const torch::Tensor steps = StepsFromPoints(points);  // from the origin, then point to point
   const torch::Tensor arc = steps.norm(2, -1, /*keepdim=*/true).cumsum(-2);
@@ -100,14 +100,18 @@ torch::Tensor PlanSpeedDirection(const torch::Tensor& points) {
   const torch::Tensor origin = torch::zeros_like(points.narrow(-2, 0, 1));
   const torch::Tensor before = torch::cat({origin, points.narrow(-2, 0, T - 1)}, -2);
   const torch::Tensor after = torch::cat({points.narrow(-2, 1, T - 1), points.narrow(-2, T - 1, 1)}, -2);
-  const torch::Tensor chord = after - before;
+  torch::Tensor chord = after - before;
+  if (standing_chord_m > 0.0) {
+    const torch::Tensor lean = (standing_chord_m - chord.norm(2, -1, true)).clamp_min(0.0);
+    chord = chord + torch::cat({lean, torch::zeros_like(lean)}, -1);
+  }
   const torch::Tensor tangent = chord / chord.norm(2, -1, true).clamp_min(1e-6);
   return arc * tangent;
 }
 
-torch::Tensor PlanLateralDirection(const torch::Tensor& points) {
+torch::Tensor PlanLateralDirection(const torch::Tensor& points, double standing_chord_m) {
   const int64_t T = points.size(-2);
-  const torch::Tensor normal = UnitLeftNormal(points);
+  const torch::Tensor normal = UnitLeftNormal(points, standing_chord_m);
   const double half = std::max<int64_t>(1, T / 2);
   const torch::Tensor ramp =
       (torch::arange(1, T + 1, points.options()) / half).clamp_max(1.0).unsqueeze(-1);  // [T, 1]

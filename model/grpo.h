@@ -76,13 +76,21 @@ struct GrpoTerms {
 // speed, to first order in z: point j moves by z * s_j * t_j, s_j its arc length from the ego's
 // origin along the plan, t_j the unit tangent there (from its neighbours; the last point's from
 // the one before). A plan that stands (no length) gives 0. [..., T, 2] -> [..., T, 2].
-torch::Tensor PlanSpeedDirection(const torch::Tensor& points);
+//
+// standing_chord_m > 0 (not the paper's; `wrft rft --standing-forward`): where the chord between a
+// point's neighbours is shorter than that, its tangent leans towards straight ahead (the ego
+// frame's +x), wholly so at a chord of 0: the tangent of chord + (standing_chord_m - |chord|) x
+// (1, 0). A standing plan's points scatter by centimetres, so their chords point anywhere, and
+// the along-plan ratios (PlanScaleSpread) would move a waiting plan's points along those random
+// directions, sideways and backwards, towards whichever sample kept clear. Chords at least that
+// long keep their own tangent exactly.
+torch::Tensor PlanSpeedDirection(const torch::Tensor& points, double standing_chord_m = 0.0);
 
 // The direction a plan's points move when it is shifted w metres to its left, reaching the full
 // shift over the first half of its points (2 s of an 8-point, 4 s plan) and keeping it: per point
 // min(1, (j + 1) / (T / 2)) times the unit normal (left of the tangent PlanSpeedDirection takes),
 // 0 where the plan stands. [..., T, 2] -> [..., T, 2] (unit-free: multiply by w in m).
-torch::Tensor PlanLateralDirection(const torch::Tensor& points);
+torch::Tensor PlanLateralDirection(const torch::Tensor& points, double standing_chord_m = 0.0);
 
 // A sampling distribution wider than the Gaussian head along one direction per point: the
 // samples were drawn as mu + z * direction + eps (ScaledPlanLogProb). direction [G, T, 2], fixed

@@ -344,6 +344,8 @@ class Env {
       e["mean_pdms"] = r.mean_pdms;
       e["mean_epdms"] = r.mean_epdms;
       e["route_completion"] = r.route_completion;
+      e["off_road_s"] = r.off_road_s;
+      e["reversing_s"] = r.reversing_s;
       e["at_fault_collisions"] = r.at_fault_collisions;
       e["collision_events"] = static_cast<int>(r.collision_events.size());
       e["cls_name"] = r.cls_name;

@@ -133,6 +133,10 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_option("--reverse-tolerance", o->reverse_tolerance_m,
                 "With --reverse-reward: metres behind the start a point may lie (default 0.25)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--standing-forward", o->standing_forward_m,
+                "Where the mean plan stands (neighbours closer than this, m), sample and move it "
+                "along straight ahead, not along its jitter (not the paper's; 0: off)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--expert-anchor", o->expert_anchor,
                 "Add this x the mean squared distance (m^2) of the plan from PDM-Closed's plan from "
                 "the same state: the expert labels the states GRPO drives to (not the paper's; "

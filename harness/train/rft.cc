@@ -110,6 +110,7 @@ struct Exploration {
   double speed_spread = 0.0;
   bool exact_retime = false;  // RftOptions::exact_retime
   double lateral_spread = 0.0;  // RftOptions::lateral_spread, m
+  double standing_forward_m = 0.0;  // RftOptions::standing_forward_m
 };
 
 // A state's group of G samples around its mean plan mu [T, 2] with the head's spread log_std
@@ -135,13 +136,13 @@ torch::Tensor DrawSamples(const torch::Tensor& mu, const torch::Tensor& log_std,
           mu.unsqueeze(0).expand({G, T, 2}), (1.0 + z.view({G, 1})) * arc.unsqueeze(0));
       samples = samples - mu.unsqueeze(0) + retimed.narrow(-1, 0, 2);
     } else {
-      samples = samples + z * model::PlanSpeedDirection(mu).unsqueeze(0);
+      samples = samples + z * model::PlanSpeedDirection(mu, e.standing_forward_m).unsqueeze(0);
     }
   }
   if (e.lateral_spread > 0.0) {
     // Drawn after z, so runs without it keep their samples.
     const torch::Tensor w = e.lateral_spread * torch::randn({G, 1, 1}, gen);
-    samples = samples + w * model::PlanLateralDirection(mu).unsqueeze(0);
+    samples = samples + w * model::PlanLateralDirection(mu, e.standing_forward_m).unsqueeze(0);
   }
   return samples.contiguous();
 }
@@ -368,6 +369,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                     {"--ttc-reward", o.ttc_reward},
                                     {"--reverse-reward", o.reverse_reward},
                                     {"--reverse-tolerance", o.reverse_tolerance_m},
+                                    {"--standing-forward", o.standing_forward_m},
                                     {"--expert-anchor", o.expert_anchor}}) {
     if (!(value >= 0.0 && std::isfinite(value)))
       throw std::invalid_argument(std::string("wrft rft: ") + flag + " must be a finite number >= 0");
@@ -450,7 +452,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   }
   const int G = cfg.group_size, T = cfg.traj_points;
   const CollisionRule rule = o.at_fault_reward ? CollisionRule::kAtFault : CollisionRule::kAnyOverlap;
-  const Exploration exploration{o.step_noise, o.speed_spread, o.exact_retime, o.lateral_spread};
+  const Exploration exploration{o.step_noise, o.speed_spread, o.exact_retime, o.lateral_spread,
+                                o.standing_forward_m};
   const model::GrpoCoefficients coef{cfg.grpo_clip_eps, cfg.kl_coef, cfg.reference_coef,
                                      cfg.entropy_coef, o.std_floor};
   out << "wrft rft: " << suite.scenarios.size() << " scenarios, G = " << G << ", "
@@ -463,6 +466,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.speed_spread > 0.0) out << ", speed scaled by 1 + N(0, " << o.speed_spread << "^2) per sample";
   if (o.exact_retime) out << " (re-timed along the path)";
   if (o.along_plan_ratio) out << "; ratios along the plan";
+  if (o.standing_forward_m > 0.0)
+    out << " (straight ahead where it stands, chords under " << o.standing_forward_m << " m)";
   if (o.lateral_spread > 0.0) out << "; samples shifted sideways by N(0, " << o.lateral_spread << "^2) m (ratios across too)";
   if (o.reference_heading) out << "; the reference term holds the headings too";
   if (o.ttc_reward > 0.0) out << "; reward min -" << o.ttc_reward << " where NAVSIM's TTC fails";
@@ -651,9 +656,11 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     torch::Tensor samples, sample_space, old_log_prob, rewards = torch::zeros({S, G, T});
     // The speed spread's direction per point: the sampling mean plan's (in the density's space),
     // for the old log-probabilities and every epoch's loss.
-    const torch::Tensor spread_direction = space(model::PlanSpeedDirection(mean_plan));
+    const torch::Tensor spread_direction =
+        space(model::PlanSpeedDirection(mean_plan, o.standing_forward_m));
     // --lateral-spread: the direction each point is shifted sideways along (unit-free).
-    const torch::Tensor lateral_direction = model::PlanLateralDirection(mean_plan);
+    const torch::Tensor lateral_direction =
+        model::PlanLateralDirection(mean_plan, o.standing_forward_m);
     {
       torch::NoGradGuard no_grad;
       const torch::Tensor mu = mean_plan.unsqueeze(1).expand({S, G, T, 2});

@@ -117,6 +117,10 @@ struct RftOptions {
   double reverse_reward = 0.0;
   // How far behind the start a point may lie before it counts as reversing (m; kReverseToleranceM).
   double reverse_tolerance_m = kReverseToleranceM;
+  // Where the mean plan stands (the chord between a point's neighbours shorter than this, m), the
+  // speed spread's and the along-plan ratios' direction leans to straight ahead
+  // (model::PlanSpeedDirection's standing_chord_m; not the paper's). 0: the chord's own tangent.
+  double standing_forward_m = 0.0;
   // An expert anchor (not the paper's): + expert_anchor * the mean squared distance (m^2) of the
   // executed plan from PDM-Closed's plan from the same state, each recorded state labelled by the
   // privileged expert as DAgger labels the learner's states. The KL and the reference term hold

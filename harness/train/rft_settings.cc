@@ -37,6 +37,7 @@ nlohmann::json Settings(const RftOptions& o) {
           {"--ttc-reward", o.ttc_reward},
           {"--reverse-reward", o.reverse_reward},
           {"--reverse-tolerance", o.reverse_tolerance_m},
+          {"--standing-forward", o.standing_forward_m},
           {"--expert-anchor", o.expert_anchor},
           {"--informative-states", o.informative_states}};
 }

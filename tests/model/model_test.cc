@@ -389,6 +389,32 @@ TEST(Grpo, PlanSpeedDirectionMovesEachPointAlongItsTangentByItsArcLength) {
                               torch::zeros({4, 2}, torch::kDouble)));
 }
 
+TEST(Grpo, AStandingPlansDirectionLeansStraightAheadAMovingPlansIsItsOwn) {
+  // A waiting plan: its points scatter by centimetres around the ego, some behind and to the right.
+  const auto standing = torch::tensor({{0.02, -0.01}, {-0.03, -0.02}, {0.01, -0.04}, {-0.02, 0.01},
+                                       {0.0, -0.03}, {-0.04, -0.02}, {0.01, 0.0}, {-0.01, -0.02}},
+                                      torch::kDouble);
+  const auto jitter = PlanSpeedDirection(standing);
+  const auto leaned = PlanSpeedDirection(standing, 0.2);
+  // By its chords alone some points would move backwards or sideways (cos < 0.5 with +x) ...
+  int off_axis = 0;
+  for (int j = 0; j < 8; ++j) off_axis += jitter[j][0].item<double>() < 0.5 * jitter[j].norm().item<double>();
+  EXPECT_GE(off_axis, 3);
+  // ... leaned, every point's direction lies within 25 degrees of straight ahead.
+  for (int j = 0; j < 8; ++j) {
+    const double len = leaned[j].norm().item<double>();
+    EXPECT_GT(leaned[j][0].item<double>(), std::cos(25.0 * M_PI / 180.0) * len) << j;
+  }
+  // A moving plan (chords of 10 m) keeps its own direction bit for bit.
+  auto moving = torch::zeros({4, 2}, torch::kDouble);
+  for (int j = 0; j < 4; ++j) {
+    moving[j][0] = 5.0 * (j + 1);
+    moving[j][1] = 0.3 * (j + 1) * (j + 1);
+  }
+  EXPECT_TRUE(torch::equal(PlanSpeedDirection(moving, 0.2), PlanSpeedDirection(moving)));
+  EXPECT_TRUE(torch::equal(PlanLateralDirection(moving, 0.2), PlanLateralDirection(moving)));
+}
+
 TEST(Grpo, SpeedSpreadGroupPullsTheMeanPlanTowardTheSampleThatBrakes) {
   // The mean plan drives 5 m per point; of a group drawn with a speed spread, the sample at half
   // the speed stays clear while the one at 1.5 times collides from point 2 on. One descent step

@@ -104,6 +104,8 @@ class EnvTest(unittest.TestCase):
                 if terminated or truncated:
                     self.assertTrue(truncated and not terminated)
                     self.assertTrue(info["episode"]["ok"])
+                    # Constant velocity never backs up (the CLI's episodes.csv says the same).
+                    self.assertEqual(info["episode"]["reversing_s"], 0.0)
                     break
         self.assertEqual(len(got), len(want))
         for (scenario, window, reward, ep), row in zip(got, want):
