@@ -125,6 +125,10 @@ torch::Tensor AcrossPlanL2(const torch::Tensor& mu, const torch::Tensor& mu_ref)
   return ((mu - mu_ref.detach()) * normal).sum(-1).pow(2).mean();
 }
 
+torch::Tensor BehindStartL2(const torch::Tensor& mu) {
+  return (-mu.select(-1, 0)).clamp_min(0.0).pow(2).mean();
+}
+
 torch::Tensor ReferenceL2(const torch::Tensor& mu, const torch::Tensor& mu_ref) {
   return (mu - mu_ref).pow(2).sum(-1).mean();
 }

@@ -49,6 +49,11 @@ torch::Tensor ReferenceL2(const torch::Tensor& mu, const torch::Tensor& mu_ref);
 // path while leaving the speed free. [..., T, 2] -> [].
 torch::Tensor AcrossPlanL2(const torch::Tensor& mu, const torch::Tensor& mu_ref);
 
+// How far the mean plan's points lie behind its start (not the paper's; `wrft rft
+// --behind-start-penalty`): the mean over points of max(0, -x)^2, m^2, x ahead in the ego frame.
+// 0 for a plan that never backs up; its gradient moves a point behind the start forwards only.
+torch::Tensor BehindStartL2(const torch::Tensor& mu);
+
 // The step from each point to the next, the first from the ego's origin: a plan seen as the
 // displacements it is drawn with one at a time. [..., T, 2] -> [..., T, 2]; PointsFromSteps
 // (a cumulative sum) undoes it. The map has unit Jacobian, so densities, ratios and KLs of a

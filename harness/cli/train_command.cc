@@ -137,6 +137,10 @@ std::function<int()> AddRftCommand(CLI::App& app) {
                 "Where the mean plan stands (neighbours closer than this, m), sample and move it "
                 "along straight ahead, not along its jitter (not the paper's; 0: off)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--behind-start-penalty", o->behind_start_penalty,
+                "Add this x the mean squared distance (m^2) by which the plan's points lie behind "
+                "its start: the executed plan does not back up (not the paper's; 0: off)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--expert-anchor", o->expert_anchor,
                 "Add this x the mean squared distance (m^2) of the plan from PDM-Closed's plan from "
                 "the same state: the expert labels the states GRPO drives to (not the paper's; "

@@ -370,6 +370,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                     {"--reverse-reward", o.reverse_reward},
                                     {"--reverse-tolerance", o.reverse_tolerance_m},
                                     {"--standing-forward", o.standing_forward_m},
+                                    {"--behind-start-penalty", o.behind_start_penalty},
                                     {"--expert-anchor", o.expert_anchor}}) {
     if (!(value >= 0.0 && std::isfinite(value)))
       throw std::invalid_argument(std::string("wrft rft: ") + flag + " must be a finite number >= 0");
@@ -477,6 +478,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.progress_reward > 0.0) out << "; reward + " << o.progress_reward << " x EP";
   if (o.std_floor > 0.0) out << ", group std floored at " << o.std_floor;
   if (o.reference_across > 0.0) out << "; + " << o.reference_across << " x the offset across the reference path";
+  if (o.behind_start_penalty > 0.0)
+    out << "; + " << o.behind_start_penalty << " x the mean plan's squared distance behind its start";
   if (o.expert_anchor > 0.0) out << "; + " << o.expert_anchor << " x the squared distance to PDM-Closed's plan";
   out << (o.tune_encoder ? "; every parameter trains\n"
                          : "; the planner trains, the encoder stays --init's\n");
@@ -736,6 +739,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         loss = coef.reference * (po.traj.select(-1, 2) - heading_ref).pow(2).mean();
       }
       if (o.reference_across > 0.0) loss = loss + o.reference_across * model::AcrossPlanL2(mu, mu_ref);
+      if (o.behind_start_penalty > 0.0)
+        loss = loss + o.behind_start_penalty * model::BehindStartL2(mu);
       // --expert-anchor: the mean plan pulled towards the expert's plan from the same state
       // (m^2, mean over states and points), DAgger's imitation of the states the policy reaches.
       double expert_l2 = 0.0;

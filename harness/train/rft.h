@@ -121,6 +121,11 @@ struct RftOptions {
   // speed spread's and the along-plan ratios' direction leans to straight ahead
   // (model::PlanSpeedDirection's standing_chord_m; not the paper's). 0: the chord's own tangent.
   double standing_forward_m = 0.0;
+  // + behind_start_penalty * the mean squared distance (m^2) by which the executed (mean) plan's
+  // points lie behind its start (model::BehindStartL2; not the paper's): the reversing term prices
+  // samples, and a group whose samples all back up gives it no advantage; this holds the mean
+  // itself. 0: off.
+  double behind_start_penalty = 0.0;
   // An expert anchor (not the paper's): + expert_anchor * the mean squared distance (m^2) of the
   // executed plan from PDM-Closed's plan from the same state, each recorded state labelled by the
   // privileged expert as DAgger labels the learner's states. The KL and the reference term hold

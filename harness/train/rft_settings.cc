@@ -38,6 +38,7 @@ nlohmann::json Settings(const RftOptions& o) {
           {"--reverse-reward", o.reverse_reward},
           {"--reverse-tolerance", o.reverse_tolerance_m},
           {"--standing-forward", o.standing_forward_m},
+          {"--behind-start-penalty", o.behind_start_penalty},
           {"--expert-anchor", o.expert_anchor},
           {"--informative-states", o.informative_states}};
 }

@@ -415,6 +415,21 @@ TEST(Grpo, AStandingPlansDirectionLeansStraightAheadAMovingPlansIsItsOwn) {
   EXPECT_TRUE(torch::equal(PlanLateralDirection(moving, 0.2), PlanLateralDirection(moving)));
 }
 
+TEST(Grpo, BehindStartL2CostsOnlyPointsBehindTheStartAndPushesThemForwards) {
+  auto forward = torch::tensor({{0.0, 0.3}, {1.0, -0.2}, {2.0, 0.0}}, torch::kDouble);
+  EXPECT_EQ(BehindStartL2(forward).item<double>(), 0.0);
+  auto back = torch::tensor({{-0.2, 0.1}, {-0.5, -0.4}, {0.3, 0.0}}, torch::kDouble).requires_grad_();
+  const auto l = BehindStartL2(back);
+  EXPECT_NEAR(l.item<double>(), (0.04 + 0.25) / 3.0, 1e-12);
+  l.backward();
+  const auto g = back.grad();
+  // Descent moves the two points behind the start forwards (negative gradient in x), nothing else.
+  EXPECT_LT(g[0][0].item<double>(), 0.0);
+  EXPECT_LT(g[1][0].item<double>(), 0.0);
+  EXPECT_EQ(g[2][0].item<double>(), 0.0);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(g[j][1].item<double>(), 0.0);
+}
+
 TEST(Grpo, SpeedSpreadGroupPullsTheMeanPlanTowardTheSampleThatBrakes) {
   // The mean plan drives 5 m per point; of a group drawn with a speed spread, the sample at half
   // the speed stays clear while the one at 1.5 times collides from point 2 on. One descent step
