@@ -1073,7 +1073,25 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     progress.offroad_reward = true;
     progress.offroad_weight = 0.5;
     progress.ttc_reward = 0.5;
+    progress.reverse_reward = 0.5;
+    progress.standing_forward_m = 0.2;
+    progress.behind_start_penalty = 10.0;
     run_variant(progress, "rft_progress.ckpt", "x EP, group std floored at 0.3");
+    EXPECT_THAT(speed_log.str(), HasSubstr("min -0.5 from 0.25 m behind the start"));
+    EXPECT_THAT(speed_log.str(), HasSubstr("straight ahead where it stands, chords under 0.2 m"));
+    EXPECT_THAT(speed_log.str(), HasSubstr("x the mean plan's squared distance behind its start"));
+    // --reverse-tolerance without --reverse-reward, and the reversing term with --reactive:
+    // refused, by name.
+    RftOptions tolerance_alone = progress;
+    tolerance_alone.reverse_reward = 0.0;
+    tolerance_alone.reverse_tolerance_m = 0.0;
+    EXPECT_THAT(RftRefusal(tolerance_alone, speed_log), HasSubstr("--reverse-tolerance"));
+    RftOptions reverse_reactive = progress;
+    reverse_reactive.offroad_reward = false;
+    reverse_reactive.offroad_weight = 1.0;
+    reverse_reactive.ttc_reward = 0.0;
+    reverse_reactive.reactive = true;
+    EXPECT_THAT(RftRefusal(reverse_reactive, speed_log), HasSubstr("--reverse-reward"));
     EXPECT_THAT(speed_log.str(), HasSubstr("leaving the drivable area (costing 0.5)"));
     EXPECT_THAT(speed_log.str(), HasSubstr("min -0.5 where NAVSIM's TTC fails"));
     EXPECT_THAT(speed_log.str(), HasSubstr("x the offset across the reference path"));
@@ -1089,6 +1107,7 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     RftOptions ttc_reactive = progress;
     ttc_reactive.offroad_reward = false;
     ttc_reactive.offroad_weight = 1.0;
+    ttc_reactive.reverse_reward = 0.0;
     ttc_reactive.reactive = true;
     EXPECT_THAT(RftRefusal(ttc_reactive, speed_log), HasSubstr("--ttc-reward"));
     // --lateral-spread credits its shifts across the plan: refused without the along-plan ratio.
