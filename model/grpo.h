@@ -88,7 +88,8 @@ struct GrpoTerms {
 // (1, 0). A standing plan's points scatter by centimetres, so their chords point anywhere, and
 // the along-plan ratios (PlanScaleSpread) would move a waiting plan's points along those random
 // directions, sideways and backwards, towards whichever sample kept clear. Chords at least that
-// long keep their own tangent exactly.
+// long keep their own tangent exactly; a backward chord longer than half of it still points
+// backwards (at exactly half, straight back, the direction is 0).
 torch::Tensor PlanSpeedDirection(const torch::Tensor& points, double standing_chord_m = 0.0);
 
 // The direction a plan's points move when it is shifted w metres to its left, reaching the full

@@ -134,8 +134,8 @@ std::function<int()> AddRftCommand(CLI::App& app) {
                 "With --reverse-reward: metres behind the start a point may lie (default 0.25)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--standing-forward", o->standing_forward_m,
-                "Where the mean plan stands (neighbours closer than this, m), sample and move it "
-                "along straight ahead, not along its jitter (not the paper's; 0: off)")
+                "Where the mean plan stands (neighbours closer than this, m), the ratios move it "
+                "straight ahead, not along its jitter (not the paper's; 0: off)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--behind-start-penalty", o->behind_start_penalty,
                 "Add this x the mean squared distance (m^2) by which the plan's points lie behind "

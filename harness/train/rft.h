@@ -118,8 +118,10 @@ struct RftOptions {
   // How far behind the start a point may lie before it counts as reversing (m; kReverseToleranceM).
   double reverse_tolerance_m = kReverseToleranceM;
   // Where the mean plan stands (the chord between a point's neighbours shorter than this, m), the
-  // speed spread's and the along-plan ratios' direction leans to straight ahead
-  // (model::PlanSpeedDirection's standing_chord_m; not the paper's). 0: the chord's own tangent.
+  // direction the along-plan ratios move it along (and the speed spread's density) leans to
+  // straight ahead (model::PlanSpeedDirection's standing_chord_m; not the paper's). It moves the
+  // speed-spread samples too only without exact_retime, which places them along the mean's own
+  // path. 0: the chord's own tangent.
   double standing_forward_m = 0.0;
   // + behind_start_penalty * the mean squared distance (m^2) by which the executed (mean) plan's
   // points lie behind its start (model::BehindStartL2; not the paper's): the reversing term prices

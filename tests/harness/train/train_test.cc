@@ -302,7 +302,7 @@ TEST(ReverseReward, BackingUpIsMinusOneFromTheFirstPointBehindTheStartDrivingOnI
   // tolerance; sample 3 turns more than 90 degrees but stays ahead of its start line.
   for (int j = 0; j < T; ++j) xy.insert(xy.end(), {1.0f * (j + 1), 0.0f});
   for (int j = 0; j < T; ++j) xy.insert(xy.end(), {j < 3 ? 0.0f : -0.1f * (j - 2), 0.05f});
-  for (int j = 0; j < T; ++j) xy.insert(xy.end(), {j < 4 ? 0.5f : 0.3f, 0.0f});
+  for (int j = 0; j < T; ++j) xy.insert(xy.end(), {j < 4 ? 0.0f : -0.2f, 0.0f});
   for (int j = 0; j < T; ++j) {
     const float a = 0.3f * (j + 1);  // up to 2.4 rad on a 6 m radius
     xy.insert(xy.end(), {6.0f * std::sin(a), 6.0f * (1.0f - std::cos(a))});
@@ -313,9 +313,10 @@ TEST(ReverseReward, BackingUpIsMinusOneFromTheFirstPointBehindTheStartDrivingOnI
   for (int j = 0; j < T; ++j) EXPECT_EQ(r[T + j], j >= 5 ? -1.0f : 0.0f) << j;
   for (int j = 0; j < T; ++j) EXPECT_EQ(r[2 * T + j], 0.0f) << j;
   for (int j = 0; j < T; ++j) EXPECT_EQ(r[3 * T + j], 0.0f) << j;
-  // With no tolerance sample 1 fails from its first backward point.
+  // With no tolerance samples 1 and 2 fail from their first point behind the start.
   const std::vector<float> strict = ReverseRewards(xy.data(), 4, T, 0.0);
   for (int j = 0; j < T; ++j) EXPECT_EQ(strict[T + j], j >= 3 ? -1.0f : 0.0f) << j;
+  for (int j = 0; j < T; ++j) EXPECT_EQ(strict[2 * T + j], j >= 4 ? -1.0f : 0.0f) << j;
   EXPECT_THROW(ReverseRewards(xy.data(), 4, T, std::nan("")), std::invalid_argument);
 }
 
