@@ -83,7 +83,13 @@ std::vector<double> PointHeadings(const float* xy, int T) {
   double prev_x = 0.0, prev_y = 0.0, yaw = 0.0;
   for (int j = 0; j < T; ++j) {
     const double x = xy[2 * j], y = xy[2 * j + 1];
-    if (std::hypot(x - prev_x, y - prev_y) >= 0.05) yaw = std::atan2(y - prev_y, x - prev_x);
+    if (std::hypot(x - prev_x, y - prev_y) >= 0.05) {
+      double step_yaw = std::atan2(y - prev_y, x - prev_x);
+      // A step more than 90 degrees off the heading is the car backing up: it keeps facing the
+      // way it faced (its box must not turn round and leave the space ahead of its rear axle).
+      if (std::cos(step_yaw - yaw) < 0.0) step_yaw = std::atan2(prev_y - y, prev_x - x);
+      yaw = step_yaw;
+    }
     prev_x = x;
     prev_y = y;
     yaws[j] = yaw;

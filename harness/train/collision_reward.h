@@ -11,7 +11,10 @@
 namespace wrft::train {
 
 // The ego's heading (rad) at each of T points xy [T, 2] (ego frame): the direction from the
-// previous point (the origin for the first), kept while it moves < 5 cm.
+// previous point (the origin for the first), kept while it moves < 5 cm; a step more than 90
+// degrees off the heading before it (the car backing up) gives the opposite of its direction.
+// Before 2026-12-24 a backing step turned the heading round, so a reversing sample's box lay behind
+// its rear axle and the space ahead of it, where the waiting car stands, was never checked.
 std::vector<double> PointHeadings(const float* xy, int T);
 
 // Which overlaps cost -1.

@@ -271,6 +271,33 @@ TEST(CollisionReward, DrivingIntoAStoppedCarIsMinusOneFromFirstContactStoppingSh
   for (int j = 0; j < T; ++j) EXPECT_EQ(r[T + j], 0.0f) << j;
 }
 
+TEST(CollisionReward, ABackingUpSampleKeepsFacingAheadSoWhatStandsInFrontOfItStillCounts) {
+  // Something 1 m square stands 2.5 m ahead of the rear axle, inside the ego's box (its front
+  // bumper is 4.049 m ahead of the axle). A sample that backs up 0.2 m per point keeps facing +x,
+  // so its box still covers the thing from the first point on. Before, the backing steps turned
+  // its heading round and its box lay behind the axle: no overlap at all.
+  AgentFuture thing;
+  thing.length_m = 1.0f;
+  thing.width_m = 1.0f;
+  thing.present.assign(kFutureSteps, 1);
+  for (int j = 0; j < kFutureSteps; ++j) thing.pose.insert(thing.pose.end(), {2.5f, 0.0f, 0.0f});
+  const int T = 8;
+  std::vector<float> back;
+  for (int j = 0; j < T; ++j) back.insert(back.end(), {-0.2f * (j + 1), 0.0f});
+  const std::vector<double> yaws = PointHeadings(back.data(), T);
+  for (int j = 0; j < T; ++j) EXPECT_EQ(yaws[j], 0.0) << j;
+  const std::vector<float> r = CollisionRewards(back.data(), 1, T, 0.5, {thing});
+  for (int j = 0; j < T; ++j) EXPECT_EQ(r[j], -1.0f) << j;
+  // A sample that drives ahead and turns left keeps the heading of its steps.
+  std::vector<float> turn = {1.0f, 0.0f, 2.0f, 0.5f, 2.5f, 1.5f, 2.6f, 3.0f};
+  const std::vector<double> turn_yaws = PointHeadings(turn.data(), 4);
+  // (The points are floats: 2.6f is 2.5999999 m.)
+  EXPECT_NEAR(turn_yaws[0], 0.0, 1e-6);
+  EXPECT_NEAR(turn_yaws[1], std::atan2(0.5, 1.0), 1e-6);
+  EXPECT_NEAR(turn_yaws[2], std::atan2(1.0, 0.5), 1e-6);
+  EXPECT_NEAR(turn_yaws[3], std::atan2(1.5, 0.1), 1e-6);
+}
+
 TEST(OffRoadReward, DriftingOffARoadIsMinusOneFromTheFirstCornerOutsideStayingOnItIsZero) {
   // A 4 m wide road along world +y (x in [98, 102]); the ego at (100, 50) heading +y, so its
   // frame's +x is the world's +y and its +y (left) the world's -x.
