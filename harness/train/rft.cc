@@ -319,10 +319,15 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument("wrft rft: --init and --out are required");
   if (o.iterations < 1 || o.states_per_iteration < 1 || o.epochs < 1)
     throw std::invalid_argument("wrft rft: --iterations, --states and --epochs must be >= 1");
-  if (o.offroad_reward && o.reactive)
-    throw std::invalid_argument(
-        "wrft rft: --offroad-reward is implemented for the non-reactive reward only; drop "
-        "--reactive or --offroad-reward");
+  // The reward terms only NonReactiveRewards combines (the reactive reward is each fork's collisions).
+  for (const auto& [flag, on] : {std::pair<const char*, bool>{"--offroad-reward", o.offroad_reward},
+                                 {"--ttc-reward", o.ttc_reward > 0.0},
+                                 {"--reverse-reward", o.reverse_reward > 0.0}}) {
+    if (on && o.reactive)
+      throw std::invalid_argument(std::string("wrft rft: ") + flag +
+                                  " is implemented for the non-reactive reward only; drop "
+                                  "--reactive or " + flag);
+  }
   if (o.offroad_weight != 1.0 && !o.offroad_reward)
     throw std::invalid_argument(
         "wrft rft: --offroad-weight sets what --offroad-reward costs; add --offroad-reward or drop "
@@ -337,18 +342,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --exact-retime re-times the --speed-spread samples and needs "
         "--along-plan-ratio (their offsets across the plan are not Gaussian); add both");
-  if (o.ttc_reward > 0.0 && o.reactive)
-    throw std::invalid_argument(
-        "wrft rft: --ttc-reward is implemented for the non-reactive reward only; drop "
-        "--reactive or --ttc-reward");
   if (o.reverse_tolerance_m != kReverseToleranceM && !(o.reverse_reward > 0.0))
     throw std::invalid_argument(
         "wrft rft: --reverse-tolerance sets where --reverse-reward starts to cost; add "
         "--reverse-reward or drop --reverse-tolerance");
-  if (o.reverse_reward > 0.0 && o.reactive)
-    throw std::invalid_argument(
-        "wrft rft: --reverse-reward is implemented for the non-reactive reward only; drop "
-        "--reactive or --reverse-reward");
   if (o.expert_anchor > 0.0 && o.reactive)
     throw std::invalid_argument(
         "wrft rft: --expert-anchor labels the recorded states of the non-reactive episodes only; "

@@ -38,6 +38,16 @@ fs::path Fresh(const std::string& name) {
   return d;
 }
 
+// A TorchScript policy whose forward is `source`, saved as dir/name.pt (dir is made); its path.
+fs::path SaveTorchScript(const fs::path& dir, const std::string& name, const std::string& source) {
+  torch::jit::Module m(name);
+  m.define(source);
+  fs::create_directories(dir);
+  const fs::path path = dir / (name + ".pt");
+  m.save(path.string());
+  return path;
+}
+
 int RunSuiteIn(const std::string& suite, const std::string& policy, const fs::path& out,
                const std::string& shard = "", bool resume = false, int limit = 0) {
   RunOptions o;
@@ -246,19 +256,15 @@ namespace {
 
 TEST(RunSuite, TorchScriptPolicyAndSumoExpert) {
   // A user's model as TorchScript (written here without Python): constant velocity.
-  torch::jit::Module m("ConstantVelocity");
-  m.define(R"(
+  const fs::path model = SaveTorchScript(Fresh("ts"), "ConstantVelocity", R"(
 def forward(self, images, status):
     t = torch.arange(1, 9).float() * 0.5
     x = t * status[0, 3]
     z = torch.zeros(8)
     return torch.stack([x, z, z], 1).unsqueeze(0)
 )");
-  const fs::path dir = Fresh("ts");
-  fs::create_directories(dir);
-  m.save((dir / "cv.pt").string());
   const fs::path ts = Fresh("ts_out"), cv = Fresh("cv_out");
-  ASSERT_EQ(RunSuiteIn("smoke", "torchscript:" + (dir / "cv.pt").string(), ts, "", false, 2), 0);
+  ASSERT_EQ(RunSuiteIn("smoke", "torchscript:" + model.string(), ts, "", false, 2), 0);
   ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", cv, "", false, 2), 0);
   // Same plans as the built-in constant-velocity policy, so the same scores (up to float32).
   const auto a = nlohmann::json::parse(Slurp(ts / "summary.json"));
@@ -274,18 +280,14 @@ def forward(self, images, status):
 // episodes.csv times the ego driving backwards: a plan that backs up at 1 m/s is reversing, one
 // that keeps the speed is not.
 TEST(RunSuite, ABackingUpPlanIsTimedReversing) {
-  torch::jit::Module m("BackUp");
-  m.define(R"(
+  const fs::path model = SaveTorchScript(Fresh("backup"), "BackUp", R"(
 def forward(self, images, status):
     t = torch.arange(1, 9).float() * 0.5
     z = torch.zeros(8)
     return torch.stack([-t, z, z], 1).unsqueeze(0)
 )");
-  const fs::path dir = Fresh("backup");
-  fs::create_directories(dir);
-  m.save((dir / "backup.pt").string());
   const fs::path back = Fresh("backup_out"), cv = Fresh("backup_cv_out");
-  ASSERT_EQ(RunSuiteIn("smoke", "torchscript:" + (dir / "backup.pt").string(), back, "", false, 1), 0);
+  ASSERT_EQ(RunSuiteIn("smoke", "torchscript:" + model.string(), back, "", false, 1), 0);
   ASSERT_EQ(RunSuiteIn("smoke", "constant-velocity", cv, "", false, 1), 0);
   auto reversing_s = [](const fs::path& run) {
     std::istringstream lines(Slurp(run / "episodes.csv"));
@@ -317,24 +319,19 @@ def forward(self, images, status):
 // exit code 5, the scenario recorded as failed with the returned shape, no C++ backtrace.
 TEST(RunSuite, TorchScriptOfTheWrongShapeStopsTheRun) {
   const fs::path dir = Fresh("ts_bad");
-  fs::create_directories(dir);
-  torch::jit::Module wrong("TwoColumns");
-  wrong.define(R"(
+  const fs::path wrong = SaveTorchScript(dir, "TwoColumns", R"(
 def forward(self, images, status):
     return torch.zeros(1, 8, 2)
 )");
-  wrong.save((dir / "wrong.pt").string());
-  torch::jit::Module one_arg("OneArgument");
-  one_arg.define(R"(
+  const fs::path one_arg = SaveTorchScript(dir, "OneArgument", R"(
 def forward(self, images):
     return torch.zeros(1, 8, 3)
 )");
-  one_arg.save((dir / "one_arg.pt").string());
   for (int jobs : {1, 2}) {
     const fs::path out = Fresh("ts_bad_out_" + std::to_string(jobs));
     RunOptions o;
     o.suite = "smoke";
-    o.policy = "torchscript:" + (dir / "wrong.pt").string();
+    o.policy = "torchscript:" + wrong.string();
     o.out_dir = out.string();
     o.jobs = jobs;
     o.allow_failures = true;  // does not hide a broken policy
@@ -350,7 +347,7 @@ def forward(self, images):
     EXPECT_THAT(error, HasSubstr("returned shape [1, 8, 2], expected [1, 8, 3]"));
   }
   const fs::path out = Fresh("ts_one_arg_out");
-  EXPECT_EQ(RunSuiteIn("smoke", "torchscript:" + (dir / "one_arg.pt").string(), out),
+  EXPECT_EQ(RunSuiteIn("smoke", "torchscript:" + one_arg.string(), out),
             kExitPolicyBroken);
   const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
   ASSERT_EQ(summary["failures"].size(), 1u);

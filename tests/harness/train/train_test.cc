@@ -254,11 +254,7 @@ TEST(LeadLabel, NearestAgentInThePathAlongItsCurveWithGapAndSpeed) {
 }
 
 TEST(CollisionReward, DrivingIntoAStoppedCarIsMinusOneFromFirstContactStoppingShortIsZero) {
-  AgentFuture car;
-  car.length_m = 4.0f;
-  car.width_m = 2.0f;
-  car.present.assign(kFutureSteps, 1);
-  for (int j = 0; j < kFutureSteps; ++j) car.pose.insert(car.pose.end(), {20.0f, 0.0f, 0.0f});
+  const AgentFuture car = CarAt(20.0f, 0.0f, 0.0f);
   // Sample 0 drives 4 m per 0.5 s straight into it; sample 1 stops 10 m short of its rear.
   const int T = 8;
   std::vector<float> xy;
@@ -276,11 +272,9 @@ TEST(CollisionReward, ABackingUpSampleKeepsFacingAheadSoWhatStandsInFrontOfItSti
   // bumper is 4.049 m ahead of the axle). A sample that backs up 0.2 m per point keeps facing +x,
   // so its box still covers the thing from the first point on. Before, the backing steps turned
   // its heading round and its box lay behind the axle: no overlap at all.
-  AgentFuture thing;
+  AgentFuture thing = CarAt(2.5f, 0.0f, 0.0f);
   thing.length_m = 1.0f;
   thing.width_m = 1.0f;
-  thing.present.assign(kFutureSteps, 1);
-  for (int j = 0; j < kFutureSteps; ++j) thing.pose.insert(thing.pose.end(), {2.5f, 0.0f, 0.0f});
   const int T = 8;
   std::vector<float> back;
   for (int j = 0; j < T; ++j) back.insert(back.end(), {-0.2f * (j + 1), 0.0f});
@@ -406,11 +400,7 @@ TEST(ProgressReward, EpOfEachSampleAgainstTheBestThatDidNotFailOnTheLastPointOnl
 TEST(TimeToCollisionReward, ClosingOnAStoppedCarFailsBeforeContactStoppingShortDoesNot) {
   const int T = 8;
   // A car stopped with its centre 30 m ahead (4 m long: its rear at 28 m).
-  AgentFuture parked;
-  parked.length_m = 4.0f;
-  parked.width_m = 2.0f;
-  parked.present.assign(kFutureSteps, 1);
-  for (int j = 0; j < kFutureSteps; ++j) parked.pose.insert(parked.pose.end(), {30.0f, 0.0f, 0.0f});
+  const AgentFuture parked = CarAt(30.0f, 0.0f, 0.0f);
   std::vector<float> xy;
   // Sample 0 keeps 10 m/s (5 m per 0.5 s): its bumper (4.049 m ahead of the rear axle) reaches
   // 28 m at point 4 (25 m); moved ahead by 0.9 s x 10 m/s it does from 14.95 m, point 2 (15 m).
@@ -464,11 +454,7 @@ TEST(CollisionReward, AtFaultRuleIgnoresCarsFromBehindAndContactsWhileStandingNo
             0.0f);
 
   // Driving into a stopped car ahead stays the ego's fault, from the same first contact.
-  AgentFuture parked;
-  parked.length_m = 4.0f;
-  parked.width_m = 2.0f;
-  parked.present.assign(kFutureSteps, 1);
-  for (int j = 0; j < kFutureSteps; ++j) parked.pose.insert(parked.pose.end(), {20.0f, 0.0f, 0.0f});
+  const AgentFuture parked = CarAt(20.0f, 0.0f, 0.0f);
   std::vector<float> into;
   for (int j = 0; j < T; ++j) into.insert(into.end(), {4.0f * (j + 1), 0.0f});
   EXPECT_EQ(CollisionRewards(into.data(), 1, T, 0.5, {parked}),
