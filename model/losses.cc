@@ -40,6 +40,37 @@ torch::Tensor TurnWeights(const torch::Tensor& traj, double extra) {
   return 1.0 + extra * (lateral_m.abs() / 5.0).clamp_max(1.0);
 }
 
+torch::Tensor CrossTrackError(const torch::Tensor& pred, const torch::Tensor& gt,
+                              const torch::Tensor& path_mask) {
+  const torch::Tensor err = pred.narrow(-1, 0, 2) - gt.narrow(-1, 0, 2);
+  torch::Tensor tx, ty, valid;
+  if (gt.size(-1) >= 3) {
+    tx = torch::cos(gt.select(-1, 2));
+    ty = torch::sin(gt.select(-1, 2));
+    valid = torch::ones_like(tx);
+  } else {
+    const int64_t n = gt.size(1);
+    // The chord to the next point where both exist, else the chord from the previous one.
+    const torch::Tensor step = gt.narrow(1, 1, n - 1) - gt.narrow(1, 0, n - 1);  // [B, n-1, 2]
+    const torch::Tensor m = path_mask.defined() ? path_mask.to(gt.dtype())
+                                                : torch::ones({gt.size(0), n}, gt.options());
+    const torch::Tensor step_ok = m.narrow(1, 1, n - 1) * m.narrow(1, 0, n - 1);  // [B, n-1]
+    const torch::Tensor none_ok = torch::zeros({gt.size(0), 1}, gt.options());
+    const torch::Tensor none_step = torch::zeros({gt.size(0), 1, 2}, gt.options());
+    const torch::Tensor fwd_ok = torch::cat({step_ok, none_ok}, 1);
+    const torch::Tensor bwd_ok = torch::cat({none_ok, step_ok}, 1);
+    const torch::Tensor chord =
+        torch::where(fwd_ok.unsqueeze(-1) > 0, torch::cat({step, none_step}, 1),
+                     torch::cat({none_step, step}, 1));
+    const torch::Tensor both = ((fwd_ok + bwd_ok) > 0).to(gt.dtype()) * m;
+    const torch::Tensor len = chord.norm(2, -1);
+    valid = both * (len > 0.01).to(gt.dtype());
+    tx = chord.select(-1, 0) / len.clamp_min(0.01);
+    ty = chord.select(-1, 1) / len.clamp_min(0.01);
+  }
+  return (-ty * err.select(-1, 0) + tx * err.select(-1, 1)).abs() * valid;
+}
+
 torch::Tensor LeadLoss(const torch::Tensor& out, const torch::Tensor& label) {
   const torch::Tensor present = label.select(1, 0);
   const torch::Tensor speed_known = label.select(1, 3) * present;
@@ -65,11 +96,25 @@ std::map<std::string, torch::Tensor> Losses(const PlanOutputs& out, const PlanTa
           ? tg.trajectory_weight.to(out.traj.dtype()).unsqueeze(1).expand({B, T})
           : torch::ones({B, T}, out.traj.options());
   const auto traj_its = supervised(out.traj_iterations);
-  for (const torch::Tensor& t : traj_its) traj_loss = traj_loss + MaskedL1(t, tg.traj, traj_weight);
+  const double ct = tg.cross_track_extra;
+  for (const torch::Tensor& t : traj_its) {
+    traj_loss = traj_loss + MaskedL1(t, tg.traj, traj_weight);
+    if (ct > 0.0) {
+      traj_loss = traj_loss + ct * (CrossTrackError(t, tg.traj) * traj_weight).sum() /
+                                  traj_weight.sum().clamp_min(1e-6);
+    }
+  }
   traj_loss = traj_loss / static_cast<double>(traj_its.size());
   if (cfg.use_path) {
     const auto its = supervised(out.path_iterations);
-    for (const torch::Tensor& p : its) path_loss = path_loss + MaskedL1(p, tg.path, tg.path_mask);
+    for (const torch::Tensor& p : its) {
+      path_loss = path_loss + MaskedL1(p, tg.path, tg.path_mask);
+      if (ct > 0.0) {
+        const torch::Tensor m = tg.path_mask.to(p.dtype());
+        path_loss = path_loss + ct * CrossTrackError(p, tg.path, tg.path_mask).sum() /
+                                    m.sum().clamp_min(1.0);
+      }
+    }
     path_loss = path_loss / static_cast<double>(its.size());
   }
   if (cfg.use_target) {

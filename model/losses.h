@@ -19,6 +19,10 @@ struct PlanTargets {
   torch::Tensor lead;
   // [B] weight of each sample's trajectory term (a weighted mean over the batch); undefined: 1.
   torch::Tensor trajectory_weight;
+  // > 0: the trajectory and path terms add this x the mean cross-track error (model::
+  // CrossTrackError: the part of each point's error across the ground truth's direction there),
+  // so a plan beside the lane costs more than one as far ahead or behind on it. 0: the paper's L1.
+  double cross_track_extra = 0.0;
 };
 
 // Weights that make the frames where the expert changes speed count more in imitation: 1 +
@@ -34,6 +38,14 @@ torch::Tensor SpeedChangeWeights(const torch::Tensor& ego_status, const torch::T
 // more to the side 1 + extra. The trajectory is a residual over a straight prior, and a planner
 // that under-fits curves cuts them short towards it (it drifted to the outside of rural curves).
 torch::Tensor TurnWeights(const torch::Tensor& traj, double extra);
+
+// |(pred - gt) . n| per point, n the unit normal of the ground truth's direction at that point:
+// from its yaw for poses (pred, gt [B, P, 3]: x, y, yaw) or, for a path (pred, gt [B, P, 2]), from
+// the chord to the next point (where that is masked or absent: from the previous point). Returns
+// [B, P]; a masked path point (path_mask [B, P], 1 where it exists; undefined: all), or one with
+// no unmasked neighbour or a chord under 1 cm, gives 0.
+torch::Tensor CrossTrackError(const torch::Tensor& pred, const torch::Tensor& gt,
+                              const torch::Tensor& path_mask = torch::Tensor());
 
 // Laplace NLL per dimension log(2 b) + |y - mu| / b, summed over the 2 dims, mean over batch.
 torch::Tensor LaplaceNll(const torch::Tensor& mu, const torch::Tensor& b, const torch::Tensor& y);

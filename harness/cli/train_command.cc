@@ -51,6 +51,10 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
                 "Weigh the trajectory term of frames where the expert turns or follows a curve up "
                 "to 1 + this more (0: none; adds to --speed-change-weight; docs/worldrft.md)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--cross-track-weight", o->cross_track_weight,
+                "Add this x the plan's and path's mean cross-track error (the part across the "
+                "expert's direction) to their L1 (0: the paper's loss; docs/worldrft.md)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--threads", o->threads, "Torch intra-op threads (0: every core)");
   c->add_option("--checkpoint-every", o->checkpoint_every, "Steps between checkpoints (250)");
   c->add_flag("--resume", o->resume, "Continue from --out's checkpoint (same result as uninterrupted)");

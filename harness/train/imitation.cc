@@ -191,6 +191,7 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
       const torch::Tensor ids = batch_ids.narrow(0, slice * slice_size, slice_size);
       model::PlanInputs in = BatchInputs(data, ids, cfg.previous_frame_input);
       model::PlanTargets tg = BatchTargets(data, ids);
+      tg.cross_track_extra = o.cross_track_weight;
       if (o.speed_change_weight > 0.0 || o.turn_weight > 0.0) {
         torch::Tensor w = torch::ones({tg.traj.size(0)}, tg.traj.options());
         if (o.speed_change_weight > 0.0) {

@@ -33,6 +33,9 @@ struct TrainOptions {
   // > 0: also + this * min(1, |y_T| / 5 m), so frames where the expert turns or follows a curve
   // count more (model::TurnWeights; the two extras add up); 0: none.
   double turn_weight = 0.0;
+  // > 0: the trajectory and path terms add this x their mean cross-track error
+  // (model::PlanTargets::cross_track_extra); 0: the paper's L1.
+  double cross_track_weight = 0.0;
   uint64_t seed = 0;
   int threads = 0;  // torch intra-op threads (0: every core)
   int checkpoint_every = 250;

@@ -175,6 +175,35 @@ TEST(Losses, TurnWeightsCountCurvesMoreByHand) {
   EXPECT_NEAR(w[2].item<double>(), 5.0, 1e-6);  // capped at 5 m to the side
 }
 
+TEST(Losses, CrossTrackErrorIsThePartAcrossTheExpertsDirection) {
+  // Poses: one heading +x, one heading +y (a left turn's end), each predicted 1 m ahead of where
+  // it is (along) and 0.5 m to its left (across).
+  torch::Tensor gt = torch::zeros({1, 2, 3});
+  gt.index_put_({0, 1, 0}, 10.0);
+  gt.index_put_({0, 1, 1}, 5.0);
+  gt.index_put_({0, 1, 2}, M_PI / 2);
+  torch::Tensor pred = gt.clone();
+  pred.index_put_({0, 0, 0}, 1.0);   // +x is along for the first
+  pred.index_put_({0, 0, 1}, 0.5);   // +y across
+  pred.index_put_({0, 1, 1}, 6.0);   // +y is along for the second
+  pred.index_put_({0, 1, 0}, 9.5);   // -x is its left
+  const torch::Tensor ct = CrossTrackError(pred, gt);
+  EXPECT_NEAR(ct[0][0].item<double>(), 0.5, 1e-6);
+  EXPECT_NEAR(ct[0][1].item<double>(), 0.5, 1e-6);
+  // A path along +x (3 points 2 m apart, the last masked out): an error along it costs nothing,
+  // one across its full size; the masked point gives 0, the one before it reads its chord back.
+  torch::Tensor path = torch::zeros({1, 4, 2});
+  for (int i = 0; i < 4; ++i) path.index_put_({0, i, 0}, 2.0 * i);
+  const torch::Tensor mask = torch::tensor({1.0f, 1.0f, 1.0f, 0.0f}).view({1, 4});
+  const torch::Tensor along = CrossTrackError(path + torch::tensor({0.7f, 0.0f}), path, mask);
+  EXPECT_NEAR(along.abs().sum().item<double>(), 0.0, 1e-6);
+  const torch::Tensor across = CrossTrackError(path + torch::tensor({0.0f, -0.3f}), path, mask);
+  EXPECT_NEAR(across[0][0].item<double>(), 0.3, 1e-6);
+  EXPECT_NEAR(across[0][1].item<double>(), 0.3, 1e-6);
+  EXPECT_NEAR(across[0][2].item<double>(), 0.3, 1e-6);
+  EXPECT_NEAR(across[0][3].item<double>(), 0.0, 1e-6);
+}
+
 TEST(Grpo, AcrossPlanL2CountsOnlyTheOffsetAcrossTheReferencePath) {
   // A straight reference plan along +x, 4 points 5 m apart, and one turning left: (5, 0), then
   // 5 m per point along +y from (5, 0).
