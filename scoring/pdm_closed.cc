@@ -225,6 +225,27 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
     if (plan.proposals[i].v2.epdms > plan.proposals[plan.chosen_v2].v2.epdms)
       plan.chosen_v2 = static_cast<int>(i);
   }
+  if (params.centerline_margin > 0.0) {
+    // Proposals are path-major: the centerline's (offset 0) speeds first when it is listed.
+    const size_t speeds = params.speed_fractions.size();
+    int centre = -1, centre_v2 = -1;
+    for (size_t i = 0; i < plan.proposals.size(); ++i) {
+      if (params.lateral_offsets_m[i / speeds] != 0.0) continue;
+      if (centre < 0 || plan.proposals[i].pdms > plan.proposals[centre].pdms)
+        centre = static_cast<int>(i);
+      if (centre_v2 < 0 || plan.proposals[i].v2.epdms > plan.proposals[centre_v2].v2.epdms)
+        centre_v2 = static_cast<int>(i);
+    }
+    if (centre >= 0 && plan.proposals[plan.chosen].pdms - plan.proposals[centre].pdms <=
+                           params.centerline_margin) {
+      plan.chosen = centre;
+    }
+    if (centre_v2 >= 0 && plan.proposals[plan.chosen_v2].v2.epdms -
+                                  plan.proposals[centre_v2].v2.epdms <=
+                              params.centerline_margin) {
+      plan.chosen_v2 = centre_v2;
+    }
+  }
 
   auto output = [&](int chosen) {
     std::vector<TrajectoryPoint> points;

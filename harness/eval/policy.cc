@@ -40,18 +40,31 @@ class ConstantVelocityPolicy final : public Policy {
   }
 };
 
-// PDM-Closed on the privileged scene (its 5 s plan; scoring uses the first 4 s).
+// PDM-Closed on the privileged scene (its 5 s plan; scoring uses the first 4 s). With
+// centerline_only, a 1 m offset proposal wins only by more than kCenterlineMarginPdms over the
+// best centerline one: a teacher whose lateral choice does not flip between the lane's centre and
+// 1 m beside it from one plan to the next (docs/worldrft.md, "The teacher").
 class PdmClosedPolicy final : public Policy {
  public:
-  std::string Name() const override { return "pdm-closed"; }
+  explicit PdmClosedPolicy(bool centerline_only = false) : centerline_only_(centerline_only) {
+    if (centerline_only_) params_.centerline_margin = kCenterlineMarginPdms;
+  }
+  std::string Name() const override {
+    return centerline_only_ ? "pdm-closed-centerline" : "pdm-closed";
+  }
   bool Privileged() const override { return true; }
   PolicyPlan Plan(const Observation& o) override {
     const scoring::PdmScorer scorer(*o.scene,
                                     o.scorer_config ? *o.scorer_config : scoring::ScorerConfig());
-    scoring::PdmClosedPlan plan = scoring::PlanPdmClosed(scorer);
+    scoring::PdmClosedPlan plan = scoring::PlanPdmClosed(scorer, params_);
     const bool by_epdms = scorer.config().epdms && scorer.config().pdm_closed_drives_by_epdms;
     return {by_epdms ? plan.traj_ego_v2 : plan.traj_ego, std::nullopt, std::nullopt, {}};
   }
+
+ private:
+  static constexpr double kCenterlineMarginPdms = 0.1;
+  bool centerline_only_;
+  scoring::PdmClosedParams params_;
 };
 
 // The ego as SUMO drives it; its plans are read from the recorded drive by the episode loop.
@@ -214,6 +227,7 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
   }
   if (spec == "constant-velocity") return std::make_unique<ConstantVelocityPolicy>();
   if (spec == "pdm-closed") return std::make_unique<PdmClosedPolicy>();
+  if (spec == "pdm-closed-centerline") return std::make_unique<PdmClosedPolicy>(true);
   if (spec == "sumo-expert") return std::make_unique<SumoExpertPolicy>();
   if (spec.rfind("perturbed:", 0) == 0) {  // perturbed:<offset_m>:<policy>
     const std::string rest = spec.substr(10);
@@ -253,7 +267,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     return std::make_unique<WorldRftPolicyAdapter>(ckpt);
   }
   throw std::invalid_argument("unknown policy '" + spec +
-                              "'; expected constant-velocity, pdm-closed, sumo-expert, worldrft, "
+                              "'; expected constant-velocity, pdm-closed, pdm-closed-centerline, "
+                              "sumo-expert, worldrft, "
                               "worldrft:<checkpoint>, torchscript:<file>[@rig[:scale]] or "
                               "python:<file.py>:<class>");
 }

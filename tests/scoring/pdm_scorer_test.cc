@@ -257,5 +257,32 @@ TEST(PdmClosed, ChoosesTheSamePlanWithTrueFuturesOrOnlyTheCurrentAgents) {
   for (size_t i = 0; i < pa.proposals.size(); ++i) EXPECT_EQ(pa.proposals[i].pdms, pb.proposals[i].pdms);
 }
 
+
+// The centerline margin: an offset proposal wins only by more than the margin over the best
+// centerline proposal (proposals are path-major, the centerline's five speeds first).
+TEST(PdmClosed, ACenterlineMarginKeepsNearTiesOnTheLanesCentre) {
+  ScoringScene scene = StraightRoadScene(10.0);
+  // A car parked half on the ego's lane, by its right edge: the centerline proposals stop
+  // behind it, those 1 m towards the other lane pass it, so NAVSIM's argmax leaves the centre.
+  scene.agents.push_back(ConstantVelocityAgent("parked", AgentClass::kCar,
+                                               {30.0, kLane0CenterY - 1.25, 0.0}, {0.0, 0.0}));
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan navsim = PlanPdmClosed(scorer);
+  ASSERT_GE(navsim.chosen, 5) << "the scene must make NAVSIM's PDM-Closed leave the centerline";
+  int centre = 0;
+  for (int i = 1; i < 5; ++i) {
+    if (navsim.proposals[i].pdms > navsim.proposals[centre].pdms) centre = i;
+  }
+  const double gain = navsim.proposals[navsim.chosen].pdms - navsim.proposals[centre].pdms;
+  ASSERT_GT(gain, 0.0);
+  PdmClosedParams params;
+  params.centerline_margin = gain + 1e-6;  // just above the gain: the centre wins
+  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen, centre);
+  params.centerline_margin = gain * 0.5;  // below it: NAVSIM's choice stands
+  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen, navsim.chosen);
+  params.centerline_margin = 0.0;
+  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen, navsim.chosen);
+}
+
 }  // namespace
 }  // namespace wrft::scoring
