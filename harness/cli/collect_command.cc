@@ -14,9 +14,10 @@ std::function<int()> AddCollectCommand(CLI::App& app, const std::string& self_ex
   CLI::App* c = app.add_subcommand(
       "collect", "Record closed-loop demonstrations (views, labels, paths, futures) to a dataset");
   c->add_option("--suite", o->suite, "Suite name or file (default navtrain)");
-  c->add_option("--policy", o->policy, "Who drives: pdm-closed (default) or worldrft[:CKPT]");
+  c->add_option("--policy", o->policy, "Who drives: pdm-closed (default), pdm-closed-centerline or worldrft[:CKPT]");
   c->add_option("--label", o->label,
-                "Who labels each state (DAgger: --policy worldrft:CKPT --label pdm-closed)");
+                "Who labels each state (DAgger: --policy worldrft:CKPT --label pdm-closed or "
+                "pdm-closed-centerline)");
   c->add_option("--mixing", o->mixing,
                 "With --label: probability that the expert drives a tick (DAgger's beta, 0.5)");
   c->add_option("--config", o->config, "Model config whose rig and resolution are recorded (tiny)");

@@ -54,8 +54,9 @@ class Policy {
   virtual std::vector<std::string> WeightFiles() const { return {}; }
 };
 
-// "constant-velocity", "pdm-closed", "sumo-expert", "worldrft" (the shipped RFT checkpoint),
-// "worldrft-il" (the shipped imitation checkpoint, before RFT),
+// "constant-velocity", "pdm-closed", "pdm-closed-centerline" (PDM-Closed keeping to the lane
+// centre unless an offset wins by more than 0.1 PDMS), "sumo-expert", "worldrft" (the shipped RFT
+// checkpoint), "worldrft-il" (the shipped imitation checkpoint, before RFT),
 // "worldrft:<checkpoint>" or "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md).
 // Throws std::invalid_argument listing the choices.
 // A spec "<prefix><rest>" whose prefix was registered goes to that factory with <rest> (the

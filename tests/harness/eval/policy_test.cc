@@ -1,0 +1,47 @@
+// The privileged teachers as policies: NAVSIM's PDM-Closed and the one that keeps to the centre.
+#include "harness/eval/policy.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scoring/pdm_closed.h"
+#include "tests/scoring/scene_builder.h"
+
+namespace wrft::harness {
+namespace {
+
+using scoring::testing::ConstantVelocityAgent;
+using scoring::testing::kLane0CenterY;
+using scoring::testing::StraightRoadScene;
+
+// A slower car (8 m/s against the ego's 10) half on the ego's lane by its right edge, 30 m ahead:
+// NAVSIM's argmax passes it 1 m to the left for a little more progress; the centerline teacher
+// follows it on the centre, since that gain is under its margin.
+TEST(PdmClosedPolicy, TheCenterlineTeacherIsPrivilegedAndLeavesTheCentreOnlyForAClearGain) {
+  scoring::ScoringScene scene = StraightRoadScene(10.0);
+  scene.agents.push_back(ConstantVelocityAgent("slower", AgentClass::kCar,
+                                               {30.0, kLane0CenterY - 1.25, 0.0}, {8.0, 0.0}));
+  Observation o;
+  o.scene = &scene;
+  const auto navsim = MakePolicy("pdm-closed");
+  const auto centre = MakePolicy("pdm-closed-centerline");
+  EXPECT_EQ(centre->Name(), "pdm-closed-centerline");
+  EXPECT_TRUE(centre->Privileged());
+  EXPECT_FALSE(centre->NeedsImages());
+  const Trajectory a = navsim->Plan(o).traj_ego, b = centre->Plan(o).traj_ego;
+  // NAVSIM's plan ends about 1 m left (the offset path); the scene was built so that it does.
+  ASSERT_GT(a.points().back().y_m, 0.5);
+  // The margin's choice, made by hand from the proposals' scores.
+  const scoring::PdmScorer scorer(scene);
+  scoring::PdmClosedParams margin;
+  margin.centerline_margin = 0.1;
+  const scoring::PdmClosedPlan by_hand = scoring::PlanPdmClosed(scorer, margin);
+  EXPECT_NEAR(b.points().back().y_m, 0.0, 0.05);  // on the centre
+  EXPECT_LT(by_hand.chosen, 5);                    // a centerline proposal
+  EXPECT_EQ(b.points().back().y_m, by_hand.traj_ego.points().back().y_m);
+  EXPECT_EQ(b.points().back().x_m, by_hand.traj_ego.points().back().x_m);
+}
+
+}  // namespace
+}  // namespace wrft::harness
