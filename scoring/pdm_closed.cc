@@ -226,7 +226,7 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
       plan.chosen_v2 = static_cast<int>(i);
   }
   if (params.centerline_margin > 0.0) {
-    // Proposals are path-major: the centerline's (offset 0) speeds first when it is listed.
+    // Proposals are path-major (offset, then speed): proposal i lies on offset i / speeds.
     const size_t speeds = params.speed_fractions.size();
     int centre = -1, centre_v2 = -1;
     for (size_t i = 0; i < plan.proposals.size(); ++i) {
