@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "scoring/trajectory_sim.h"
 
@@ -166,6 +167,10 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
   const int steps = std::max(params.proposal_steps, params.output_steps);
   const double dt = params.dt_s;
 
+  if (params.lateral_offsets_m.empty() || params.speed_fractions.empty()) {
+    throw std::invalid_argument("PlanPdmClosed: lateral_offsets_m and speed_fractions must each "
+                                "hold at least one value (NAVSIM's: {0, -1, 1} m, 5 speeds)");
+  }
   PdmClosedPlan plan;
   std::vector<std::vector<double>> progress;  // [proposal] -> s at steps 0..steps
   std::vector<const Path*> proposal_path;
@@ -226,8 +231,14 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
       plan.chosen_v2 = static_cast<int>(i);
   }
   if (params.centerline_margin > 0.0) {
-    // Proposals are path-major (offset, then speed): proposal i lies on offset i / speeds.
+    // Proposals are path-major (offset, then speed): proposal i lies on offset i / speeds. The
+    // centre takes over only at no cost in the multiplicative terms (never a collision or an
+    // off-road plan for a few hundredths of PDMS).
     const size_t speeds = params.speed_fractions.size();
+    auto multiplier = [](const ProposalScore& p) { return p.nc * p.dac; };
+    auto multiplier_v2 = [](const ProposalScore& p) {
+      return p.v2.nc * p.v2.dac * p.v2.ddc * p.v2.tlc;
+    };
     int centre = -1, centre_v2 = -1;
     for (size_t i = 0; i < plan.proposals.size(); ++i) {
       if (params.lateral_offsets_m[i / speeds] != 0.0) continue;
@@ -236,13 +247,15 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
       if (centre_v2 < 0 || plan.proposals[i].v2.epdms > plan.proposals[centre_v2].v2.epdms)
         centre_v2 = static_cast<int>(i);
     }
-    if (centre >= 0 && plan.proposals[plan.chosen].pdms - plan.proposals[centre].pdms <=
-                           params.centerline_margin) {
+    const ProposalScore& best = plan.proposals[plan.chosen];
+    const ProposalScore& best_v2 = plan.proposals[plan.chosen_v2];
+    if (centre >= 0 && best.pdms - plan.proposals[centre].pdms <= params.centerline_margin &&
+        multiplier(plan.proposals[centre]) >= multiplier(best)) {
       plan.chosen = centre;
     }
-    if (centre_v2 >= 0 && plan.proposals[plan.chosen_v2].v2.epdms -
-                                  plan.proposals[centre_v2].v2.epdms <=
-                              params.centerline_margin) {
+    if (centre_v2 >= 0 &&
+        best_v2.v2.epdms - plan.proposals[centre_v2].v2.epdms <= params.centerline_margin &&
+        multiplier_v2(plan.proposals[centre_v2]) >= multiplier_v2(best_v2)) {
       plan.chosen_v2 = centre_v2;
     }
   }

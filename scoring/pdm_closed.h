@@ -27,8 +27,9 @@ struct PdmClosedParams {
   // NAVSIM's: the centerline and 1 m to either side.
   std::vector<double> lateral_offsets_m = {0.0, -1.0, 1.0};
   // > 0: an offset proposal is chosen only if it beats the best centerline proposal by more
-  // than this (PDMS; EPDMS for the v2 choice), so near-ties keep to the lane's centre. 0:
-  // NAVSIM's argmax. The `pdm-closed-centerline` teacher (harness/eval/policy.cc) sets it.
+  // than this (PDMS; EPDMS for the v2 choice) or in the multiplicative terms (NC x DAC; v2: x DDC
+  // x TLC), so near-ties keep to the lane's centre. 0: NAVSIM's argmax. The
+  // `pdm-closed-centerline` teacher (harness/eval/policy.cc) sets it.
   double centerline_margin = 0.0;
   std::array<double, 5> speed_fractions = {0.2, 0.4, 0.6, 0.8, 1.0};
   double fallback_speed_limit_mps = 15.0;  // when the starting lane has none

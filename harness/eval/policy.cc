@@ -42,8 +42,9 @@ class ConstantVelocityPolicy final : public Policy {
 
 // PDM-Closed on the privileged scene (its 5 s plan; scoring uses the first 4 s). With
 // centerline_only, a 1 m offset proposal wins only by more than kCenterlineMarginPdms over the
-// best centerline one: a teacher whose lateral choice does not flip between the lane's centre and
-// 1 m beside it from one plan to the next (docs/worldrft.md, "The teacher").
+// best centerline one (or in NC x DAC): a teacher whose lateral choice flips less often between
+// the lane's centre and 1 m beside it from one plan to the next (no memory of the last plan;
+// docs/worldrft.md, "The teacher").
 class PdmClosedPolicy final : public Policy {
  public:
   explicit PdmClosedPolicy(bool centerline_only = false) : centerline_only_(centerline_only) {

@@ -190,6 +190,12 @@ TEST(Losses, CrossTrackErrorIsThePartAcrossTheExpertsDirection) {
   const torch::Tensor ct = CrossTrackError(pred, gt);
   EXPECT_NEAR(ct[0][0].item<double>(), 0.5, 1e-6);
   EXPECT_NEAR(ct[0][1].item<double>(), 0.5, 1e-6);
+  // A pose heading 30 degrees left: an error of (1, 0) has 1 x sin(30) = 0.5 m across it.
+  torch::Tensor gt30 = torch::zeros({1, 1, 3});
+  gt30.index_put_({0, 0, 2}, M_PI / 6);
+  torch::Tensor pred30 = gt30.clone();
+  pred30.index_put_({0, 0, 0}, 1.0);
+  EXPECT_NEAR(CrossTrackError(pred30, gt30)[0][0].item<double>(), 0.5, 1e-6);
   // A path along +x (3 points 2 m apart, the last masked out): an error along it costs nothing,
   // one across its full size; the masked point gives 0, the one before it reads its chord back.
   torch::Tensor path = torch::zeros({1, 4, 2});

@@ -282,6 +282,46 @@ TEST(PdmClosed, ACenterlineMarginKeepsNearTiesOnTheLanesCentre) {
   EXPECT_EQ(PlanPdmClosed(scorer, params).chosen, navsim.chosen);
   params.centerline_margin = 0.0;
   EXPECT_EQ(PlanPdmClosed(scorer, params).chosen, navsim.chosen);
+  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen_v2, navsim.chosen_v2);
+  // The v2.2 choice follows the same rule on EPDMS.
+  ASSERT_GE(navsim.chosen_v2, 5);
+  int centre_v2 = 0;
+  for (int i = 1; i < 5; ++i) {
+    if (navsim.proposals[i].v2.epdms > navsim.proposals[centre_v2].v2.epdms) centre_v2 = i;
+  }
+  const double gain_v2 =
+      navsim.proposals[navsim.chosen_v2].v2.epdms - navsim.proposals[centre_v2].v2.epdms;
+  ASSERT_GT(gain_v2, 0.0);
+  params.centerline_margin = gain_v2 + 1e-6;
+  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen_v2, centre_v2);
+  params.centerline_margin = gain_v2 * 0.5;
+  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen_v2, navsim.chosen_v2);
+}
+
+// The margin never trades a collision for PDMS: a car stopped 20 m ahead by the lane's right edge,
+// too close to stop for, is hit by every centerline proposal and passed by the left offset ones;
+// even a margin larger than any PDMS gain keeps the pass.
+TEST(PdmClosed, ACenterlineMarginNeverChoosesACollision) {
+  ScoringScene scene = StraightRoadScene(10.0);
+  scene.agents.push_back(ConstantVelocityAgent("stopped", AgentClass::kCar,
+                                               {20.0, kLane0CenterY - 1.5, 0.0}, {0.0, 0.0}));
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan navsim = PlanPdmClosed(scorer);
+  for (int i = 0; i < 5; ++i) ASSERT_EQ(navsim.proposals[i].nc, 0.0) << "centerline proposal " << i;
+  ASSERT_GE(navsim.chosen, 5);
+  ASSERT_EQ(navsim.proposals[navsim.chosen].nc, 1.0);
+  PdmClosedParams params;
+  params.centerline_margin = 10.0;
+  const PdmClosedPlan plan = PlanPdmClosed(scorer, params);
+  EXPECT_EQ(plan.chosen, navsim.chosen);
+  EXPECT_EQ(plan.chosen_v2, navsim.chosen_v2);
+}
+
+TEST(PdmClosed, NoOffsetsOrNoSpeedsIsAClearError) {
+  const PdmScorer scorer(StraightRoadScene(10.0));
+  PdmClosedParams params;
+  params.lateral_offsets_m.clear();
+  EXPECT_THROW(PlanPdmClosed(scorer, params), std::invalid_argument);
 }
 
 }  // namespace

@@ -41,6 +41,12 @@ TEST(PdmClosedPolicy, TheCenterlineTeacherIsPrivilegedAndLeavesTheCentreOnlyForA
   EXPECT_LT(by_hand.chosen, 5);                    // a centerline proposal
   EXPECT_EQ(b.points().back().y_m, by_hand.traj_ego.points().back().y_m);
   EXPECT_EQ(b.points().back().x_m, by_hand.traj_ego.points().back().x_m);
+
+  // Parked (0 m/s) instead: the centre stops behind it and the pass is worth more than the
+  // margin, so the centerline teacher passes it too.
+  scene.agents.back() = ConstantVelocityAgent("parked", AgentClass::kCar,
+                                              {30.0, kLane0CenterY - 1.25, 0.0}, {0.0, 0.0});
+  EXPECT_GT(centre->Plan(o).traj_ego.points().back().y_m, 0.5);
 }
 
 }  // namespace
