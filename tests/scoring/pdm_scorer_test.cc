@@ -318,7 +318,8 @@ TEST(PdmClosed, ACenterlineMarginNeverChoosesACollision) {
 }
 
 TEST(PdmClosed, NoOffsetsOrNoSpeedsIsAClearError) {
-  const PdmScorer scorer(StraightRoadScene(10.0));
+  const ScoringScene scene = StraightRoadScene(10.0);  // the scorer keeps a reference to it
+  const PdmScorer scorer(scene);
   PdmClosedParams params;
   params.lateral_offsets_m.clear();
   EXPECT_THROW(PlanPdmClosed(scorer, params), std::invalid_argument);
