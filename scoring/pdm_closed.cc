@@ -142,7 +142,40 @@ double IdmAccel(double v, double v_target, const Lead& lead, const IdmParams& p)
   return std::clamp(a, -p.decel_max_mps2, p.accel_max_mps2);
 }
 
+// The first proposal with the highest score among those `keep` admits (by index); -1: none.
+template <typename Score, typename Keep>
+int BestProposal(const std::vector<ProposalScore>& proposals, Score score, Keep keep) {
+  int best = -1;
+  for (size_t i = 0; i < proposals.size(); ++i) {
+    if (!keep(i)) continue;
+    if (best < 0 || score(proposals[i]) > score(proposals[best])) best = static_cast<int>(i);
+  }
+  return best;
+}
+
+// NAVSIM's choice, the argmax of `score`. With params.centerline_margin > 0 the best centerline
+// proposal takes over where it trails by at most the margin at no cost in the multiplicative
+// terms (`multiplier`: never a collision or an off-road plan for a few hundredths of PDMS).
+// Proposals are path-major (offset, then speed): proposal i lies on offset i / speeds.
+template <typename Score, typename Multiplier>
+int ChooseProposal(const std::vector<ProposalScore>& proposals, const PdmClosedParams& params,
+                   Score score, Multiplier multiplier) {
+  const int best = BestProposal(proposals, score, [](size_t) { return true; });
+  if (params.centerline_margin <= 0.0) return best;
+  const size_t speeds = params.speed_fractions.size();
+  const int centre = BestProposal(proposals, score, [&](size_t i) {
+    return params.lateral_offsets_m[i / speeds] == 0.0;
+  });
+  if (centre >= 0 &&
+      score(proposals[best]) - score(proposals[centre]) <= params.centerline_margin &&
+      multiplier(proposals[centre]) >= multiplier(proposals[best])) {
+    return centre;
+  }
+  return best;
+}
+
 }  // namespace
+
 
 PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& params) {
   const ScoringScene& scene = scorer.scene();
@@ -222,43 +255,12 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
     plan.proposals.push_back(own->EvaluateStates(std::move(states)));
   }
   own->NormaliseProgress(&plan.proposals);
-  plan.chosen = 0;
-  plan.chosen_v2 = 0;
-  for (size_t i = 1; i < plan.proposals.size(); ++i) {
-    if (plan.proposals[i].pdms > plan.proposals[plan.chosen].pdms)
-      plan.chosen = static_cast<int>(i);
-    if (plan.proposals[i].v2.epdms > plan.proposals[plan.chosen_v2].v2.epdms)
-      plan.chosen_v2 = static_cast<int>(i);
-  }
-  if (params.centerline_margin > 0.0) {
-    // Proposals are path-major (offset, then speed): proposal i lies on offset i / speeds. The
-    // centre takes over only at no cost in the multiplicative terms (never a collision or an
-    // off-road plan for a few hundredths of PDMS).
-    const size_t speeds = params.speed_fractions.size();
-    auto multiplier = [](const ProposalScore& p) { return p.nc * p.dac; };
-    auto multiplier_v2 = [](const ProposalScore& p) {
-      return p.v2.nc * p.v2.dac * p.v2.ddc * p.v2.tlc;
-    };
-    int centre = -1, centre_v2 = -1;
-    for (size_t i = 0; i < plan.proposals.size(); ++i) {
-      if (params.lateral_offsets_m[i / speeds] != 0.0) continue;
-      if (centre < 0 || plan.proposals[i].pdms > plan.proposals[centre].pdms)
-        centre = static_cast<int>(i);
-      if (centre_v2 < 0 || plan.proposals[i].v2.epdms > plan.proposals[centre_v2].v2.epdms)
-        centre_v2 = static_cast<int>(i);
-    }
-    const ProposalScore& best = plan.proposals[plan.chosen];
-    const ProposalScore& best_v2 = plan.proposals[plan.chosen_v2];
-    if (centre >= 0 && best.pdms - plan.proposals[centre].pdms <= params.centerline_margin &&
-        multiplier(plan.proposals[centre]) >= multiplier(best)) {
-      plan.chosen = centre;
-    }
-    if (centre_v2 >= 0 &&
-        best_v2.v2.epdms - plan.proposals[centre_v2].v2.epdms <= params.centerline_margin &&
-        multiplier_v2(plan.proposals[centre_v2]) >= multiplier_v2(best_v2)) {
-      plan.chosen_v2 = centre_v2;
-    }
-  }
+  plan.chosen = ChooseProposal(
+      plan.proposals, params, [](const ProposalScore& p) { return p.pdms; },
+      [](const ProposalScore& p) { return p.nc * p.dac; });
+  plan.chosen_v2 = ChooseProposal(
+      plan.proposals, params, [](const ProposalScore& p) { return p.v2.epdms; },
+      [](const ProposalScore& p) { return p.v2.nc * p.v2.dac * p.v2.ddc * p.v2.tlc; });
 
   auto output = [&](int chosen) {
     std::vector<TrajectoryPoint> points;

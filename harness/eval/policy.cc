@@ -47,11 +47,11 @@ class ConstantVelocityPolicy final : public Policy {
 // docs/worldrft.md, "The teacher").
 class PdmClosedPolicy final : public Policy {
  public:
-  explicit PdmClosedPolicy(bool centerline_only = false) : centerline_only_(centerline_only) {
-    if (centerline_only_) params_.centerline_margin = kCenterlineMarginPdms;
+  explicit PdmClosedPolicy(bool centerline_only = false) {
+    if (centerline_only) params_.centerline_margin = kCenterlineMarginPdms;
   }
   std::string Name() const override {
-    return centerline_only_ ? "pdm-closed-centerline" : "pdm-closed";
+    return params_.centerline_margin > 0.0 ? "pdm-closed-centerline" : "pdm-closed";
   }
   bool Privileged() const override { return true; }
   PolicyPlan Plan(const Observation& o) override {
@@ -64,7 +64,6 @@ class PdmClosedPolicy final : public Policy {
 
  private:
   static constexpr double kCenterlineMarginPdms = 0.1;
-  bool centerline_only_;
   scoring::PdmClosedParams params_;
 };
 

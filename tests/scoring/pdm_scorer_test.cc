@@ -268,34 +268,26 @@ TEST(PdmClosed, ACenterlineMarginKeepsNearTiesOnTheLanesCentre) {
                                                {30.0, kLane0CenterY - 1.25, 0.0}, {0.0, 0.0}));
   const PdmScorer scorer(scene);
   const PdmClosedPlan navsim = PlanPdmClosed(scorer);
-  ASSERT_GE(navsim.chosen, 5) << "the scene must make NAVSIM's PDM-Closed leave the centerline";
-  int centre = 0;
-  for (int i = 1; i < 5; ++i) {
-    if (navsim.proposals[i].pdms > navsim.proposals[centre].pdms) centre = i;
-  }
-  const double gain = navsim.proposals[navsim.chosen].pdms - navsim.proposals[centre].pdms;
-  ASSERT_GT(gain, 0.0);
-  PdmClosedParams params;
-  params.centerline_margin = gain + 1e-6;  // just above the gain: the centre wins
-  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen, centre);
-  params.centerline_margin = gain * 0.5;  // below it: NAVSIM's choice stands
-  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen, navsim.chosen);
-  params.centerline_margin = 0.0;
-  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen, navsim.chosen);
-  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen_v2, navsim.chosen_v2);
-  // The v2.2 choice follows the same rule on EPDMS.
-  ASSERT_GE(navsim.chosen_v2, 5);
-  int centre_v2 = 0;
-  for (int i = 1; i < 5; ++i) {
-    if (navsim.proposals[i].v2.epdms > navsim.proposals[centre_v2].v2.epdms) centre_v2 = i;
-  }
-  const double gain_v2 =
-      navsim.proposals[navsim.chosen_v2].v2.epdms - navsim.proposals[centre_v2].v2.epdms;
-  ASSERT_GT(gain_v2, 0.0);
-  params.centerline_margin = gain_v2 + 1e-6;
-  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen_v2, centre_v2);
-  params.centerline_margin = gain_v2 * 0.5;
-  EXPECT_EQ(PlanPdmClosed(scorer, params).chosen_v2, navsim.chosen_v2);
+  // The same rule for the v1.1 choice (PDMS) and the v2.2 one (EPDMS).
+  auto check = [&](const char* which, auto score, int PdmClosedPlan::*chosen) {
+    SCOPED_TRACE(which);
+    ASSERT_GE(navsim.*chosen, 5) << "the scene must make NAVSIM's PDM-Closed leave the centerline";
+    int centre = 0;
+    for (int i = 1; i < 5; ++i) {
+      if (score(navsim.proposals[i]) > score(navsim.proposals[centre])) centre = i;
+    }
+    const double gain = score(navsim.proposals[navsim.*chosen]) - score(navsim.proposals[centre]);
+    ASSERT_GT(gain, 0.0);
+    PdmClosedParams params;
+    params.centerline_margin = gain + 1e-6;  // just above the gain: the centre wins
+    EXPECT_EQ(PlanPdmClosed(scorer, params).*chosen, centre);
+    params.centerline_margin = gain * 0.5;  // below it: NAVSIM's choice stands
+    EXPECT_EQ(PlanPdmClosed(scorer, params).*chosen, navsim.*chosen);
+    params.centerline_margin = 0.0;
+    EXPECT_EQ(PlanPdmClosed(scorer, params).*chosen, navsim.*chosen);
+  };
+  check("PDMS", [](const ProposalScore& p) { return p.pdms; }, &PdmClosedPlan::chosen);
+  check("EPDMS", [](const ProposalScore& p) { return p.v2.epdms; }, &PdmClosedPlan::chosen_v2);
 }
 
 // The margin never trades a collision for PDMS: a car stopped 20 m ahead by the lane's right edge,

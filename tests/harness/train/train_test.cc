@@ -1094,18 +1094,24 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     EXPECT_THAT(speed_log.str(), HasSubstr("min -0.5 from 0.25 m behind the start"));
     EXPECT_THAT(speed_log.str(), HasSubstr("straight ahead where it stands, chords under 0.2 m"));
     EXPECT_THAT(speed_log.str(), HasSubstr("x the mean plan's squared distance behind its start"));
-    // --reverse-tolerance without --reverse-reward, and the reversing term with --reactive:
-    // refused, by name.
+    // --reverse-tolerance without --reverse-reward: refused, by name.
     RftOptions tolerance_alone = progress;
     tolerance_alone.reverse_reward = 0.0;
     tolerance_alone.reverse_tolerance_m = 0.0;
     EXPECT_THAT(RftRefusal(tolerance_alone, speed_log), HasSubstr("--reverse-tolerance"));
-    RftOptions reverse_reactive = progress;
-    reverse_reactive.offroad_reward = false;
-    reverse_reactive.offroad_weight = 1.0;
-    reverse_reactive.ttc_reward = 0.0;
-    reverse_reactive.reactive = true;
+    // The terms that read the log's futures, each alone with --reactive: refused, by name.
+    RftOptions reactive_plain = progress;
+    reactive_plain.offroad_reward = false;
+    reactive_plain.offroad_weight = 1.0;
+    reactive_plain.ttc_reward = 0.0;
+    reactive_plain.reverse_reward = 0.0;
+    reactive_plain.reactive = true;
+    RftOptions reverse_reactive = reactive_plain;
+    reverse_reactive.reverse_reward = progress.reverse_reward;
     EXPECT_THAT(RftRefusal(reverse_reactive, speed_log), HasSubstr("--reverse-reward"));
+    RftOptions ttc_reactive = reactive_plain;
+    ttc_reactive.ttc_reward = progress.ttc_reward;
+    EXPECT_THAT(RftRefusal(ttc_reactive, speed_log), HasSubstr("--ttc-reward"));
     EXPECT_THAT(speed_log.str(), HasSubstr("leaving the drivable area (costing 0.5)"));
     EXPECT_THAT(speed_log.str(), HasSubstr("min -0.5 where NAVSIM's TTC fails"));
     EXPECT_THAT(speed_log.str(), HasSubstr("x the offset across the reference path"));
@@ -1117,13 +1123,6 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     weight_alone.offroad_reward = true;
     weight_alone.offroad_weight = 0.0;
     EXPECT_THAT(RftRefusal(weight_alone, speed_log), HasSubstr("--offroad-weight"));
-    // --ttc-reward reads the log's futures: refused with --reactive, by name.
-    RftOptions ttc_reactive = progress;
-    ttc_reactive.offroad_reward = false;
-    ttc_reactive.offroad_weight = 1.0;
-    ttc_reactive.reverse_reward = 0.0;
-    ttc_reactive.reactive = true;
-    EXPECT_THAT(RftRefusal(ttc_reactive, speed_log), HasSubstr("--ttc-reward"));
     // --lateral-spread credits its shifts across the plan: refused without the along-plan ratio.
     RftOptions lateral = progress;
     lateral.along_plan_ratio = false;
