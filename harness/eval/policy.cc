@@ -1,6 +1,7 @@
 // The built-in policies.
 #include "harness/eval/policy.h"
 
+#include "harness/eval/plan_blend.h"
 #include "harness/eval/rig_layout.h"
 #include "harness/eval/shard.h"
 
@@ -138,6 +139,41 @@ class PerturbedPolicy final : public Policy {
   double offset_m_;
 };
 
+// Another policy's plans blended with the plan it executed last (plan_blend.h): a temporal
+// ensemble of its own outputs. A plan at a time not after the last one's starts a new episode.
+class BlendedPolicy final : public Policy {
+ public:
+  BlendedPolicy(std::unique_ptr<Policy> base, double weight_previous, PlanBlendMode mode,
+                const std::string& spec)
+      : base_(std::move(base)), weight_previous_(weight_previous), mode_(mode), spec_(spec) {}
+  std::string Name() const override { return spec_ + base_->Name(); }
+  bool NeedsImages() const override { return base_->NeedsImages(); }
+  bool Privileged() const override { return base_->Privileged(); }
+  const render::RigSpec* Rig() const override { return base_->Rig(); }
+  std::vector<std::string> WeightFiles() const override { return base_->WeightFiles(); }
+  PolicyPlan Plan(const Observation& o) override {
+    PolicyPlan p = base_->Plan(o);
+    if (o.time_s > previous_time_s_) {
+      p.traj_ego = BlendWithPreviousPlan(p.traj_ego, previous_plan_, previous_X_W_ego_,
+                                         o.ego.X_W_rear_axle, o.time_s - previous_time_s_,
+                                         weight_previous_, mode_);
+    }
+    previous_plan_ = p.traj_ego;
+    previous_X_W_ego_ = o.ego.X_W_rear_axle;
+    previous_time_s_ = o.time_s;
+    return p;
+  }
+
+ private:
+  std::unique_ptr<Policy> base_;
+  double weight_previous_;
+  PlanBlendMode mode_;
+  std::string spec_;  // "blended:<w>:<mode>:", the name's prefix
+  Trajectory previous_plan_;
+  Pose2 previous_X_W_ego_;
+  double previous_time_s_ = std::numeric_limits<double>::infinity();
+};
+
 class WorldRftPolicyAdapter final : public Policy {
  public:
   explicit WorldRftPolicyAdapter(const std::string& checkpoint) {
@@ -237,6 +273,34 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     return std::make_unique<PerturbedPolicy>(MakePolicy(rest.substr(colon + 1)),
                                              std::stod(rest.substr(0, colon)));
   }
+  if (spec.rfind("blended:", 0) == 0) {  // blended:<w>[:time|:path]:<policy>
+    const std::string usage =
+        "policy '" + spec + "': expected blended:<w>[:time|:path]:<policy>, w in [0, 1]";
+    std::string rest = spec.substr(8);
+    const size_t colon = rest.find(':');
+    if (colon == std::string::npos) throw std::invalid_argument(usage);
+    double w = 0.0;
+    try {
+      size_t used = 0;
+      w = std::stod(rest.substr(0, colon), &used);
+      if (used != colon) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      throw std::invalid_argument(usage);
+    }
+    if (!(w >= 0.0 && w <= 1.0)) throw std::invalid_argument(usage);
+    rest = rest.substr(colon + 1);
+    PlanBlendMode mode = PlanBlendMode::kTime;
+    for (const auto& [word, m] : {std::pair{"time:", PlanBlendMode::kTime},
+                                  std::pair{"path:", PlanBlendMode::kPath}}) {
+      if (rest.rfind(word, 0) == 0) {
+        mode = m;
+        rest = rest.substr(5);
+        break;
+      }
+    }
+    const std::string prefix = spec.substr(0, spec.size() - rest.size());
+    return std::make_unique<BlendedPolicy>(MakePolicy(rest), w, mode, prefix);
+  }
   if (spec.rfind("torchscript:", 0) == 0) {
     // torchscript:<file>[@rig[:scale]], default the tiny NAVSIM view.
     std::string rest = spec.substr(12), rig = "navsim";
@@ -269,7 +333,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
   throw std::invalid_argument("unknown policy '" + spec +
                               "'; expected constant-velocity, pdm-closed, pdm-closed-centerline, "
                               "sumo-expert, worldrft, "
-                              "worldrft:<checkpoint>, torchscript:<file>[@rig[:scale]] or "
+                              "worldrft:<checkpoint>, torchscript:<file>[@rig[:scale]], "
+                              "blended:<w>[:time|:path]:<policy> or "
                               "python:<file.py>:<class>");
 }
 

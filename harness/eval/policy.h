@@ -57,7 +57,9 @@ class Policy {
 // "constant-velocity", "pdm-closed", "pdm-closed-centerline" (PDM-Closed keeping to the lane
 // centre unless an offset wins by more than 0.1 PDMS), "sumo-expert", "worldrft" (the shipped RFT
 // checkpoint), "worldrft-il" (the shipped imitation checkpoint, before RFT),
-// "worldrft:<checkpoint>" or "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md).
+// "worldrft:<checkpoint>", "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md) or
+// "blended:<w>[:time|:path]:<policy>" (that policy's plans blended with its previous one by the
+// weight w; plan_blend.h).
 // Throws std::invalid_argument listing the choices.
 // A spec "<prefix><rest>" whose prefix was registered goes to that factory with <rest> (the
 // Python policies of python/ register "python:" in the wrft executable and the module).

@@ -1,0 +1,108 @@
+#include "harness/eval/plan_blend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace wrft::harness {
+
+namespace {
+
+double BlendAngle(double from_rad, double to_rad, double w) {
+  return WrapAngle(from_rad + w * WrapAngle(to_rad - from_rad));
+}
+
+// The previous plan's poses in the current ego frame, its planning-time origin first (t = 0).
+std::vector<TrajectoryPoint> PreviousInCurrentFrame(const Trajectory& previous_plan,
+                                                    const Pose2& X_W_previous_ego,
+                                                    const Pose2& X_W_ego) {
+  const Pose2 X_E_previous = X_W_ego.Inverse() * X_W_previous_ego;
+  std::vector<TrajectoryPoint> out;
+  out.push_back({0.0, X_E_previous.x, X_E_previous.y, X_E_previous.yaw_rad});
+  for (const TrajectoryPoint& p : previous_plan.points()) {
+    const Pose2 X_E_p = X_E_previous * Pose2{p.x_m, p.y_m, p.yaw_rad};
+    out.push_back({p.t_s, X_E_p.x, X_E_p.y, X_E_p.yaw_rad});
+  }
+  return out;
+}
+
+TrajectoryPoint BlendInTime(const TrajectoryPoint& q, const std::vector<TrajectoryPoint>& prev,
+                            double tau_s, double w) {
+  if (tau_s > prev.back().t_s) return q;
+  for (size_t i = 1; i < prev.size(); ++i) {
+    if (tau_s > prev[i].t_s) continue;
+    const TrajectoryPoint& a = prev[i - 1];
+    const TrajectoryPoint& b = prev[i];
+    const double u = (tau_s - a.t_s) / (b.t_s - a.t_s);
+    const double x = a.x_m + u * (b.x_m - a.x_m), y = a.y_m + u * (b.y_m - a.y_m);
+    const double yaw = BlendAngle(a.yaw_rad, b.yaw_rad, u);
+    return {q.t_s, q.x_m + w * (x - q.x_m), q.y_m + w * (y - q.y_m), BlendAngle(q.yaw_rad, yaw, w)};
+  }
+  return q;
+}
+
+// The displacement across the path from q to its nearest foot on the polyline through the path's
+// poses (a pose within 1 cm of the last one kept is dropped; the last segment extends beyond its
+// end) and the heading there, interpolated between the segment's poses; false when fewer than
+// two poses are kept.
+bool AcrossPath(const std::vector<TrajectoryPoint>& path, const TrajectoryPoint& q, Point2* across,
+                double* yaw_rad) {
+  std::vector<TrajectoryPoint> kept{path.front()};
+  for (size_t i = 1; i < path.size(); ++i) {
+    if (std::hypot(path[i].x_m - kept.back().x_m, path[i].y_m - kept.back().y_m) >= 0.01) {
+      kept.push_back(path[i]);
+    }
+  }
+  if (kept.size() < 2) return false;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 1; i < kept.size(); ++i) {
+    const TrajectoryPoint& a = kept[i - 1];
+    const TrajectoryPoint& b = kept[i];
+    const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+    double u = ((q.x_m - a.x_m) * dx + (q.y_m - a.y_m) * dy) / (dx * dx + dy * dy);
+    u = std::max(0.0, i + 1 == kept.size() ? u : std::min(1.0, u));
+    const Point2 f{a.x_m + u * dx, a.y_m + u * dy};
+    const double d = std::hypot(q.x_m - f.x, q.y_m - f.y);
+    if (d < best) {
+      best = d;
+      // Only the part of q -> f across the segment: a foot clamped to a segment's start moves
+      // nothing along it.
+      const double len = std::hypot(dx, dy), nx = -dy / len, ny = dx / len;
+      const double across_m = (f.x - q.x_m) * nx + (f.y - q.y_m) * ny;
+      *across = {across_m * nx, across_m * ny};
+      *yaw_rad = BlendAngle(a.yaw_rad, b.yaw_rad, std::min(1.0, u));
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajectory& previous_plan,
+                                 const Pose2& X_W_previous_ego, const Pose2& X_W_ego,
+                                 double dt_s, double weight_previous, PlanBlendMode mode) {
+  const double w = weight_previous;
+  if (!(w > 0.0) || !(dt_s > 0.0) || previous_plan.empty() || !new_plan_ego.Validate().empty() ||
+      !previous_plan.Validate().empty()) {
+    return new_plan_ego;
+  }
+  const std::vector<TrajectoryPoint> prev =
+      PreviousInCurrentFrame(previous_plan, X_W_previous_ego, X_W_ego);
+  std::vector<TrajectoryPoint> out;
+  out.reserve(new_plan_ego.size());
+  for (const TrajectoryPoint& q : new_plan_ego.points()) {
+    if (mode == PlanBlendMode::kTime) {
+      out.push_back(BlendInTime(q, prev, q.t_s + dt_s, w));
+      continue;
+    }
+    Point2 across;
+    double foot_yaw = 0.0;
+    if (!AcrossPath(prev, q, &across, &foot_yaw)) return new_plan_ego;
+    out.push_back({q.t_s, q.x_m + w * across.x, q.y_m + w * across.y,
+                   BlendAngle(q.yaw_rad, foot_yaw, w)});
+  }
+  return Trajectory(std::move(out));
+}
+
+}  // namespace wrft::harness

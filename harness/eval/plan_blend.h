@@ -1,0 +1,29 @@
+// Blending a new plan with the previous one (a temporal ensemble of a closed-loop planner's own
+// outputs). Both plans are in the ego frame at their planning times; X_W_previous_ego and
+// X_W_ego are the ego's poses then and now, dt_s = now - then (> 0).
+#pragma once
+
+#include "core/pose2.h"
+#include "core/trajectory.h"
+
+namespace wrft::harness {
+
+enum class PlanBlendMode {
+  // Each new point moves by w towards the previous plan's pose at the same absolute time; a
+  // point beyond the previous plan's horizon keeps its own pose.
+  kTime,
+  // Each new point moves by w towards its perpendicular foot on the previous plan's path (the
+  // previous ego position, then its points, the last segment extended), its heading by w towards
+  // the previous plan's heading there: the lateral part only, so how far along each point lies
+  // (the new speed profile) stays the new plan's and braking is never delayed.
+  kPath,
+};
+
+// The blended plan (the new plan's times). weight_previous in [0, 1]: 0 returns new_plan.
+// A previous plan that is empty or not finite, or a path with no segment of length, leaves
+// new_plan as it is; so does an invalid new_plan (the caller brakes on it).
+Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajectory& previous_plan,
+                                 const Pose2& X_W_previous_ego, const Pose2& X_W_ego,
+                                 double dt_s, double weight_previous, PlanBlendMode mode);
+
+}  // namespace wrft::harness

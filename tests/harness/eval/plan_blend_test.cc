@@ -1,0 +1,137 @@
+// Blending a plan with the previous one (harness/eval/plan_blend.h) on hand-built plans.
+#include "harness/eval/plan_blend.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "harness/eval/policy.h"
+
+namespace wrft::harness {
+namespace {
+
+// 8 poses 0.5 s apart at speed_mps along +x, offset y_m sideways.
+Trajectory Straight(double speed_mps, double y_m) {
+  std::vector<TrajectoryPoint> pts;
+  for (int i = 1; i <= 8; ++i) pts.push_back({0.5 * i, speed_mps * 0.5 * i, y_m, 0.0});
+  return Trajectory(std::move(pts));
+}
+
+TEST(PlanBlend, TimeModeTakesThePreviousPlansPoseAtTheSameAbsoluteTime) {
+  // The previous plan, made 0.5 s ago 5 m behind, went at 10 m/s 1 m to the left; the new plan
+  // goes at 10 m/s on the ego's line. At w = 0.5 each point lies halfway, 0.5 m left, except the
+  // last, which the previous plan's 4 s horizon does not reach.
+  const Trajectory previous = Straight(10.0, 1.0);
+  const Trajectory blended = BlendWithPreviousPlan(Straight(10.0, 0.0), previous, {0.0, 0.0, 0.0},
+                                                   {5.0, 0.0, 0.0}, 0.5, 0.5, PlanBlendMode::kTime);
+  ASSERT_EQ(blended.size(), 8u);
+  for (size_t i = 0; i + 1 < 8; ++i) {
+    EXPECT_NEAR(blended[i].x_m, 5.0 * (i + 1), 1e-9) << i;
+    EXPECT_NEAR(blended[i].y_m, 0.5, 1e-9) << i;
+    EXPECT_NEAR(blended[i].t_s, 0.5 * (i + 1), 1e-12);
+  }
+  EXPECT_NEAR(blended[7].y_m, 0.0, 1e-12);
+  EXPECT_NEAR(blended[7].x_m, 40.0, 1e-12);
+}
+
+TEST(PlanBlend, TimeModeDelaysBrakingAndPathModeDoesNot) {
+  // The previous plan drove on at 10 m/s; the new one brakes to a stop within 2 m. In time mode
+  // the blend carries half the old speed; in path mode every point keeps its distance ahead.
+  const Trajectory previous = Straight(10.0, 0.0);
+  std::vector<TrajectoryPoint> stop;
+  for (int i = 1; i <= 8; ++i) stop.push_back({0.5 * i, std::min(2.0, 0.5 * i), 0.0, 0.0});
+  const Trajectory braking(stop);
+  const Pose2 then{0.0, 0.0, 0.0}, now{5.0, 0.0, 0.0};
+  const Trajectory by_time =
+      BlendWithPreviousPlan(braking, previous, then, now, 0.5, 0.5, PlanBlendMode::kTime);
+  const Trajectory by_path =
+      BlendWithPreviousPlan(braking, previous, then, now, 0.5, 0.5, PlanBlendMode::kPath);
+  EXPECT_GT(by_time[3].x_m, 10.0);
+  for (size_t i = 0; i < 8; ++i) {
+    EXPECT_NEAR(by_path[i].x_m, braking[i].x_m, 1e-9) << i;
+    EXPECT_NEAR(by_path[i].y_m, 0.0, 1e-9) << i;
+  }
+}
+
+TEST(PlanBlend, PathModeMovesOnlyAcrossThePreviousPath) {
+  // The previous plan, made at the same place 0.5 s ago heading +x, kept 1 m left at any speed;
+  // the new plan is faster, on the ego's line, and reaches beyond the previous plan's end (the
+  // last segment is extended). Each point moves 0.5 m left and stays as far ahead.
+  const Trajectory previous = Straight(5.0, 1.0);  // ends at 20 m
+  const Trajectory fast = Straight(12.0, 0.0);     // ends at 48 m
+  const Trajectory blended = BlendWithPreviousPlan(fast, previous, {0.0, 0.0, 0.0},
+                                                   {0.0, 0.0, 0.0}, 0.5, 0.5, PlanBlendMode::kPath);
+  for (size_t i = 0; i < 8; ++i) {
+    EXPECT_NEAR(blended[i].x_m, fast[i].x_m, 1e-9) << i;
+    EXPECT_NEAR(blended[i].y_m, 0.5, 1e-9) << i;
+    EXPECT_NEAR(blended[i].yaw_rad, 0.0, 1e-12) << i;
+  }
+}
+
+TEST(PlanBlend, PathModeFollowsTheHeadingOfAReversingPlanNotItsDirectionOfTravel) {
+  // A previous plan that creeps backwards, its poses heading +x: the headings blend towards +x,
+  // never towards the backward chord (a half turn).
+  std::vector<TrajectoryPoint> back;
+  for (int i = 1; i <= 8; ++i) back.push_back({0.5 * i, -0.1 * i, 0.0, 0.0});
+  std::vector<TrajectoryPoint> ahead;
+  for (int i = 1; i <= 8; ++i) ahead.push_back({0.5 * i, 0.5 * i, 0.2, 0.1});
+  const Trajectory blended = BlendWithPreviousPlan(Trajectory(ahead), Trajectory(back), {},
+                                                   {}, 0.5, 0.5, PlanBlendMode::kPath);
+  for (size_t i = 0; i < 8; ++i) {
+    EXPECT_NEAR(blended[i].yaw_rad, 0.05, 1e-9) << i;
+    EXPECT_NEAR(blended[i].y_m, 0.1, 1e-9) << i;
+    EXPECT_NEAR(blended[i].x_m, ahead[i].x_m, 1e-9) << i;  // ahead of the path's start: only across
+  }
+}
+
+TEST(PlanBlend, ANewPlanIsLeftAsItIsWithoutAUsablePreviousPlan) {
+  const Trajectory fresh = Straight(10.0, 0.3);
+  auto same = [&](const Trajectory& t) {
+    ASSERT_EQ(t.size(), fresh.size());
+    for (size_t i = 0; i < t.size(); ++i) {
+      EXPECT_EQ(t[i].x_m, fresh[i].x_m);
+      EXPECT_EQ(t[i].y_m, fresh[i].y_m);
+      EXPECT_EQ(t[i].yaw_rad, fresh[i].yaw_rad);
+    }
+  };
+  for (PlanBlendMode mode : {PlanBlendMode::kTime, PlanBlendMode::kPath}) {
+    same(BlendWithPreviousPlan(fresh, Trajectory(), {}, {}, 0.5, 0.5, mode));
+    same(BlendWithPreviousPlan(fresh, Straight(10.0, 1.0), {}, {}, 0.5, 0.0, mode));
+    same(BlendWithPreviousPlan(fresh, Straight(10.0, 1.0), {}, {}, 0.0, 0.5, mode));
+    std::vector<TrajectoryPoint> nan_pts = Straight(10.0, 1.0).points();
+    nan_pts[3].y_m = std::numeric_limits<double>::quiet_NaN();
+    same(BlendWithPreviousPlan(fresh, Trajectory(nan_pts), {}, {}, 0.5, 0.5, mode));
+  }
+  // A standing previous plan has no path to blend towards.
+  std::vector<TrajectoryPoint> standing;
+  for (int i = 1; i <= 8; ++i) standing.push_back({0.5 * i, 0.0, 0.0, 0.0});
+  same(BlendWithPreviousPlan(fresh, Trajectory(standing), {}, {}, 0.5, 0.5, PlanBlendMode::kPath));
+}
+
+TEST(BlendedPolicy, WrapsAPolicyAndStartsAfreshEachEpisode) {
+  // constant-velocity plans along the ego's heading; a blended one, after the ego turned by
+  // 0.2 rad in 0.5 s, leans its plan towards the previous heading.
+  std::unique_ptr<Policy> p = MakePolicy("blended:0.5:time:constant-velocity");
+  EXPECT_EQ(p->Name(), "blended:0.5:time:constant-velocity");
+  Observation o;
+  o.ego.velocity_body_mps = {10.0, 0.0};
+  o.time_s = 0.0;
+  const Trajectory first = p->Plan(o).traj_ego;
+  EXPECT_NEAR(first[2].y_m, 0.0, 1e-12);
+  o.time_s = 0.5;
+  o.ego.X_W_rear_axle = {5.0, 0.0, 0.2};
+  const Trajectory second = p->Plan(o).traj_ego;
+  EXPECT_LT(second[2].y_m, -0.05);  // towards the old heading: to the ego's right now
+  o.time_s = 0.0;                   // a new episode: no blending
+  const Trajectory fresh = p->Plan(o).traj_ego;
+  EXPECT_NEAR(fresh[2].y_m, 0.0, 1e-12);
+  for (const char* bad : {"blended:x:constant-velocity", "blended:1.5:constant-velocity",
+                          "blended:0.5", "blended:0.5:time:nonexistent"}) {
+    EXPECT_THROW(MakePolicy(bad), std::invalid_argument) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace wrft::harness
