@@ -214,6 +214,8 @@ class WorldRftPolicyAdapter final : public Policy {
 
 }  // namespace
 
+const char* const kShippedPlanBlend = "blended:0.5:path:";
+
 std::string ShippedWorldRftCheckpoint() {
   // The RFT checkpoint when shipped, else the imitation one.
   for (const char* name : {"/worldrft_tiny_rft.ckpt", "/worldrft_tiny.ckpt"}) {
@@ -317,18 +319,21 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     }
     return std::make_unique<TorchScriptPolicyAdapter>(rest, rig, scale);
   }
-  if (spec == "worldrft-il") {
-    return std::make_unique<WorldRftPolicyAdapter>(std::string(WRFT_MODEL_WEIGHTS_DIR) +
-                                                   "/worldrft_tiny.ckpt");
-  }
-  if (spec == "worldrft" || spec.rfind("worldrft:", 0) == 0) {
-    std::string ckpt = spec == "worldrft" ? ShippedWorldRftCheckpoint() : spec.substr(9);
+  if (spec == "worldrft" || spec == "worldrft-il") {
+    // The shipped policies: a shipped checkpoint's plans, each blended across the path of the
+    // one executed before (model/weights/README.md, stage AC).
+    const std::string ckpt = spec == "worldrft" ? ShippedWorldRftCheckpoint()
+                                                : std::string(WRFT_MODEL_WEIGHTS_DIR) +
+                                                      "/worldrft_tiny.ckpt";
     if (ckpt.empty()) {
       throw std::invalid_argument(
           "policy 'worldrft': no trained checkpoint is shipped yet (model/weights/ is empty); "
           "give one as worldrft:<checkpoint>");
     }
-    return std::make_unique<WorldRftPolicyAdapter>(ckpt);
+    return MakePolicy(kShippedPlanBlend + ("worldrft:" + ckpt));
+  }
+  if (spec.rfind("worldrft:", 0) == 0) {  // a checkpoint's own plans, not blended
+    return std::make_unique<WorldRftPolicyAdapter>(spec.substr(9));
   }
   throw std::invalid_argument("unknown policy '" + spec +
                               "'; expected constant-velocity, pdm-closed, pdm-closed-centerline, "

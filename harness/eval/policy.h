@@ -56,8 +56,9 @@ class Policy {
 
 // "constant-velocity", "pdm-closed", "pdm-closed-centerline" (PDM-Closed keeping to the lane
 // centre unless an offset wins by more than 0.1 PDMS), "sumo-expert", "worldrft" (the shipped RFT
-// checkpoint), "worldrft-il" (the shipped imitation checkpoint, before RFT),
-// "worldrft:<checkpoint>", "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md) or
+// checkpoint, its plans blended across the path of the one before: kShippedPlanBlend),
+// "worldrft-il" (the shipped imitation checkpoint, before RFT, blended alike),
+// "worldrft:<checkpoint>" (a checkpoint's own plans, not blended), "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md) or
 // "blended:<w>[:time|:path]:<policy>" (that policy's plans blended with its previous one by the
 // weight w; plan_blend.h).
 // Throws std::invalid_argument listing the choices.
@@ -68,6 +69,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec);
 using PolicyFactory = std::function<std::unique_ptr<Policy>(const std::string& rest)>;
 // Registers (or replaces) the factory of specs starting with `prefix`, e.g. "python:".
 void RegisterPolicyFactory(const std::string& prefix, PolicyFactory factory);
+// The blend "worldrft" and "worldrft-il" put before their checkpoint's spec ("blended:0.5:path:").
+extern const char* const kShippedPlanBlend;
 // The shipped WorldRFT checkpoint, or "" when none has been trained and committed yet.
 std::string ShippedWorldRftCheckpoint();
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "harness/eval/policy.h"
@@ -131,6 +132,17 @@ TEST(BlendedPolicy, WrapsAPolicyAndStartsAfreshEachEpisode) {
                           "blended:0.5", "blended:0.5:time:nonexistent"}) {
     EXPECT_THROW(MakePolicy(bad), std::invalid_argument) << bad;
   }
+}
+
+TEST(BlendedPolicy, TheShippedPoliciesBlendAndACheckpointSpecDoesNot) {
+  const std::string shipped = ShippedWorldRftCheckpoint();
+  ASSERT_FALSE(shipped.empty()) << "model/weights/ holds the shipped checkpoints";
+  const std::unique_ptr<Policy> worldrft = MakePolicy("worldrft");
+  EXPECT_EQ(worldrft->Name().rfind(kShippedPlanBlend, 0), 0u) << worldrft->Name();
+  EXPECT_EQ(worldrft->WeightFiles(), std::vector<std::string>{shipped});
+  EXPECT_EQ(MakePolicy("worldrft-il")->Name().rfind(kShippedPlanBlend, 0), 0u);
+  const std::unique_ptr<Policy> plain = MakePolicy("worldrft:" + shipped);
+  EXPECT_EQ(plain->Name(), "worldrft:worldrft_tiny_rft.ckpt");
 }
 
 }  // namespace
