@@ -81,10 +81,10 @@ bool AcrossPath(const std::vector<TrajectoryPoint>& path, const TrajectoryPoint&
 
 Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajectory& previous_plan,
                                  const Pose2& X_W_previous_ego, const Pose2& X_W_ego,
-                                 double dt_s, double weight_previous, PlanBlendMode mode) {
-  const double w = weight_previous;
+                                 double dt_s, const PlanBlendOptions& options) {
+  const double w = options.weight_previous;
   if (!(w > 0.0) || !(dt_s > 0.0) || previous_plan.empty() || !new_plan_ego.Validate().empty() ||
-      !previous_plan.Validate().empty()) {
+      !previous_plan.Validate().empty() || dt_s > previous_plan.points().back().t_s) {
     return new_plan_ego;
   }
   const std::vector<TrajectoryPoint> prev =
@@ -92,15 +92,20 @@ Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajector
   std::vector<TrajectoryPoint> out;
   out.reserve(new_plan_ego.size());
   for (const TrajectoryPoint& q : new_plan_ego.points()) {
-    if (mode == PlanBlendMode::kTime) {
+    if (options.mode == PlanBlendMode::kTime) {
       out.push_back(BlendInTime(q, prev, q.t_s + dt_s, w));
       continue;
     }
     Point2 across;
     double foot_yaw = 0.0;
     if (!AcrossPath(prev, q, &across, &foot_yaw)) return new_plan_ego;
-    out.push_back({q.t_s, q.x_m + w * across.x, q.y_m + w * across.y,
-                   BlendAngle(q.yaw_rad, foot_yaw, w)});
+    double w_here = w;
+    if (options.gate_scale_m > 0.0) {
+      const double d_over_scale = std::hypot(across.x, across.y) / options.gate_scale_m;
+      w_here *= std::exp(-d_over_scale * d_over_scale);
+    }
+    out.push_back({q.t_s, q.x_m + w_here * across.x, q.y_m + w_here * across.y,
+                   BlendAngle(q.yaw_rad, foot_yaw, w_here)});
   }
   return Trajectory(std::move(out));
 }

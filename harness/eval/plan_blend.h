@@ -19,11 +19,20 @@ enum class PlanBlendMode {
   kPath,
 };
 
-// The blended plan (the new plan's times). weight_previous in [0, 1]: 0 returns new_plan.
-// A previous plan that is empty or not finite, or a path with no segment of length, leaves
+struct PlanBlendOptions {
+  double weight_previous = 0.5;  // w in [0, 1]; 0 leaves the new plan as it is
+  PlanBlendMode mode = PlanBlendMode::kPath;
+  // kPath only: > 0 gates the weight by how far apart the paths lie. A point d across from the
+  // previous path moves by w x exp(-(d / gate_scale_m)^2) of d: small disagreements (noise) are
+  // blended, large ones (a turn the previous plan did not take) pass. 0: no gate.
+  double gate_scale_m = 0.0;
+};
+
+// The blended plan (the new plan's times). A previous plan that is empty, not finite or older
+// than its own horizon (dt_s past its last point), or a path with no segment of length, leaves
 // new_plan as it is; so does an invalid new_plan (the caller brakes on it).
 Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajectory& previous_plan,
                                  const Pose2& X_W_previous_ego, const Pose2& X_W_ego,
-                                 double dt_s, double weight_previous, PlanBlendMode mode);
+                                 double dt_s, const PlanBlendOptions& options);
 
 }  // namespace wrft::harness

@@ -143,9 +143,9 @@ class PerturbedPolicy final : public Policy {
 // ensemble of its own outputs. A plan at a time not after the last one's starts a new episode.
 class BlendedPolicy final : public Policy {
  public:
-  BlendedPolicy(std::unique_ptr<Policy> base, double weight_previous, PlanBlendMode mode,
+  BlendedPolicy(std::unique_ptr<Policy> base, const PlanBlendOptions& options,
                 const std::string& spec)
-      : base_(std::move(base)), weight_previous_(weight_previous), mode_(mode), spec_(spec) {}
+      : base_(std::move(base)), options_(options), spec_(spec) {}
   std::string Name() const override { return spec_ + base_->Name(); }
   bool NeedsImages() const override { return base_->NeedsImages(); }
   bool Privileged() const override { return base_->Privileged(); }
@@ -156,7 +156,7 @@ class BlendedPolicy final : public Policy {
     if (o.time_s > previous_time_s_) {
       p.traj_ego = BlendWithPreviousPlan(p.traj_ego, previous_plan_, previous_X_W_ego_,
                                          o.ego.X_W_rear_axle, o.time_s - previous_time_s_,
-                                         weight_previous_, mode_);
+                                         options_);
     }
     previous_plan_ = p.traj_ego;
     previous_X_W_ego_ = o.ego.X_W_rear_axle;
@@ -166,8 +166,7 @@ class BlendedPolicy final : public Policy {
 
  private:
   std::unique_ptr<Policy> base_;
-  double weight_previous_;
-  PlanBlendMode mode_;
+  PlanBlendOptions options_;
   std::string spec_;  // "blended:<w>:<mode>:", the name's prefix
   Trajectory previous_plan_;
   Pose2 previous_X_W_ego_;
@@ -275,33 +274,44 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     return std::make_unique<PerturbedPolicy>(MakePolicy(rest.substr(colon + 1)),
                                              std::stod(rest.substr(0, colon)));
   }
-  if (spec.rfind("blended:", 0) == 0) {  // blended:<w>[:time|:path]:<policy>
-    const std::string usage =
-        "policy '" + spec + "': expected blended:<w>[:time|:path]:<policy>, w in [0, 1]";
+  if (spec.rfind("blended:", 0) == 0) {  // blended:<w>[:time|:path[<scale_m>]]:<policy>
+    const std::string usage = "policy '" + spec +
+                              "': expected blended:<w>[:time|:path[<scale_m>]]:<policy>, w in "
+                              "[0, 1], scale_m > 0";
+    // A number that is the whole of `text`, or NaN.
+    auto number = [](const std::string& text) {
+      try {
+        size_t used = 0;
+        const double v = std::stod(text, &used);
+        return used == text.size() ? v : std::numeric_limits<double>::quiet_NaN();
+      } catch (const std::exception&) {
+        return std::numeric_limits<double>::quiet_NaN();
+      }
+    };
     std::string rest = spec.substr(8);
-    const size_t colon = rest.find(':');
+    size_t colon = rest.find(':');
     if (colon == std::string::npos) throw std::invalid_argument(usage);
-    double w = 0.0;
-    try {
-      size_t used = 0;
-      w = std::stod(rest.substr(0, colon), &used);
-      if (used != colon) throw std::invalid_argument("");
-    } catch (const std::exception&) {
+    PlanBlendOptions options;
+    options.weight_previous = number(rest.substr(0, colon));
+    if (!(options.weight_previous >= 0.0 && options.weight_previous <= 1.0)) {
       throw std::invalid_argument(usage);
     }
-    if (!(w >= 0.0 && w <= 1.0)) throw std::invalid_argument(usage);
     rest = rest.substr(colon + 1);
-    PlanBlendMode mode = PlanBlendMode::kTime;
-    for (const auto& [word, m] : {std::pair{"time:", PlanBlendMode::kTime},
-                                  std::pair{"path:", PlanBlendMode::kPath}}) {
-      if (rest.rfind(word, 0) == 0) {
-        mode = m;
-        rest = rest.substr(5);
-        break;
+    options.mode = PlanBlendMode::kTime;
+    colon = rest.find(':');
+    const std::string word = colon == std::string::npos ? "" : rest.substr(0, colon);
+    if (word == "time") {
+      rest = rest.substr(colon + 1);
+    } else if (word.rfind("path", 0) == 0) {
+      options.mode = PlanBlendMode::kPath;
+      if (word.size() > 4) {
+        options.gate_scale_m = number(word.substr(4));
+        if (!(options.gate_scale_m > 0.0)) throw std::invalid_argument(usage);
       }
+      rest = rest.substr(colon + 1);
     }
     const std::string prefix = spec.substr(0, spec.size() - rest.size());
-    return std::make_unique<BlendedPolicy>(MakePolicy(rest), w, mode, prefix);
+    return std::make_unique<BlendedPolicy>(MakePolicy(rest), options, prefix);
   }
   if (spec.rfind("torchscript:", 0) == 0) {
     // torchscript:<file>[@rig[:scale]], default the tiny NAVSIM view.
@@ -339,7 +349,7 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "'; expected constant-velocity, pdm-closed, pdm-closed-centerline, "
                               "sumo-expert, worldrft, "
                               "worldrft:<checkpoint>, torchscript:<file>[@rig[:scale]], "
-                              "blended:<w>[:time|:path]:<policy> or "
+                              "blended:<w>[:time|:path[<scale_m>]]:<policy> or "
                               "python:<file.py>:<class>");
 }
 

@@ -58,9 +58,10 @@ class Policy {
 // centre unless an offset wins by more than 0.1 PDMS), "sumo-expert", "worldrft" (the shipped RFT
 // checkpoint, its plans blended across the path of the one before: kShippedPlanBlend),
 // "worldrft-il" (the shipped imitation checkpoint, before RFT, blended alike),
-// "worldrft:<checkpoint>" (a checkpoint's own plans, not blended), "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md) or
-// "blended:<w>[:time|:path]:<policy>" (that policy's plans blended with its previous one by the
-// weight w; plan_blend.h).
+// "worldrft:<checkpoint>" (a checkpoint's own plans, not blended),
+// "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md) or
+// "blended:<w>[:time|:path[<scale_m>]]:<policy>" (that policy's plans blended with its previous
+// one by the weight w; plan_blend.h).
 // Throws std::invalid_argument listing the choices.
 // A spec "<prefix><rest>" whose prefix was registered goes to that factory with <rest> (the
 // Python policies of python/ register "python:" in the wrft executable and the module).

@@ -26,7 +26,7 @@ TEST(PlanBlend, TimeModeTakesThePreviousPlansPoseAtTheSameAbsoluteTime) {
   // last, which the previous plan's 4 s horizon does not reach.
   const Trajectory previous = Straight(10.0, 1.0);
   const Trajectory blended = BlendWithPreviousPlan(Straight(10.0, 0.0), previous, {0.0, 0.0, 0.0},
-                                                   {5.0, 0.0, 0.0}, 0.5, 0.5, PlanBlendMode::kTime);
+                                                   {5.0, 0.0, 0.0}, 0.5, {0.5, PlanBlendMode::kTime});
   ASSERT_EQ(blended.size(), 8u);
   for (size_t i = 0; i + 1 < 8; ++i) {
     EXPECT_NEAR(blended[i].x_m, 5.0 * (i + 1), 1e-9) << i;
@@ -46,9 +46,9 @@ TEST(PlanBlend, TimeModeDelaysBrakingAndPathModeDoesNot) {
   const Trajectory braking(stop);
   const Pose2 then{0.0, 0.0, 0.0}, now{5.0, 0.0, 0.0};
   const Trajectory by_time =
-      BlendWithPreviousPlan(braking, previous, then, now, 0.5, 0.5, PlanBlendMode::kTime);
+      BlendWithPreviousPlan(braking, previous, then, now, 0.5, {0.5, PlanBlendMode::kTime});
   const Trajectory by_path =
-      BlendWithPreviousPlan(braking, previous, then, now, 0.5, 0.5, PlanBlendMode::kPath);
+      BlendWithPreviousPlan(braking, previous, then, now, 0.5, {0.5, PlanBlendMode::kPath});
   EXPECT_GT(by_time[3].x_m, 10.0);
   for (size_t i = 0; i < 8; ++i) {
     EXPECT_NEAR(by_path[i].x_m, braking[i].x_m, 1e-9) << i;
@@ -63,7 +63,7 @@ TEST(PlanBlend, PathModeMovesOnlyAcrossThePreviousPath) {
   const Trajectory previous = Straight(5.0, 1.0);  // ends at 20 m
   const Trajectory fast = Straight(12.0, 0.0);     // ends at 48 m
   const Trajectory blended = BlendWithPreviousPlan(fast, previous, {0.0, 0.0, 0.0},
-                                                   {0.0, 0.0, 0.0}, 0.5, 0.5, PlanBlendMode::kPath);
+                                                   {0.0, 0.0, 0.0}, 0.5, {0.5, PlanBlendMode::kPath});
   for (size_t i = 0; i < 8; ++i) {
     EXPECT_NEAR(blended[i].x_m, fast[i].x_m, 1e-9) << i;
     EXPECT_NEAR(blended[i].y_m, 0.5, 1e-9) << i;
@@ -79,7 +79,7 @@ TEST(PlanBlend, PathModeFollowsTheHeadingOfAReversingPlanNotItsDirectionOfTravel
   std::vector<TrajectoryPoint> ahead;
   for (int i = 1; i <= 8; ++i) ahead.push_back({0.5 * i, 0.5 * i, 0.2, 0.1});
   const Trajectory blended = BlendWithPreviousPlan(Trajectory(ahead), Trajectory(back), {},
-                                                   {}, 0.5, 0.5, PlanBlendMode::kPath);
+                                                   {}, 0.5, {0.5, PlanBlendMode::kPath});
   for (size_t i = 0; i < 8; ++i) {
     EXPECT_NEAR(blended[i].yaw_rad, 0.05, 1e-9) << i;
     EXPECT_NEAR(blended[i].y_m, 0.1, 1e-9) << i;
@@ -98,17 +98,43 @@ TEST(PlanBlend, ANewPlanIsLeftAsItIsWithoutAUsablePreviousPlan) {
     }
   };
   for (PlanBlendMode mode : {PlanBlendMode::kTime, PlanBlendMode::kPath}) {
-    same(BlendWithPreviousPlan(fresh, Trajectory(), {}, {}, 0.5, 0.5, mode));
-    same(BlendWithPreviousPlan(fresh, Straight(10.0, 1.0), {}, {}, 0.5, 0.0, mode));
-    same(BlendWithPreviousPlan(fresh, Straight(10.0, 1.0), {}, {}, 0.0, 0.5, mode));
+    same(BlendWithPreviousPlan(fresh, Trajectory(), {}, {}, 0.5, {0.5, mode}));
+    same(BlendWithPreviousPlan(fresh, Straight(10.0, 1.0), {}, {}, 0.5, {0.0, mode}));
+    same(BlendWithPreviousPlan(fresh, Straight(10.0, 1.0), {}, {}, 0.0, {0.5, mode}));
+    same(BlendWithPreviousPlan(fresh, Straight(10.0, 1.0), {}, {}, 4.5, {0.5, mode}));  // stale
     std::vector<TrajectoryPoint> nan_pts = Straight(10.0, 1.0).points();
     nan_pts[3].y_m = std::numeric_limits<double>::quiet_NaN();
-    same(BlendWithPreviousPlan(fresh, Trajectory(nan_pts), {}, {}, 0.5, 0.5, mode));
+    same(BlendWithPreviousPlan(fresh, Trajectory(nan_pts), {}, {}, 0.5, {0.5, mode}));
   }
   // A standing previous plan has no path to blend towards.
   std::vector<TrajectoryPoint> standing;
   for (int i = 1; i <= 8; ++i) standing.push_back({0.5 * i, 0.0, 0.0, 0.0});
-  same(BlendWithPreviousPlan(fresh, Trajectory(standing), {}, {}, 0.5, 0.5, PlanBlendMode::kPath));
+  same(BlendWithPreviousPlan(fresh, Trajectory(standing), {}, {}, 0.5, {0.5, PlanBlendMode::kPath}));
+}
+
+TEST(PlanBlend, AGatedPathBlendKeepsSmallDisagreementsAndLetsLargeOnesThrough) {
+  // The previous plan, made 0.5 s ago 5 m behind, ran 0.3 m left of the ego's line now; the new
+  // plan's points lie on that line and then, on purpose, 3 m to the right. With a 1 m gate the
+  // near points move 0.5 x exp(-0.09) of 0.3 m, the far ones 0.5 x exp(-10.89) of 3.3 m.
+  std::vector<TrajectoryPoint> pts = Straight(10.0, 0.0).points();
+  for (size_t i = 4; i < 8; ++i) pts[i].y_m = -3.0;
+  const Trajectory blended =
+      BlendWithPreviousPlan(Trajectory(pts), Straight(10.0, 0.0), {0.0, 0.3, 0.0},
+                            {5.0, 0.0, 0.0}, 0.5, {0.5, PlanBlendMode::kPath, 1.0});
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(blended[i].y_m, 0.3 * 0.5 * std::exp(-0.09), 1e-9) << i;
+  }
+  for (size_t i = 4; i < 8; ++i) {
+    EXPECT_NEAR(blended[i].y_m, -3.0 + 3.3 * 0.5 * std::exp(-3.3 * 3.3), 1e-9) << i;
+    EXPECT_LT(blended[i].y_m, -2.99) << i;
+  }
+  EXPECT_EQ(MakePolicy("blended:0.5:path1:constant-velocity")->Name(),
+            "blended:0.5:path1:constant-velocity");
+  for (const char* bad : {"blended:0.5:path0:constant-velocity",
+                          "blended:0.5:pathx:constant-velocity",
+                          "blended:0.5:path-1:constant-velocity"}) {
+    EXPECT_THROW(MakePolicy(bad), std::invalid_argument) << bad;
+  }
 }
 
 TEST(BlendedPolicy, WrapsAPolicyAndStartsAfreshEachEpisode) {
