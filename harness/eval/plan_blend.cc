@@ -80,8 +80,8 @@ bool AcrossPath(const std::vector<TrajectoryPoint>& path, const TrajectoryPoint&
 }  // namespace
 
 Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajectory& previous_plan,
-                                 const Pose2& X_W_previous_ego, const Pose2& X_W_ego,
-                                 double dt_s, const PlanBlendOptions& options) {
+                                 const Pose2& X_W_previous_ego, const Pose2& X_W_ego, double dt_s,
+                                 const PlanBlendOptions& options) {
   const double w = options.weight_previous;
   if (!(w > 0.0) || !(dt_s > 0.0) || previous_plan.empty() || !new_plan_ego.Validate().empty() ||
       !previous_plan.Validate().empty() || dt_s > previous_plan.points().back().t_s) {

@@ -32,7 +32,7 @@ struct PlanBlendOptions {
 // than its own horizon (dt_s past its last point), or a path with no segment of length, leaves
 // new_plan as it is; so does an invalid new_plan (the caller brakes on it).
 Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajectory& previous_plan,
-                                 const Pose2& X_W_previous_ego, const Pose2& X_W_ego,
-                                 double dt_s, const PlanBlendOptions& options);
+                                 const Pose2& X_W_previous_ego, const Pose2& X_W_ego, double dt_s,
+                                 const PlanBlendOptions& options);
 
 }  // namespace wrft::harness

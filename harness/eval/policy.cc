@@ -1,10 +1,6 @@
 // The built-in policies.
 #include "harness/eval/policy.h"
 
-#include "harness/eval/plan_blend.h"
-#include "harness/eval/rig_layout.h"
-#include "harness/eval/shard.h"
-
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -12,6 +8,9 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "harness/eval/plan_blend.h"
+#include "harness/eval/rig_layout.h"
+#include "harness/eval/shard.h"
 #include "model/torchscript_policy.h"
 #include "model/worldrft_policy.h"
 #include "scoring/pdm_closed.h"
@@ -154,9 +153,9 @@ class BlendedPolicy final : public Policy {
   PolicyPlan Plan(const Observation& o) override {
     PolicyPlan p = base_->Plan(o);
     if (o.time_s > previous_time_s_) {
-      p.traj_ego = BlendWithPreviousPlan(p.traj_ego, previous_plan_, previous_X_W_ego_,
-                                         o.ego.X_W_rear_axle, o.time_s - previous_time_s_,
-                                         options_);
+      p.traj_ego =
+          BlendWithPreviousPlan(p.traj_ego, previous_plan_, previous_X_W_ego_, o.ego.X_W_rear_axle,
+                                o.time_s - previous_time_s_, options_);
     }
     previous_plan_ = p.traj_ego;
     previous_X_W_ego_ = o.ego.X_W_rear_axle;
@@ -332,9 +331,9 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
   if (spec == "worldrft" || spec == "worldrft-il") {
     // The shipped policies: a shipped checkpoint's plans, each blended across the path of the
     // one executed before (model/weights/README.md, stage AC).
-    const std::string ckpt = spec == "worldrft" ? ShippedWorldRftCheckpoint()
-                                                : std::string(WRFT_MODEL_WEIGHTS_DIR) +
-                                                      "/worldrft_tiny.ckpt";
+    const std::string ckpt = spec == "worldrft"
+                                 ? ShippedWorldRftCheckpoint()
+                                 : std::string(WRFT_MODEL_WEIGHTS_DIR) + "/worldrft_tiny.ckpt";
     if (ckpt.empty()) {
       throw std::invalid_argument(
           "policy 'worldrft': no trained checkpoint is shipped yet (model/weights/ is empty); "

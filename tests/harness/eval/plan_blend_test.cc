@@ -25,8 +25,9 @@ TEST(PlanBlend, TimeModeTakesThePreviousPlansPoseAtTheSameAbsoluteTime) {
   // goes at 10 m/s on the ego's line. At w = 0.5 each point lies halfway, 0.5 m left, except the
   // last, which the previous plan's 4 s horizon does not reach.
   const Trajectory previous = Straight(10.0, 1.0);
-  const Trajectory blended = BlendWithPreviousPlan(Straight(10.0, 0.0), previous, {0.0, 0.0, 0.0},
-                                                   {5.0, 0.0, 0.0}, 0.5, {0.5, PlanBlendMode::kTime});
+  const Trajectory blended =
+      BlendWithPreviousPlan(Straight(10.0, 0.0), previous, {0.0, 0.0, 0.0}, {5.0, 0.0, 0.0}, 0.5,
+                            {0.5, PlanBlendMode::kTime});
   ASSERT_EQ(blended.size(), 8u);
   for (size_t i = 0; i + 1 < 8; ++i) {
     EXPECT_NEAR(blended[i].x_m, 5.0 * (i + 1), 1e-9) << i;
@@ -62,8 +63,8 @@ TEST(PlanBlend, PathModeMovesOnlyAcrossThePreviousPath) {
   // last segment is extended). Each point moves 0.5 m left and stays as far ahead.
   const Trajectory previous = Straight(5.0, 1.0);  // ends at 20 m
   const Trajectory fast = Straight(12.0, 0.0);     // ends at 48 m
-  const Trajectory blended = BlendWithPreviousPlan(fast, previous, {0.0, 0.0, 0.0},
-                                                   {0.0, 0.0, 0.0}, 0.5, {0.5, PlanBlendMode::kPath});
+  const Trajectory blended = BlendWithPreviousPlan(fast, previous, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0},
+                                                   0.5, {0.5, PlanBlendMode::kPath});
   for (size_t i = 0; i < 8; ++i) {
     EXPECT_NEAR(blended[i].x_m, fast[i].x_m, 1e-9) << i;
     EXPECT_NEAR(blended[i].y_m, 0.5, 1e-9) << i;
@@ -78,8 +79,8 @@ TEST(PlanBlend, PathModeFollowsTheHeadingOfAReversingPlanNotItsDirectionOfTravel
   for (int i = 1; i <= 8; ++i) back.push_back({0.5 * i, -0.1 * i, 0.0, 0.0});
   std::vector<TrajectoryPoint> ahead;
   for (int i = 1; i <= 8; ++i) ahead.push_back({0.5 * i, 0.5 * i, 0.2, 0.1});
-  const Trajectory blended = BlendWithPreviousPlan(Trajectory(ahead), Trajectory(back), {},
-                                                   {}, 0.5, {0.5, PlanBlendMode::kPath});
+  const Trajectory blended = BlendWithPreviousPlan(Trajectory(ahead), Trajectory(back), {}, {}, 0.5,
+                                                   {0.5, PlanBlendMode::kPath});
   for (size_t i = 0; i < 8; ++i) {
     EXPECT_NEAR(blended[i].yaw_rad, 0.05, 1e-9) << i;
     EXPECT_NEAR(blended[i].y_m, 0.1, 1e-9) << i;
@@ -109,7 +110,8 @@ TEST(PlanBlend, ANewPlanIsLeftAsItIsWithoutAUsablePreviousPlan) {
   // A standing previous plan has no path to blend towards.
   std::vector<TrajectoryPoint> standing;
   for (int i = 1; i <= 8; ++i) standing.push_back({0.5 * i, 0.0, 0.0, 0.0});
-  same(BlendWithPreviousPlan(fresh, Trajectory(standing), {}, {}, 0.5, {0.5, PlanBlendMode::kPath}));
+  same(
+      BlendWithPreviousPlan(fresh, Trajectory(standing), {}, {}, 0.5, {0.5, PlanBlendMode::kPath}));
 }
 
 TEST(PlanBlend, AGatedPathBlendKeepsSmallDisagreementsAndLetsLargeOnesThrough) {
@@ -119,8 +121,8 @@ TEST(PlanBlend, AGatedPathBlendKeepsSmallDisagreementsAndLetsLargeOnesThrough) {
   std::vector<TrajectoryPoint> pts = Straight(10.0, 0.0).points();
   for (size_t i = 4; i < 8; ++i) pts[i].y_m = -3.0;
   const Trajectory blended =
-      BlendWithPreviousPlan(Trajectory(pts), Straight(10.0, 0.0), {0.0, 0.3, 0.0},
-                            {5.0, 0.0, 0.0}, 0.5, {0.5, PlanBlendMode::kPath, 1.0});
+      BlendWithPreviousPlan(Trajectory(pts), Straight(10.0, 0.0), {0.0, 0.3, 0.0}, {5.0, 0.0, 0.0},
+                            0.5, {0.5, PlanBlendMode::kPath, 1.0});
   for (size_t i = 0; i < 4; ++i) {
     EXPECT_NEAR(blended[i].y_m, 0.3 * 0.5 * std::exp(-0.09), 1e-9) << i;
   }
@@ -130,9 +132,9 @@ TEST(PlanBlend, AGatedPathBlendKeepsSmallDisagreementsAndLetsLargeOnesThrough) {
   }
   EXPECT_EQ(MakePolicy("blended:0.5:path1:constant-velocity")->Name(),
             "blended:0.5:path1:constant-velocity");
-  for (const char* bad : {"blended:0.5:path0:constant-velocity",
-                          "blended:0.5:pathx:constant-velocity",
-                          "blended:0.5:path-1:constant-velocity"}) {
+  for (const char* bad :
+       {"blended:0.5:path0:constant-velocity", "blended:0.5:pathx:constant-velocity",
+        "blended:0.5:path-1:constant-velocity"}) {
     EXPECT_THROW(MakePolicy(bad), std::invalid_argument) << bad;
   }
 }
