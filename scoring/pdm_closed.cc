@@ -176,7 +176,6 @@ int ChooseProposal(const std::vector<ProposalScore>& proposals, const PdmClosedP
 
 }  // namespace
 
-
 PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& params) {
   const ScoringScene& scene = scorer.scene();
   const VehicleParams& veh = scorer.config().vehicle;

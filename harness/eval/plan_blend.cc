@@ -42,26 +42,29 @@ TrajectoryPoint BlendInTime(const TrajectoryPoint& q, const std::vector<Trajecto
   return q;
 }
 
-// The displacement across the path from q to its nearest foot on the polyline through the path's
-// poses (a pose within 1 cm of the last one kept is dropped; the last segment extends beyond its
-// end) and the heading there, interpolated between the segment's poses; false when fewer than
-// two poses are kept.
-bool AcrossPath(const std::vector<TrajectoryPoint>& path, const TrajectoryPoint& q, Point2* across,
-                double* yaw_rad) {
+// The path's poses without those within 1 cm of the last one kept (segments of no length).
+std::vector<TrajectoryPoint> PathPolyline(const std::vector<TrajectoryPoint>& path) {
   std::vector<TrajectoryPoint> kept{path.front()};
   for (size_t i = 1; i < path.size(); ++i) {
     if (std::hypot(path[i].x_m - kept.back().x_m, path[i].y_m - kept.back().y_m) >= 0.01) {
       kept.push_back(path[i]);
     }
   }
-  if (kept.size() < 2) return false;
+  return kept;
+}
+
+// The displacement across the polyline (at least two poses, PathPolyline's) from q to its
+// nearest foot on it (the last segment extends beyond its end) and the heading there,
+// interpolated between the segment's poses.
+void AcrossPath(const std::vector<TrajectoryPoint>& polyline, const TrajectoryPoint& q,
+                Point2* across, double* yaw_rad) {
   double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 1; i < kept.size(); ++i) {
-    const TrajectoryPoint& a = kept[i - 1];
-    const TrajectoryPoint& b = kept[i];
+  for (size_t i = 1; i < polyline.size(); ++i) {
+    const TrajectoryPoint& a = polyline[i - 1];
+    const TrajectoryPoint& b = polyline[i];
     const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
     double u = ((q.x_m - a.x_m) * dx + (q.y_m - a.y_m) * dy) / (dx * dx + dy * dy);
-    u = std::max(0.0, i + 1 == kept.size() ? u : std::min(1.0, u));
+    u = std::max(0.0, i + 1 == polyline.size() ? u : std::min(1.0, u));
     const Point2 f{a.x_m + u * dx, a.y_m + u * dy};
     const double d = std::hypot(q.x_m - f.x, q.y_m - f.y);
     if (d < best) {
@@ -74,7 +77,6 @@ bool AcrossPath(const std::vector<TrajectoryPoint>& path, const TrajectoryPoint&
       *yaw_rad = BlendAngle(a.yaw_rad, b.yaw_rad, std::min(1.0, u));
     }
   }
-  return true;
 }
 
 }  // namespace
@@ -91,14 +93,18 @@ Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajector
       PreviousInCurrentFrame(previous_plan, X_W_previous_ego, X_W_ego);
   std::vector<TrajectoryPoint> out;
   out.reserve(new_plan_ego.size());
-  for (const TrajectoryPoint& q : new_plan_ego.points()) {
-    if (options.mode == PlanBlendMode::kTime) {
+  if (options.mode == PlanBlendMode::kTime) {
+    for (const TrajectoryPoint& q : new_plan_ego.points()) {
       out.push_back(BlendInTime(q, prev, q.t_s + dt_s, w));
-      continue;
     }
+    return Trajectory(std::move(out));
+  }
+  const std::vector<TrajectoryPoint> polyline = PathPolyline(prev);
+  if (polyline.size() < 2) return new_plan_ego;  // a standing previous plan: no path
+  for (const TrajectoryPoint& q : new_plan_ego.points()) {
     Point2 across;
     double foot_yaw = 0.0;
-    if (!AcrossPath(prev, q, &across, &foot_yaw)) return new_plan_ego;
+    AcrossPath(polyline, q, &across, &foot_yaw);
     double w_here = w;
     if (options.gate_scale_m > 0.0) {
       const double d_over_scale = std::hypot(across.x, across.y) / options.gate_scale_m;

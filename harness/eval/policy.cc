@@ -114,17 +114,31 @@ class TorchScriptPolicyAdapter final : public Policy {
   std::string name_, file_;
 };
 
-// A testing aid: another policy's plans shifted sideways by offset_m x (t / 4 s), so a run can
-// be made worse on purpose (regression checks must catch it).
-class PerturbedPolicy final : public Policy {
+// A policy that wraps another and reworks its plans: it needs what the wrapped one needs, loads
+// its weights, and is named by a prefix before the wrapped one's name.
+class WrappingPolicy : public Policy {
  public:
-  PerturbedPolicy(std::unique_ptr<Policy> base, double offset_m)
-      : base_(std::move(base)), offset_m_(offset_m) {}
-  std::string Name() const override { return "perturbed:" + base_->Name(); }
+  WrappingPolicy(std::unique_ptr<Policy> base, std::string name_prefix)
+      : base_(std::move(base)), name_prefix_(std::move(name_prefix)) {}
+  std::string Name() const override { return name_prefix_ + base_->Name(); }
   bool NeedsImages() const override { return base_->NeedsImages(); }
   bool Privileged() const override { return base_->Privileged(); }
   const render::RigSpec* Rig() const override { return base_->Rig(); }
   std::vector<std::string> WeightFiles() const override { return base_->WeightFiles(); }
+
+ protected:
+  std::unique_ptr<Policy> base_;
+
+ private:
+  std::string name_prefix_;
+};
+
+// A testing aid: another policy's plans shifted sideways by offset_m x (t / 4 s), so a run can
+// be made worse on purpose (regression checks must catch it).
+class PerturbedPolicy final : public WrappingPolicy {
+ public:
+  PerturbedPolicy(std::unique_ptr<Policy> base, double offset_m)
+      : WrappingPolicy(std::move(base), "perturbed:"), offset_m_(offset_m) {}
   PolicyPlan Plan(const Observation& o) override {
     PolicyPlan p = base_->Plan(o);
     std::vector<TrajectoryPoint> pts = p.traj_ego.points();
@@ -134,22 +148,17 @@ class PerturbedPolicy final : public Policy {
   }
 
  private:
-  std::unique_ptr<Policy> base_;
   double offset_m_;
 };
 
 // Another policy's plans blended with the plan it executed last (plan_blend.h): a temporal
 // ensemble of its own outputs. A plan at a time not after the last one's starts a new episode.
-class BlendedPolicy final : public Policy {
+// spec_prefix ("blended:<w>:<mode>:") names it before the wrapped policy's name.
+class BlendedPolicy final : public WrappingPolicy {
  public:
   BlendedPolicy(std::unique_ptr<Policy> base, const PlanBlendOptions& options,
-                const std::string& spec)
-      : base_(std::move(base)), options_(options), spec_(spec) {}
-  std::string Name() const override { return spec_ + base_->Name(); }
-  bool NeedsImages() const override { return base_->NeedsImages(); }
-  bool Privileged() const override { return base_->Privileged(); }
-  const render::RigSpec* Rig() const override { return base_->Rig(); }
-  std::vector<std::string> WeightFiles() const override { return base_->WeightFiles(); }
+                const std::string& spec_prefix)
+      : WrappingPolicy(std::move(base), spec_prefix), options_(options) {}
   PolicyPlan Plan(const Observation& o) override {
     PolicyPlan p = base_->Plan(o);
     if (o.time_s > previous_time_s_) {
@@ -164,9 +173,7 @@ class BlendedPolicy final : public Policy {
   }
 
  private:
-  std::unique_ptr<Policy> base_;
   PlanBlendOptions options_;
-  std::string spec_;  // "blended:<w>:<mode>:", the name's prefix
   Trajectory previous_plan_;
   Pose2 previous_X_W_ego_;
   double previous_time_s_ = std::numeric_limits<double>::infinity();
