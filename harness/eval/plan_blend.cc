@@ -79,6 +79,30 @@ void AcrossPath(const std::vector<TrajectoryPoint>& polyline, const TrajectoryPo
   }
 }
 
+// kPath's rule: each point of new_plan_ego moved by w across the path through `poses` (the
+// other plan's origin first, in the new plan's frame).
+Trajectory BlendAcrossPath(const Trajectory& new_plan_ego, const std::vector<TrajectoryPoint>& poses,
+                           const PlanBlendOptions& options) {
+  const double w = options.weight_previous;
+  const std::vector<TrajectoryPoint> polyline = PathPolyline(poses);
+  if (polyline.size() < 2) return new_plan_ego;  // a standing plan: no path
+  std::vector<TrajectoryPoint> out;
+  out.reserve(new_plan_ego.size());
+  for (const TrajectoryPoint& q : new_plan_ego.points()) {
+    Point2 across;
+    double foot_yaw = 0.0;
+    AcrossPath(polyline, q, &across, &foot_yaw);
+    double w_here = w;
+    if (options.gate_scale_m > 0.0) {
+      const double d_over_scale = std::hypot(across.x, across.y) / options.gate_scale_m;
+      w_here *= std::exp(-d_over_scale * d_over_scale);
+    }
+    out.push_back({q.t_s, q.x_m + w_here * across.x, q.y_m + w_here * across.y,
+                   BlendAngle(q.yaw_rad, foot_yaw, w_here)});
+  }
+  return Trajectory(std::move(out));
+}
+
 }  // namespace
 
 Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajectory& previous_plan,
@@ -99,21 +123,17 @@ Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajector
     }
     return Trajectory(std::move(out));
   }
-  const std::vector<TrajectoryPoint> polyline = PathPolyline(prev);
-  if (polyline.size() < 2) return new_plan_ego;  // a standing previous plan: no path
-  for (const TrajectoryPoint& q : new_plan_ego.points()) {
-    Point2 across;
-    double foot_yaw = 0.0;
-    AcrossPath(polyline, q, &across, &foot_yaw);
-    double w_here = w;
-    if (options.gate_scale_m > 0.0) {
-      const double d_over_scale = std::hypot(across.x, across.y) / options.gate_scale_m;
-      w_here *= std::exp(-d_over_scale * d_over_scale);
-    }
-    out.push_back({q.t_s, q.x_m + w_here * across.x, q.y_m + w_here * across.y,
-                   BlendAngle(q.yaw_rad, foot_yaw, w_here)});
+  return BlendAcrossPath(new_plan_ego, prev, options);
+}
+
+Trajectory BlendWithGuidePlan(const Trajectory& new_plan_ego, const Trajectory& guide_plan_ego,
+                              const PlanBlendOptions& options) {
+  if (!(options.weight_previous > 0.0) || guide_plan_ego.empty() ||
+      !new_plan_ego.Validate().empty() || !guide_plan_ego.Validate().empty()) {
+    return new_plan_ego;
   }
-  return Trajectory(std::move(out));
+  return BlendAcrossPath(new_plan_ego, PreviousInCurrentFrame(guide_plan_ego, Pose2{}, Pose2{}),
+                         options);
 }
 
 }  // namespace wrft::harness

@@ -35,4 +35,11 @@ Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajector
                                  const Pose2& X_W_previous_ego, const Pose2& X_W_ego, double dt_s,
                                  const PlanBlendOptions& options);
 
+// The new plan moved across the path of a guide plan made at the same time and pose (another
+// policy's plan of the same tick; an output ensemble): kPath's rule with the guide's path from
+// the ego origin, whatever options.mode says; its weight_previous is the guide's weight. An
+// empty, invalid or standing guide, or an invalid new_plan, leaves new_plan as it is.
+Trajectory BlendWithGuidePlan(const Trajectory& new_plan_ego, const Trajectory& guide_plan_ego,
+                              const PlanBlendOptions& options);
+
 }  // namespace wrft::harness

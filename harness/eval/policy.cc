@@ -179,6 +179,52 @@ class BlendedPolicy final : public WrappingPolicy {
   double previous_time_s_ = std::numeric_limits<double>::infinity();
 };
 
+// One policy's plans moved by a weight across the path of another's plan of the same tick (an
+// output ensemble of two planners; plan_blend.h, BlendWithGuidePlan): the base policy's speed
+// profile stays, only its path is pulled towards the guide's. Both see the same images, so they
+// render one rig. spec_prefix ("ensemble:<w>:[<guide>]:") names it.
+class EnsemblePolicy final : public WrappingPolicy {
+ public:
+  EnsemblePolicy(std::unique_ptr<Policy> base, std::unique_ptr<Policy> guide, double weight_guide,
+                 const std::string& spec_prefix)
+      : WrappingPolicy(std::move(base), spec_prefix), guide_(std::move(guide)) {
+    options_.weight_previous = weight_guide;
+    options_.mode = PlanBlendMode::kPath;
+    const render::RigSpec* a = base_->Rig();
+    const render::RigSpec* b = guide_->Rig();
+    const bool same_rig = a == nullptr || b == nullptr ||
+                          (a->stitched == b->stitched && a->source == b->source &&
+                           a->rig.cameras.size() == b->rig.cameras.size() &&
+                           a->StitchedWidth() == b->StitchedWidth() &&
+                           a->StitchedHeight() == b->StitchedHeight());
+    if (!same_rig) {
+      throw std::invalid_argument("policy '" + spec_prefix + base_->Name() + "': the guide '" +
+                                  guide_->Name() + "' sees other images than '" + base_->Name() +
+                                  "' (another rig); an ensemble renders one rig for both");
+    }
+  }
+  bool NeedsImages() const override { return base_->NeedsImages() || guide_->NeedsImages(); }
+  const render::RigSpec* Rig() const override {
+    return base_->Rig() != nullptr ? base_->Rig() : guide_->Rig();
+  }
+  bool Privileged() const override { return base_->Privileged() || guide_->Privileged(); }
+  std::vector<std::string> WeightFiles() const override {
+    std::vector<std::string> files = base_->WeightFiles();
+    for (const std::string& f : guide_->WeightFiles()) files.push_back(f);
+    return files;
+  }
+  PolicyPlan Plan(const Observation& o) override {
+    PolicyPlan p = base_->Plan(o);
+    const PolicyPlan guide = guide_->Plan(o);
+    p.traj_ego = BlendWithGuidePlan(p.traj_ego, guide.traj_ego, options_);
+    return p;
+  }
+
+ private:
+  std::unique_ptr<Policy> guide_;
+  PlanBlendOptions options_;
+};
+
 class WorldRftPolicyAdapter final : public Policy {
  public:
   explicit WorldRftPolicyAdapter(const std::string& checkpoint) {
@@ -319,6 +365,39 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     const std::string prefix = spec.substr(0, spec.size() - rest.size());
     return std::make_unique<BlendedPolicy>(MakePolicy(rest), options, prefix);
   }
+  if (spec.rfind("ensemble:", 0) == 0) {  // ensemble:<w>:[<guide policy>]:<policy>
+    const std::string usage = "policy '" + spec +
+                              "': expected ensemble:<w>:[<guide policy>]:<policy>, w in [0, 1] "
+                              "(the guide's weight)";
+    const std::string rest = spec.substr(9);
+    const size_t colon = rest.find(':');
+    if (colon == std::string::npos || colon + 1 >= rest.size() || rest[colon + 1] != '[') {
+      throw std::invalid_argument(usage);
+    }
+    size_t used = 0;
+    double w = std::numeric_limits<double>::quiet_NaN();
+    try {
+      w = std::stod(rest.substr(0, colon), &used);
+    } catch (const std::exception&) {
+    }
+    if (used != colon || !(w >= 0.0 && w <= 1.0)) throw std::invalid_argument(usage);
+    // The guide's spec runs to the ']' that closes its '[' (it may hold brackets of its own).
+    size_t close = std::string::npos;
+    for (size_t i = colon + 1, depth = 0; i < rest.size(); ++i) {
+      if (rest[i] == '[') ++depth;
+      if (rest[i] == ']' && --depth == 0) {
+        close = i;
+        break;
+      }
+    }
+    if (close == std::string::npos || close + 1 >= rest.size() || rest[close + 1] != ':') {
+      throw std::invalid_argument(usage);
+    }
+    const std::string guide = rest.substr(colon + 2, close - colon - 2);
+    const std::string base = rest.substr(close + 2);
+    return std::make_unique<EnsemblePolicy>(MakePolicy(base), MakePolicy(guide), w,
+                                            spec.substr(0, spec.size() - base.size()));
+  }
   if (spec.rfind("torchscript:", 0) == 0) {
     // torchscript:<file>[@rig[:scale]], default the tiny NAVSIM view.
     std::string rest = spec.substr(12), rig = "navsim";
@@ -355,7 +434,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "'; expected constant-velocity, pdm-closed, pdm-closed-centerline, "
                               "sumo-expert, worldrft, "
                               "worldrft:<checkpoint>, torchscript:<file>[@rig[:scale]], "
-                              "blended:<w>[:time|:path[<scale_m>]]:<policy> or "
+                              "blended:<w>[:time|:path[<scale_m>]]:<policy>, "
+                              "ensemble:<w>:[<guide policy>]:<policy> or "
                               "python:<file.py>:<class>");
 }
 
