@@ -182,14 +182,16 @@ class BlendedPolicy final : public WrappingPolicy {
 // One policy's plans moved by a weight across the path of another's plan of the same tick (an
 // output ensemble of two planners; plan_blend.h, BlendWithGuidePlan): the base policy's speed
 // profile stays, only its path is pulled towards the guide's. Both see the same images, so they
-// render one rig. spec_prefix ("ensemble:<w>:[<guide>]:") names it.
+// render one rig. A gate scale > 0 gates the weight by how far apart the two paths lie, as
+// blended's path<S> does. spec_prefix ("ensemble:<w>[:gate<S>]:[<guide>]:") names it.
 class EnsemblePolicy final : public WrappingPolicy {
  public:
   EnsemblePolicy(std::unique_ptr<Policy> base, std::unique_ptr<Policy> guide, double weight_guide,
-                 const std::string& spec_prefix)
+                 double gate_scale_m, const std::string& spec_prefix)
       : WrappingPolicy(std::move(base), spec_prefix), guide_(std::move(guide)) {
     options_.weight_previous = weight_guide;
     options_.mode = PlanBlendMode::kPath;
+    options_.gate_scale_m = gate_scale_m;
     const render::RigSpec* a = base_->Rig();
     const render::RigSpec* b = guide_->Rig();
     const bool same_rig = a == nullptr || b == nullptr ||
@@ -287,6 +289,17 @@ std::map<std::string, PolicyFactory>& Factories() {
   return factories;
 }
 
+// A number that is the whole of `text`, or NaN.
+double WholeNumberOrNaN(const std::string& text) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(text, &used);
+    return used == text.size() ? v : std::numeric_limits<double>::quiet_NaN();
+  } catch (const std::exception&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
 }  // namespace
 
 void RegisterPolicyFactory(const std::string& prefix, PolicyFactory factory) {
@@ -330,21 +343,11 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     const std::string usage = "policy '" + spec +
                               "': expected blended:<w>[:time|:path[<scale_m>]]:<policy>, w in "
                               "[0, 1], scale_m > 0";
-    // A number that is the whole of `text`, or NaN.
-    auto number = [](const std::string& text) {
-      try {
-        size_t used = 0;
-        const double v = std::stod(text, &used);
-        return used == text.size() ? v : std::numeric_limits<double>::quiet_NaN();
-      } catch (const std::exception&) {
-        return std::numeric_limits<double>::quiet_NaN();
-      }
-    };
     std::string rest = spec.substr(8);
     size_t colon = rest.find(':');
     if (colon == std::string::npos) throw std::invalid_argument(usage);
     PlanBlendOptions options;
-    options.weight_previous = number(rest.substr(0, colon));
+    options.weight_previous = WholeNumberOrNaN(rest.substr(0, colon));
     if (!(options.weight_previous >= 0.0 && options.weight_previous <= 1.0)) {
       throw std::invalid_argument(usage);
     }
@@ -357,7 +360,7 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     } else if (word.rfind("path", 0) == 0) {
       options.mode = PlanBlendMode::kPath;
       if (word.size() > 4) {
-        options.gate_scale_m = number(word.substr(4));
+        options.gate_scale_m = WholeNumberOrNaN(word.substr(4));
         if (!(options.gate_scale_m > 0.0)) throw std::invalid_argument(usage);
       }
       rest = rest.substr(colon + 1);
@@ -365,22 +368,24 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     const std::string prefix = spec.substr(0, spec.size() - rest.size());
     return std::make_unique<BlendedPolicy>(MakePolicy(rest), options, prefix);
   }
-  if (spec.rfind("ensemble:", 0) == 0) {  // ensemble:<w>:[<guide policy>]:<policy>
+  if (spec.rfind("ensemble:", 0) == 0) {  // ensemble:<w>[:gate<S>]:[<guide policy>]:<policy>
     const std::string usage = "policy '" + spec +
-                              "': expected ensemble:<w>:[<guide policy>]:<policy>, w in [0, 1] "
-                              "(the guide's weight)";
-    const std::string rest = spec.substr(9);
-    const size_t colon = rest.find(':');
-    if (colon == std::string::npos || colon + 1 >= rest.size() || rest[colon + 1] != '[') {
-      throw std::invalid_argument(usage);
+                              "': expected ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy>,"
+                              " w in [0, 1] (the guide's weight), scale_m > 0";
+    std::string rest = spec.substr(9);
+    size_t colon = rest.find(':');
+    if (colon == std::string::npos) throw std::invalid_argument(usage);
+    const double w = WholeNumberOrNaN(rest.substr(0, colon));
+    if (!(w >= 0.0 && w <= 1.0)) throw std::invalid_argument(usage);
+    double gate_scale_m = 0.0;
+    if (rest.compare(colon + 1, 4, "gate") == 0) {
+      const size_t next = rest.find(':', colon + 1);
+      if (next == std::string::npos) throw std::invalid_argument(usage);
+      gate_scale_m = WholeNumberOrNaN(rest.substr(colon + 5, next - colon - 5));
+      if (!(gate_scale_m > 0.0)) throw std::invalid_argument(usage);
+      colon = next;
     }
-    size_t used = 0;
-    double w = std::numeric_limits<double>::quiet_NaN();
-    try {
-      w = std::stod(rest.substr(0, colon), &used);
-    } catch (const std::exception&) {
-    }
-    if (used != colon || !(w >= 0.0 && w <= 1.0)) throw std::invalid_argument(usage);
+    if (colon + 1 >= rest.size() || rest[colon + 1] != '[') throw std::invalid_argument(usage);
     // The guide's spec runs to the ']' that closes its '[' (it may hold brackets of its own).
     size_t close = std::string::npos;
     for (size_t i = colon + 1, depth = 0; i < rest.size(); ++i) {
@@ -395,7 +400,7 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     }
     const std::string guide = rest.substr(colon + 2, close - colon - 2);
     const std::string base = rest.substr(close + 2);
-    return std::make_unique<EnsemblePolicy>(MakePolicy(base), MakePolicy(guide), w,
+    return std::make_unique<EnsemblePolicy>(MakePolicy(base), MakePolicy(guide), w, gate_scale_m,
                                             spec.substr(0, spec.size() - base.size()));
   }
   if (spec.rfind("torchscript:", 0) == 0) {
@@ -435,7 +440,7 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "sumo-expert, worldrft, "
                               "worldrft:<checkpoint>, torchscript:<file>[@rig[:scale]], "
                               "blended:<w>[:time|:path[<scale_m>]]:<policy>, "
-                              "ensemble:<w>:[<guide policy>]:<policy> or "
+                              "ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy> or "
                               "python:<file.py>:<class>");
 }
 

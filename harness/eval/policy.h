@@ -61,8 +61,9 @@ class Policy {
 // "worldrft:<checkpoint>" (a checkpoint's own plans, not blended),
 // "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md) or
 // "blended:<w>[:time|:path[<scale_m>]]:<policy>" (that policy's plans blended with its previous
-// one by the weight w; plan_blend.h) or "ensemble:<w>:[<guide policy>]:<policy>" (that policy's
-// plans moved by w across the path of the guide's plan of the same tick; plan_blend.h).
+// one by the weight w; plan_blend.h) or "ensemble:<w>[:gate<S>]:[<guide policy>]:<policy>" (that
+// policy's plans moved by w across the path of the guide's plan of the same tick, gated by the
+// paths' distance apart with S; plan_blend.h).
 // Throws std::invalid_argument listing the choices.
 // A spec "<prefix><rest>" whose prefix was registered goes to that factory with <rest> (the
 // Python policies of python/ register "python:" in the wrft executable and the module).

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <vector>
@@ -139,6 +140,41 @@ TEST(PlanBlend, AGatedPathBlendKeepsSmallDisagreementsAndLetsLargeOnesThrough) {
   }
 }
 
+TEST(PlanBlend, AGuidePlanPullsThePathAcrossItAndKeepsTheSpeedProfile) {
+  // The new plan brakes on the ego's line; the guide (another planner's plan of the same tick)
+  // drives on along a line through the ego at slope 0.1. At w = 0.5 each point moves halfway to
+  // its foot on the guide's line, across that line only, and turns halfway to the guide's heading
+  // there; a
+  // point's distance ahead changes by that sideways move alone, so the braking stays.
+  std::vector<TrajectoryPoint> stop, guide;
+  for (int i = 1; i <= 8; ++i) {
+    stop.push_back({0.5 * i, std::min(6.0, 2.0 * i), 0.0, 0.0});
+    guide.push_back({0.5 * i, 5.0 * i, 0.5 * i, std::atan(0.1)});
+  }
+  const Trajectory blended =
+      BlendWithGuidePlan(Trajectory(stop), Trajectory(guide), {0.5, PlanBlendMode::kTime});
+  ASSERT_EQ(blended.size(), 8u);
+  for (size_t i = 0; i < 8; ++i) {
+    const double x = stop[i].x_m, foot_x = x / 1.01, foot_y = 0.1 * x / 1.01;
+    EXPECT_NEAR(blended[i].x_m, x + 0.5 * (foot_x - x), 1e-9) << i;
+    EXPECT_NEAR(blended[i].y_m, 0.5 * foot_y, 1e-9) << i;
+    // The guide's heading turns from the ego's (0) to atan(0.1) along its first segment (5 m).
+    const double foot_yaw = std::min(1.0, foot_x / 5.0) * std::atan(0.1);
+    EXPECT_NEAR(blended[i].yaw_rad, 0.5 * foot_yaw, 1e-9) << i;
+    EXPECT_EQ(blended[i].t_s, stop[i].t_s);
+  }
+  EXPECT_NEAR(blended[7].x_m, blended[3].x_m, 1e-9);  // still standing from 2 s on
+  // A guide that stands, is empty or is not finite leaves the plan as it is.
+  std::vector<TrajectoryPoint> standing(8, {0.0, 0.0, 0.0, 0.0});
+  for (int i = 0; i < 8; ++i) standing[i].t_s = 0.5 * (i + 1);
+  std::vector<TrajectoryPoint> nan_guide = guide;
+  nan_guide[2].y_m = std::numeric_limits<double>::quiet_NaN();
+  for (const Trajectory& g : {Trajectory(standing), Trajectory(), Trajectory(nan_guide)}) {
+    const Trajectory same = BlendWithGuidePlan(Trajectory(stop), g, {0.5, PlanBlendMode::kPath});
+    for (size_t i = 0; i < 8; ++i) EXPECT_EQ(same[i].y_m, 0.0) << i;
+  }
+}
+
 TEST(BlendedPolicy, WrapsAPolicyAndStartsAfreshEachEpisode) {
   // constant-velocity plans along the ego's heading; a blended one, after the ego turned by
   // 0.2 rad in 0.5 s, leans its plan towards the previous heading.
@@ -171,6 +207,62 @@ TEST(BlendedPolicy, TheShippedPoliciesBlendAndACheckpointSpecDoesNot) {
   EXPECT_EQ(MakePolicy("worldrft-il")->Name().rfind(kShippedPlanBlend, 0), 0u);
   const std::unique_ptr<Policy> plain = MakePolicy("worldrft:" + shipped);
   EXPECT_EQ(plain->Name(), "worldrft:worldrft_tiny_rft.ckpt");
+}
+
+TEST(EnsemblePolicy, PullsAPolicysPathTowardsItsGuidesAndNamesBoth) {
+  // constant-velocity guided by a copy of itself shifted 2 m left at 4 s (perturbed:2): at
+  // 10 m/s the guide's path is a line at slope 0.05, and each point moves halfway across to it.
+  const std::unique_ptr<Policy> p =
+      MakePolicy("ensemble:0.5:[perturbed:2:constant-velocity]:constant-velocity");
+  EXPECT_EQ(p->Name(), "ensemble:0.5:[perturbed:2:constant-velocity]:constant-velocity");
+  EXPECT_FALSE(p->NeedsImages());
+  Observation o;
+  o.ego.velocity_body_mps = {10.0, 0.0};
+  const Trajectory plan = p->Plan(o).traj_ego;
+  ASSERT_FALSE(plan.empty());
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const double x = 10.0 * plan[i].t_s;
+    EXPECT_NEAR(plan[i].y_m, 0.5 * 0.05 * x / 1.0025, 1e-9) << i;
+  }
+  // A guide that agrees changes nothing; a guide in brackets may hold brackets of its own.
+  const Trajectory same =
+      MakePolicy("ensemble:0.7:[constant-velocity]:constant-velocity")->Plan(o).traj_ego;
+  for (size_t i = 0; i < same.size(); ++i) EXPECT_NEAR(same[i].y_m, 0.0, 1e-12) << i;
+  const std::unique_ptr<Policy> nested = MakePolicy(
+      "ensemble:0.5:[ensemble:1:[perturbed:2:constant-velocity]:constant-velocity]:"
+      "constant-velocity");
+  EXPECT_NEAR(nested->Plan(o).traj_ego[7].y_m, plan[7].y_m, 1e-9);
+  // Gated at 1 m, a point d across from the guide's path moves by 0.5 exp(-d^2) of d.
+  const Trajectory gated =
+      MakePolicy("ensemble:0.5:gate1:[perturbed:2:constant-velocity]:constant-velocity")
+          ->Plan(o)
+          .traj_ego;
+  for (size_t i = 0; i < gated.size(); ++i) {
+    const double d = 0.05 * 10.0 * gated[i].t_s / std::sqrt(1.0025);
+    EXPECT_NEAR(gated[i].y_m, 0.5 * std::exp(-d * d) * 0.05 * 10.0 * gated[i].t_s / 1.0025, 1e-9)
+        << i;
+  }
+  for (const char* bad :
+       {"ensemble:0.5:constant-velocity", "ensemble:2:[constant-velocity]:constant-velocity",
+        "ensemble:x:[constant-velocity]:constant-velocity",
+        "ensemble:0.5:[constant-velocity:constant-velocity",
+        "ensemble:0.5:[constant-velocity]constant-velocity",
+        "ensemble:0.5:[nonexistent]:constant-velocity",
+        "ensemble:0.5:gate0:[constant-velocity]:constant-velocity",
+        "ensemble:0.5:gatex:[constant-velocity]:constant-velocity",
+        "ensemble:0.5:gate1"}) {
+    EXPECT_THROW(MakePolicy(bad), std::invalid_argument) << bad;
+  }
+}
+
+TEST(EnsemblePolicy, RecordsTheWeightsOfBothCheckpoints) {
+  const std::string rft = ShippedWorldRftCheckpoint();
+  ASSERT_FALSE(rft.empty()) << "model/weights/ holds the shipped checkpoints";
+  const std::string il = (std::filesystem::path(rft).parent_path() / "worldrft_tiny.ckpt").string();
+  const std::unique_ptr<Policy> p = MakePolicy("ensemble:0.5:[worldrft:" + il + "]:worldrft:" + rft);
+  EXPECT_EQ(p->WeightFiles(), (std::vector<std::string>{rft, il}));
+  EXPECT_TRUE(p->NeedsImages());
+  ASSERT_NE(p->Rig(), nullptr);
 }
 
 }  // namespace
