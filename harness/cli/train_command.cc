@@ -153,6 +153,12 @@ std::function<int()> AddRftCommand(CLI::App& app) {
   c->add_flag("--informative-states", o->informative_states,
               "Keep first the states whose group's rewards differ, among every window of the "
               "iteration's episodes (DAPO's dynamic sampling; not the paper's; non-reactive only)");
+  c->add_option("--plan-blend", o->plan_blend,
+                "Drive the episodes with each plan blended across the path of the one before by "
+                "this weight (what --policy worldrft runs: blended:W:path:), and reward each "
+                "sample as it would be executed, blended alike (not the paper's; non-reactive "
+                "only; 0: off)")
+      ->check(CLI::Range(0.0, 1.0));
   c->add_option("--lateral-spread", o->lateral_spread,
                 "Also shift each sample sideways by N(0, this^2) m, reached over the first 2 s "
                 "(with --offroad-reward: plans nearer to and further from the road's edge; needs "

@@ -14,12 +14,14 @@
 #include <utility>
 
 #include "harness/eval/episode.h"
+#include "harness/eval/plan_blend.h"
 #include "harness/eval/policy.h"
 #include "harness/eval/rig_layout.h"
 #include "harness/eval/what_if.h"
 #include "harness/train/collision_reward.h"
 #include "harness/train/curves.h"
 #include "harness/train/data_parallel.h"
+#include "harness/train/executed_samples.h"
 #include "harness/train/offroad_reward.h"
 #include "harness/train/progress_reward.h"
 #include "harness/train/reverse_reward.h"
@@ -56,6 +58,8 @@ struct RftState {
   // --expert-anchor: the privileged expert's plan from this state at the model's poses, [T, 2] m
   // (ego frame); empty without it.
   std::vector<float> expert_xy;
+  // --plan-blend: the plan executed at the tick before.
+  PreviousPlan previous;
 };
 
 // The seed of one state's group noise: the job's seed, the iteration and the state's index in the
@@ -167,13 +171,15 @@ struct ReactiveGroups {
 class LivePolicy final : public harness::Policy {
  public:
   LivePolicy(model::WorldRft& net, const render::RigSpec& rig, const model::CameraLayout& layout,
-             ReactiveGroups* groups = nullptr)
-      : net_(net), rig_(rig), layout_(layout), groups_(groups) {}
+             ReactiveGroups* groups = nullptr, double plan_blend = 0.0)
+      : net_(net), rig_(rig), layout_(layout), groups_(groups), plan_blend_(plan_blend) {}
   std::string Name() const override { return "worldrft:rft"; }
   bool NeedsImages() const override { return true; }
   const render::RigSpec* Rig() const override { return &rig_; }
   // Keep each window's mean plan [T, 2] and log std [T, 2] in *heads, in window order.
   void RecordHeads(std::vector<std::pair<torch::Tensor, torch::Tensor>>* heads) { heads_ = heads; }
+  // With a plan blend: each window's previous executed plan, in window order.
+  void RecordPreviousPlans(std::vector<PreviousPlan>* previous) { previous_ = previous; }
   harness::PolicyPlan Plan(const harness::Observation& o) override {
     std::vector<uint8_t> rgb;
     AppendViewsRgb(*o.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &rgb);
@@ -198,7 +204,19 @@ class LivePolicy final : public harness::Policy {
       previous_images_ = in.images.narrow(2, 0, 3).clone();
       previous_rgb_ = std::move(rgb);
     }
-    return {p.traj_ego, p.target_mu_m, p.target_b_m, p.path_ego};
+    Trajectory executed = p.traj_ego;
+    if (plan_blend_ > 0.0) {
+      // One LivePolicy drives one episode: no plan before its first window.
+      const double dt_s = window_ > 1 ? o.time_s - previous_time_s_ : 0.0;
+      if (previous_) previous_->push_back({previous_plan_, previous_X_W_ego_, o.ego.X_W_rear_axle, dt_s});
+      executed = harness::BlendWithPreviousPlan(p.traj_ego, previous_plan_, previous_X_W_ego_,
+                                                o.ego.X_W_rear_axle, dt_s,
+                                                {plan_blend_, harness::PlanBlendMode::kPath});
+      previous_plan_ = executed;
+      previous_X_W_ego_ = o.ego.X_W_rear_axle;
+      previous_time_s_ = o.time_s;
+    }
+    return {executed, p.target_mu_m, p.target_b_m, p.path_ego};
   }
 
  private:
@@ -247,6 +265,12 @@ class LivePolicy final : public harness::Policy {
   ReactiveGroups* groups_;
   std::vector<std::pair<torch::Tensor, torch::Tensor>>* heads_ = nullptr;
   int window_ = 0;
+  // --plan-blend: the plan executed last, where and when.
+  double plan_blend_ = 0.0;
+  std::vector<PreviousPlan>* previous_ = nullptr;
+  Trajectory previous_plan_;
+  Pose2 previous_X_W_ego_;
+  double previous_time_s_ = 0.0;
   // previous_frame_input: the last plan's views (one LivePolicy drives one episode).
   torch::Tensor previous_images_;
   std::vector<uint8_t> previous_rgb_;
@@ -354,6 +378,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --informative-states chooses among the recorded states of the non-reactive "
         "episodes only; drop --reactive or --informative-states");
+  if (!(o.plan_blend >= 0.0 && o.plan_blend <= 1.0))
+    throw std::invalid_argument("wrft rft: --plan-blend must be a weight in [0, 1]");
+  if (o.plan_blend > 0.0 && o.reactive)
+    throw std::invalid_argument(
+        "wrft rft: --plan-blend rewards the blended samples against the recorded futures; it is "
+        "implemented for the non-reactive reward only; drop --reactive or --plan-blend");
   if (o.lateral_spread > 0.0 && !o.along_plan_ratio)
     throw std::invalid_argument(
         "wrft rft: --lateral-spread credits its shifts through the marginal across the plan, "
@@ -478,6 +508,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.behind_start_penalty > 0.0)
     out << "; + " << o.behind_start_penalty << " x the mean plan's squared distance behind its start";
   if (o.expert_anchor > 0.0) out << "; + " << o.expert_anchor << " x the squared distance to PDM-Closed's plan";
+  if (o.plan_blend > 0.0)
+    out << "; plans blended across the previous one's path by " << o.plan_blend
+        << ", samples rewarded as executed";
   out << (o.tune_encoder ? "; every parameter trains\n"
                          : "; the planner trains, the encoder stays --init's\n");
   net->eval();  // BatchNorm statistics stay those of imitation; gradients still flow
@@ -528,9 +561,11 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
             j, o.states_per_episode, harness::PlanningWindows(s.duration_s, s.planning_period_s)));
         groups.state_ids.push_back(static_cast<int64_t>(e) * o.states_per_episode + j);
       }
-      LivePolicy live(net, rig, layout, o.reactive ? &groups : nullptr);
+      LivePolicy live(net, rig, layout, o.reactive ? &groups : nullptr, o.plan_blend);
       std::vector<std::pair<torch::Tensor, torch::Tensor>> heads;  // per window: mean, log std
       if (o.informative_states) live.RecordHeads(&heads);
+      std::vector<PreviousPlan> previous_plans;  // --plan-blend: per window
+      if (o.plan_blend > 0.0) live.RecordPreviousPlans(&previous_plans);
       harness::EpisodeOptions eo;
       eo.planning_period_s = s.planning_period_s;
       eo.keep_mosaic = false;
@@ -547,6 +582,13 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       } else {
         if (ticks.empty())
           throw std::runtime_error("wrft rft: episode " + s.name + " has no window");
+        if (o.plan_blend > 0.0) {
+          if (previous_plans.size() != ticks.size())
+            throw std::logic_error("wrft rft: episode " + s.name + " planned " +
+                                   std::to_string(previous_plans.size()) + " windows and recorded " +
+                                   std::to_string(ticks.size()));
+          for (size_t k = 0; k < ticks.size(); ++k) ticks[k].previous = std::move(previous_plans[k]);
+        }
         if (o.informative_states) {
           if (heads.size() != ticks.size())
             throw std::logic_error("wrft rft: episode " + s.name + " planned " +
@@ -557,8 +599,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
             const torch::Tensor group =
                 DrawSamples(heads[k].first, heads[k].second, G, exploration,
                             StateNoiseSeed(o.seed, iteration, id));
+            const std::vector<float> executed = SamplesAsExecuted(
+                group.data_ptr<float>(), G, T, cfg.traj_interval_s, ticks[k].previous, o.plan_blend);
             const std::vector<float> r =
-                NonReactiveRewards(group.data_ptr<float>(), G, T, ticks[k], reward_terms);
+                NonReactiveRewards(executed.data(), G, T, ticks[k], reward_terms);
             candidate_informative.push_back(RewardsDiffer(r.data(), G, T));
             candidate_ids.push_back(id);
             candidates.push_back(std::move(ticks[k]));
@@ -699,23 +743,31 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       }
     } else {
       // The mean plan (what the policy executes) against the same futures.
+      // With --plan-blend, the mean plan and the samples as the episode executes them.
       for (int64_t i = 0; i < S; ++i) {
-        const std::vector<float> r = CollisionRewards(mean_plan[i].data_ptr<float>(), 1, T,
-                                                      cfg.traj_interval_s, states[i].agents, {},
-                                                      rule);
+        const std::vector<float> mean = SamplesAsExecuted(mean_plan[i].data_ptr<float>(), 1, T,
+                                                   cfg.traj_interval_s, states[i].previous, o.plan_blend);
+        const std::vector<float> r =
+            CollisionRewards(mean.data(), 1, T, cfg.traj_interval_s, states[i].agents, {}, rule);
         mean_collided += r[T - 1] < 0;
       }
       for (int64_t i = 0; i < S; ++i) {
         // `collided` counts collisions alone (the log's column).
-        const std::vector<float> r = NonReactiveRewards(samples[i].data_ptr<float>(), G, T,
-                                                        states[i], reward_terms, &collided);
+        const std::vector<float> executed = SamplesAsExecuted(samples[i].data_ptr<float>(), G, T,
+                                                       cfg.traj_interval_s, states[i].previous, o.plan_blend);
+        const std::vector<float> r =
+            NonReactiveRewards(executed.data(), G, T, states[i], reward_terms, &collided);
         std::memcpy(rewards[i].data_ptr<float>(), r.data(), r.size() * sizeof(float));
       }
     }
     if (o.progress_reward > 0.0) {
       for (int64_t i = 0; i < S; ++i) {
-        AddProgressRewards(samples[i].data_ptr<float>(), mean_plan[i].data_ptr<float>(), G, T,
-                           o.progress_reward, rewards[i].data_ptr<float>());
+        const std::vector<float> executed = SamplesAsExecuted(samples[i].data_ptr<float>(), G, T,
+                                                       cfg.traj_interval_s, states[i].previous, o.plan_blend);
+        const std::vector<float> mean = SamplesAsExecuted(mean_plan[i].data_ptr<float>(), 1, T,
+                                                   cfg.traj_interval_s, states[i].previous, o.plan_blend);
+        AddProgressRewards(executed.data(), mean.data(), G, T, o.progress_reward,
+                           rewards[i].data_ptr<float>());
       }
     }
     // The groups with an advantage: some point where two samples' rewards differ.

@@ -144,6 +144,13 @@ struct RftOptions {
   // default W ranks do not update exactly as one process. false: the states_per_episode evenly
   // spaced windows of each episode.
   bool informative_states = false;
+  // The shipped inference in the loop (not the paper's): > 0 drives the episodes with each mean
+  // plan blended across the path of the plan executed before, by this weight (stage AC's
+  // `blended:W:path:`, harness/eval/plan_blend.h), so the states are those the deployed policy
+  // reaches; and each sample is rewarded as it would be executed, blended the same way (the
+  // blend is part of the environment: the densities and ratios stay the network's own samples').
+  // Non-reactive only. 0: the plain plans, as the paper's.
+  double plan_blend = 0.0;
 };
 
 int RunRft(const RftOptions& options, std::ostream& out);

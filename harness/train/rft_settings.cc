@@ -40,7 +40,8 @@ nlohmann::json Settings(const RftOptions& o) {
           {"--standing-forward", o.standing_forward_m},
           {"--behind-start-penalty", o.behind_start_penalty},
           {"--expert-anchor", o.expert_anchor},
-          {"--informative-states", o.informative_states}};
+          {"--informative-states", o.informative_states},
+          {"--plan-blend", o.plan_blend}};
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "harness/train/reverse_reward.h"
 #include "harness/train/progress_reward.h"
 #include "harness/train/dataset.h"
+#include "harness/train/executed_samples.h"
 #include "harness/train/imitation.h"
 #include "harness/train/lead_label.h"
 #include "harness/train/rft.h"
@@ -465,6 +466,33 @@ TEST(CollisionReward, AtFaultRuleIgnoresCarsFromBehindAndContactsWhileStandingNo
 
 // --informative-states: a group has an advantage where two samples score differently at a point;
 // the informative states are kept first, evenly spaced, then the rest; short lists repeat.
+TEST(ExecutedSamples, APlanBlendMovesEachSampleHalfwayAcrossThePreviousPath) {
+  // The plan executed 0.5 s ago, 5 m back, went straight on the ego's line at 10 m/s; two samples
+  // now run 1 m and 2 m to its left. Blended by 0.5 they lie 0.5 m and 1 m left, as far along as
+  // before; by 0 or without a previous plan (an episode's first tick) they stay where they are.
+  const int G = 2, T = 8;
+  std::vector<float> xy;
+  for (int g = 0; g < G; ++g) {
+    for (int j = 0; j < T; ++j) {
+      xy.push_back(5.0f * (j + 1));
+      xy.push_back(1.0f + g);
+    }
+  }
+  std::vector<TrajectoryPoint> straight;
+  for (int j = 1; j <= T; ++j) straight.push_back({0.5 * j, 5.0 * j, 0.0, 0.0});
+  const PreviousPlan previous{Trajectory(straight), {0.0, 0.0, 0.0}, {5.0, 0.0, 0.0}, 0.5};
+  const std::vector<float> blended = SamplesAsExecuted(xy.data(), G, T, 0.5, previous, 0.5);
+  ASSERT_EQ(blended.size(), xy.size());
+  for (int g = 0; g < G; ++g) {
+    for (int j = 0; j < T; ++j) {
+      EXPECT_NEAR(blended[(g * T + j) * 2], 5.0f * (j + 1), 1e-5) << g << " " << j;
+      EXPECT_NEAR(blended[(g * T + j) * 2 + 1], 0.5 * (1.0 + g), 1e-5) << g << " " << j;
+    }
+  }
+  EXPECT_EQ(SamplesAsExecuted(xy.data(), G, T, 0.5, previous, 0.0), xy);
+  EXPECT_EQ(SamplesAsExecuted(xy.data(), G, T, 0.5, PreviousPlan{}, 0.5), xy);
+}
+
 TEST(StatePick, InformativeStatesComeFirstEvenlySpaced) {
   const std::vector<float> same{-1, -1, 0, -1, -1, 0};       // G = 2, T = 3: equal rows
   const std::vector<float> differ{-1, -1, -1, 0, -1, -1};     // the second sample later
@@ -918,6 +946,37 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     reactive_picky.out_path = (dir / "rft_informative_r.ckpt").string();
     std::ostringstream refused_log;
     EXPECT_THAT(RftRefusal(reactive_picky, refused_log), HasSubstr("--informative-states"));
+  }
+  // --plan-blend: the episodes drive the blended plans and the samples are rewarded blended; the
+  // run ends elsewhere than the same run without it (other states, other rewards), and the same
+  // seed gives the same checkpoint. Refused with --reactive.
+  {
+    RftOptions blended = r;
+    blended.iterations = 1;
+    blended.informative_states = true;
+    blended.offroad_reward = true;
+    RftOptions plain = blended;
+    plain.out_path = (dir / "rft_unblended.ckpt").string();
+    blended.plan_blend = 0.5;
+    std::vector<std::vector<float>> runs;
+    for (const char* name : {"rft_blended_a.ckpt", "rft_blended_b.ckpt"}) {
+      blended.out_path = (dir / name).string();
+      std::ostringstream blended_log;
+      ASSERT_EQ(RunRft(blended, blended_log), 0) << blended_log.str();
+      EXPECT_THAT(blended_log.str(), HasSubstr("samples rewarded as executed"));
+      runs.push_back(Parameters(blended.out_path));
+    }
+    EXPECT_EQ(runs[0], runs[1]);
+    std::ostringstream plain_log;
+    ASSERT_EQ(RunRft(plain, plain_log), 0) << plain_log.str();
+    EXPECT_NE(Parameters(plain.out_path), runs[0]);
+    RftOptions reactive_blend = blended;
+    reactive_blend.reactive = true;
+    reactive_blend.informative_states = false;
+    reactive_blend.offroad_reward = false;
+    reactive_blend.out_path = (dir / "rft_blended_r.ckpt").string();
+    std::ostringstream refused_log;
+    EXPECT_THAT(RftRefusal(reactive_blend, refused_log), HasSubstr("--plan-blend"));
   }
   // --reactive: states in reactive traffic, each sample rewarded against its own SUMO fork
   // (G + 1 = 11 forks per state); the same seed gives the same checkpoint, bit for bit.
