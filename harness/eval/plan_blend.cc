@@ -81,7 +81,8 @@ void AcrossPath(const std::vector<TrajectoryPoint>& polyline, const TrajectoryPo
 
 // kPath's rule: each point of new_plan_ego moved by w across the path through `poses` (the
 // other plan's origin first, in the new plan's frame).
-Trajectory BlendAcrossPath(const Trajectory& new_plan_ego, const std::vector<TrajectoryPoint>& poses,
+Trajectory BlendAcrossPath(const Trajectory& new_plan_ego,
+                           const std::vector<TrajectoryPoint>& poses,
                            const PlanBlendOptions& options) {
   const double w = options.weight_previous;
   const std::vector<TrajectoryPoint> polyline = PathPolyline(poses);

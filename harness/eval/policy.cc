@@ -194,11 +194,11 @@ class EnsemblePolicy final : public WrappingPolicy {
     options_.gate_scale_m = gate_scale_m;
     const render::RigSpec* a = base_->Rig();
     const render::RigSpec* b = guide_->Rig();
-    const bool same_rig = a == nullptr || b == nullptr ||
-                          (a->stitched == b->stitched && a->source == b->source &&
-                           a->rig.cameras.size() == b->rig.cameras.size() &&
-                           a->StitchedWidth() == b->StitchedWidth() &&
-                           a->StitchedHeight() == b->StitchedHeight());
+    const bool same_rig =
+        a == nullptr || b == nullptr ||
+        (a->stitched == b->stitched && a->source == b->source &&
+         a->rig.cameras.size() == b->rig.cameras.size() &&
+         a->StitchedWidth() == b->StitchedWidth() && a->StitchedHeight() == b->StitchedHeight());
     if (!same_rig) {
       throw std::invalid_argument("policy '" + spec_prefix + base_->Name() + "': the guide '" +
                                   guide_->Name() + "' sees other images than '" + base_->Name() +

@@ -15,7 +15,8 @@ std::vector<float> SamplesAsExecuted(const float* samples_xy, int G, int T, doub
     // The blend moves positions only; the headings it returns are not read (the rewards take
     // theirs from the points, PointHeadings).
     std::vector<TrajectoryPoint> pts;
-    for (int j = 0; j < T; ++j) pts.push_back({(j + 1) * interval_s, sample[2 * j], sample[2 * j + 1], 0.0});
+    for (int j = 0; j < T; ++j)
+      pts.push_back({(j + 1) * interval_s, sample[2 * j], sample[2 * j + 1], 0.0});
     const Trajectory blended = harness::BlendWithPreviousPlan(
         Trajectory(std::move(pts)), previous.plan, previous.X_W_previous_ego, previous.X_W_ego,
         previous.dt_s, {weight, harness::PlanBlendMode::kPath});

@@ -249,8 +249,7 @@ TEST(EnsemblePolicy, PullsAPolicysPathTowardsItsGuidesAndNamesBoth) {
         "ensemble:0.5:[constant-velocity]constant-velocity",
         "ensemble:0.5:[nonexistent]:constant-velocity",
         "ensemble:0.5:gate0:[constant-velocity]:constant-velocity",
-        "ensemble:0.5:gatex:[constant-velocity]:constant-velocity",
-        "ensemble:0.5:gate1"}) {
+        "ensemble:0.5:gatex:[constant-velocity]:constant-velocity", "ensemble:0.5:gate1"}) {
     EXPECT_THROW(MakePolicy(bad), std::invalid_argument) << bad;
   }
 }
@@ -259,7 +258,8 @@ TEST(EnsemblePolicy, RecordsTheWeightsOfBothCheckpoints) {
   const std::string rft = ShippedWorldRftCheckpoint();
   ASSERT_FALSE(rft.empty()) << "model/weights/ holds the shipped checkpoints";
   const std::string il = (std::filesystem::path(rft).parent_path() / "worldrft_tiny.ckpt").string();
-  const std::unique_ptr<Policy> p = MakePolicy("ensemble:0.5:[worldrft:" + il + "]:worldrft:" + rft);
+  const std::unique_ptr<Policy> p =
+      MakePolicy("ensemble:0.5:[worldrft:" + il + "]:worldrft:" + rft);
   EXPECT_EQ(p->WeightFiles(), (std::vector<std::string>{rft, il}));
   EXPECT_TRUE(p->NeedsImages());
   ASSERT_NE(p->Rig(), nullptr);
