@@ -208,7 +208,8 @@ class LivePolicy final : public harness::Policy {
     if (plan_blend_ > 0.0) {
       // One LivePolicy drives one episode: no plan before its first window.
       const double dt_s = window_ > 1 ? o.time_s - previous_time_s_ : 0.0;
-      if (previous_) previous_->push_back({previous_plan_, previous_X_W_ego_, o.ego.X_W_rear_axle, dt_s});
+      if (previous_)
+        previous_->push_back({previous_plan_, previous_X_W_ego_, o.ego.X_W_rear_axle, dt_s});
       executed = harness::BlendWithPreviousPlan(p.traj_ego, previous_plan_, previous_X_W_ego_,
                                                 o.ego.X_W_rear_axle, dt_s,
                                                 {plan_blend_, harness::PlanBlendMode::kPath});
@@ -585,9 +586,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         if (o.plan_blend > 0.0) {
           if (previous_plans.size() != ticks.size())
             throw std::logic_error("wrft rft: episode " + s.name + " planned " +
-                                   std::to_string(previous_plans.size()) + " windows and recorded " +
-                                   std::to_string(ticks.size()));
-          for (size_t k = 0; k < ticks.size(); ++k) ticks[k].previous = std::move(previous_plans[k]);
+                                   std::to_string(previous_plans.size()) +
+                                   " windows and recorded " + std::to_string(ticks.size()));
+          for (size_t k = 0; k < ticks.size(); ++k)
+            ticks[k].previous = std::move(previous_plans[k]);
         }
         if (o.informative_states) {
           if (heads.size() != ticks.size())
@@ -599,8 +601,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
             const torch::Tensor group =
                 DrawSamples(heads[k].first, heads[k].second, G, exploration,
                             StateNoiseSeed(o.seed, iteration, id));
-            const std::vector<float> executed = SamplesAsExecuted(
-                group.data_ptr<float>(), G, T, cfg.traj_interval_s, ticks[k].previous, o.plan_blend);
+            const std::vector<float> executed =
+                SamplesAsExecuted(group.data_ptr<float>(), G, T, cfg.traj_interval_s,
+                                  ticks[k].previous, o.plan_blend);
             const std::vector<float> r =
                 NonReactiveRewards(executed.data(), G, T, ticks[k], reward_terms);
             candidate_informative.push_back(RewardsDiffer(r.data(), G, T));
@@ -745,16 +748,18 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       // The mean plan (what the policy executes) against the same futures.
       // With --plan-blend, the mean plan and the samples as the episode executes them.
       for (int64_t i = 0; i < S; ++i) {
-        const std::vector<float> mean = SamplesAsExecuted(mean_plan[i].data_ptr<float>(), 1, T,
-                                                   cfg.traj_interval_s, states[i].previous, o.plan_blend);
+        const std::vector<float> mean =
+            SamplesAsExecuted(mean_plan[i].data_ptr<float>(), 1, T, cfg.traj_interval_s,
+                              states[i].previous, o.plan_blend);
         const std::vector<float> r =
             CollisionRewards(mean.data(), 1, T, cfg.traj_interval_s, states[i].agents, {}, rule);
         mean_collided += r[T - 1] < 0;
       }
       for (int64_t i = 0; i < S; ++i) {
         // `collided` counts collisions alone (the log's column).
-        const std::vector<float> executed = SamplesAsExecuted(samples[i].data_ptr<float>(), G, T,
-                                                       cfg.traj_interval_s, states[i].previous, o.plan_blend);
+        const std::vector<float> executed =
+            SamplesAsExecuted(samples[i].data_ptr<float>(), G, T, cfg.traj_interval_s,
+                              states[i].previous, o.plan_blend);
         const std::vector<float> r =
             NonReactiveRewards(executed.data(), G, T, states[i], reward_terms, &collided);
         std::memcpy(rewards[i].data_ptr<float>(), r.data(), r.size() * sizeof(float));
@@ -762,10 +767,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     }
     if (o.progress_reward > 0.0) {
       for (int64_t i = 0; i < S; ++i) {
-        const std::vector<float> executed = SamplesAsExecuted(samples[i].data_ptr<float>(), G, T,
-                                                       cfg.traj_interval_s, states[i].previous, o.plan_blend);
-        const std::vector<float> mean = SamplesAsExecuted(mean_plan[i].data_ptr<float>(), 1, T,
-                                                   cfg.traj_interval_s, states[i].previous, o.plan_blend);
+        const std::vector<float> executed =
+            SamplesAsExecuted(samples[i].data_ptr<float>(), G, T, cfg.traj_interval_s,
+                              states[i].previous, o.plan_blend);
+        const std::vector<float> mean =
+            SamplesAsExecuted(mean_plan[i].data_ptr<float>(), 1, T, cfg.traj_interval_s,
+                              states[i].previous, o.plan_blend);
         AddProgressRewards(executed.data(), mean.data(), G, T, o.progress_reward,
                            rewards[i].data_ptr<float>());
       }

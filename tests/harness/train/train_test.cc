@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <torch/torch.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,20 +13,18 @@
 #include <map>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "harness/eval/episode.h"
 #include "harness/eval/rig_layout.h"
 #include "harness/train/average.h"
 #include "harness/train/collect.h"
 #include "harness/train/collision_reward.h"
-#include "harness/train/offroad_reward.h"
-#include "harness/train/reverse_reward.h"
-#include "harness/train/progress_reward.h"
 #include "harness/train/dataset.h"
 #include "harness/train/executed_samples.h"
 #include "harness/train/imitation.h"
 #include "harness/train/lead_label.h"
+#include "harness/train/offroad_reward.h"
+#include "harness/train/progress_reward.h"
+#include "harness/train/reverse_reward.h"
 #include "harness/train/rft.h"
 #include "harness/train/rft_settings.h"
 #include "harness/train/state_pick.h"
