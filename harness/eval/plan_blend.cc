@@ -127,6 +127,29 @@ Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajector
   return BlendAcrossPath(new_plan_ego, prev, options);
 }
 
+Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const PreviousPlan& previous,
+                                 const PlanBlendOptions& options) {
+  return BlendWithPreviousPlan(new_plan_ego, previous.plan, previous.X_W_previous_ego,
+                               previous.X_W_ego, previous.dt_s, options);
+}
+
+Trajectory PlanBlender::Blend(const Trajectory& new_plan_ego, const Pose2& X_W_ego, double time_s,
+                              PreviousPlan* used) {
+  PreviousPlan previous;
+  previous.X_W_ego = X_W_ego;
+  if (time_s > previous_time_s_) {
+    previous.plan = previous_plan_;
+    previous.X_W_previous_ego = previous_X_W_ego_;
+    previous.dt_s = time_s - previous_time_s_;
+  }
+  Trajectory blended = BlendWithPreviousPlan(new_plan_ego, previous, options_);
+  previous_plan_ = blended;
+  previous_X_W_ego_ = X_W_ego;
+  previous_time_s_ = time_s;
+  if (used) *used = std::move(previous);
+  return blended;
+}
+
 Trajectory BlendWithGuidePlan(const Trajectory& new_plan_ego, const Trajectory& guide_plan_ego,
                               const PlanBlendOptions& options) {
   if (!(options.weight_previous > 0.0) || guide_plan_ego.empty() ||

@@ -3,6 +3,8 @@
 // X_W_ego are the ego's poses then and now, dt_s = now - then (> 0).
 #pragma once
 
+#include <limits>
+
 #include "core/pose2.h"
 #include "core/trajectory.h"
 
@@ -34,6 +36,36 @@ struct PlanBlendOptions {
 Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const Trajectory& previous_plan,
                                  const Pose2& X_W_previous_ego, const Pose2& X_W_ego, double dt_s,
                                  const PlanBlendOptions& options);
+
+// The plan a closed-loop planner executed last, as a plan made now blends with it: the plan (in
+// its own ego frame), where the ego stood then and stands now, and the time between (s). An empty
+// plan and dt_s = 0 (nothing to blend with) at an episode's first tick.
+struct PreviousPlan {
+  Trajectory plan;
+  Pose2 X_W_previous_ego, X_W_ego;
+  double dt_s = 0.0;
+};
+
+// BlendWithPreviousPlan with the previous plan's fields.
+Trajectory BlendWithPreviousPlan(const Trajectory& new_plan_ego, const PreviousPlan& previous,
+                                 const PlanBlendOptions& options);
+
+// A closed-loop planner's blend: each plan blended with the one executed before it and kept as
+// the one executed now. A plan at a time not after the last one's starts a new episode (it is
+// not blended).
+class PlanBlender {
+ public:
+  explicit PlanBlender(const PlanBlendOptions& options) : options_(options) {}
+  // The plan made at time_s from X_W_ego, blended; *used (if given) is what it was blended with.
+  Trajectory Blend(const Trajectory& new_plan_ego, const Pose2& X_W_ego, double time_s,
+                   PreviousPlan* used = nullptr);
+
+ private:
+  PlanBlendOptions options_;
+  Trajectory previous_plan_;
+  Pose2 previous_X_W_ego_;
+  double previous_time_s_ = std::numeric_limits<double>::infinity();
+};
 
 // The new plan moved across the path of a guide plan made at the same time and pose (another
 // policy's plan of the same tick; an output ensemble): kPath's rule with the guide's path from

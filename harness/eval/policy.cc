@@ -158,25 +158,15 @@ class BlendedPolicy final : public WrappingPolicy {
  public:
   BlendedPolicy(std::unique_ptr<Policy> base, const PlanBlendOptions& options,
                 const std::string& spec_prefix)
-      : WrappingPolicy(std::move(base), spec_prefix), options_(options) {}
+      : WrappingPolicy(std::move(base), spec_prefix), blender_(options) {}
   PolicyPlan Plan(const Observation& o) override {
     PolicyPlan p = base_->Plan(o);
-    if (o.time_s > previous_time_s_) {
-      p.traj_ego =
-          BlendWithPreviousPlan(p.traj_ego, previous_plan_, previous_X_W_ego_, o.ego.X_W_rear_axle,
-                                o.time_s - previous_time_s_, options_);
-    }
-    previous_plan_ = p.traj_ego;
-    previous_X_W_ego_ = o.ego.X_W_rear_axle;
-    previous_time_s_ = o.time_s;
+    p.traj_ego = blender_.Blend(p.traj_ego, o.ego.X_W_rear_axle, o.time_s);
     return p;
   }
 
  private:
-  PlanBlendOptions options_;
-  Trajectory previous_plan_;
-  Pose2 previous_X_W_ego_;
-  double previous_time_s_ = std::numeric_limits<double>::infinity();
+  PlanBlender blender_;
 };
 
 // One policy's plans moved by a weight across the path of another's plan of the same tick (an

@@ -59,7 +59,7 @@ struct RftState {
   // (ego frame); empty without it.
   std::vector<float> expert_xy;
   // --plan-blend: the plan executed at the tick before.
-  PreviousPlan previous;
+  harness::PreviousPlan previous;
 };
 
 // The seed of one state's group noise: the job's seed, the iteration and the state's index in the
@@ -172,14 +172,16 @@ class LivePolicy final : public harness::Policy {
  public:
   LivePolicy(model::WorldRft& net, const render::RigSpec& rig, const model::CameraLayout& layout,
              ReactiveGroups* groups = nullptr, double plan_blend = 0.0)
-      : net_(net), rig_(rig), layout_(layout), groups_(groups), plan_blend_(plan_blend) {}
+      : net_(net), rig_(rig), layout_(layout), groups_(groups) {
+    if (plan_blend > 0.0) blender_.emplace(harness::PlanBlendOptions{plan_blend});
+  }
   std::string Name() const override { return "worldrft:rft"; }
   bool NeedsImages() const override { return true; }
   const render::RigSpec* Rig() const override { return &rig_; }
   // Keep each window's mean plan [T, 2] and log std [T, 2] in *heads, in window order.
   void RecordHeads(std::vector<std::pair<torch::Tensor, torch::Tensor>>* heads) { heads_ = heads; }
   // With a plan blend: each window's previous executed plan, in window order.
-  void RecordPreviousPlans(std::vector<PreviousPlan>* previous) { previous_ = previous; }
+  void RecordPreviousPlans(std::vector<harness::PreviousPlan>* previous) { previous_ = previous; }
   harness::PolicyPlan Plan(const harness::Observation& o) override {
     std::vector<uint8_t> rgb;
     AppendViewsRgb(*o.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &rgb);
@@ -205,17 +207,10 @@ class LivePolicy final : public harness::Policy {
       previous_rgb_ = std::move(rgb);
     }
     Trajectory executed = p.traj_ego;
-    if (plan_blend_ > 0.0) {
-      // One LivePolicy drives one episode: no plan before its first window.
-      const double dt_s = window_ > 1 ? o.time_s - previous_time_s_ : 0.0;
-      if (previous_)
-        previous_->push_back({previous_plan_, previous_X_W_ego_, o.ego.X_W_rear_axle, dt_s});
-      executed = harness::BlendWithPreviousPlan(p.traj_ego, previous_plan_, previous_X_W_ego_,
-                                                o.ego.X_W_rear_axle, dt_s,
-                                                {plan_blend_, harness::PlanBlendMode::kPath});
-      previous_plan_ = executed;
-      previous_X_W_ego_ = o.ego.X_W_rear_axle;
-      previous_time_s_ = o.time_s;
+    if (blender_) {
+      harness::PreviousPlan used;
+      executed = blender_->Blend(p.traj_ego, o.ego.X_W_rear_axle, o.time_s, &used);
+      if (previous_) previous_->push_back(std::move(used));
     }
     return {executed, p.target_mu_m, p.target_b_m, p.path_ego};
   }
@@ -266,12 +261,9 @@ class LivePolicy final : public harness::Policy {
   ReactiveGroups* groups_;
   std::vector<std::pair<torch::Tensor, torch::Tensor>>* heads_ = nullptr;
   int window_ = 0;
-  // --plan-blend: the plan executed last, where and when.
-  double plan_blend_ = 0.0;
-  std::vector<PreviousPlan>* previous_ = nullptr;
-  Trajectory previous_plan_;
-  Pose2 previous_X_W_ego_;
-  double previous_time_s_ = 0.0;
+  // --plan-blend: the blend of the executed plans, and where each window's previous plan goes.
+  std::optional<harness::PlanBlender> blender_;
+  std::vector<harness::PreviousPlan>* previous_ = nullptr;
   // previous_frame_input: the last plan's views (one LivePolicy drives one episode).
   torch::Tensor previous_images_;
   std::vector<uint8_t> previous_rgb_;
@@ -565,7 +557,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       LivePolicy live(net, rig, layout, o.reactive ? &groups : nullptr, o.plan_blend);
       std::vector<std::pair<torch::Tensor, torch::Tensor>> heads;  // per window: mean, log std
       if (o.informative_states) live.RecordHeads(&heads);
-      std::vector<PreviousPlan> previous_plans;  // --plan-blend: per window
+      std::vector<harness::PreviousPlan> previous_plans;  // --plan-blend: per window
       if (o.plan_blend > 0.0) live.RecordPreviousPlans(&previous_plans);
       harness::EpisodeOptions eo;
       eo.planning_period_s = s.planning_period_s;

@@ -479,7 +479,7 @@ TEST(ExecutedSamples, APlanBlendMovesEachSampleHalfwayAcrossThePreviousPath) {
   }
   std::vector<TrajectoryPoint> straight;
   for (int j = 1; j <= T; ++j) straight.push_back({0.5 * j, 5.0 * j, 0.0, 0.0});
-  const PreviousPlan previous{Trajectory(straight), {0.0, 0.0, 0.0}, {5.0, 0.0, 0.0}, 0.5};
+  const harness::PreviousPlan previous{Trajectory(straight), {0.0, 0.0, 0.0}, {5.0, 0.0, 0.0}, 0.5};
   const std::vector<float> blended = SamplesAsExecuted(xy.data(), G, T, 0.5, previous, 0.5);
   ASSERT_EQ(blended.size(), xy.size());
   for (int g = 0; g < G; ++g) {
@@ -489,7 +489,7 @@ TEST(ExecutedSamples, APlanBlendMovesEachSampleHalfwayAcrossThePreviousPath) {
     }
   }
   EXPECT_EQ(SamplesAsExecuted(xy.data(), G, T, 0.5, previous, 0.0), xy);
-  EXPECT_EQ(SamplesAsExecuted(xy.data(), G, T, 0.5, PreviousPlan{}, 0.5), xy);
+  EXPECT_EQ(SamplesAsExecuted(xy.data(), G, T, 0.5, harness::PreviousPlan{}, 0.5), xy);
 }
 
 TEST(StatePick, InformativeStatesComeFirstEvenlySpaced) {
