@@ -728,6 +728,15 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
            lateral_direction.unsqueeze(1).expand({S, G, T, 2}), o.lateral_spread});
     }
     const torch::Tensor ref_space = space(mu_ref);
+    // The samples and the mean plan as the episode executes them: with --plan-blend, blended
+    // across the plan executed before (once per state, for every reward term); else as drawn.
+    std::vector<std::vector<float>> executed(S), executed_mean(S);
+    for (int64_t i = 0; i < S; ++i) {
+      executed[i] = SamplesAsExecuted(samples[i].data_ptr<float>(), G, T, cfg.traj_interval_s,
+                                      states[i].previous, o.plan_blend);
+      executed_mean[i] = SamplesAsExecuted(mean_plan[i].data_ptr<float>(), 1, T,
+                                           cfg.traj_interval_s, states[i].previous, o.plan_blend);
+    }
     int collided = 0, mean_collided = 0;
     if (o.reactive) {
       for (int64_t i = 0; i < S; ++i) {
@@ -738,34 +747,21 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       }
     } else {
       // The mean plan (what the policy executes) against the same futures.
-      // With --plan-blend, the mean plan and the samples as the episode executes them.
       for (int64_t i = 0; i < S; ++i) {
-        const std::vector<float> mean =
-            SamplesAsExecuted(mean_plan[i].data_ptr<float>(), 1, T, cfg.traj_interval_s,
-                              states[i].previous, o.plan_blend);
-        const std::vector<float> r =
-            CollisionRewards(mean.data(), 1, T, cfg.traj_interval_s, states[i].agents, {}, rule);
+        const std::vector<float> r = CollisionRewards(
+            executed_mean[i].data(), 1, T, cfg.traj_interval_s, states[i].agents, {}, rule);
         mean_collided += r[T - 1] < 0;
       }
       for (int64_t i = 0; i < S; ++i) {
         // `collided` counts collisions alone (the log's column).
-        const std::vector<float> executed =
-            SamplesAsExecuted(samples[i].data_ptr<float>(), G, T, cfg.traj_interval_s,
-                              states[i].previous, o.plan_blend);
         const std::vector<float> r =
-            NonReactiveRewards(executed.data(), G, T, states[i], reward_terms, &collided);
+            NonReactiveRewards(executed[i].data(), G, T, states[i], reward_terms, &collided);
         std::memcpy(rewards[i].data_ptr<float>(), r.data(), r.size() * sizeof(float));
       }
     }
     if (o.progress_reward > 0.0) {
       for (int64_t i = 0; i < S; ++i) {
-        const std::vector<float> executed =
-            SamplesAsExecuted(samples[i].data_ptr<float>(), G, T, cfg.traj_interval_s,
-                              states[i].previous, o.plan_blend);
-        const std::vector<float> mean =
-            SamplesAsExecuted(mean_plan[i].data_ptr<float>(), 1, T, cfg.traj_interval_s,
-                              states[i].previous, o.plan_blend);
-        AddProgressRewards(executed.data(), mean.data(), G, T, o.progress_reward,
+        AddProgressRewards(executed[i].data(), executed_mean[i].data(), G, T, o.progress_reward,
                            rewards[i].data_ptr<float>());
       }
     }
