@@ -290,6 +290,16 @@ double WholeNumberOrNaN(const std::string& text) {
   }
 }
 
+// The weight in [0, 1] that opens a wrapper's spec ("<w>:<more>") and, in *colon, where its ':'
+// is; throws `usage` without one.
+double LeadingWeight(const std::string& rest, const std::string& usage, size_t* colon) {
+  *colon = rest.find(':');
+  if (*colon == std::string::npos) throw std::invalid_argument(usage);
+  const double w = WholeNumberOrNaN(rest.substr(0, *colon));
+  if (!(w >= 0.0 && w <= 1.0)) throw std::invalid_argument(usage);
+  return w;
+}
+
 }  // namespace
 
 void RegisterPolicyFactory(const std::string& prefix, PolicyFactory factory) {
@@ -334,13 +344,9 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "': expected blended:<w>[:time|:path[<scale_m>]]:<policy>, w in "
                               "[0, 1], scale_m > 0";
     std::string rest = spec.substr(8);
-    size_t colon = rest.find(':');
-    if (colon == std::string::npos) throw std::invalid_argument(usage);
+    size_t colon = 0;
     PlanBlendOptions options;
-    options.weight_previous = WholeNumberOrNaN(rest.substr(0, colon));
-    if (!(options.weight_previous >= 0.0 && options.weight_previous <= 1.0)) {
-      throw std::invalid_argument(usage);
-    }
+    options.weight_previous = LeadingWeight(rest, usage, &colon);
     rest = rest.substr(colon + 1);
     options.mode = PlanBlendMode::kTime;
     colon = rest.find(':');
@@ -362,11 +368,9 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     const std::string usage = "policy '" + spec +
                               "': expected ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy>,"
                               " w in [0, 1] (the guide's weight), scale_m > 0";
-    std::string rest = spec.substr(9);
-    size_t colon = rest.find(':');
-    if (colon == std::string::npos) throw std::invalid_argument(usage);
-    const double w = WholeNumberOrNaN(rest.substr(0, colon));
-    if (!(w >= 0.0 && w <= 1.0)) throw std::invalid_argument(usage);
+    const std::string rest = spec.substr(9);
+    size_t colon = 0;
+    const double w = LeadingWeight(rest, usage, &colon);
     double gate_scale_m = 0.0;
     if (rest.compare(colon + 1, 4, "gate") == 0) {
       const size_t next = rest.find(':', colon + 1);
