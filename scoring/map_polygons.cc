@@ -81,25 +81,34 @@ std::vector<Point2> LargestPolygonRing(GEOSContextHandle_t h, const GEOSGeometry
   return all.empty() ? std::vector<Point2>{} : std::move(all.front());
 }
 
+// A ring as a valid GEOS polygon. A self-intersecting ring (netconvert writes some junction
+// shapes so: 46 of Braunschweig's 205) keeps every lobe; buffering it as it is drops some (up to
+// 10 m^2 a network).
+GeomPtr ValidPolygonOf(GEOSContextHandle_t h, const std::vector<Point2>& ring) {
+  GeomPtr polygon(PolygonOf(h, ring), GeomDeleter{h});
+  if (GEOSisValid_r(h, polygon.get()) != 1) {
+    // The structure method without collapsed parts: polygons only, no zero-width spikes.
+    GEOSMakeValidParams* params = GEOSMakeValidParams_create_r(h);
+    GEOSMakeValidParams_setMethod_r(h, params, GEOS_MAKE_VALID_STRUCTURE);
+    GEOSMakeValidParams_setKeepCollapsed_r(h, params, 0);
+    GEOSGeometry* valid = GEOSMakeValidWithParams_r(h, polygon.get(), params);
+    GEOSMakeValidParams_destroy_r(h, params);
+    if (valid) polygon.reset(valid);
+  }
+  return polygon;
+}
+
+GEOSGeometry* MitreBuffer(GEOSContextHandle_t h, const GEOSGeometry* g, double distance_m) {
+  return GEOSBufferWithStyle_r(h, g, distance_m, 1, GEOSBUF_CAP_FLAT, GEOSBUF_JOIN_MITRE, 5.0);
+}
+
 std::vector<std::vector<Point2>> UnionRingsWith(GEOSContextHandle_t h,
                                                 const std::vector<std::vector<Point2>>& rings) {
   std::vector<GEOSGeometry*> parts;
   for (const std::vector<Point2>& ring : rings) {
     if (ring.size() < 3) continue;
-    GeomPtr polygon(PolygonOf(h, ring), GeomDeleter{h});
-    // A self-intersecting ring (netconvert writes some junction shapes so: 46 of Braunschweig's
-    // 205) keeps every lobe; buffering it as it is drops some (up to 10 m^2 a network).
-    if (GEOSisValid_r(h, polygon.get()) != 1) {
-      // The structure method without collapsed parts: polygons only, no zero-width spikes.
-      GEOSMakeValidParams* params = GEOSMakeValidParams_create_r(h);
-      GEOSMakeValidParams_setMethod_r(h, params, GEOS_MAKE_VALID_STRUCTURE);
-      GEOSMakeValidParams_setKeepCollapsed_r(h, params, 0);
-      GEOSGeometry* valid = GEOSMakeValidWithParams_r(h, polygon.get(), params);
-      GEOSMakeValidParams_destroy_r(h, params);
-      if (valid) polygon.reset(valid);
-    }
-    GEOSGeometry* grown = GEOSBufferWithStyle_r(h, polygon.get(), kMergeToleranceM, 1,
-                                                GEOSBUF_CAP_FLAT, GEOSBUF_JOIN_MITRE, 5.0);
+    GeomPtr polygon = ValidPolygonOf(h, ring);
+    GEOSGeometry* grown = MitreBuffer(h, polygon.get(), kMergeToleranceM);
     if (grown) parts.push_back(grown);
   }
   if (parts.empty()) return {};
@@ -255,6 +264,55 @@ void CompleteMapPolygons(Map& map, const std::string& source) {
     CheckRing(map.car_parks[i].polygon.ring,
               source + ": map.car_parks[" + std::to_string(i) + "] (" + map.car_parks[i].id + ")");
   }
+}
+
+double CloseDrivableSeams(Map& map, double tolerance_m) {
+  if (!(tolerance_m > 0.0)) return 0.0;
+  GeosContext ctx;
+  GEOSContextHandle_t h = ctx.h;
+  std::vector<GEOSGeometry*> parts;
+  auto add = [&](const std::vector<Point2>& ring) {
+    if (ring.size() >= 3) parts.push_back(ValidPolygonOf(h, ring).release());
+  };
+  for (const RoadSegment& s : map.road_segments) add(s.polygon.ring);
+  for (const Intersection& s : map.intersections) add(s.polygon.ring);
+  for (const CarPark& s : map.car_parks) add(s.polygon.ring);
+  if (parts.empty()) return 0.0;
+  GeomPtr collection(
+      GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, parts.data(), parts.size()),
+      GeomDeleter{h});
+  GeomPtr drivable(GEOSUnaryUnion_r(h, collection.get()), GeomDeleter{h});
+  if (!drivable) return 0.0;
+  // A morphological closing: grown by the tolerance, then shrunk by it. It fills every gap
+  // narrower than twice the tolerance and leaves the outer edges where they were.
+  GeomPtr grown(MitreBuffer(h, drivable.get(), tolerance_m), GeomDeleter{h});
+  if (!grown) return 0.0;
+  GeomPtr closed(MitreBuffer(h, grown.get(), -tolerance_m), GeomDeleter{h});
+  if (!closed) return 0.0;
+  double closed_m2 = 0.0, drivable_m2 = 0.0;
+  GEOSArea_r(h, closed.get(), &closed_m2);
+  GEOSArea_r(h, drivable.get(), &drivable_m2);
+  for (RoadSegment& seg : map.road_segments) {
+    if (seg.polygon.ring.size() < 3) continue;
+    GeomPtr own = ValidPolygonOf(h, seg.polygon.ring);
+    // Every point of a seam lies within twice the tolerance of either side.
+    GeomPtr reach(MitreBuffer(h, own.get(), 2.0 * tolerance_m), GeomDeleter{h});
+    if (!reach) continue;
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    if (!GEOSGeom_getExtent_r(h, reach.get(), &x0, &y0, &x1, &y1)) continue;
+    GeomPtr near(GEOSClipByRect_r(h, closed.get(), x0, y0, x1, y1), GeomDeleter{h});
+    if (!near) continue;
+    GeomPtr clipped(GEOSIntersection_r(h, reach.get(), near.get()), GeomDeleter{h});
+    if (!clipped) continue;
+    GeomPtr with_own(GEOSUnion_r(h, clipped.get(), own.get()), GeomDeleter{h});
+    if (!with_own) continue;
+    std::vector<Point2> ring = LargestPolygonRing(h, with_own.get());
+    if (ring.size() < 3 || std::abs(RingArea(ring)) < std::abs(RingArea(seg.polygon.ring))) {
+      continue;
+    }
+    seg.polygon.ring = std::move(ring);
+  }
+  return std::max(0.0, closed_m2 - drivable_m2);
 }
 
 }  // namespace wrft::scoring

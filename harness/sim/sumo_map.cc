@@ -185,6 +185,9 @@ Map Extract(const std::string& network_path, SumoClient& sumo) {
       map.intersections.push_back({junction_id, {std::move(piece)}});
     }
   }
+  // Each lane polygon is its own centerline's buffer, so segments that share an edge (the two
+  // directions of a curved road) miss each other by millimetres there.
+  scoring::CloseDrivableSeams(map);
   return map;
 }
 

@@ -291,6 +291,77 @@ TEST(SumoMap, RoundaboutConnectorsLieInsideTheirIntersection) {
   EXPECT_GT(points_outside_shape, 0);  // the case this test is about does occur
 }
 
+// Points `lateral_m` left of a polyline every `step_m` along it, skipping `margin_m` at each end.
+std::vector<Point2> OffsetSamples(const std::vector<Point2>& line, double lateral_m, double step_m,
+                                  double margin_m) {
+  std::vector<Point2> out;
+  const double length = PolylineLength(line);
+  double along = 0.0;
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    const Point2 a = line[i], b = line[i + 1];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (len <= 0.0) continue;
+    const double nx = -(b.y - a.y) / len, ny = (b.x - a.x) / len;
+    for (double s = std::fmod(step_m - std::fmod(along, step_m), step_m); s < len; s += step_m) {
+      const double at = along + s;
+      if (at < margin_m || at > length - margin_m) continue;
+      const double f = s / len;
+      out.push_back(
+          {a.x + f * (b.x - a.x) + nx * lateral_m, a.y + f * (b.y - a.y) + ny * lateral_m});
+    }
+    along += len;
+  }
+  return out;
+}
+
+// A curved two-way road, one lane each way (the rural families' road): each direction's lane
+// polygon is its own offset centerline's buffer, and the two miss each other by millimetres
+// along the centre line. A car straddling it is on the road: every point within 1 cm of the
+// shared edge is drivable, and the road's outer edges stay where they were.
+TEST(SumoMap, TheCentreLineOfACurvedTwoWayRoadIsDrivable) {
+  const NetDir dir;
+  std::ostringstream shape, back;
+  for (int k = 0; k <= 45; ++k) {
+    const double x = 10.0 * k, y = 40.0 * std::sin(2.0 * kPi * x / 450.0);
+    shape << (k ? " " : "") << x << "," << y;
+  }
+  for (int k = 45; k >= 0; --k) {
+    const double x = 10.0 * k, y = 40.0 * std::sin(2.0 * kPi * x / 450.0);
+    back << (k < 45 ? " " : "") << x << "," << y;
+  }
+  const std::string net = dir.Build(
+      "curvy", R"(<node id="a" x="0" y="0"/><node id="b" x="450" y="0"/>)",
+      R"(<edge id="east" from="a" to="b" numLanes="1" speed="22.22" width="3.5" shape=")" +
+          shape.str() +
+          R"("/><edge id="west" from="b" to="a" numLanes="1" speed="22.22" width="3.5" shape=")" +
+          back.str() + R"("/>)",
+      "--no-turnarounds");
+  std::unique_ptr<World> world = World::Open(On(net, {"east"}), 1);
+  const Map& map = world->map();
+  const scoring::MapIndex index = scoring::BuildMapIndex(map, world->route());
+  const Lane& east = LaneById(map, "east_0");
+  const double half = 0.5 * east.width_m;
+  int sampled = 0, off = 0;
+  for (double delta : {-0.01, -0.005, -0.002, 0.0, 0.002, 0.005, 0.01}) {
+    for (const Point2& p : OffsetSamples(east.centerline, half + delta, 0.1, 5.0)) {
+      ++sampled;
+      off += !index.drivable.AnyContains(p);
+    }
+  }
+  EXPECT_GT(sampled, 20000);
+  EXPECT_EQ(off, 0) << off << " of " << sampled << " points along the centre line are off-road";
+  // 5 cm beyond either outer edge is off the road.
+  int outside_drivable = 0, outside = 0;
+  for (double lateral : {-(half + 0.05), 3.0 * half + 0.05}) {
+    for (const Point2& p : OffsetSamples(east.centerline, lateral, 1.0, 5.0)) {
+      ++outside;
+      outside_drivable += index.drivable.AnyContains(p);
+    }
+  }
+  EXPECT_GT(outside, 800);
+  EXPECT_EQ(outside_drivable, 0);
+}
+
 // SUMO's lane changes move sideways over kLaneChangeDurationS, for agents and SUMO's own ego: on a
 // straight dense three-lane road no agent moves sideways faster than 2 m/s (a default SUMO lane
 // change jumps 3.2 m in one 0.1 s step: 32 m/s), and lane changes still happen.
