@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/synthetic_scene.h"
+#include "scoring/map_polygons.h"
 #include "scoring/pdm_closed.h"
 #include "scoring/pdm_scorer.h"
 
@@ -73,5 +74,20 @@ void BM_PrepareScorer(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_PrepareScorer)->Args({50, 200})->Unit(benchmark::kMicrosecond);
+
+// Closing the drivable layer's seams, done once per network when a SUMO map is extracted: the
+// synthetic chain's road segments (one per 5 lanes). Items/s: maps per second.
+void BM_CloseDrivableSeams(benchmark::State& state) {
+  const auto scene = SyntheticScene(static_cast<int>(state.range(0)), 0, 1);
+  for (auto _ : state) {
+    state.PauseTiming();
+    wrft::Map map = scene.map;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(wrft::scoring::CloseDrivableSeams(map));
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["segments"] = static_cast<double>(scene.map.road_segments.size());
+}
+BENCHMARK(BM_CloseDrivableSeams)->Arg(200)->Arg(1000)->Arg(5000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
