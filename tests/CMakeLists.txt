@@ -142,6 +142,15 @@ add_test(NAME wrft_score_json
                  --trajectory ${WRFT_SCORE_FIXTURES}/straight_10mps.plan.json --json)
 set_tests_properties(wrft_score_json PROPERTIES PASS_REGULAR_EXPRESSION
   "\"angular_acceleration\".*\"comfort_checks\"")
+# WRFT_DUMP_SCENES end to end: each dumped window, scored again by `wrft score`, gives the closed
+# loop's PDMS and DAC (the scene file carries the polygons the run scored against), on a curved
+# two-way road where the shipped policy's plans leave the drivable area in some windows.
+add_test(NAME wrft_dumped_scenes_rescore_as_in_the_closed_loop
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dumped_scenes_rescore.py $<TARGET_FILE:wrft>
+                 ${CMAKE_BINARY_DIR}/dumped-scenes ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/suites/rural_curves_one.yaml
+                 worldrft)
+set_tests_properties(wrft_dumped_scenes_rescore_as_in_the_closed_loop PROPERTIES TIMEOUT 300
+  ENVIRONMENT WRFT_TORCH_THREADS=1)
 add_test(NAME wrft_score_missing_scene
          COMMAND wrft score --scene ${WRFT_SCORE_FIXTURES}/no_such.scene.json
                  --trajectory ${WRFT_SCORE_FIXTURES}/straight_10mps.plan.json)
