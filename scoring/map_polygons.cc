@@ -102,20 +102,27 @@ GEOSGeometry* MitreBuffer(GEOSContextHandle_t h, const GEOSGeometry* g, double d
   return GEOSBufferWithStyle_r(h, g, distance_m, 1, GEOSBUF_CAP_FLAT, GEOSBUF_JOIN_MITRE, 5.0);
 }
 
-std::vector<std::vector<Point2>> UnionRingsWith(GEOSContextHandle_t h,
-                                                const std::vector<std::vector<Point2>>& rings) {
+// The union of the valid polygons of `rings` (rings of fewer than 3 points skipped), each grown
+// by grow_m first when grow_m > 0; null when there is none.
+GeomPtr UnionOf(GEOSContextHandle_t h, const std::vector<std::vector<Point2>>& rings,
+                double grow_m) {
   std::vector<GEOSGeometry*> parts;
   for (const std::vector<Point2>& ring : rings) {
     if (ring.size() < 3) continue;
     GeomPtr polygon = ValidPolygonOf(h, ring);
-    GEOSGeometry* grown = MitreBuffer(h, polygon.get(), kMergeToleranceM);
-    if (grown) parts.push_back(grown);
+    GEOSGeometry* part = grow_m > 0.0 ? MitreBuffer(h, polygon.get(), grow_m) : polygon.release();
+    if (part) parts.push_back(part);
   }
-  if (parts.empty()) return {};
+  if (parts.empty()) return GeomPtr(nullptr, GeomDeleter{h});
   GeomPtr collection(
       GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, parts.data(), parts.size()),
       GeomDeleter{h});
-  GeomPtr merged(GEOSUnaryUnion_r(h, collection.get()), GeomDeleter{h});
+  return GeomPtr(GEOSUnaryUnion_r(h, collection.get()), GeomDeleter{h});
+}
+
+std::vector<std::vector<Point2>> UnionRingsWith(GEOSContextHandle_t h,
+                                                const std::vector<std::vector<Point2>>& rings) {
+  GeomPtr merged = UnionOf(h, rings, kMergeToleranceM);
   return merged ? AllPolygonRings(h, merged.get()) : std::vector<std::vector<Point2>>{};
 }
 
@@ -270,18 +277,11 @@ double CloseDrivableSeams(Map& map, double tolerance_m) {
   if (!(tolerance_m > 0.0)) return 0.0;
   GeosContext ctx;
   GEOSContextHandle_t h = ctx.h;
-  std::vector<GEOSGeometry*> parts;
-  auto add = [&](const std::vector<Point2>& ring) {
-    if (ring.size() >= 3) parts.push_back(ValidPolygonOf(h, ring).release());
-  };
-  for (const RoadSegment& s : map.road_segments) add(s.polygon.ring);
-  for (const Intersection& s : map.intersections) add(s.polygon.ring);
-  for (const CarPark& s : map.car_parks) add(s.polygon.ring);
-  if (parts.empty()) return 0.0;
-  GeomPtr collection(
-      GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, parts.data(), parts.size()),
-      GeomDeleter{h});
-  GeomPtr drivable(GEOSUnaryUnion_r(h, collection.get()), GeomDeleter{h});
+  std::vector<std::vector<Point2>> rings;
+  for (const RoadSegment& s : map.road_segments) rings.push_back(s.polygon.ring);
+  for (const Intersection& s : map.intersections) rings.push_back(s.polygon.ring);
+  for (const CarPark& s : map.car_parks) rings.push_back(s.polygon.ring);
+  GeomPtr drivable = UnionOf(h, rings, 0.0);
   if (!drivable) return 0.0;
   // A morphological closing: grown by the tolerance, then shrunk by it. It fills every gap
   // narrower than twice the tolerance and leaves the outer edges where they were.
