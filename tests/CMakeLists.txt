@@ -252,6 +252,12 @@ foreach(policy pdm-closed constant-velocity)
   set_tests_properties(regress_smoke_${policy} PROPERTIES TIMEOUT 300)
 endforeach()
 
+# harness/train/pdms_reward: each sample scored as the closed loop scores a window (no torch).
+wrft_add_test(harness_pdms_reward_test
+  SOURCES harness/train/pdms_reward_test.cc scoring/scene_builder.cc
+  LIBS wrft_harness_train)
+target_include_directories(harness_pdms_reward_test PRIVATE ${PROJECT_SOURCE_DIR})
+
 # harness/train: dataset, spatial paths, reward, GRPO step; collect -> train -> rft on smoke.
 wrft_add_test(harness_train_test
   SOURCES harness/train/train_test.cc

@@ -150,6 +150,13 @@ std::function<int()> AddRftCommand(CLI::App& app) {
                 "the same state: the expert labels the states GRPO drives to (not the paper's; "
                 "non-reactive only; 0: off)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--pdms-reward", o->pdms_reward,
+                "Add this x each sample's PDMS, scored against the recorded window as the closed "
+                "loop scores a plan (LQR-tracked), to its last point (not the paper's; "
+                "non-reactive only; 0: off)")
+      ->check(CLI::NonNegativeNumber);
+  c->add_flag("--pdms-reward-only", o->pdms_reward_only,
+              "With --pdms-reward: that term alone, without the per-point collision reward");
   c->add_flag("--informative-states", o->informative_states,
               "Keep first the states whose group's rewards differ, among every window of the "
               "iteration's episodes (DAPO's dynamic sampling; not the paper's; non-reactive only)");

@@ -23,6 +23,7 @@
 #include "harness/train/data_parallel.h"
 #include "harness/train/executed_samples.h"
 #include "harness/train/offroad_reward.h"
+#include "harness/train/pdms_reward.h"
 #include "harness/train/progress_reward.h"
 #include "harness/train/reverse_reward.h"
 #include "harness/train/rft_settings.h"
@@ -58,6 +59,8 @@ struct RftState {
   // --expert-anchor: the privileged expert's plan from this state at the model's poses, [T, 2] m
   // (ego frame); empty without it.
   std::vector<float> expert_xy;
+  // --pdms-reward: the window's scoring scene (its agents the futures it is scored against).
+  std::shared_ptr<const scoring::ScoringScene> scene;
   // --plan-blend: the plan executed at the tick before.
   harness::PreviousPlan previous;
 };
@@ -77,25 +80,42 @@ struct RewardTerms {
   double offroad_weight = 0.0;  // RftOptions::offroad_weight with offroad_reward, else 0 (off)
   double reverse_reward = 0.0;  // RftOptions::reverse_reward
   double reverse_tolerance_m = kReverseToleranceM;  // RftOptions::reverse_tolerance_m
+  double pdms_weight = 0.0;                         // RftOptions::pdms_reward
+  bool pdms_only = false;                           // RftOptions::pdms_reward_only
 };
 
 // The non-reactive rewards [G * T] of G samples xy [G, T, 2] from state s: the collision reward
 // against the recorded futures, combined with the TTC, off-road and reversing terms by their
-// minimum. With `collided`, adds the samples whose collision reward alone fails at their last point.
+// minimum, then the PDMS term on the last point (with pdms_only, that term alone). With
+// `collided`, adds the samples whose collision reward alone fails at their last point; with
+// `pdms_sum`, adds their PDMS (when the term is on).
 std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftState& s,
-                                      const RewardTerms& terms, int* collided = nullptr) {
+                                      const RewardTerms& terms, int* collided = nullptr,
+                                      double* pdms_sum = nullptr) {
   std::vector<float> r = CollisionRewards(xy, G, T, terms.interval_s, s.agents, {}, terms.rule);
   if (collided) {
     for (int g = 0; g < G; ++g) *collided += r[g * T + T - 1] < 0;
   }
-  if (terms.ttc_reward > 0.0)
-    CombineByMinimum(r, TimeToCollisionRewards(xy, G, T, terms.interval_s, s.agents),
-                     terms.ttc_reward);
-  if (terms.offroad_weight > 0.0)
-    CombineByMinimum(r, OffRoadRewards(xy, G, T, s.X_W_ego, *s.drivable), terms.offroad_weight);
-  if (terms.reverse_reward > 0.0)
-    CombineByMinimum(r, ReverseRewards(xy, G, T, terms.reverse_tolerance_m),
-                     terms.reverse_reward);
+  if (terms.pdms_only) {
+    std::fill(r.begin(), r.end(), 0.0f);
+  } else {
+    if (terms.ttc_reward > 0.0)
+      CombineByMinimum(r, TimeToCollisionRewards(xy, G, T, terms.interval_s, s.agents),
+                       terms.ttc_reward);
+    if (terms.offroad_weight > 0.0)
+      CombineByMinimum(r, OffRoadRewards(xy, G, T, s.X_W_ego, *s.drivable), terms.offroad_weight);
+    if (terms.reverse_reward > 0.0)
+      CombineByMinimum(r, ReverseRewards(xy, G, T, terms.reverse_tolerance_m),
+                       terms.reverse_reward);
+  }
+  if (terms.pdms_weight > 0.0) {
+    if (!s.scene) throw std::logic_error("wrft rft: a recorded state has no scoring scene");
+    const std::vector<double> pdms = SamplePdms(xy, G, T, terms.interval_s, *s.scene);
+    if (pdms_sum) {
+      for (double v : pdms) *pdms_sum += v;
+    }
+    AddPdmsRewards(pdms, T, terms.pdms_weight, r.data());
+  }
   return r;
 }
 
@@ -276,6 +296,7 @@ struct StateLabels {
   // The privileged expert whose plan from each tick's scene is kept at the model's poses
   // ((i + 1) x interval_s, i < T), as DAgger labels the learner's states; null: none.
   harness::Policy* expert = nullptr;
+  bool scoring_scene = false;  // --pdms-reward: a copy of the window's scoring scene
   int T = 8;
   double interval_s = 0.5;
 };
@@ -311,6 +332,7 @@ class StateRecorder final : public harness::EpisodeObserver {
       s.drivable = drivable_;
       s.X_W_ego = t.observation->ego.X_W_rear_axle;
     }
+    if (labels_.scoring_scene) s.scene = std::make_shared<const scoring::ScoringScene>(*t.scene);
     AppendViewsRgb(*t.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &s.rgb);
     // One recorder, one episode.
     if (labels_.previous_frame && !states_->empty()) s.previous_rgb = states_->back().rgb;
@@ -367,6 +389,17 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --expert-anchor labels the recorded states of the non-reactive episodes only; "
         "drop --reactive or --expert-anchor");
+  if (o.pdms_reward > 0.0 && o.reactive)
+    throw std::invalid_argument(
+        "wrft rft: --pdms-reward scores the samples against the recorded windows of the "
+        "non-reactive episodes only; drop --reactive or --pdms-reward");
+  if (o.pdms_reward_only && !(o.pdms_reward > 0.0))
+    throw std::invalid_argument(
+        "wrft rft: --pdms-reward-only keeps the PDMS term alone; add --pdms-reward W (W > 0)");
+  if (o.pdms_reward_only && (o.offroad_reward || o.ttc_reward > 0.0 || o.reverse_reward > 0.0))
+    throw std::invalid_argument(
+        "wrft rft: --pdms-reward-only drops the per-point terms; drop --offroad-reward, "
+        "--ttc-reward and --reverse-reward, or --pdms-reward-only");
   if (o.informative_states && o.reactive)
     throw std::invalid_argument(
         "wrft rft: --informative-states chooses among the recorded states of the non-reactive "
@@ -381,17 +414,19 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --lateral-spread credits its shifts through the marginal across the plan, "
         "which needs --along-plan-ratio; add it");
-  for (const auto& [flag, value] : {std::pair<const char*, double>{"--speed-spread", o.speed_spread},
-                                    {"--progress-reward", o.progress_reward},
-                                    {"--std-floor", o.std_floor},
-                                    {"--reference-across", o.reference_across},
-                                    {"--lateral-spread", o.lateral_spread},
-                                    {"--ttc-reward", o.ttc_reward},
-                                    {"--reverse-reward", o.reverse_reward},
-                                    {"--reverse-tolerance", o.reverse_tolerance_m},
-                                    {"--standing-forward", o.standing_forward_m},
-                                    {"--behind-start-penalty", o.behind_start_penalty},
-                                    {"--expert-anchor", o.expert_anchor}}) {
+  for (const auto& [flag, value] :
+       {std::pair<const char*, double>{"--speed-spread", o.speed_spread},
+        {"--progress-reward", o.progress_reward},
+        {"--std-floor", o.std_floor},
+        {"--reference-across", o.reference_across},
+        {"--lateral-spread", o.lateral_spread},
+        {"--ttc-reward", o.ttc_reward},
+        {"--reverse-reward", o.reverse_reward},
+        {"--reverse-tolerance", o.reverse_tolerance_m},
+        {"--standing-forward", o.standing_forward_m},
+        {"--behind-start-penalty", o.behind_start_penalty},
+        {"--expert-anchor", o.expert_anchor},
+        {"--pdms-reward", o.pdms_reward}}) {
     if (!(value >= 0.0 && std::isfinite(value)))
       throw std::invalid_argument(std::string("wrft rft: ") + flag + " must be a finite number >= 0");
   }
@@ -465,6 +500,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       columns.push_back("expert_l2");
       columns.push_back("expert_l2_last_epoch");
     }
+    if (o.pdms_reward > 0.0) columns.push_back("sample_pdms");  // the samples' mean PDMS
     if (o.informative_states) {  // the kept groups with an advantage; all the ticks' share
       columns.push_back("informative_share");
       columns.push_back("candidate_informative_share");
@@ -496,6 +532,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     out << "; reward min -" << o.reverse_reward << " from " << o.reverse_tolerance_m
         << " m behind the start";
   if (o.progress_reward > 0.0) out << "; reward + " << o.progress_reward << " x EP";
+  if (o.pdms_reward > 0.0)
+    out << (o.pdms_reward_only ? "; reward (alone): " : "; reward + ") << o.pdms_reward
+        << " x each sample's PDMS against its window";
   if (o.std_floor > 0.0) out << ", group std floored at " << o.std_floor;
   if (o.reference_across > 0.0) out << "; + " << o.reference_across << " x the offset across the reference path";
   if (o.behind_start_penalty > 0.0)
@@ -512,11 +551,17 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   // PDM-Closed plans from the scene alone, so one serves every episode).
   std::unique_ptr<harness::Policy> expert;
   if (o.expert_anchor > 0.0) expert = harness::MakePolicy("pdm-closed");
-  const StateLabels labels{o.offroad_reward, cfg.previous_frame_input, expert.get(), T,
-                           cfg.traj_interval_s};
-  const RewardTerms reward_terms{rule, cfg.traj_interval_s, o.ttc_reward,
-                                 o.offroad_reward ? o.offroad_weight : 0.0, o.reverse_reward,
-                                 o.reverse_tolerance_m};
+  const StateLabels labels{
+      o.offroad_reward,   cfg.previous_frame_input, expert.get(), o.pdms_reward > 0.0, T,
+      cfg.traj_interval_s};
+  const RewardTerms reward_terms{rule,
+                                 cfg.traj_interval_s,
+                                 o.ttc_reward,
+                                 o.offroad_reward ? o.offroad_weight : 0.0,
+                                 o.reverse_reward,
+                                 o.reverse_tolerance_m,
+                                 o.pdms_reward,
+                                 o.pdms_reward_only};
   // --informative-states: a candidate's id in the job is episode * kTickStride + its window.
   constexpr int64_t kTickStride = int64_t{1} << 20;
   while (iteration < o.iterations) {
@@ -738,6 +783,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                            cfg.traj_interval_s, states[i].previous, o.plan_blend);
     }
     int collided = 0, mean_collided = 0;
+    double sample_pdms_sum = 0.0;  // --pdms-reward: the samples' PDMS, summed
     if (o.reactive) {
       for (int64_t i = 0; i < S; ++i) {
         mean_collided += states[i].mean_collided;
@@ -754,8 +800,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       }
       for (int64_t i = 0; i < S; ++i) {
         // `collided` counts collisions alone (the log's column).
-        const std::vector<float> r =
-            NonReactiveRewards(executed[i].data(), G, T, states[i], reward_terms, &collided);
+        const std::vector<float> r = NonReactiveRewards(executed[i].data(), G, T, states[i],
+                                                        reward_terms, &collided, &sample_pdms_sum);
         std::memcpy(rewards[i].data_ptr<float>(), r.data(), r.size() * sizeof(float));
       }
     }
@@ -848,6 +894,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                      .mean()
                                      .item<double>();
     row["sample_collision_rate"] = static_cast<double>(collided) / (S * G);
+    if (o.pdms_reward > 0.0) row["sample_pdms"] = sample_pdms_sum / (S * G);
     row["mean_collision_rate"] = static_cast<double>(mean_collided) / S;
     row["episode_pdms"] = pdms_sum / episodes;
     row["groups_per_s"] = S / std::max(1e-9, update_s);

@@ -134,6 +134,14 @@ struct RftOptions {
   // the policy to the imitation policy it started from, mistakes included; this holds it to the
   // expert on the states GRPO's own driving reaches. Non-reactive only. 0: off.
   double expert_anchor = 0.0;
+  // The benchmark's score as a reward (not the paper's; SamplePdms, pdms_reward.h): + pdms_reward
+  // x each sample's NAVSIM v1.1 PDMS, scored against the recorded window as the closed loop scores
+  // its plan (LQR-tracked, PDM-Closed's progress reference), on its last point. Non-reactive only.
+  // 0: off.
+  double pdms_reward = 0.0;
+  // With pdms_reward: the PDMS term alone (the per-point collision reward, and any TTC, off-road
+  // or reversing term, are not added); the collision log columns are still counted.
+  bool pdms_reward_only = false;
   // Informative states first (not the paper's; DAPO's dynamic sampling, by state): every tick of
   // the iteration's episodes is a candidate, its group drawn from the plan the policy made there
   // (with the seed the update uses) and rewarded; the states kept are first those whose group's

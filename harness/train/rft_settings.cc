@@ -40,6 +40,8 @@ nlohmann::json Settings(const RftOptions& o) {
           {"--standing-forward", o.standing_forward_m},
           {"--behind-start-penalty", o.behind_start_penalty},
           {"--expert-anchor", o.expert_anchor},
+          {"--pdms-reward", o.pdms_reward},
+          {"--pdms-reward-only", o.pdms_reward_only},
           {"--informative-states", o.informative_states},
           {"--plan-blend", o.plan_blend}};
 }

@@ -1,0 +1,38 @@
+#include "harness/train/pdms_reward.h"
+
+#include "harness/train/collision_reward.h"
+#include "scoring/pdm_closed.h"
+#include "scoring/pdm_scorer.h"
+
+namespace wrft::train {
+
+std::vector<double> SamplePdms(const float* samples_xy, int G, int T, double interval_s,
+                               const scoring::ScoringScene& scene,
+                               const scoring::ScorerConfig& config) {
+  scoring::ScorerConfig pdms_only = config;
+  pdms_only.epdms = false;  // the reward is v1.1's PDMS; EPDMS's columns would cost time
+  const scoring::PdmScorer scorer(scene, pdms_only);
+  const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
+  std::vector<Trajectory> plans;
+  plans.reserve(G);
+  for (int g = 0; g < G; ++g) {
+    const float* xy = samples_xy + static_cast<size_t>(g) * T * 2;
+    const std::vector<double> yaws = PointHeadings(xy, T);
+    std::vector<TrajectoryPoint> points;
+    for (int j = 0; j < T; ++j)
+      points.push_back({(j + 1) * interval_s, xy[2 * j], xy[2 * j + 1], yaws[j]});
+    plans.emplace_back(std::move(points));
+  }
+  std::vector<double> out;
+  out.reserve(G);
+  for (const scoring::ProposalScore& s : scorer.ScorePlans(reference.reference, plans))
+    out.push_back(s.valid ? s.pdms : 0.0);
+  return out;
+}
+
+void AddPdmsRewards(const std::vector<double>& pdms, int T, double weight, float* rewards) {
+  for (size_t g = 0; g < pdms.size(); ++g)
+    rewards[g * T + T - 1] += static_cast<float>(weight * pdms[g]);
+}
+
+}  // namespace wrft::train

@@ -1,0 +1,94 @@
+// harness/train/pdms_reward: each sample of a group is scored as the closed loop scores a
+// window's plan (NAVSIM v1.1's PDMS), on a hand-built straight road with a car standing ahead.
+#include "harness/train/pdms_reward.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
+
+#include "harness/train/collision_reward.h"
+#include "tests/scoring/scene_builder.h"
+
+namespace wrft::train {
+namespace {
+
+using scoring::testing::ConstantVelocityAgent;
+using scoring::testing::kLane0CenterY;
+using scoring::testing::StraightRoadScene;
+
+// Sample xy of T points at 0.5 s from a function of time giving the ego-frame (x, y).
+template <typename F>
+void Append(std::vector<float>* xy, int T, F&& at) {
+  for (int j = 0; j < T; ++j) {
+    const auto [x, y] = at(0.5 * (j + 1));
+    xy->insert(xy->end(), {static_cast<float>(x), static_cast<float>(y)});
+  }
+}
+
+// The sample as the scorer is handed it: the points with PointHeadings' headings.
+Trajectory AsPlan(const float* xy, int T) {
+  const std::vector<double> yaws = PointHeadings(xy, T);
+  std::vector<TrajectoryPoint> pts;
+  for (int j = 0; j < T; ++j) pts.push_back({0.5 * (j + 1), xy[2 * j], xy[2 * j + 1], yaws[j]});
+  return Trajectory(pts);
+}
+
+TEST(PdmsReward, ASampleIntoAStandingCarOrOffTheRoadScoresZeroOneStoppingShortScoresAsTheWindow) {
+  // The ego at 8 m/s in lane 0 (the ego frame is the world's here); a car stands 30 m ahead.
+  scoring::ScoringScene scene = StraightRoadScene(8.0);
+  scene.agents.push_back(
+      ConstantVelocityAgent("standing", AgentClass::kCar, {30.0, kLane0CenterY, 0.0}, {0.0, 0.0}));
+  const int T = 8, G = 3;
+  std::vector<float> xy;
+  Append(&xy, T, [](double t) { return std::pair{8.0 * t, 0.0}; });  // 0: on at 8 m/s, into it
+  // 1: brakes at 2 m/s^2 and stands 16 m on, 8.9 m short of the car's rear (its front bumper
+  // 4.05 m ahead of the axle).
+  Append(&xy, T, [](double t) {
+    const double tt = std::min(t, 4.0);
+    return std::pair{8.0 * tt - tt * tt, 0.0};
+  });
+  // 2: brakes alike but drifts right, 1 m per second: off the road's right edge (y = -1.75 from
+  // the lane centre) within the horizon.
+  Append(&xy, T, [](double t) {
+    const double tt = std::min(t, 4.0);
+    return std::pair{8.0 * tt - tt * tt, -1.0 * t};
+  });
+  const std::vector<double> pdms = SamplePdms(xy.data(), G, T, 0.5, scene);
+  ASSERT_EQ(pdms.size(), 3u);
+  EXPECT_EQ(pdms[0], 0.0);  // an at-fault collision with a standing car: NC 0
+  EXPECT_EQ(pdms[2], 0.0);  // DAC 0
+  EXPECT_GT(pdms[1], 0.3);
+  // The same sample scored as `wrft score` scores a plan (PDM-Closed's reference, then the plan;
+  // that scorer also computes EPDMS's columns, which must not move PDMS).
+  const scoring::ProposalScore as_window = scoring::testing::ScoreOne(scene, AsPlan(&xy[2 * T], T));
+  EXPECT_EQ(as_window.nc, 1.0);
+  EXPECT_EQ(as_window.dac, 1.0);
+  EXPECT_DOUBLE_EQ(pdms[1], as_window.pdms);
+  EXPECT_EQ(scoring::testing::ScoreOne(scene, AsPlan(xy.data(), T)).nc, 0.0);
+  EXPECT_EQ(scoring::testing::ScoreOne(scene, AsPlan(&xy[4 * T], T)).dac, 0.0);
+
+  // The rewards: weight x PDMS on each sample's last point only.
+  std::vector<float> rewards(G * T, 0.0f);
+  rewards[3] = -1.0f;  // a per-point term already there is kept
+  AddPdmsRewards(pdms, T, 2.0, rewards.data());
+  for (int g = 0; g < G; ++g) {
+    for (int j = 0; j < T; ++j) {
+      const float want =
+          j == T - 1 ? static_cast<float>(2.0 * pdms[g]) : (g == 0 && j == 3 ? -1.0f : 0.0f);
+      EXPECT_FLOAT_EQ(rewards[g * T + j], want) << g << " " << j;
+    }
+  }
+}
+
+TEST(PdmsReward, AnInvalidSampleScoresZero) {
+  const scoring::ScoringScene scene = StraightRoadScene(8.0);
+  std::vector<float> xy(2 * 8, 0.0f);
+  xy[6] = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<double> pdms = SamplePdms(xy.data(), 1, 8, 0.5, scene);
+  ASSERT_EQ(pdms.size(), 1u);
+  EXPECT_EQ(pdms[0], 0.0);
+}
+
+}  // namespace
+}  // namespace wrft::train
