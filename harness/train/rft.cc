@@ -119,6 +119,29 @@ std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftSt
   return r;
 }
 
+// Which term of one state's GRPO loss is not finite, and whether its inputs were: the error of a
+// run stopped by a non-finite loss (the state's index is its place in the iteration's batch).
+std::string NonFiniteGroupMessage(const model::GrpoTerms& t, const torch::Tensor& rewards,
+                                  const torch::Tensor& old_log_prob, const torch::Tensor& samples,
+                                  int64_t iteration, int epoch, int64_t state,
+                                  const std::string& out_path) {
+  auto finite = [](const torch::Tensor& x) { return torch::isfinite(x).all().item<bool>(); };
+  std::string terms;
+  for (const auto& [name, x] : {std::pair<const char*, const torch::Tensor*>{"objective", &t.objective},
+                                {"KL", &t.kl},
+                                {"reference", &t.reference},
+                                {"entropy", &t.entropy},
+                                {"rewards", &rewards},
+                                {"old log-probabilities", &old_log_prob},
+                                {"samples", &samples}}) {
+    if (!finite(*x)) terms += std::string(terms.empty() ? "" : ", ") + name;
+  }
+  return "wrft rft: non-finite GRPO loss at iteration " + std::to_string(iteration + 1) +
+         ", epoch " + std::to_string(epoch + 1) + ", state " + std::to_string(state) +
+         " of the batch (not finite: " + (terms.empty() ? "the sum" : terms) +
+         "); the last good checkpoint is " + out_path + " if one was written";
+}
+
 // A sampled trajectory as a plan the episode can execute: poses at (i + 1) * interval_s with the
 // collision reward's headings (PointHeadings).
 Trajectory SampleAsPlan(const float* xy, int T, double interval_s) {
@@ -849,6 +872,11 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
             {spread_direction[i].unsqueeze(0).expand({G, T, 2}), o.speed_spread,
              o.along_plan_ratio, lateral_direction[i].unsqueeze(0).expand({G, T, 2}),
              o.lateral_spread});
+        if (!std::isfinite(t.loss.item<double>())) {
+          throw std::runtime_error(NonFiniteGroupMessage(t, rewards[i], old_log_prob[i],
+                                                         sample_space[i], iteration, epoch, i,
+                                                         o.out_path));
+        }
         loss = loss + t.loss / static_cast<double>(S);
         kl += t.kl.item<double>();
         entropy += t.entropy.item<double>();
