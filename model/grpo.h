@@ -115,6 +115,12 @@ struct PlanScaleSpread {
   // straight. The KL and the entropy stay those of the speed spread alone.
   torch::Tensor lateral_direction{};  // undefined unless lateral_std > 0
   double lateral_std = 0.0;
+  // Where the across marginal is centred, as an offset from mu [G, T, 2] (detached): each sample's
+  // re-timed point minus the sampling mean plan's, for samples re-timed along a bending plan
+  // (wrft rft --exact-retime), whose points lie metres across the mean point's normal before any
+  // lateral shift. Undefined: mu itself (exact for the first-order speed spread, which moves
+  // each point along its tangent).
+  torch::Tensor lateral_centre_offset{};
 };
 
 // The log density GRPO's ratios take of x under the sampling distribution `spread` describes

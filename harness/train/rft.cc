@@ -54,6 +54,9 @@ struct RftState {
   // --reactive: the group drawn while the episode ran, each sample rewarded against its own SUMO
   // fork with the ego on it, and whether the mean plan collided in its fork.
   std::vector<float> samples_xy;  // [G, T, 2]
+  // With --exact-retime and --lateral-spread: the samples' re-timed points minus the mean plan,
+  // [G, T, 2] (DrawSamples); empty otherwise.
+  std::vector<float> retime_offset;
   std::vector<float> rewards;     // [G, T]
   bool mean_collided = false;
   // --expert-anchor: the privileged expert's plan from this state at the model's poses, [T, 2] m
@@ -164,9 +167,12 @@ struct Exploration {
 // [T, 2], from its own seed: mu + noise (each point's, or the running sum of each step's), and
 // with a speed spread also + z * PlanSpeedDirection(mu), z ~ N(0, speed_spread^2) per sample: the
 // mean's path driven at 1 + z times its speed, to first order (z drawn after the point noise, so
-// the point noise is that of a run without it). [G, T, 2].
+// the point noise is that of a run without it). [G, T, 2]. With exact_retime and a lateral
+// spread, *retime_offset (when given) gets each sample's re-timed points minus mu, [G, T, 2]
+// (model::PlanScaleSpread::lateral_centre_offset); otherwise it is left undefined.
 torch::Tensor DrawSamples(const torch::Tensor& mu, const torch::Tensor& log_std, int G,
-                          const Exploration& e, uint64_t seed) {
+                          const Exploration& e, uint64_t seed,
+                          torch::Tensor* retime_offset = nullptr) {
   const int64_t T = mu.size(0);
   auto gen = at::detail::createCPUGenerator(seed);
   const torch::Tensor noise =
@@ -181,7 +187,9 @@ torch::Tensor DrawSamples(const torch::Tensor& mu, const torch::Tensor& log_std,
       const torch::Tensor arc = model::StepsFromPoints(mu).norm(2, -1).cumsum(0);  // [T]
       const torch::Tensor retimed = model::PosesAlongPath(
           mu.unsqueeze(0).expand({G, T, 2}), (1.0 + z.view({G, 1})) * arc.unsqueeze(0));
-      samples = samples - mu.unsqueeze(0) + retimed.narrow(-1, 0, 2);
+      const torch::Tensor offset = retimed.narrow(-1, 0, 2) - mu.unsqueeze(0);
+      samples = samples + offset;
+      if (retime_offset && e.lateral_spread > 0.0) *retime_offset = offset.contiguous();
     } else {
       samples = samples + z * model::PlanSpeedDirection(mu, e.standing_forward_m).unsqueeze(0);
     }
@@ -263,10 +271,13 @@ class LivePolicy final : public harness::Policy {
                  const std::vector<uint8_t>& rgb, size_t slot, const Trajectory& mean_plan) {
     if (!o.forker) throw std::logic_error("wrft rft --reactive: the episode offers no forks");
     const int G = groups_->G, T = groups_->T;
+    torch::Tensor offset;
     const torch::Tensor samples = DrawSamples(
         out.traj[0].narrow(-1, 0, 2), out.traj_log_std[0], G, groups_->exploration,
-        StateNoiseSeed(groups_->seed, groups_->iteration, groups_->state_ids[slot]));
+        StateNoiseSeed(groups_->seed, groups_->iteration, groups_->state_ids[slot]), &offset);
     RftState s;
+    if (offset.defined())
+      s.retime_offset.assign(offset.data_ptr<float>(), offset.data_ptr<float>() + G * T * 2);
     s.rgb = rgb;
     s.previous_rgb = previous_rgb_;
     s.ego = {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x};
@@ -761,6 +772,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     // sample_space, ref_space: the samples and the reference plan where densities are taken,
     // once (neither moves across the epochs).
     torch::Tensor samples, sample_space, old_log_prob, rewards = torch::zeros({S, G, T});
+    // --exact-retime with --lateral-spread: where each sample's across marginal is centred.
+    torch::Tensor retime_offsets;
     // The speed spread's direction per point: the sampling mean plan's (in the density's space),
     // for the old log-probabilities and every epoch's loss.
     const torch::Tensor spread_direction =
@@ -773,27 +786,38 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       const torch::Tensor mu = mean_plan.unsqueeze(1).expand({S, G, T, 2});
       const torch::Tensor log_std =
           first_pass.traj_log_std.detach().unsqueeze(1).expand({S, G, T, 2});
+      const bool offsets = o.exact_retime && o.lateral_spread > 0.0;
+      if (offsets) retime_offsets = torch::empty({S, G, T, 2});
       if (o.reactive) {
         // Drawn (with the same seeds) and rewarded in the episode, against their own forks.
         samples = torch::empty({S, G, T, 2});
         for (int64_t i = 0; i < S; ++i) {
           std::memcpy(samples[i].data_ptr<float>(), states[i].samples_xy.data(),
                       states[i].samples_xy.size() * sizeof(float));
+          if (offsets) {
+            std::memcpy(retime_offsets[i].data_ptr<float>(), states[i].retime_offset.data(),
+                        states[i].retime_offset.size() * sizeof(float));
+          }
         }
       } else {
         std::vector<torch::Tensor> groups;
         for (int64_t i = 0; i < S; ++i) {
+          torch::Tensor offset;
           groups.push_back(DrawSamples(mean_plan[i], first_pass.traj_log_std[i].detach(), G,
                                        exploration,
-                                       StateNoiseSeed(o.seed, iteration, state_in_job[i])));
+                                       StateNoiseSeed(o.seed, iteration, state_in_job[i]),
+                                       &offset));
+          if (offsets) retime_offsets[i].copy_(offset);
         }
         samples = torch::stack(groups);
       }
       sample_space = space(samples);
-      old_log_prob = model::SampleLogProb(
-          sample_space, space(mu), log_std,
-          {spread_direction.unsqueeze(1).expand({S, G, T, 2}), o.speed_spread, o.along_plan_ratio,
-           lateral_direction.unsqueeze(1).expand({S, G, T, 2}), o.lateral_spread});
+      model::PlanScaleSpread sampling{spread_direction.unsqueeze(1).expand({S, G, T, 2}),
+                                      o.speed_spread, o.along_plan_ratio,
+                                      lateral_direction.unsqueeze(1).expand({S, G, T, 2}),
+                                      o.lateral_spread};
+      sampling.lateral_centre_offset = retime_offsets;
+      old_log_prob = model::SampleLogProb(sample_space, space(mu), log_std, sampling);
     }
     const torch::Tensor ref_space = space(mu_ref);
     // The samples and the mean plan as the episode executes them: with --plan-blend, blended
@@ -866,12 +890,14 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       for (int64_t i = 0; i < S; ++i) {
         const torch::Tensor mu_g = mu[i].unsqueeze(0).expand({G, T, 2});
         const torch::Tensor ls_g = po.traj_log_std[i].unsqueeze(0).expand({G, T, 2});
+        model::PlanScaleSpread spread{spread_direction[i].unsqueeze(0).expand({G, T, 2}),
+                                      o.speed_spread, o.along_plan_ratio,
+                                      lateral_direction[i].unsqueeze(0).expand({G, T, 2}),
+                                      o.lateral_spread};
+        if (retime_offsets.defined()) spread.lateral_centre_offset = retime_offsets[i];
         const model::GrpoTerms t = model::GrpoLoss(
             sample_space[i], space(mu_g), ls_g, ref_space[i].unsqueeze(0).expand({G, T, 2}),
-            old_log_prob[i], rewards[i], coef,
-            {spread_direction[i].unsqueeze(0).expand({G, T, 2}), o.speed_spread,
-             o.along_plan_ratio, lateral_direction[i].unsqueeze(0).expand({G, T, 2}),
-             o.lateral_spread});
+            old_log_prob[i], rewards[i], coef, spread);
         if (!std::isfinite(t.loss.item<double>())) {
           throw std::runtime_error(NonFiniteGroupMessage(t, rewards[i], old_log_prob[i],
                                                          sample_space[i], iteration, epoch, i,

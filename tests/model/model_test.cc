@@ -551,6 +551,58 @@ TEST(Grpo, LateralSpreadGroupPullsTheMeanPlanTowardTheSampleThatKeepsLeft) {
   EXPECT_NEAR(mu2.grad().abs().max().item<double>(), 0.0, 1e-9);
 }
 
+TEST(Grpo, AcrossMarginalOfASampleReTimedAlongABendIsCentredOnItsReTimedPoint) {
+  // A plan turning left on a circle of radius 15 m (5 m per point), and a sample driven along the
+  // same path at 3 % of its speed (z = -0.97), shifted 0.2 m left: its points lie up to about
+  // 20 m behind the mean's along the bend. About mu, the across marginal reads that as metres
+  // across the mean point's normal (wrft rft's seed-18 overflow, model/weights/README.md stage AK);
+  // about the re-timed point (lateral_centre_offset) it reads the 0.2 m shift the sample drew.
+  const int64_t T = 8;
+  const double radius = 15.0;
+  auto mean = torch::zeros({T, 2}, torch::kDouble);
+  for (int64_t j = 0; j < T; ++j) {
+    const double angle = 5.0 * (j + 1) / radius;
+    mean[j][0] = radius * std::sin(angle);
+    mean[j][1] = radius * (1.0 - std::cos(angle));
+  }
+  auto retimed = torch::zeros({T, 2}, torch::kDouble);
+  for (int64_t j = 0; j < T; ++j) {
+    const double angle = 0.03 * 5.0 * (j + 1) / radius;
+    retimed[j][0] = radius * std::sin(angle);
+    retimed[j][1] = radius * (1.0 - std::cos(angle));
+  }
+  const auto lateral = PlanLateralDirection(mean);
+  const auto sample = (retimed + 0.2 * lateral).unsqueeze(0);
+  const auto log_std = torch::full({1, T, 2}, -1.5, torch::kDouble);
+  const auto speed = PlanSpeedDirection(mean).unsqueeze(0);
+  PlanScaleSpread about_mu{speed, 0.4, true, lateral.unsqueeze(0), 0.3};
+  PlanScaleSpread about_retimed = about_mu;
+  about_retimed.lateral_centre_offset = (retimed - mean).unsqueeze(0);
+  const auto m = mean.unsqueeze(0);
+  const auto across_mu = SampleLogProb(sample, m, log_std, about_mu) -
+                         AlongPlanLogProb(sample, m, log_std, speed, 0.4);
+  const auto across_retimed = SampleLogProb(sample, m, log_std, about_retimed) -
+                              AlongPlanLogProb(sample, m, log_std, speed, 0.4);
+  // The last point: 0.2 m across under N(0, 0.22^2 + 0.3^2) is about -0.4; about mu it is hundreds
+  // of nats down.
+  EXPECT_GT(across_retimed[0][T - 1].item<double>(), -1.0);
+  EXPECT_LT(across_mu[0][T - 1].item<double>(), -100.0);
+  // Moving the mean 0.1 m sideways changes the centred ratio by a bounded factor, not e^tens.
+  const auto moved = m + 0.1 * lateral.unsqueeze(0);
+  const double log_ratio = (SampleLogProb(sample, moved, log_std, about_retimed) -
+                            SampleLogProb(sample, m, log_std, about_retimed))
+                               .abs()
+                               .max()
+                               .item<double>();
+  EXPECT_LT(log_ratio, 2.0);
+  const double log_ratio_mu = (SampleLogProb(sample, moved, log_std, about_mu) -
+                               SampleLogProb(sample, m, log_std, about_mu))
+                                  .abs()
+                                  .max()
+                                  .item<double>();
+  EXPECT_GT(log_ratio_mu, 10.0);
+}
+
 TEST(Projection, PointAheadHitsTheFrontColumnCoreProjectsAndBehindIsMasked) {
   const CameraLayout layout = NavsimLayout(0.25);
   const int front = 1;

@@ -911,6 +911,42 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     std::ostringstream refused_log;
     EXPECT_THAT(RftRefusal(reactive_anchor, refused_log), HasSubstr("--expert-anchor"));
   }
+  // --pdms-reward with --pdms-reward-only: each sample's PDMS against its window on its last
+  // point and nothing else, so the mean reward over every point is W x the samples' mean PDMS / T
+  // (logged as sample_pdms, a score in (0, 1]). Refused with --reactive, without a weight, and
+  // beside a per-point term, by flag.
+  {
+    RftOptions scored = r;
+    scored.out_path = (dir / "rft_pdms.ckpt").string();
+    scored.iterations = 1;
+    scored.pdms_reward = 2.0;
+    scored.pdms_reward_only = true;
+    std::ostringstream scored_log;
+    ASSERT_EQ(RunRft(scored, scored_log), 0) << scored_log.str();
+    EXPECT_THAT(scored_log.str(), HasSubstr("reward (alone): 2 x each sample's PDMS"));
+    const CurveRows curve =
+        ReadCurve(fs::path(scored.out_path).replace_extension("").string() + ".rft.csv");
+    ASSERT_EQ(curve.size(), 1u);
+    const double pdms = curve[0].at("sample_pdms");
+    EXPECT_GT(pdms, 0.0);
+    EXPECT_LE(pdms, 1.0);
+    const int T = model::ReadCheckpointConfig(r.init_path).traj_points;
+    EXPECT_NEAR(curve[0].at("mean_reward"), 2.0 * pdms / T, 1e-5);
+    EXPECT_EQ(ReadCurve(dir / "rft.rft.csv")[0].count("sample_pdms"), 0u);
+    std::ostringstream refused_log;
+    RftOptions reactive_scored = scored;
+    reactive_scored.reactive = true;
+    reactive_scored.out_path = (dir / "rft_pdms_r.ckpt").string();
+    EXPECT_THAT(RftRefusal(reactive_scored, refused_log), HasSubstr("--pdms-reward"));
+    RftOptions only_alone = r;
+    only_alone.out_path = (dir / "rft_pdms_only.ckpt").string();
+    only_alone.pdms_reward_only = true;
+    EXPECT_THAT(RftRefusal(only_alone, refused_log), HasSubstr("--pdms-reward W"));
+    RftOptions only_beside = scored;
+    only_beside.out_path = (dir / "rft_pdms_beside.ckpt").string();
+    only_beside.offroad_reward = true;
+    EXPECT_THAT(RftRefusal(only_beside, refused_log), HasSubstr("--offroad-reward"));
+  }
   // --informative-states: every window of the iteration's episodes is a candidate, its group drawn
   // and rewarded as the update will; the kept groups have an advantage at least as often as the
   // candidates do (with more informative candidates than states kept: all of them), and the
