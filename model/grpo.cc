@@ -142,9 +142,8 @@ torch::Tensor SampleLogProb(const torch::Tensor& x, const torch::Tensor& mu,
   }
   torch::Tensor log_prob = AlongPlanLogProb(x, mu, log_std, spread.direction.detach(), spread.std);
   if (spread.lateral_std > 0.0) {
-    const torch::Tensor centre = spread.lateral_centre_offset.defined()
-                                     ? mu + spread.lateral_centre_offset.detach()
-                                     : mu;
+    const torch::Tensor centre =
+        spread.lateral_centre_offset.defined() ? mu + spread.lateral_centre_offset.detach() : mu;
     log_prob = log_prob + AlongPlanLogProb(x, centre, log_std, spread.lateral_direction.detach(),
                                            spread.lateral_std);
   }

@@ -803,19 +803,17 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
         std::vector<torch::Tensor> groups;
         for (int64_t i = 0; i < S; ++i) {
           torch::Tensor offset;
-          groups.push_back(DrawSamples(mean_plan[i], first_pass.traj_log_std[i].detach(), G,
-                                       exploration,
-                                       StateNoiseSeed(o.seed, iteration, state_in_job[i]),
-                                       &offset));
+          groups.push_back(
+              DrawSamples(mean_plan[i], first_pass.traj_log_std[i].detach(), G, exploration,
+                          StateNoiseSeed(o.seed, iteration, state_in_job[i]), &offset));
           if (offsets) retime_offsets[i].copy_(offset);
         }
         samples = torch::stack(groups);
       }
       sample_space = space(samples);
-      model::PlanScaleSpread sampling{spread_direction.unsqueeze(1).expand({S, G, T, 2}),
-                                      o.speed_spread, o.along_plan_ratio,
-                                      lateral_direction.unsqueeze(1).expand({S, G, T, 2}),
-                                      o.lateral_spread};
+      model::PlanScaleSpread sampling{
+          spread_direction.unsqueeze(1).expand({S, G, T, 2}), o.speed_spread, o.along_plan_ratio,
+          lateral_direction.unsqueeze(1).expand({S, G, T, 2}), o.lateral_spread};
       sampling.lateral_centre_offset = retime_offsets;
       old_log_prob = model::SampleLogProb(sample_space, space(mu), log_std, sampling);
     }
@@ -890,14 +888,13 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       for (int64_t i = 0; i < S; ++i) {
         const torch::Tensor mu_g = mu[i].unsqueeze(0).expand({G, T, 2});
         const torch::Tensor ls_g = po.traj_log_std[i].unsqueeze(0).expand({G, T, 2});
-        model::PlanScaleSpread spread{spread_direction[i].unsqueeze(0).expand({G, T, 2}),
-                                      o.speed_spread, o.along_plan_ratio,
-                                      lateral_direction[i].unsqueeze(0).expand({G, T, 2}),
-                                      o.lateral_spread};
+        model::PlanScaleSpread spread{
+            spread_direction[i].unsqueeze(0).expand({G, T, 2}), o.speed_spread, o.along_plan_ratio,
+            lateral_direction[i].unsqueeze(0).expand({G, T, 2}), o.lateral_spread};
         if (retime_offsets.defined()) spread.lateral_centre_offset = retime_offsets[i];
-        const model::GrpoTerms t = model::GrpoLoss(
-            sample_space[i], space(mu_g), ls_g, ref_space[i].unsqueeze(0).expand({G, T, 2}),
-            old_log_prob[i], rewards[i], coef, spread);
+        const model::GrpoTerms t = model::GrpoLoss(sample_space[i], space(mu_g), ls_g,
+                                                   ref_space[i].unsqueeze(0).expand({G, T, 2}),
+                                                   old_log_prob[i], rewards[i], coef, spread);
         if (!std::isfinite(t.loss.item<double>())) {
           throw std::runtime_error(NonFiniteGroupMessage(t, rewards[i], old_log_prob[i],
                                                          sample_space[i], iteration, epoch, i,
