@@ -62,8 +62,11 @@ struct RftState {
   // --expert-anchor: the privileged expert's plan from this state at the model's poses, [T, 2] m
   // (ego frame); empty without it.
   std::vector<float> expert_xy;
-  // --pdms-reward: the window's scoring scene (its agents the futures it is scored against).
+  // --pdms-reward: the window's scoring scene (its agents the futures it is scored against)
+  // without its map, and the episode's map, shared by its states (a real network's map is
+  // megabytes; every tick of an episode has the same one).
   std::shared_ptr<const scoring::ScoringScene> scene;
+  std::shared_ptr<const Map> map;
   // --plan-blend: the plan executed at the tick before.
   harness::PreviousPlan previous;
 };
@@ -112,8 +115,11 @@ std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftSt
                        terms.reverse_reward);
   }
   if (terms.pdms_weight > 0.0) {
-    if (!s.scene) throw std::logic_error("wrft rft: a recorded state has no scoring scene");
-    const std::vector<double> pdms = SamplePdms(xy, G, T, terms.interval_s, *s.scene);
+    if (!s.scene || !s.map)
+      throw std::logic_error("wrft rft: a recorded state has no scoring scene");
+    scoring::ScoringScene scene = *s.scene;
+    scene.map = *s.map;
+    const std::vector<double> pdms = SamplePdms(xy, G, T, terms.interval_s, scene);
     if (pdms_sum) {
       for (double v : pdms) *pdms_sum += v;
     }
@@ -187,9 +193,11 @@ torch::Tensor DrawSamples(const torch::Tensor& mu, const torch::Tensor& log_std,
       const torch::Tensor arc = model::StepsFromPoints(mu).norm(2, -1).cumsum(0);  // [T]
       const torch::Tensor retimed = model::PosesAlongPath(
           mu.unsqueeze(0).expand({G, T, 2}), (1.0 + z.view({G, 1})) * arc.unsqueeze(0));
-      const torch::Tensor offset = retimed.narrow(-1, 0, 2) - mu.unsqueeze(0);
-      samples = samples + offset;
-      if (retime_offset && e.lateral_spread > 0.0) *retime_offset = offset.contiguous();
+      // (samples - mu) + retimed, in this order: runs from before the offset was kept draw the
+      // same samples to the last bit.
+      samples = samples - mu.unsqueeze(0) + retimed.narrow(-1, 0, 2);
+      if (retime_offset && e.lateral_spread > 0.0)
+        *retime_offset = (retimed.narrow(-1, 0, 2) - mu.unsqueeze(0)).contiguous();
     } else {
       samples = samples + z * model::PlanSpeedDirection(mu, e.standing_forward_m).unsqueeze(0);
     }
@@ -366,7 +374,20 @@ class StateRecorder final : public harness::EpisodeObserver {
       s.drivable = drivable_;
       s.X_W_ego = t.observation->ego.X_W_rear_axle;
     }
-    if (labels_.scoring_scene) s.scene = std::make_shared<const scoring::ScoringScene>(*t.scene);
+    if (labels_.scoring_scene) {
+      if (!map_) map_ = std::make_shared<const Map>(t.scene->map);
+      auto scene = std::make_shared<scoring::ScoringScene>();
+      scene->token = t.scene->token;
+      scene->route = t.scene->route;
+      scene->ego = t.scene->ego;
+      scene->agents = t.scene->agents;
+      scene->red_light_lane_ids = t.scene->red_light_lane_ids;
+      scene->red_light_lane_ids_per_frame = t.scene->red_light_lane_ids_per_frame;
+      scene->ego_history = t.scene->ego_history;
+      scene->agent_dt_s = t.scene->agent_dt_s;
+      s.scene = std::move(scene);
+      s.map = map_;
+    }
     AppendViewsRgb(*t.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &s.rgb);
     // One recorder, one episode.
     if (labels_.previous_frame && !states_->empty()) s.previous_rgb = states_->back().rgb;
@@ -382,6 +403,7 @@ class StateRecorder final : public harness::EpisodeObserver {
   std::vector<RftState>* states_;
   StateLabels labels_;
   std::shared_ptr<const scoring::PolygonLayer> drivable_;
+  std::shared_ptr<const Map> map_;  // --pdms-reward: the episode's map, once
 };
 
 }  // namespace
