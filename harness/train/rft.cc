@@ -376,15 +376,8 @@ class StateRecorder final : public harness::EpisodeObserver {
     }
     if (labels_.scoring_scene) {
       if (!map_) map_ = std::make_shared<const Map>(t.scene->map);
-      auto scene = std::make_shared<scoring::ScoringScene>();
-      scene->token = t.scene->token;
-      scene->route = t.scene->route;
-      scene->ego = t.scene->ego;
-      scene->agents = t.scene->agents;
-      scene->red_light_lane_ids = t.scene->red_light_lane_ids;
-      scene->red_light_lane_ids_per_frame = t.scene->red_light_lane_ids_per_frame;
-      scene->ego_history = t.scene->ego_history;
-      scene->agent_dt_s = t.scene->agent_dt_s;
+      auto scene = std::make_shared<scoring::ScoringScene>(*t.scene);
+      scene->map = Map{};  // the episode's, once, in map_
       s.scene = std::move(scene);
       s.map = map_;
     }
