@@ -97,6 +97,14 @@ std::vector<double> PointHeadings(const float* xy, int T) {
   return yaws;
 }
 
+Trajectory SampleAsPlan(const float* xy, int T, double interval_s) {
+  const std::vector<double> yaws = PointHeadings(xy, T);
+  std::vector<TrajectoryPoint> pts;
+  for (int i = 0; i < T; ++i)
+    pts.push_back({(i + 1) * interval_s, xy[2 * i], xy[2 * i + 1], yaws[i]});
+  return Trajectory(std::move(pts));
+}
+
 namespace {
 
 // Point j of one sample as the rewards read it: the rear axle (x, y), its heading

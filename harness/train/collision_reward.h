@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "core/trajectory.h"
 #include "harness/train/dataset.h"
 #include "scoring/vehicle_params.h"
 
@@ -16,6 +17,10 @@ namespace wrft::train {
 // Before 2026-12-24 a backing step turned the heading round, so a reversing sample's box lay behind
 // its rear axle and the space ahead of it, where the waiting car stands, was never checked.
 std::vector<double> PointHeadings(const float* xy, int T);
+
+// A sampled trajectory xy [T, 2] (ego frame) as a plan the episode or the scorer can take: poses
+// at (i + 1) x interval_s with PointHeadings' headings.
+Trajectory SampleAsPlan(const float* xy, int T, double interval_s);
 
 // Which overlaps cost -1.
 enum class CollisionRule {

@@ -15,14 +15,8 @@ std::vector<double> SamplePdms(const float* samples_xy, int G, int T, double int
   const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
   std::vector<Trajectory> plans;
   plans.reserve(G);
-  for (int g = 0; g < G; ++g) {
-    const float* xy = samples_xy + static_cast<size_t>(g) * T * 2;
-    const std::vector<double> yaws = PointHeadings(xy, T);
-    std::vector<TrajectoryPoint> points;
-    for (int j = 0; j < T; ++j)
-      points.push_back({(j + 1) * interval_s, xy[2 * j], xy[2 * j + 1], yaws[j]});
-    plans.emplace_back(std::move(points));
-  }
+  for (int g = 0; g < G; ++g)
+    plans.push_back(SampleAsPlan(samples_xy + static_cast<size_t>(g) * T * 2, T, interval_s));
   std::vector<double> out;
   out.reserve(G);
   for (const scoring::ProposalScore& s : scorer.ScorePlans(reference.reference, plans))

@@ -151,15 +151,6 @@ std::string NonFiniteGroupMessage(const model::GrpoTerms& t, const torch::Tensor
          "); the last good checkpoint is " + out_path + " if one was written";
 }
 
-// A sampled trajectory as a plan the episode can execute: poses at (i + 1) * interval_s with the
-// collision reward's headings (PointHeadings).
-Trajectory SampleAsPlan(const float* xy, int T, double interval_s) {
-  const std::vector<double> yaws = PointHeadings(xy, T);
-  std::vector<TrajectoryPoint> pts;
-  for (int i = 0; i < T; ++i) pts.push_back({(i + 1) * interval_s, xy[2 * i], xy[2 * i + 1], yaws[i]});
-  return Trajectory(std::move(pts));
-}
-
 // How a group is drawn (RftOptions::step_noise, RftOptions::speed_spread).
 struct Exploration {
   bool step_noise = false;

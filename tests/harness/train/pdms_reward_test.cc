@@ -26,14 +26,6 @@ void Append(std::vector<float>* xy, int T, F&& at) {
   }
 }
 
-// The sample as the scorer is handed it: the points with PointHeadings' headings.
-Trajectory AsPlan(const float* xy, int T) {
-  const std::vector<double> yaws = PointHeadings(xy, T);
-  std::vector<TrajectoryPoint> pts;
-  for (int j = 0; j < T; ++j) pts.push_back({0.5 * (j + 1), xy[2 * j], xy[2 * j + 1], yaws[j]});
-  return Trajectory(pts);
-}
-
 TEST(PdmsReward, ASampleIntoAStandingCarOrOffTheRoadScoresZeroOneStoppingShortScoresAsTheWindow) {
   // The ego at 8 m/s in lane 0 (the ego frame is the world's here); a car stands 30 m ahead.
   scoring::ScoringScene scene = StraightRoadScene(8.0);
@@ -61,12 +53,13 @@ TEST(PdmsReward, ASampleIntoAStandingCarOrOffTheRoadScoresZeroOneStoppingShortSc
   EXPECT_GT(pdms[1], 0.3);
   // The same sample scored as `wrft score` scores a plan (PDM-Closed's reference, then the plan;
   // that scorer also computes EPDMS's columns, which must not move PDMS).
-  const scoring::ProposalScore as_window = scoring::testing::ScoreOne(scene, AsPlan(&xy[2 * T], T));
+  const scoring::ProposalScore as_window =
+      scoring::testing::ScoreOne(scene, SampleAsPlan(&xy[2 * T], T, 0.5));
   EXPECT_EQ(as_window.nc, 1.0);
   EXPECT_EQ(as_window.dac, 1.0);
   EXPECT_DOUBLE_EQ(pdms[1], as_window.pdms);
-  EXPECT_EQ(scoring::testing::ScoreOne(scene, AsPlan(xy.data(), T)).nc, 0.0);
-  EXPECT_EQ(scoring::testing::ScoreOne(scene, AsPlan(&xy[4 * T], T)).dac, 0.0);
+  EXPECT_EQ(scoring::testing::ScoreOne(scene, SampleAsPlan(xy.data(), T, 0.5)).nc, 0.0);
+  EXPECT_EQ(scoring::testing::ScoreOne(scene, SampleAsPlan(&xy[4 * T], T, 0.5)).dac, 0.0);
 
   // The rewards: weight x PDMS on each sample's last point only.
   std::vector<float> rewards(G * T, 0.0f);
