@@ -276,6 +276,7 @@ class WindowScoring {
     return score;
   }
   const scoring::PdmScorer& scorer() const { return scorer_; }
+  const scoring::ProposalScore& reference() const { return reference_.reference; }
 
  private:
   scoring::PdmScorer scorer_;
@@ -488,6 +489,7 @@ class ClosedLoopEpisode final : public PlanForker {
     render::Frames frames, observer_frames;
     PolicyPlan plan;
     WindowResult window;
+    scoring::ProposalScore reference;  // the window's EP reference (TickView::reference)
   };
 
   // The snapshot, the scene's ego, red lights and (non-reactive) recorded futures, the policy's
@@ -575,7 +577,7 @@ class ClosedLoopEpisode final : public PlanForker {
     WindowResult& w = t->window;
     w.window = static_cast<int>(r_.windows.size());
     w.time_s = t->snap.time_s;
-    w.score = ScoreAgainstScene(t->plan.traj_ego, t->snap.time_s);
+    w.score = ScoreAgainstScene(t->plan.traj_ego, t->snap.time_s, &t->reference);
     previous_states_ = w.score.states;
     previous_time_s_ = t->snap.time_s;
     r_.scoring_s +=
@@ -617,10 +619,13 @@ class ClosedLoopEpisode final : public PlanForker {
   }
 
   // The window score of a plan against scene_ as it is (its agents the futures), with EPDMS's
-  // extended comfort against the previous window's plan; the simulated states kept.
-  scoring::ProposalScore ScoreAgainstScene(const Trajectory& plan_ego, double time_s) const {
-    return WindowScoring(scene_, opt_.scorer)
-        .Score(plan_ego, previous_states_, time_s - previous_time_s_);
+  // extended comfort against the previous window's plan; the simulated states kept. With
+  // `reference`, also PDM-Closed's evaluated plan that EP was normalised against.
+  scoring::ProposalScore ScoreAgainstScene(const Trajectory& plan_ego, double time_s,
+                                           scoring::ProposalScore* reference = nullptr) const {
+    const WindowScoring scoring(scene_, opt_.scorer);
+    if (reference) *reference = scoring.reference();
+    return scoring.Score(plan_ego, previous_states_, time_s - previous_time_s_);
   }
 
   // PlanForker: during Plan(), each plan through ExecutedMotion, (reactive) ForkedFutures and
@@ -670,6 +675,7 @@ class ClosedLoopEpisode final : public PlanForker {
       tick.scene = &scene_;
       tick.plan = &t->plan;
       tick.score = &w.score;
+      tick.reference = &t->reference;
       tick.route_path = &route_path_;
       opt_.observer->OnTick(tick);
     }

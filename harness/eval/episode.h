@@ -75,6 +75,9 @@ struct TickView {
   const scoring::ScoringScene* scene = nullptr;  // agents = this window's scoring futures
   const PolicyPlan* plan = nullptr;              // what the policy planned
   const scoring::ProposalScore* score = nullptr;
+  // PDM-Closed's plan of this window executed and evaluated against the scene: the reference
+  // every plan's EP of this window is normalised against (PdmClosedPlan::reference).
+  const scoring::ProposalScore* reference = nullptr;
   const scoring::Path* route_path = nullptr;  // the route centreline (world frame)
 };
 

@@ -1,25 +1,23 @@
 #include "harness/train/pdms_reward.h"
 
 #include "harness/train/collision_reward.h"
-#include "scoring/pdm_closed.h"
-#include "scoring/pdm_scorer.h"
 
 namespace wrft::train {
 
 std::vector<double> SamplePdms(const float* samples_xy, int G, int T, double interval_s,
                                const scoring::ScoringScene& scene,
+                               const scoring::ProposalScore& reference,
                                const scoring::ScorerConfig& config) {
   scoring::ScorerConfig pdms_only = config;
   pdms_only.epdms = false;  // the reward is v1.1's PDMS; EPDMS's columns would cost time
   const scoring::PdmScorer scorer(scene, pdms_only);
-  const scoring::PdmClosedPlan reference = scoring::PlanPdmClosed(scorer);
   std::vector<Trajectory> plans;
   plans.reserve(G);
   for (int g = 0; g < G; ++g)
     plans.push_back(SampleAsPlan(samples_xy + static_cast<size_t>(g) * T * 2, T, interval_s));
   std::vector<double> out;
   out.reserve(G);
-  for (const scoring::ProposalScore& s : scorer.ScorePlans(reference.reference, plans))
+  for (const scoring::ProposalScore& s : scorer.ScorePlans(reference, plans))
     out.push_back(s.valid ? s.pdms : 0.0);
   return out;
 }

@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "scoring/pdm_scorer.h"
 #include "scoring/scene.h"
 #include "scoring/scorer_config.h"
 
@@ -15,10 +16,13 @@ namespace wrft::train {
 
 // samples_xy: G x T x 2 floats, rear-axle positions in the ego frame at planning time (m), point
 // j at (j + 1) x interval_s, headings as the collision reward takes them (PointHeadings); scene:
-// the window's scoring scene (its agents the futures the window is scored against). Returns the
-// G PDMS values in [0, 1] (0 for a sample the scorer finds invalid).
+// the window's scoring scene (its agents the futures the window is scored against); reference:
+// PDM-Closed's evaluated plan of that window, which the window's EP is normalised against (the
+// episode's TickView::reference, or scoring::PlanPdmClosed(...).reference). Returns the G PDMS
+// values in [0, 1] (0 for a sample the scorer finds invalid).
 std::vector<double> SamplePdms(const float* samples_xy, int G, int T, double interval_s,
                                const scoring::ScoringScene& scene,
+                               const scoring::ProposalScore& reference,
                                const scoring::ScorerConfig& config = {});
 
 // Adds weight x PDMS_g to each sample's last point of rewards (G x T), which the reverse

@@ -67,6 +67,7 @@ struct RftState {
   // megabytes; every tick of an episode has the same one).
   std::shared_ptr<const scoring::ScoringScene> scene;
   std::shared_ptr<const Map> map;
+  scoring::ProposalScore reference;  // --pdms-reward: the window's EP reference (TickView's)
   // --plan-blend: the plan executed at the tick before.
   harness::PreviousPlan previous;
 };
@@ -119,7 +120,7 @@ std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftSt
       throw std::logic_error("wrft rft: a recorded state has no scoring scene");
     scoring::ScoringScene scene = *s.scene;
     scene.map = *s.map;
-    const std::vector<double> pdms = SamplePdms(xy, G, T, terms.interval_s, scene);
+    const std::vector<double> pdms = SamplePdms(xy, G, T, terms.interval_s, scene, s.reference);
     if (pdms_sum) {
       for (double v : pdms) *pdms_sum += v;
     }
@@ -371,6 +372,7 @@ class StateRecorder final : public harness::EpisodeObserver {
       scene->map = Map{};  // the episode's, once, in map_
       s.scene = std::move(scene);
       s.map = map_;
+      s.reference = *t.reference;
     }
     AppendViewsRgb(*t.frames, rig_.stitched, layout_.view_height_px, layout_.view_width_px, &s.rgb);
     // One recorder, one episode.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "harness/train/collision_reward.h"
+#include "scoring/pdm_closed.h"
 #include "tests/scoring/scene_builder.h"
 
 namespace wrft::train {
@@ -24,6 +25,13 @@ void Append(std::vector<float>* xy, int T, F&& at) {
     const auto [x, y] = at(0.5 * (j + 1));
     xy->insert(xy->end(), {static_cast<float>(x), static_cast<float>(y)});
   }
+}
+
+// PDM-Closed's evaluated plan of the scene, as the closed loop's window scoring makes it (the
+// episode hands it to observers as TickView::reference).
+scoring::ProposalScore WindowReference(const scoring::ScoringScene& scene) {
+  const scoring::PdmScorer scorer(scene);
+  return scoring::PlanPdmClosed(scorer).reference;
 }
 
 TEST(PdmsReward, ASampleIntoAStandingCarOrOffTheRoadScoresZeroOneStoppingShortScoresAsTheWindow) {
@@ -46,7 +54,7 @@ TEST(PdmsReward, ASampleIntoAStandingCarOrOffTheRoadScoresZeroOneStoppingShortSc
     const double tt = std::min(t, 4.0);
     return std::pair{8.0 * tt - tt * tt, -1.0 * t};
   });
-  const std::vector<double> pdms = SamplePdms(xy.data(), G, T, 0.5, scene);
+  const std::vector<double> pdms = SamplePdms(xy.data(), G, T, 0.5, scene, WindowReference(scene));
   ASSERT_EQ(pdms.size(), 3u);
   EXPECT_EQ(pdms[0], 0.0);  // an at-fault collision with a standing car: NC 0
   EXPECT_EQ(pdms[2], 0.0);  // DAC 0
@@ -78,7 +86,7 @@ TEST(PdmsReward, AnInvalidSampleScoresZero) {
   const scoring::ScoringScene scene = StraightRoadScene(8.0);
   std::vector<float> xy(2 * 8, 0.0f);
   xy[6] = std::numeric_limits<float>::quiet_NaN();
-  const std::vector<double> pdms = SamplePdms(xy.data(), 1, 8, 0.5, scene);
+  const std::vector<double> pdms = SamplePdms(xy.data(), 1, 8, 0.5, scene, WindowReference(scene));
   ASSERT_EQ(pdms.size(), 1u);
   EXPECT_EQ(pdms[0], 0.0);
 }
