@@ -794,18 +794,16 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       const torch::Tensor mu = mean_plan.unsqueeze(1).expand({S, G, T, 2});
       const torch::Tensor log_std =
           first_pass.traj_log_std.detach().unsqueeze(1).expand({S, G, T, 2});
-      const bool offsets = o.exact_retime && o.lateral_spread > 0.0;
-      if (offsets) retime_offsets = torch::empty({S, G, T, 2});
+      std::vector<torch::Tensor> offsets;  // per state, when DrawSamples gives one
       if (o.reactive) {
         // Drawn (with the same seeds) and rewarded in the episode, against their own forks.
         samples = torch::empty({S, G, T, 2});
         for (int64_t i = 0; i < S; ++i) {
           std::memcpy(samples[i].data_ptr<float>(), states[i].samples_xy.data(),
                       states[i].samples_xy.size() * sizeof(float));
-          if (offsets) {
-            std::memcpy(retime_offsets[i].data_ptr<float>(), states[i].retime_offset.data(),
-                        states[i].retime_offset.size() * sizeof(float));
-          }
+          std::vector<float>& offset = states[i].retime_offset;
+          if (!offset.empty())
+            offsets.push_back(torch::from_blob(offset.data(), {G, T, 2}).clone());
         }
       } else {
         std::vector<torch::Tensor> groups;
@@ -814,10 +812,11 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
           groups.push_back(
               DrawSamples(mean_plan[i], first_pass.traj_log_std[i].detach(), G, exploration,
                           StateNoiseSeed(o.seed, iteration, state_in_job[i]), &offset));
-          if (offsets) retime_offsets[i].copy_(offset);
+          if (offset.defined()) offsets.push_back(offset);
         }
         samples = torch::stack(groups);
       }
+      if (!offsets.empty()) retime_offsets = torch::stack(offsets);
       sample_space = space(samples);
       model::PlanScaleSpread sampling{
           spread_direction.unsqueeze(1).expand({S, G, T, 2}), o.speed_spread, o.along_plan_ratio,
