@@ -589,18 +589,15 @@ TEST(Grpo, AcrossMarginalOfASampleReTimedAlongABendIsCentredOnItsReTimedPoint) {
   EXPECT_LT(across_mu[0][T - 1].item<double>(), -100.0);
   // Moving the mean 0.1 m sideways changes the centred ratio by a bounded factor, not e^tens.
   const auto moved = m + 0.1 * lateral.unsqueeze(0);
-  const double log_ratio = (SampleLogProb(sample, moved, log_std, about_retimed) -
-                            SampleLogProb(sample, m, log_std, about_retimed))
-                               .abs()
-                               .max()
-                               .item<double>();
-  EXPECT_LT(log_ratio, 2.0);
-  const double log_ratio_mu = (SampleLogProb(sample, moved, log_std, about_mu) -
-                               SampleLogProb(sample, m, log_std, about_mu))
-                                  .abs()
-                                  .max()
-                                  .item<double>();
-  EXPECT_GT(log_ratio_mu, 10.0);
+  auto largest_log_ratio = [&](const PlanScaleSpread& spread) {
+    return (SampleLogProb(sample, moved, log_std, spread) -
+            SampleLogProb(sample, m, log_std, spread))
+        .abs()
+        .max()
+        .item<double>();
+  };
+  EXPECT_LT(largest_log_ratio(about_retimed), 2.0);
+  EXPECT_GT(largest_log_ratio(about_mu), 10.0);
 }
 
 TEST(Projection, PointAheadHitsTheFrontColumnCoreProjectsAndBehindIsMasked) {
