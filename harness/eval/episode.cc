@@ -358,10 +358,8 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
                              *policy->Rig());
         obs.frames = &frames;
       }
-      if (policy->Privileged()) {
-        obs.scene = &scene;
-        obs.scorer_config = &opt.scorer;
-      }
+      obs.scorer_config = &opt.scorer;  // the ego's vehicle and tracker: not privileged
+      if (policy->Privileged()) obs.scene = &scene;
       policy_plan = policy->Plan(obs);
     }
     const WindowScoring scoring(scene, opt.scorer);
@@ -543,10 +541,9 @@ class ClosedLoopEpisode final : public PlanForker {
         scene_.agents.push_back(track);
       }
     }
-    if (policy_.Privileged()) {
-      t->obs.scene = &scene_;
-      t->obs.scorer_config = &opt_.scorer;
-    }
+    // The vehicle and its tracker are the ego's own, not privileged: every policy sees them.
+    t->obs.scorer_config = &opt_.scorer;
+    if (policy_.Privileged()) t->obs.scene = &scene_;
   }
 
   // The policy's plan; it may ask for what-ifs (Fork) meanwhile.

@@ -1,6 +1,7 @@
 // The built-in policies.
 #include "harness/eval/policy.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 
 #include "harness/eval/plan_blend.h"
+#include "harness/eval/tracker_inverse.h"
 #include "harness/eval/rig_layout.h"
 #include "harness/eval/shard.h"
 #include "model/torchscript_policy.h"
@@ -167,6 +169,33 @@ class BlendedPolicy final : public WrappingPolicy {
 
  private:
   PlanBlender blender_;
+};
+
+// Another policy's plans pre-shaped for the LQR tracker that drives them (tracker_inverse.h):
+// each plan's poses moved so that the tracked motion meets them. spec_prefix ("tracked:<n>:")
+// names it. The vehicle and its tracker are the run's (Observation::scorer_config).
+class TrackedPolicy final : public WrappingPolicy {
+ public:
+  TrackedPolicy(std::unique_ptr<Policy> base, int iterations, const std::string& spec_prefix)
+      : WrappingPolicy(std::move(base), spec_prefix) {
+    options_.iterations = iterations;
+    if (const char* m = std::getenv("WRFT_TI_MODE")) {
+      const std::string mode = m;
+      options_.lateral_only = mode.find('L') != std::string::npos;
+      options_.correct_heading = mode.find('H') != std::string::npos;
+      options_.along_only_when_ahead = mode.find('B') != std::string::npos;
+      options_.monotonic = mode.find('M') != std::string::npos;
+    }
+  }
+  PolicyPlan Plan(const Observation& o) override {
+    PolicyPlan p = base_->Plan(o);
+    const scoring::ScorerConfig config = o.scorer_config ? *o.scorer_config : scoring::ScorerConfig();
+    p.traj_ego = InvertTracker(o.ego, p.traj_ego, config.vehicle, config.lqr, options_).plan_ego;
+    return p;
+  }
+
+ private:
+  TrackerInverseOptions options_;
 };
 
 // One policy's plans moved by a weight across the path of another's plan of the same tick (an
@@ -363,6 +392,17 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     }
     const std::string prefix = spec.substr(0, spec.size() - rest.size());
     return std::make_unique<BlendedPolicy>(MakePolicy(rest), options, prefix);
+  }
+  if (spec.rfind("tracked:", 0) == 0) {  // tracked:<iterations>:<policy>
+    const std::string usage =
+        "policy '" + spec + "': expected tracked:<iterations>:<policy>, iterations 1 to 10";
+    const std::string rest = spec.substr(8);
+    const size_t colon = rest.find(':');
+    if (colon == std::string::npos) throw std::invalid_argument(usage);
+    const double n = WholeNumberOrNaN(rest.substr(0, colon));
+    if (!(n >= 1 && n <= 10 && n == std::floor(n))) throw std::invalid_argument(usage);
+    return std::make_unique<TrackedPolicy>(MakePolicy(rest.substr(colon + 1)), static_cast<int>(n),
+                                           spec.substr(0, 8 + colon + 1));
   }
   if (spec.rfind("ensemble:", 0) == 0) {  // ensemble:<w>[:gate<S>]:[<guide policy>]:<policy>
     const std::string usage = "policy '" + spec +

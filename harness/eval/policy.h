@@ -26,7 +26,8 @@ struct Observation {
   DrivingCommand command = DrivingCommand::kStraight;
   const render::Frames* frames = nullptr;        // when the policy needs images
   const scoring::ScoringScene* scene = nullptr;  // when the policy is privileged
-  const scoring::ScorerConfig* scorer_config = nullptr;  // with scene: the run's scorer settings
+  // The run's scorer settings, its vehicle and LQR tracker (what executes the plan) among them.
+  const scoring::ScorerConfig* scorer_config = nullptr;
   // Closed-loop episodes: what-ifs of other plans at this window (valid only during Plan()).
   PlanForker* forker = nullptr;
 };
