@@ -172,24 +172,18 @@ class BlendedPolicy final : public WrappingPolicy {
 };
 
 // Another policy's plans pre-shaped for the LQR tracker that drives them (tracker_inverse.h):
-// each plan's poses moved so that the tracked motion meets them. spec_prefix ("tracked:<n>:")
+// each plan's poses moved across its path so that the tracked motion runs along that path. spec_prefix ("tracked:<n>:")
 // names it. The vehicle and its tracker are the run's (Observation::scorer_config).
 class TrackedPolicy final : public WrappingPolicy {
  public:
   TrackedPolicy(std::unique_ptr<Policy> base, int iterations, const std::string& spec_prefix)
       : WrappingPolicy(std::move(base), spec_prefix) {
     options_.iterations = iterations;
-    if (const char* m = std::getenv("WRFT_TI_MODE")) {
-      const std::string mode = m;
-      options_.lateral_only = mode.find('L') != std::string::npos;
-      options_.correct_heading = mode.find('H') != std::string::npos;
-      options_.along_only_when_ahead = mode.find('B') != std::string::npos;
-      options_.monotonic = mode.find('M') != std::string::npos;
-    }
   }
   PolicyPlan Plan(const Observation& o) override {
     PolicyPlan p = base_->Plan(o);
-    const scoring::ScorerConfig config = o.scorer_config ? *o.scorer_config : scoring::ScorerConfig();
+    static const scoring::ScorerConfig kDefaults;
+    const scoring::ScorerConfig& config = o.scorer_config ? *o.scorer_config : kDefaults;
     p.traj_ego = InvertTracker(o.ego, p.traj_ego, config.vehicle, config.lqr, options_).plan_ego;
     return p;
   }
