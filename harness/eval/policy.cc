@@ -280,7 +280,7 @@ class WorldRftPolicyAdapter final : public Policy {
 
 }  // namespace
 
-const char* const kShippedPlanBlend = "blended:0.5:path:";
+const char* const kShippedInference = "tracked:2:blended:0.5:path:";
 
 std::string ShippedWorldRftCheckpoint() {
   // The RFT checkpoint when shipped, else the imitation one.
@@ -449,7 +449,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
   }
   if (spec == "worldrft" || spec == "worldrft-il") {
     // The shipped policies: a shipped checkpoint's plans, each blended across the path of the
-    // one executed before (model/weights/README.md, stage AC).
+    // one executed before (model/weights/README.md, stage AC), then shaped across its path for
+    // the tracker (stage AO).
     const std::string ckpt = spec == "worldrft"
                                  ? ShippedWorldRftCheckpoint()
                                  : std::string(WRFT_MODEL_WEIGHTS_DIR) + "/worldrft_tiny.ckpt";
@@ -458,7 +459,7 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
           "policy 'worldrft': no trained checkpoint is shipped yet (model/weights/ is empty); "
           "give one as worldrft:<checkpoint>");
     }
-    return MakePolicy(kShippedPlanBlend + ("worldrft:" + ckpt));
+    return MakePolicy(kShippedInference + ("worldrft:" + ckpt));
   }
   if (spec.rfind("worldrft:", 0) == 0) {  // a checkpoint's own plans, not blended
     return std::make_unique<WorldRftPolicyAdapter>(spec.substr(9));
@@ -468,7 +469,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "sumo-expert, worldrft, "
                               "worldrft:<checkpoint>, torchscript:<file>[@rig[:scale]], "
                               "blended:<w>[:time|:path[<scale_m>]]:<policy>, "
-                              "ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy> or "
+                              "ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy>, "
+                              "tracked:<iterations>:<policy> or "
                               "python:<file.py>:<class>");
 }
 

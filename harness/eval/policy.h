@@ -57,14 +57,17 @@ class Policy {
 
 // "constant-velocity", "pdm-closed", "pdm-closed-centerline" (PDM-Closed keeping to the lane
 // centre unless an offset wins by more than 0.1 PDMS), "sumo-expert", "worldrft" (the shipped RFT
-// checkpoint, its plans blended across the path of the one before: kShippedPlanBlend),
+// checkpoint, its plans blended across the path of the one before and shaped for the tracker:
+// kShippedInference),
 // "worldrft-il" (the shipped imitation checkpoint, before RFT, blended alike),
 // "worldrft:<checkpoint>" (a checkpoint's own plans, not blended),
 // "torchscript:<file>[@rig[:scale]]" (docs/torchscript-policy.md) or
 // "blended:<w>[:time|:path[<scale_m>]]:<policy>" (that policy's plans blended with its previous
 // one by the weight w; plan_blend.h) or "ensemble:<w>[:gate<S>]:[<guide policy>]:<policy>" (that
 // policy's plans moved by w across the path of the guide's plan of the same tick, gated by the
-// paths' distance apart with S; plan_blend.h).
+// paths' distance apart with S; plan_blend.h) or "tracked:<N>:<policy>" (that policy's plans
+// shaped across their path in N steps so that the LQR tracker drives along it;
+// tracker_inverse.h).
 // Throws std::invalid_argument listing the choices.
 // A spec "<prefix><rest>" whose prefix was registered goes to that factory with <rest> (the
 // Python policies of python/ register "python:" in the wrft executable and the module).
@@ -73,8 +76,10 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec);
 using PolicyFactory = std::function<std::unique_ptr<Policy>(const std::string& rest)>;
 // Registers (or replaces) the factory of specs starting with `prefix`, e.g. "python:".
 void RegisterPolicyFactory(const std::string& prefix, PolicyFactory factory);
-// The blend "worldrft" and "worldrft-il" put before their checkpoint's spec ("blended:0.5:path:").
-extern const char* const kShippedPlanBlend;
+// The inference "worldrft" and "worldrft-il" put before their checkpoint's spec
+// ("tracked:2:blended:0.5:path:": blended across the previous plan's path, then shaped for the
+// tracker).
+extern const char* const kShippedInference;
 // The shipped WorldRFT checkpoint, or "" when none has been trained and committed yet.
 std::string ShippedWorldRftCheckpoint();
 
