@@ -166,6 +166,11 @@ std::function<int()> AddRftCommand(CLI::App& app) {
                 "sample as it would be executed, blended alike (not the paper's; non-reactive "
                 "only; 0: off)")
       ->check(CLI::Range(0.0, 1.0));
+  c->add_option("--plan-shape", o->plan_shape,
+                "Drive the episodes with each plan shaped across its path for the LQR tracker in "
+                "this many steps (what --policy worldrft runs: tracked:N:), and score each "
+                "sample shaped alike in the PDMS term (not the paper's; non-reactive only; 0: off)")
+      ->check(CLI::Range(0, 10));
   c->add_option("--lateral-spread", o->lateral_spread,
                 "Also shift each sample sideways by N(0, this^2) m, reached over the first 2 s "
                 "(with --offroad-reward: plans nearer to and further from the road's edge; needs "

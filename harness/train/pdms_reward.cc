@@ -1,5 +1,6 @@
 #include "harness/train/pdms_reward.h"
 
+#include "harness/eval/tracker_inverse.h"
 #include "harness/train/collision_reward.h"
 
 namespace wrft::train {
@@ -7,14 +8,20 @@ namespace wrft::train {
 std::vector<double> SamplePdms(const float* samples_xy, int G, int T, double interval_s,
                                const scoring::ScoringScene& scene,
                                const scoring::ProposalScore& reference,
-                               const scoring::ScorerConfig& config) {
+                               const scoring::ScorerConfig& config, int shape_iterations) {
   scoring::ScorerConfig pdms_only = config;
   pdms_only.epdms = false;  // the reward is v1.1's PDMS; EPDMS's columns would cost time
   const scoring::PdmScorer scorer(scene, pdms_only);
   std::vector<Trajectory> plans;
   plans.reserve(G);
-  for (int g = 0; g < G; ++g)
-    plans.push_back(SampleAsPlan(samples_xy + static_cast<size_t>(g) * T * 2, T, interval_s));
+  harness::TrackerInverseOptions shape;
+  shape.iterations = shape_iterations;
+  for (int g = 0; g < G; ++g) {
+    Trajectory plan = SampleAsPlan(samples_xy + static_cast<size_t>(g) * T * 2, T, interval_s);
+    if (shape_iterations > 0)
+      plan = harness::InvertTracker(scene.ego, plan, config.vehicle, config.lqr, shape).plan_ego;
+    plans.push_back(std::move(plan));
+  }
   std::vector<double> out;
   out.reserve(G);
   for (const scoring::ProposalScore& s : scorer.ScorePlans(reference, plans))

@@ -19,11 +19,14 @@ namespace wrft::train {
 // the window's scoring scene (its agents the futures the window is scored against); reference:
 // PDM-Closed's evaluated plan of that window, which the window's EP is normalised against (the
 // episode's TickView::reference, or scoring::PlanPdmClosed(...).reference). Returns the G PDMS
-// values in [0, 1] (0 for a sample the scorer finds invalid).
+// values in [0, 1] (0 for a sample the scorer finds invalid). shape_iterations > 0: each sample
+// is scored as `tracked:N:` hands it to the tracker (harness/eval/tracker_inverse.h, from the
+// scene's ego with config's vehicle and tracker), as --plan-shape executes it.
 std::vector<double> SamplePdms(const float* samples_xy, int G, int T, double interval_s,
                                const scoring::ScoringScene& scene,
                                const scoring::ProposalScore& reference,
-                               const scoring::ScorerConfig& config = {});
+                               const scoring::ScorerConfig& config = {},
+                               int shape_iterations = 0);
 
 // Adds weight x PDMS_g to each sample's last point of rewards (G x T), which the reverse
 // cumulative advantage credits to all of its points.

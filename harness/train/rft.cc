@@ -15,6 +15,7 @@
 
 #include "harness/eval/episode.h"
 #include "harness/eval/plan_blend.h"
+#include "harness/eval/tracker_inverse.h"
 #include "harness/eval/policy.h"
 #include "harness/eval/rig_layout.h"
 #include "harness/eval/what_if.h"
@@ -89,6 +90,7 @@ struct RewardTerms {
   double reverse_tolerance_m = kReverseToleranceM;  // RftOptions::reverse_tolerance_m
   double pdms_weight = 0.0;                         // RftOptions::pdms_reward
   bool pdms_only = false;                           // RftOptions::pdms_reward_only
+  int shape_iterations = 0;                         // RftOptions::plan_shape
 };
 
 // The non-reactive rewards [G * T] of G samples xy [G, T, 2] from state s: the collision reward
@@ -120,7 +122,8 @@ std::vector<float> NonReactiveRewards(const float* xy, int G, int T, const RftSt
       throw std::logic_error("wrft rft: a recorded state has no scoring scene");
     scoring::ScoringScene scene = *s.scene;
     scene.map = *s.map;
-    const std::vector<double> pdms = SamplePdms(xy, G, T, terms.interval_s, scene, s.reference);
+    const std::vector<double> pdms =
+        SamplePdms(xy, G, T, terms.interval_s, scene, s.reference, {}, terms.shape_iterations);
     if (pdms_sum) {
       for (double v : pdms) *pdms_sum += v;
     }
@@ -222,8 +225,9 @@ struct ReactiveGroups {
 class LivePolicy final : public harness::Policy {
  public:
   LivePolicy(model::WorldRft& net, const render::RigSpec& rig, const model::CameraLayout& layout,
-             ReactiveGroups* groups = nullptr, double plan_blend = 0.0)
+             ReactiveGroups* groups = nullptr, double plan_blend = 0.0, int plan_shape = 0)
       : net_(net), rig_(rig), layout_(layout), groups_(groups) {
+    shape_.iterations = plan_shape;
     if (plan_blend > 0.0) blender_.emplace(harness::PlanBlendOptions{plan_blend});
   }
   std::string Name() const override { return "worldrft:rft"; }
@@ -262,6 +266,11 @@ class LivePolicy final : public harness::Policy {
       harness::PreviousPlan used;
       executed = blender_->Blend(p.traj_ego, o.ego.X_W_rear_axle, o.time_s, &used);
       if (previous_) previous_->push_back(std::move(used));
+    }
+    if (shape_.iterations > 0) {
+      const scoring::ScorerConfig defaults;
+      const scoring::ScorerConfig& c = o.scorer_config ? *o.scorer_config : defaults;
+      executed = harness::InvertTracker(o.ego, executed, c.vehicle, c.lqr, shape_).plan_ego;
     }
     return {executed, p.target_mu_m, p.target_b_m, p.path_ego};
   }
@@ -318,6 +327,7 @@ class LivePolicy final : public harness::Policy {
   // --plan-blend: the blend of the executed plans, and where each window's previous plan goes.
   std::optional<harness::PlanBlender> blender_;
   std::vector<harness::PreviousPlan>* previous_ = nullptr;
+  harness::TrackerInverseOptions shape_;  // --plan-shape
   // previous_frame_input: the last plan's views (one LivePolicy drives one episode).
   torch::Tensor previous_images_;
   std::vector<uint8_t> previous_rgb_;
@@ -452,6 +462,12 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     throw std::invalid_argument(
         "wrft rft: --plan-blend rewards the blended samples against the recorded futures; it is "
         "implemented for the non-reactive reward only; drop --reactive or --plan-blend");
+  if (!(o.plan_shape >= 0 && o.plan_shape <= 10))
+    throw std::invalid_argument("wrft rft: --plan-shape must be 0 to 10 steps");
+  if (o.plan_shape > 0 && o.reactive)
+    throw std::invalid_argument(
+        "wrft rft: --plan-shape is implemented for the non-reactive episodes only; drop "
+        "--reactive or --plan-shape");
   if (o.lateral_spread > 0.0 && !o.along_plan_ratio)
     throw std::invalid_argument(
         "wrft rft: --lateral-spread credits its shifts through the marginal across the plan, "
@@ -585,6 +601,9 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
   if (o.plan_blend > 0.0)
     out << "; plans blended across the previous one's path by " << o.plan_blend
         << ", samples rewarded as executed";
+  if (o.plan_shape > 0)
+    out << "; plans shaped for the tracker in " << o.plan_shape
+        << " steps (tracked:N:), the PDMS term scores the samples shaped alike";
   out << (o.tune_encoder ? "; every parameter trains\n"
                          : "; the planner trains, the encoder stays --init's\n");
   net->eval();  // BatchNorm statistics stay those of imitation; gradients still flow
@@ -603,7 +622,8 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
                                  o.reverse_reward,
                                  o.reverse_tolerance_m,
                                  o.pdms_reward,
-                                 o.pdms_reward_only};
+                                 o.pdms_reward_only,
+                                 o.plan_shape};
   // --informative-states: a candidate's id in the job is episode * kTickStride + its window.
   constexpr int64_t kTickStride = int64_t{1} << 20;
   while (iteration < o.iterations) {
@@ -641,7 +661,7 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
             j, o.states_per_episode, harness::PlanningWindows(s.duration_s, s.planning_period_s)));
         groups.state_ids.push_back(static_cast<int64_t>(e) * o.states_per_episode + j);
       }
-      LivePolicy live(net, rig, layout, o.reactive ? &groups : nullptr, o.plan_blend);
+      LivePolicy live(net, rig, layout, o.reactive ? &groups : nullptr, o.plan_blend, o.plan_shape);
       std::vector<std::pair<torch::Tensor, torch::Tensor>> heads;  // per window: mean, log std
       if (o.informative_states) live.RecordHeads(&heads);
       std::vector<harness::PreviousPlan> previous_plans;  // --plan-blend: per window

@@ -43,8 +43,10 @@ nlohmann::json Settings(const RftOptions& o) {
           {"--pdms-reward", o.pdms_reward},
           {"--pdms-reward-only", o.pdms_reward_only},
           {"--informative-states", o.informative_states},
-          {"--plan-blend", o.plan_blend}};
+          {"--plan-blend", o.plan_blend},
+          {"--plan-shape", o.plan_shape}};
 }
+
 
 }  // namespace
 

@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
+#include "harness/eval/tracker_inverse.h"
 #include "harness/train/collision_reward.h"
 #include "scoring/pdm_closed.h"
 #include "tests/scoring/scene_builder.h"
@@ -80,6 +83,33 @@ TEST(PdmsReward, ASampleIntoAStandingCarOrOffTheRoadScoresZeroOneStoppingShortSc
       EXPECT_FLOAT_EQ(rewards[g * T + j], want) << g << " " << j;
     }
   }
+}
+
+TEST(PdmsReward, WithPlanShapeEachSampleIsScoredAsTheTrackerShapingHandsItOn) {
+  // The ego at 8 m/s in lane 0; a sample bending left at that speed on a 150 m radius (3.4 m
+  // left at 4 s), which the tracker from straight ahead lags.
+  const scoring::ScoringScene scene = StraightRoadScene(8.0);
+  const int T = 8;
+  std::vector<float> xy;
+  Append(&xy, T, [](double t) {
+    const double a = 8.0 * t / 150.0;
+    return std::pair{150.0 * std::sin(a), 150.0 * (1.0 - std::cos(a))};
+  });
+  const scoring::ProposalScore reference = WindowReference(scene);
+  const double plain = SamplePdms(xy.data(), 1, T, 0.5, scene, reference)[0];
+  const double shaped = SamplePdms(xy.data(), 1, T, 0.5, scene, reference, {}, 2)[0];
+  const Trajectory sample = SampleAsPlan(xy.data(), T, 0.5);
+  harness::TrackerInverseOptions two;
+  two.iterations = 2;
+  const Trajectory handed =
+      harness::InvertTracker(scene.ego, sample, scoring::VehicleParams{}, scoring::LqrParams{}, two)
+          .plan_ego;
+  double moved_m = 0.0;
+  for (size_t j = 0; j < sample.size(); ++j)
+    moved_m = std::max(moved_m, std::abs(handed[j].y_m - sample[j].y_m));
+  EXPECT_GT(moved_m, 0.01);  // the shaping moved the sample
+  EXPECT_DOUBLE_EQ(shaped, scoring::testing::ScoreOne(scene, handed).pdms);
+  EXPECT_DOUBLE_EQ(plain, scoring::testing::ScoreOne(scene, sample).pdms);
 }
 
 TEST(PdmsReward, AnInvalidSampleScoresZero) {

@@ -1012,6 +1012,20 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     reactive_blend.out_path = (dir / "rft_blended_r.ckpt").string();
     std::ostringstream refused_log;
     EXPECT_THAT(RftRefusal(reactive_blend, refused_log), HasSubstr("--plan-blend"));
+    // --plan-shape: the episodes drive the blended plans shaped for the tracker: other states
+    // than the blend alone gives, so another checkpoint. Refused with --reactive.
+    RftOptions shaped = blended;
+    shaped.plan_shape = 2;
+    shaped.out_path = (dir / "rft_shaped.ckpt").string();
+    std::ostringstream shaped_log;
+    ASSERT_EQ(RunRft(shaped, shaped_log), 0) << shaped_log.str();
+    EXPECT_THAT(shaped_log.str(), HasSubstr("plans shaped for the tracker in 2 steps"));
+    EXPECT_NE(Parameters(shaped.out_path), runs[0]);
+    RftOptions reactive_shape = reactive_blend;
+    reactive_shape.plan_blend = 0.0;
+    reactive_shape.plan_shape = 2;
+    std::ostringstream shape_refused_log;
+    EXPECT_THAT(RftRefusal(reactive_shape, shape_refused_log), HasSubstr("--plan-shape"));
   }
   // --reactive: states in reactive traffic, each sample rewarded against its own SUMO fork
   // (G + 1 = 11 forks per state); the same seed gives the same checkpoint, bit for bit.
