@@ -10,9 +10,9 @@
 #include <stdexcept>
 
 #include "harness/eval/plan_blend.h"
-#include "harness/eval/tracker_inverse.h"
 #include "harness/eval/rig_layout.h"
 #include "harness/eval/shard.h"
+#include "harness/eval/tracker_inverse.h"
 #include "model/torchscript_policy.h"
 #include "model/worldrft_policy.h"
 #include "scoring/pdm_closed.h"
@@ -172,8 +172,9 @@ class BlendedPolicy final : public WrappingPolicy {
 };
 
 // Another policy's plans pre-shaped for the LQR tracker that drives them (tracker_inverse.h):
-// each plan's poses moved across its path so that the tracked motion runs along that path. spec_prefix ("tracked:<n>:")
-// names it. The vehicle and its tracker are the run's (Observation::scorer_config).
+// each plan's poses moved across its path so that the tracked motion runs along that path.
+// spec_prefix ("tracked:<n>:") names it. The vehicle and its tracker are the run's
+// (Observation::scorer_config).
 class TrackedPolicy final : public WrappingPolicy {
  public:
   TrackedPolicy(std::unique_ptr<Policy> base, int iterations, const std::string& spec_prefix)

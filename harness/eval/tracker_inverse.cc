@@ -14,13 +14,15 @@ namespace {
 constexpr double kDtS = 0.1;
 constexpr int kNumStates = 41;
 
-// Per plan point, the index of the simulated state at its time; empty when one is off the grid.
+// Per plan point within the simulated 4 s, the index of the simulated state at its time (the
+// points past it are not shaped: the scorer does not read them); empty when one is off the grid.
 std::vector<int> StateIndices(const Trajectory& plan) {
   std::vector<int> k;
   for (const TrajectoryPoint& p : plan.points()) {
     const double steps = p.t_s / kDtS;
     const int i = static_cast<int>(std::lround(steps));
-    if (std::abs(steps - i) > 1e-6 || i < 1 || i >= kNumStates) return {};
+    if (std::abs(steps - i) > 1e-6 || i < 1) return {};
+    if (i >= kNumStates) break;
     k.push_back(i);
   }
   return k;
@@ -74,7 +76,7 @@ TrackerInverseResult InvertTracker(const EgoState& ego, const Trajectory& plan_e
 
   std::vector<TrajectoryPoint> current = plan_ego.points();
   for (int it = 0; it < options.iterations; ++it) {
-    for (size_t j = 0; j < current.size(); ++j) {
+    for (size_t j = 0; j < k.size(); ++j) {
       const TrajectoryPoint& want = plan_ego[j];
       // The left normal of the planned heading; the new offset along it is the old one plus the
       // tracked motion's miss along it.
@@ -84,8 +86,8 @@ TrackerInverseResult InvertTracker(const EgoState& ego, const Trajectory& plan_e
       const double across_m = std::clamp(offset_m + miss_m, -shift_cap_m[j], shift_cap_m[j]);
       current[j].x_m = want.x_m + across_m * nx;
       current[j].y_m = want.y_m + across_m * ny;
-      const double turn_rad =
-          WrapAngle(current[j].yaw_rad - want.yaw_rad + WrapAngle(want.yaw_rad - tracked[j].yaw_rad));
+      const double turn_rad = WrapAngle(current[j].yaw_rad - want.yaw_rad +
+                                        WrapAngle(want.yaw_rad - tracked[j].yaw_rad));
       current[j].yaw_rad =
           WrapAngle(want.yaw_rad + std::clamp(turn_rad, -turn_cap_rad[j], turn_cap_rad[j]));
     }

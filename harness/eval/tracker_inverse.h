@@ -29,9 +29,10 @@ struct TrackerInverseResult {
 };
 
 // The plan whose tracked motion from `ego` (scoring::SimulatePlan, 41 states at 0.1 s: what the
-// scorer simulates) best meets `plan_ego`'s poses at their times. An invalid plan, or one whose
-// times do not fall on the 0.1 s grid within those 4 s, is returned as it is. Of the iterates,
-// the one with the smallest largest miss is returned (the original plan when none is better).
+// scorer simulates) best meets `plan_ego`'s poses at their times. Poses past those 4 s (a 5 s
+// plan's last two) are not moved. An invalid plan, or one with a time off the 0.1 s grid, is
+// returned as it is. Of the iterates, the one with the smallest largest miss is returned (the
+// original plan when none is better).
 TrackerInverseResult InvertTracker(const EgoState& ego, const Trajectory& plan_ego,
                                    const scoring::VehicleParams& vehicle,
                                    const scoring::LqrParams& lqr,

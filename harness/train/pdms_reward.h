@@ -25,8 +25,7 @@ namespace wrft::train {
 std::vector<double> SamplePdms(const float* samples_xy, int G, int T, double interval_s,
                                const scoring::ScoringScene& scene,
                                const scoring::ProposalScore& reference,
-                               const scoring::ScorerConfig& config = {},
-                               int shape_iterations = 0);
+                               const scoring::ScorerConfig& config = {}, int shape_iterations = 0);
 
 // Adds weight x PDMS_g to each sample's last point of rewards (G x T), which the reverse
 // cumulative advantage credits to all of its points.

@@ -15,9 +15,9 @@
 
 #include "harness/eval/episode.h"
 #include "harness/eval/plan_blend.h"
-#include "harness/eval/tracker_inverse.h"
 #include "harness/eval/policy.h"
 #include "harness/eval/rig_layout.h"
+#include "harness/eval/tracker_inverse.h"
 #include "harness/eval/what_if.h"
 #include "harness/train/collision_reward.h"
 #include "harness/train/curves.h"

@@ -160,10 +160,10 @@ struct RftOptions {
   // Non-reactive only. 0: the plain plans, as the paper's.
   double plan_blend = 0.0;
   // The shipped tracker shaping in the loop (not the paper's): > 0 drives the episodes with each
-  // (blended) mean plan shaped across its path for the LQR tracker in this many steps (`tracked:N:`,
-  // harness/eval/tracker_inverse.h), and the PDMS term scores each sample shaped the same way.
-  // The per-point terms judge the sample's points unshaped: the shaped plan's tracked motion
-  // follows those. Non-reactive only. 0: off.
+  // (blended) mean plan shaped across its path for the LQR tracker in this many steps
+  // (`tracked:N:`, harness/eval/tracker_inverse.h), and the PDMS term scores each sample shaped the
+  // same way. The per-point terms judge the sample's points unshaped: the shaped plan's tracked
+  // motion follows those. Non-reactive only. 0: off.
   int plan_shape = 0;
 };
 

@@ -47,7 +47,6 @@ nlohmann::json Settings(const RftOptions& o) {
           {"--plan-shape", o.plan_shape}};
 }
 
-
 }  // namespace
 
 std::string RftSettingsPath(const std::string& out_path) {

@@ -59,8 +59,8 @@ double LargestDistanceFromPath(const EgoState& ego, const Trajectory& plan,
     for (size_t i = 0; i + 1 < path.size(); ++i) {
       const double ax = path[i].x, ay = path[i].y;
       const double bx = path[i + 1].x - ax, by = path[i + 1].y - ay;
-      const double t = std::clamp(((q.x_m - ax) * bx + (q.y_m - ay) * by) / (bx * bx + by * by),
-                                  0.0, 1.0);
+      const double t =
+          std::clamp(((q.x_m - ax) * bx + (q.y_m - ay) * by) / (bx * bx + by * by), 0.0, 1.0);
       nearest = std::min(nearest, std::hypot(q.x_m - ax - t * bx, q.y_m - ay - t * by));
     }
     worst = std::max(worst, nearest);
@@ -133,15 +133,40 @@ TEST(TrackerInverse, AStandingPlanAnInvalidOneAndOneOffTheGridAreHandedOnAsTheyA
   // Times off the simulation's 0.1 s grid (0.25 s apart).
   std::vector<TrajectoryPoint> off = LeftArc(8.0, 20.0).points();
   for (size_t j = 0; j < off.size(); ++j) off[j].t_s = 0.25 * (j + 1);
-  EXPECT_TRUE(same(InvertTracker(Ego(8.0), Trajectory(off), {}, {}, options).plan_ego,
-                   Trajectory(off)));
+  EXPECT_TRUE(
+      same(InvertTracker(Ego(8.0), Trajectory(off), {}, {}, options).plan_ego, Trajectory(off)));
+}
+
+TEST(TrackerInverse, AFiveSecondPlanIsShapedWithinTheSimulatedFourSecondsOnly) {
+  // PDM-Closed's plans run 5 s: its first 8 poses are shaped as the 4 s plan's, the last two
+  // (which the scorer does not read) stay.
+  std::vector<TrajectoryPoint> five;
+  for (int i = 1; i <= 10; ++i) {
+    const double a = 8.0 * 0.5 * i / 20.0;
+    five.push_back({0.5 * i, 20.0 * std::sin(a), 20.0 * (1.0 - std::cos(a)), a});
+  }
+  TrackerInverseOptions options;
+  const Trajectory four_s = LeftArc(8.0, 20.0);
+  const Trajectory shaped_four = InvertTracker(Ego(8.0), four_s, {}, {}, options).plan_ego;
+  const Trajectory shaped_five =
+      InvertTracker(Ego(8.0), Trajectory(five), {}, {}, options).plan_ego;
+  ASSERT_EQ(shaped_five.size(), 10u);
+  for (size_t j = 0; j < 8; ++j) {
+    EXPECT_DOUBLE_EQ(shaped_five[j].x_m, shaped_four[j].x_m) << j;
+    EXPECT_DOUBLE_EQ(shaped_five[j].y_m, shaped_four[j].y_m) << j;
+  }
+  EXPECT_NE(shaped_five[7].y_m, five[7].y_m);
+  for (size_t j = 8; j < 10; ++j) {
+    EXPECT_EQ(shaped_five[j].x_m, five[j].x_m) << j;
+    EXPECT_EQ(shaped_five[j].y_m, five[j].y_m) << j;
+  }
 }
 
 TEST(TrackerInverse, PolicySpecNamesTheIterationsAndRefusesOthers) {
   EXPECT_EQ(MakePolicy("tracked:2:constant-velocity")->Name(), "tracked:2:constant-velocity");
-  for (const char* bad : {"tracked:0:constant-velocity", "tracked:11:constant-velocity",
-                          "tracked:1.5:constant-velocity", "tracked:x:constant-velocity",
-                          "tracked:2"}) {
+  for (const char* bad :
+       {"tracked:0:constant-velocity", "tracked:11:constant-velocity",
+        "tracked:1.5:constant-velocity", "tracked:x:constant-velocity", "tracked:2"}) {
     EXPECT_THROW(MakePolicy(bad), std::invalid_argument) << bad;
   }
 }
