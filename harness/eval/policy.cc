@@ -177,9 +177,11 @@ class BlendedPolicy final : public WrappingPolicy {
 // (Observation::scorer_config).
 class TrackedPolicy final : public WrappingPolicy {
  public:
-  TrackedPolicy(std::unique_ptr<Policy> base, int iterations, const std::string& spec_prefix)
+  TrackedPolicy(std::unique_ptr<Policy> base, int iterations, bool judge_across_only,
+                const std::string& spec_prefix)
       : WrappingPolicy(std::move(base), spec_prefix) {
     options_.iterations = iterations;
+    options_.judge_across_only = judge_across_only;
   }
   PolicyPlan Plan(const Observation& o) override {
     PolicyPlan p = base_->Plan(o);
@@ -388,16 +390,20 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     const std::string prefix = spec.substr(0, spec.size() - rest.size());
     return std::make_unique<BlendedPolicy>(MakePolicy(rest), options, prefix);
   }
-  if (spec.rfind("tracked:", 0) == 0) {  // tracked:<iterations>:<policy>
-    const std::string usage =
-        "policy '" + spec + "': expected tracked:<iterations>:<policy>, iterations 1 to 10";
-    const std::string rest = spec.substr(8);
+  if (spec.rfind("tracked:", 0) == 0) {  // tracked:<iterations>[:across]:<policy>
+    const std::string usage = "policy '" + spec +
+                              "': expected tracked:<iterations>[:across]:<policy>, iterations 1 "
+                              "to 10";
+    std::string rest = spec.substr(8);
     const size_t colon = rest.find(':');
     if (colon == std::string::npos) throw std::invalid_argument(usage);
     const double n = WholeNumberOrNaN(rest.substr(0, colon));
     if (!(n >= 1 && n <= 10 && n == std::floor(n))) throw std::invalid_argument(usage);
-    return std::make_unique<TrackedPolicy>(MakePolicy(rest.substr(colon + 1)), static_cast<int>(n),
-                                           spec.substr(0, 8 + colon + 1));
+    rest = rest.substr(colon + 1);
+    const bool across = rest.rfind("across:", 0) == 0;
+    if (across) rest = rest.substr(7);
+    return std::make_unique<TrackedPolicy>(MakePolicy(rest), static_cast<int>(n), across,
+                                           spec.substr(0, spec.size() - rest.size()));
   }
   if (spec.rfind("ensemble:", 0) == 0) {  // ensemble:<w>[:gate<S>]:[<guide policy>]:<policy>
     const std::string usage = "policy '" + spec +
@@ -471,7 +477,7 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "worldrft:<checkpoint>, torchscript:<file>[@rig[:scale]], "
                               "blended:<w>[:time|:path[<scale_m>]]:<policy>, "
                               "ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy>, "
-                              "tracked:<iterations>:<policy> or "
+                              "tracked:<iterations>[:across]:<policy> or "
                               "python:<file.py>:<class>");
 }
 

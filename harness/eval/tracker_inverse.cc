@@ -41,10 +41,17 @@ std::vector<Pose2> TrackedPosesEgo(const EgoState& ego, const Trajectory& plan,
   return out;
 }
 
-double LargestMiss(const Trajectory& target, const std::vector<Pose2>& tracked) {
+// The largest miss of the tracked poses from the target's: the distance, or with across_only
+// its part across the target pose's heading.
+double LargestMiss(const Trajectory& target, const std::vector<Pose2>& tracked, bool across_only) {
   double worst = 0.0;
   for (size_t j = 0; j < tracked.size(); ++j) {
-    worst = std::max(worst, std::hypot(tracked[j].x - target[j].x_m, tracked[j].y - target[j].y_m));
+    const double dx = tracked[j].x - target[j].x_m, dy = tracked[j].y - target[j].y_m;
+    const double miss_m =
+        across_only
+            ? std::abs(-dx * std::sin(target[j].yaw_rad) + dy * std::cos(target[j].yaw_rad))
+            : std::hypot(dx, dy);
+    worst = std::max(worst, miss_m);
   }
   return worst;
 }
@@ -60,7 +67,8 @@ TrackerInverseResult InvertTracker(const EgoState& ego, const Trajectory& plan_e
   const std::vector<int> k = StateIndices(plan_ego);
   if (k.empty()) return r;
   std::vector<Pose2> tracked = TrackedPosesEgo(ego, plan_ego, k, vehicle, lqr);
-  r.max_miss_before_m = r.max_miss_after_m = LargestMiss(plan_ego, tracked);
+  r.max_miss_before_m = r.max_miss_after_m =
+      LargestMiss(plan_ego, tracked, options.judge_across_only);
 
   // How far each pose may move and turn: capped by a share of the plan's arc length up to it, so
   // a standing or creeping plan, which the tracker cannot steer anywhere, is hardly moved.
@@ -93,7 +101,7 @@ TrackerInverseResult InvertTracker(const EgoState& ego, const Trajectory& plan_e
     }
     const Trajectory candidate(current);
     tracked = TrackedPosesEgo(ego, candidate, k, vehicle, lqr);
-    const double miss_m = LargestMiss(plan_ego, tracked);
+    const double miss_m = LargestMiss(plan_ego, tracked, options.judge_across_only);
     if (miss_m < r.max_miss_after_m) {
       r.plan_ego = candidate;
       r.max_miss_after_m = miss_m;

@@ -20,12 +20,18 @@ struct TrackerInverseOptions {
   double shift_per_arc = 0.25;   // nor further than this share of the plan's arc length to it
   double max_turn_rad = 0.35;    // no pose turns further than this from the original heading
   double full_turn_arc_m = 5.0;  // the turn cap grows linearly with that arc length up to here
+  // How the iterates are judged: false, by the largest distance of a tracked pose from the plan's
+  // (so a plan whose largest miss is the tracker running behind may stay unshaped); true, by
+  // the largest part of it across the planned heading, the part the shaping moves.
+  bool judge_across_only = false;
 };
 
 struct TrackerInverseResult {
   Trajectory plan_ego;             // what to hand the tracker
-  double max_miss_before_m = 0.0;  // largest distance tracked motion <-> plan pose, original plan
-  double max_miss_after_m = 0.0;   // the same for the returned plan (never larger than before)
+  // The largest miss (as judge_across_only measures it) of the tracked motion from the plan's
+  // poses: of the original plan, and of the returned one (never larger).
+  double max_miss_before_m = 0.0;
+  double max_miss_after_m = 0.0;
 };
 
 // The plan whose tracked motion from `ego` (scoring::SimulatePlan, 41 states at 0.1 s: what the
