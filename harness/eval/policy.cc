@@ -283,7 +283,7 @@ class WorldRftPolicyAdapter final : public Policy {
 
 }  // namespace
 
-const char* const kShippedInference = "tracked:2:blended:0.5:path:";
+const char* const kShippedInference = "tracked:2:across:blended:0.5:path:";
 
 std::string ShippedWorldRftCheckpoint() {
   // The RFT checkpoint when shipped, else the imitation one.

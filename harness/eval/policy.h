@@ -65,8 +65,9 @@ class Policy {
 // "blended:<w>[:time|:path[<scale_m>]]:<policy>" (that policy's plans blended with its previous
 // one by the weight w; plan_blend.h) or "ensemble:<w>[:gate<S>]:[<guide policy>]:<policy>" (that
 // policy's plans moved by w across the path of the guide's plan of the same tick, gated by the
-// paths' distance apart with S; plan_blend.h) or "tracked:<N>:<policy>" (that policy's plans
-// shaped across their path in N steps so that the LQR tracker drives along it;
+// paths' distance apart with S; plan_blend.h) or "tracked:<N>[:across]:<policy>" (that policy's
+// plans shaped across their path in N steps so that the LQR tracker drives along it, the
+// iterates judged by the whole miss or, with across, its part across the path;
 // tracker_inverse.h).
 // Throws std::invalid_argument listing the choices.
 // A spec "<prefix><rest>" whose prefix was registered goes to that factory with <rest> (the
@@ -77,8 +78,8 @@ using PolicyFactory = std::function<std::unique_ptr<Policy>(const std::string& r
 // Registers (or replaces) the factory of specs starting with `prefix`, e.g. "python:".
 void RegisterPolicyFactory(const std::string& prefix, PolicyFactory factory);
 // The inference "worldrft" and "worldrft-il" put before their checkpoint's spec
-// ("tracked:2:blended:0.5:path:": blended across the previous plan's path, then shaped for the
-// tracker).
+// ("tracked:2:across:blended:0.5:path:": blended across the previous plan's path, then shaped
+// for the tracker, the shaping judged across the path).
 extern const char* const kShippedInference;
 // The shipped WorldRFT checkpoint, or "" when none has been trained and committed yet.
 std::string ShippedWorldRftCheckpoint();
