@@ -162,8 +162,37 @@ TEST(TrackerInverse, AFiveSecondPlanIsShapedWithinTheSimulatedFourSecondsOnly) {
   }
 }
 
+TEST(TrackerInverse, JudgedAcrossOnlyAPlanWhoseLargestMissIsTheLagAlongItIsShapedToo) {
+  // Braking at 1 m/s^2 from 8 m/s while drifting 0.3 m/s to the left: the tracker's largest miss
+  // is along the plan, and moving the poses across does not shrink it, so judged by the whole
+  // miss the plan goes on unshaped; judged across, it is shaped and its across miss shrinks.
+  std::vector<TrajectoryPoint> pts;
+  for (int i = 1; i <= 8; ++i) {
+    const double t = 0.5 * i;
+    pts.push_back({t, 8.0 * t - 0.5 * t * t, 0.3 * t, std::atan2(0.3, 8.0 - t)});
+  }
+  const Trajectory plan(pts);
+  TrackerInverseOptions whole;
+  const TrackerInverseResult by_whole = InvertTracker(Ego(8.0), plan, {}, {}, whole);
+  TrackerInverseOptions across = whole;
+  across.judge_across_only = true;
+  const TrackerInverseResult by_across = InvertTracker(Ego(8.0), plan, {}, {}, across);
+  double moved_whole = 0.0, moved_across = 0.0;
+  for (size_t j = 0; j < plan.size(); ++j) {
+    moved_whole = std::max(moved_whole, std::abs(by_whole.plan_ego[j].y_m - plan[j].y_m));
+    moved_across = std::max(moved_across, std::abs(by_across.plan_ego[j].y_m - plan[j].y_m));
+  }
+  EXPECT_EQ(moved_whole, 0.0);
+  EXPECT_GT(moved_across, 0.01);
+  EXPECT_LT(by_across.max_miss_after_m, by_across.max_miss_before_m);
+  // (The miss is taken at each pose's time, so on this path, which bends as the plan slows, the
+  // largest distance from the path itself hardly moves: 0.69 m before, 0.70 m after.)
+}
+
 TEST(TrackerInverse, PolicySpecNamesTheIterationsAndRefusesOthers) {
   EXPECT_EQ(MakePolicy("tracked:2:constant-velocity")->Name(), "tracked:2:constant-velocity");
+  EXPECT_EQ(MakePolicy("tracked:3:across:constant-velocity")->Name(),
+            "tracked:3:across:constant-velocity");
   for (const char* bad :
        {"tracked:0:constant-velocity", "tracked:11:constant-velocity",
         "tracked:1.5:constant-velocity", "tracked:x:constant-velocity", "tracked:2"}) {
