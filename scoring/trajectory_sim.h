@@ -11,8 +11,9 @@
 
 namespace wrft::scoring {
 
-// The simulated initial state: pose, velocity and acceleration from the ego status; steering
-// angle, steering rate, yaw rate and yaw acceleration zero (NAVSIM's choice).
+// The simulated initial state: pose, velocity, acceleration, yaw rate, yaw acceleration and
+// steering angle from the ego status (each 0 where the status leaves it out, docs/scoring.md);
+// the steering rate 0 (NAVSIM's ego status has none).
 SimState InitialSimState(const EgoState& ego);
 
 // Reference poses in world at t = 0, dt, ..., (num_states - 1) dt: the ego pose, then the plan's

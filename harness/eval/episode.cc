@@ -588,7 +588,8 @@ class ClosedLoopEpisode final : public PlanForker {
   // What the ego executes from its current state on `plan_ego` (ego frame at planning time):
   // 41 states, 0.1 s apart, through the LQR tracker and bicycle model; it brakes on an invalid
   // plan. Execution continues the vehicle's own state (steering angle and rates carry over between
-  // windows); only the scoring simulation restarts from NAVSIM's zero-steering state.
+  // windows); the scoring simulation starts from the window's ego status (its steering angle and
+  // yaw rate carried, the steering rate 0, as NAVSIM's status has none).
   std::vector<scoring::SimState> ExecutedMotion(const WorldSnapshot& snap,
                                                 const Trajectory& plan_ego) const {
     const std::string why = plan_ego.Validate(2);

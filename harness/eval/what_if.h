@@ -17,7 +17,7 @@ namespace wrft::harness {
 struct WhatIf {
   // The window's score of the plan, exactly what the episode records had the plan been given
   // (PDMS, and EPDMS with its extended comfort against the previous window when the run computes
-  // it); states: the 41 simulated scoring states (NAVSIM's zero-steering start).
+  // it); states: the 41 simulated scoring states (from the window's ego status, steering rate 0).
   scoring::ProposalScore score;
   // The agents' futures the plan is scored against, world frame, 0.1 s steps from now: the log's
   // (non-reactive; the same for every plan) or a fork of SUMO with the ego on this plan (reactive).
