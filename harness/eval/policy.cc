@@ -173,7 +173,7 @@ class BlendedPolicy final : public WrappingPolicy {
 
 // Another policy's plans pre-shaped for the LQR tracker that drives them (tracker_inverse.h):
 // each plan's poses moved across its path so that the tracked motion runs along that path.
-// spec_prefix ("tracked:<n>:") names it. The vehicle and its tracker are the run's
+// spec_prefix ("tracked:<n>[:across]:") names it. The vehicle and its tracker are the run's
 // (Observation::scorer_config).
 class TrackedPolicy final : public WrappingPolicy {
  public:
@@ -457,7 +457,7 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
   if (spec == "worldrft" || spec == "worldrft-il") {
     // The shipped policies: a shipped checkpoint's plans, each blended across the path of the
     // one executed before (model/weights/README.md, stage AC), then shaped across its path for
-    // the tracker (stage AO).
+    // the tracker, the iterates judged across it (stages AO, AQ).
     const std::string ckpt = spec == "worldrft"
                                  ? ShippedWorldRftCheckpoint()
                                  : std::string(WRFT_MODEL_WEIGHTS_DIR) + "/worldrft_tiny.ckpt";
