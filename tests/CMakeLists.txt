@@ -144,11 +144,13 @@ set_tests_properties(wrft_score_json PROPERTIES PASS_REGULAR_EXPRESSION
   "\"angular_acceleration\".*\"comfort_checks\"")
 # WRFT_DUMP_SCENES end to end: each dumped window, scored again by `wrft score`, gives the closed
 # loop's PDMS and DAC (the scene file carries the polygons the run scored against), on a curved
-# two-way road where the shipped policy's plans leave the drivable area in some windows.
+# two-way road where the shipped imitation policy's plans (the shipped inference, tracker shaping
+# included) leave the drivable area in some windows; the shipped RFT policy's no longer do there
+# since stage AQ, so it would not test the off-road windows.
 add_test(NAME wrft_dumped_scenes_rescore_as_in_the_closed_loop
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dumped_scenes_rescore.py $<TARGET_FILE:wrft>
                  ${CMAKE_BINARY_DIR}/dumped-scenes ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/suites/rural_curves_one.yaml
-                 worldrft)
+                 worldrft-il)
 set_tests_properties(wrft_dumped_scenes_rescore_as_in_the_closed_loop PROPERTIES TIMEOUT 300
   ENVIRONMENT WRFT_TORCH_THREADS=1)
 add_test(NAME wrft_score_missing_scene
