@@ -12,7 +12,6 @@
 #include "harness/eval/plan_blend.h"
 #include "harness/eval/rig_layout.h"
 #include "harness/eval/shard.h"
-#include "harness/eval/tracker_inverse.h"
 #include "model/torchscript_policy.h"
 #include "model/worldrft_policy.h"
 #include "scoring/pdm_closed.h"
@@ -185,9 +184,7 @@ class TrackedPolicy final : public WrappingPolicy {
   }
   PolicyPlan Plan(const Observation& o) override {
     PolicyPlan p = base_->Plan(o);
-    static const scoring::ScorerConfig kDefaults;
-    const scoring::ScorerConfig& config = o.scorer_config ? *o.scorer_config : kDefaults;
-    p.traj_ego = InvertTracker(o.ego, p.traj_ego, config.vehicle, config.lqr, options_).plan_ego;
+    p.traj_ego = ShapeForTracker(o, p.traj_ego, options_);
     return p;
   }
 
@@ -282,6 +279,13 @@ class WorldRftPolicyAdapter final : public Policy {
 };
 
 }  // namespace
+
+Trajectory ShapeForTracker(const Observation& o, const Trajectory& plan_ego,
+                           const TrackerInverseOptions& options) {
+  static const scoring::ScorerConfig kDefaults;
+  const scoring::ScorerConfig& config = o.scorer_config ? *o.scorer_config : kDefaults;
+  return InvertTracker(o.ego, plan_ego, config.vehicle, config.lqr, options).plan_ego;
+}
 
 const char* const kShippedInference = "tracked:2:across:blended:0.5:path:";
 

@@ -12,6 +12,7 @@
 #include "core/ego_state.h"
 #include "core/route.h"
 #include "core/trajectory.h"
+#include "harness/eval/tracker_inverse.h"
 #include "render/renderer.h"
 #include "scoring/scene.h"
 #include "scoring/scorer_config.h"
@@ -54,6 +55,11 @@ class Policy {
   // their checksums, so a result names the weights it came from and a resume cannot mix two.
   virtual std::vector<std::string> WeightFiles() const { return {}; }
 };
+
+// `plan_ego` (made for observation o) shaped for the LQR tracker (tracker_inverse.h) with the
+// run's vehicle and tracker (o.scorer_config; the defaults without one).
+Trajectory ShapeForTracker(const Observation& o, const Trajectory& plan_ego,
+                           const TrackerInverseOptions& options);
 
 // "constant-velocity", "pdm-closed", "pdm-closed-centerline" (PDM-Closed keeping to the lane
 // centre unless an offset wins by more than 0.1 PDMS), "sumo-expert", "worldrft" (the shipped RFT

@@ -63,7 +63,7 @@ TrackerInverseResult InvertTracker(const EgoState& ego, const Trajectory& plan_e
                                    const scoring::LqrParams& lqr,
                                    const TrackerInverseOptions& options) {
   TrackerInverseResult r{plan_ego, 0.0, 0.0};
-  if (!plan_ego.Validate(2).empty()) return r;
+  if (options.iterations <= 0 || !plan_ego.Validate(2).empty()) return r;
   const std::vector<int> k = StateIndices(plan_ego);
   if (k.empty()) return r;
   std::vector<Pose2> tracked = TrackedPosesEgo(ego, plan_ego, k, vehicle, lqr);

@@ -15,7 +15,7 @@
 namespace wrft::harness {
 
 struct TrackerInverseOptions {
-  int iterations = 2;            // fixed-point steps; 0 leaves the plan as it is
+  int iterations = 2;            // fixed-point steps; 0: the plan as it is, nothing simulated
   double max_shift_m = 2.0;      // no pose moves further than this from the original plan's
   double shift_per_arc = 0.25;   // nor further than this share of the plan's arc length to it
   double max_turn_rad = 0.35;    // no pose turns further than this from the original heading
@@ -29,7 +29,7 @@ struct TrackerInverseOptions {
 struct TrackerInverseResult {
   Trajectory plan_ego;             // what to hand the tracker
   // The largest miss (as judge_across_only measures it) of the tracked motion from the plan's
-  // poses: of the original plan, and of the returned one (never larger).
+  // poses: of the original plan, and of the returned one (never larger); 0 when not simulated.
   double max_miss_before_m = 0.0;
   double max_miss_after_m = 0.0;
 };

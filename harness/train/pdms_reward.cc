@@ -17,10 +17,10 @@ std::vector<double> SamplePdms(const float* samples_xy, int G, int T, double int
   harness::TrackerInverseOptions shape;
   shape.iterations = shape_iterations;
   for (int g = 0; g < G; ++g) {
-    Trajectory plan = SampleAsPlan(samples_xy + static_cast<size_t>(g) * T * 2, T, interval_s);
-    if (shape_iterations > 0)
-      plan = harness::InvertTracker(scene.ego, plan, config.vehicle, config.lqr, shape).plan_ego;
-    plans.push_back(std::move(plan));
+    const Trajectory plan =
+        SampleAsPlan(samples_xy + static_cast<size_t>(g) * T * 2, T, interval_s);
+    plans.push_back(  // shape_iterations 0: the sample as it is
+        harness::InvertTracker(scene.ego, plan, config.vehicle, config.lqr, shape).plan_ego);
   }
   std::vector<double> out;
   out.reserve(G);

@@ -17,7 +17,6 @@
 #include "harness/eval/plan_blend.h"
 #include "harness/eval/policy.h"
 #include "harness/eval/rig_layout.h"
-#include "harness/eval/tracker_inverse.h"
 #include "harness/eval/what_if.h"
 #include "harness/train/collision_reward.h"
 #include "harness/train/curves.h"
@@ -267,11 +266,7 @@ class LivePolicy final : public harness::Policy {
       executed = blender_->Blend(p.traj_ego, o.ego.X_W_rear_axle, o.time_s, &used);
       if (previous_) previous_->push_back(std::move(used));
     }
-    if (shape_.iterations > 0) {
-      const scoring::ScorerConfig defaults;
-      const scoring::ScorerConfig& c = o.scorer_config ? *o.scorer_config : defaults;
-      executed = harness::InvertTracker(o.ego, executed, c.vehicle, c.lqr, shape_).plan_ego;
-    }
+    executed = harness::ShapeForTracker(o, executed, shape_);  // --plan-shape (0: as it is)
     return {executed, p.target_mu_m, p.target_b_m, p.path_ego};
   }
 
