@@ -804,6 +804,16 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
     // --lateral-spread: the direction each point is shifted sideways along (unit-free).
     const torch::Tensor lateral_direction =
         model::PlanLateralDirection(mean_plan, o.standing_forward_m);
+    // The sampling distribution's spreads (the options' speed and lateral spreads) along these
+    // per-point directions, the across marginal centred at mu + centre_offset (undefined: mu).
+    const auto spread_of = [&o](const torch::Tensor& speed_direction,
+                                const torch::Tensor& across_direction,
+                                const torch::Tensor& centre_offset) {
+      model::PlanScaleSpread s{speed_direction, o.speed_spread, o.along_plan_ratio,
+                               across_direction, o.lateral_spread};
+      s.lateral_centre_offset = centre_offset;
+      return s;
+    };
     {
       torch::NoGradGuard no_grad;
       const torch::Tensor mu = mean_plan.unsqueeze(1).expand({S, G, T, 2});
@@ -833,11 +843,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       }
       if (!offsets.empty()) retime_offsets = torch::stack(offsets);
       sample_space = space(samples);
-      model::PlanScaleSpread sampling{
-          spread_direction.unsqueeze(1).expand({S, G, T, 2}), o.speed_spread, o.along_plan_ratio,
-          lateral_direction.unsqueeze(1).expand({S, G, T, 2}), o.lateral_spread};
-      sampling.lateral_centre_offset = retime_offsets;
-      old_log_prob = model::SampleLogProb(sample_space, space(mu), log_std, sampling);
+      old_log_prob = model::SampleLogProb(
+          sample_space, space(mu), log_std,
+          spread_of(spread_direction.unsqueeze(1).expand({S, G, T, 2}),
+                    lateral_direction.unsqueeze(1).expand({S, G, T, 2}), retime_offsets));
     }
     const torch::Tensor ref_space = space(mu_ref);
     // The samples and the mean plan as the episode executes them: with --plan-blend, blended
@@ -910,10 +919,10 @@ int RunRft(const RftOptions& o, std::ostream& root_out) {
       for (int64_t i = 0; i < S; ++i) {
         const torch::Tensor mu_g = mu[i].unsqueeze(0).expand({G, T, 2});
         const torch::Tensor ls_g = po.traj_log_std[i].unsqueeze(0).expand({G, T, 2});
-        model::PlanScaleSpread spread{
-            spread_direction[i].unsqueeze(0).expand({G, T, 2}), o.speed_spread, o.along_plan_ratio,
-            lateral_direction[i].unsqueeze(0).expand({G, T, 2}), o.lateral_spread};
-        if (retime_offsets.defined()) spread.lateral_centre_offset = retime_offsets[i];
+        const model::PlanScaleSpread spread =
+            spread_of(spread_direction[i].unsqueeze(0).expand({G, T, 2}),
+                      lateral_direction[i].unsqueeze(0).expand({G, T, 2}),
+                      retime_offsets.defined() ? retime_offsets[i] : torch::Tensor());
         const model::GrpoTerms t = model::GrpoLoss(sample_space[i], space(mu_g), ls_g,
                                                    ref_space[i].unsqueeze(0).expand({G, T, 2}),
                                                    old_log_prob[i], rewards[i], coef, spread);
