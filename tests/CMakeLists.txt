@@ -175,7 +175,8 @@ wrft_add_test(harness_eval_test
   SOURCES harness/eval/closed_loop_score_test.cc harness/eval/results_test.cc
           harness/eval/what_if_test.cc harness/eval/compare_test.cc
           harness/eval/policy_test.cc harness/eval/plan_blend_test.cc
-          harness/eval/tracker_inverse_test.cc scoring/scene_builder.cc
+          harness/eval/tracker_inverse_test.cc harness/eval/plan_forward_test.cc
+          scoring/scene_builder.cc
   LIBS wrft_harness_eval wrft_scoring nlohmann_json::nlohmann_json)
 target_include_directories(harness_eval_test PRIVATE ${PROJECT_SOURCE_DIR})
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "harness/eval/plan_blend.h"
+#include "harness/eval/plan_forward.h"
 #include "harness/eval/rig_layout.h"
 #include "harness/eval/shard.h"
 #include "model/torchscript_policy.h"
@@ -190,6 +191,19 @@ class TrackedPolicy final : public WrappingPolicy {
 
  private:
   TrackerInverseOptions options_;
+};
+
+// Another policy's plans held to forward motion (plan_forward.h): a pose behind the last one
+// kept stands at it, so the car never backs up. spec_prefix ("forward:") names it.
+class ForwardPolicy final : public WrappingPolicy {
+ public:
+  explicit ForwardPolicy(std::unique_ptr<Policy> base)
+      : WrappingPolicy(std::move(base), "forward:") {}
+  PolicyPlan Plan(const Observation& o) override {
+    PolicyPlan p = base_->Plan(o);
+    p.traj_ego = HoldForward(p.traj_ego);
+    return p;
+  }
 };
 
 // One policy's plans moved by a weight across the path of another's plan of the same tick (an
@@ -409,6 +423,9 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     return std::make_unique<TrackedPolicy>(MakePolicy(rest), static_cast<int>(n), across,
                                            spec.substr(0, spec.size() - rest.size()));
   }
+  if (spec.rfind("forward:", 0) == 0) {  // forward:<policy>
+    return std::make_unique<ForwardPolicy>(MakePolicy(spec.substr(8)));
+  }
   if (spec.rfind("ensemble:", 0) == 0) {  // ensemble:<w>[:gate<S>]:[<guide policy>]:<policy>
     const std::string usage = "policy '" + spec +
                               "': expected ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy>,"
@@ -481,7 +498,7 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "worldrft:<checkpoint>, torchscript:<file>[@rig[:scale]], "
                               "blended:<w>[:time|:path[<scale_m>]]:<policy>, "
                               "ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy>, "
-                              "tracked:<iterations>[:across]:<policy> or "
+                              "tracked:<iterations>[:across]:<policy>, forward:<policy> or "
                               "python:<file.py>:<class>");
 }
 

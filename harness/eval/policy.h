@@ -74,7 +74,8 @@ Trajectory ShapeForTracker(const Observation& o, const Trajectory& plan_ego,
 // paths' distance apart with S; plan_blend.h) or "tracked:<N>[:across]:<policy>" (that policy's
 // plans shaped across their path in N steps so that the LQR tracker drives along it, the
 // iterates judged by the whole miss or, with across, its part across the path;
-// tracker_inverse.h).
+// tracker_inverse.h) or "forward:<policy>" (that policy's plans held to forward motion: a pose
+// behind the last one kept stands at it; plan_forward.h).
 // Throws std::invalid_argument listing the choices.
 // A spec "<prefix><rest>" whose prefix was registered goes to that factory with <rest> (the
 // Python policies of python/ register "python:" in the wrft executable and the module).
