@@ -384,12 +384,12 @@ TEST(ShippedSuites, MixWithoutTurnsIsTheMixLessTwoFamilies) {
   EXPECT_EQ(SeedsOf(noturns), want);
 }
 
-// navval and navval_large (choosing among training runs) share no seed with each other, the
-// training suites or any benchmark.
+// navval, navval_large and navval2 (choosing among training runs and inference settings) share
+// no seed with each other, the training suites or any benchmark.
 TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
   std::map<std::string, std::set<std::pair<std::string, uint64_t>>> val;  // by validation suite
   for (const auto& [suite, per_family] :
-       {std::pair{"navval", 9u}, std::pair{"navval_large", 30u}}) {
+       {std::pair{"navval", 9u}, std::pair{"navval_large", 30u}, std::pair{"navval2", 30u}}) {
     std::set<std::string> families;
     for (const ScenarioSpec& s : LoadSuite(suite).scenarios) {
       val[suite].insert({s.family, s.seed});
@@ -400,9 +400,13 @@ TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
   }
   for (const auto& key : val["navval_large"])
     EXPECT_EQ(val["navval"].count(key), 0u) << key.first << " " << key.second;
+  for (const auto& key : val["navval2"]) {
+    EXPECT_EQ(val["navval"].count(key), 0u) << key.first << " " << key.second;
+    EXPECT_EQ(val["navval_large"].count(key), 0u) << key.first << " " << key.second;
+  }
   for (const char* other : {"navtrain", "navtrain_dagger", "navtrain_stop", "navtrain_dagger_stop",
-                            "navmini", "hard", "smoke", "navtest", "probe_stopped_ahead",
-                            "probe_stopped_ahead_speed"}) {
+                            "navtrain_speed_stop", "navmini", "hard", "smoke", "navtest",
+                            "probe_stopped_ahead", "probe_stopped_ahead_speed"}) {
     for (const ScenarioSpec& s : LoadSuite(other).scenarios) {
       for (const auto& [suite, keys] : val)
         EXPECT_EQ(keys.count({s.family, s.seed}), 0u)
