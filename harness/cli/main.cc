@@ -116,8 +116,9 @@ int main(int argc, char** argv) {
   run->add_option("--policy", run_options.policy,
                   "constant-velocity, pdm-closed, pdm-closed-centerline, sumo-expert, worldrft, "
                   "worldrft-il, worldrft:CKPT, torchscript:FILE[@rig[:scale]], "
-                  "blended:W[:time|:path[S]]:POLICY, ensemble:W[:gateS]:[GUIDE]:POLICY or "
-                  "python:FILE.py:CLASS (default pdm-closed)");
+                  "blended:W[:time|:path[S]]:POLICY, ensemble:W[:gateS]:[GUIDE]:POLICY, "
+                  "tracked:N[:across]:POLICY, forward:POLICY or python:FILE.py:CLASS (default "
+                  "pdm-closed)");
   run->add_option("--out", run_options.out_dir, "Results folder (e.g. results/navmini-pdm)")
       ->required();
   run->add_option("--jobs", run_options.jobs, "Worker processes (libsumo and GL are per process)");
