@@ -48,7 +48,9 @@ std::string FormatPythonError(pybind11::error_already_set& error);
 
 // A Policy over a Python object. Plan() takes the GIL, calls obj.plan(obs) and converts; a Python
 // exception becomes std::runtime_error carrying the traceback (the episode records it as failed).
-class PythonPolicy final : public harness::Policy {
+// Hidden, as pybind11's own types are (so the wrft executable's translation units, built with
+// default visibility, do not warn that it holds a hidden py::object).
+class __attribute__((visibility("hidden"))) PythonPolicy final : public harness::Policy {
  public:
   // `object` must outlive the policy's use; the GIL must be held when constructing.
   PythonPolicy(pybind11::object object, std::string name);
