@@ -34,7 +34,9 @@ set_target_properties(wrft_python_core PROPERTIES CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(wrft_python_core PUBLIC pybind11::headers Python3::Module wrft_harness_eval
                       PRIVATE wrft_scoring)
 
-pybind11_add_module(wrft_python_module wrft_module.cc)
+# NO_EXTRAS: no link-time optimisation (the libraries linked in are built without it, so it would
+# only add a serial LTRANS step to every link) and no stripping.
+pybind11_add_module(wrft_python_module NO_EXTRAS wrft_module.cc)
 set_target_properties(wrft_python_module PROPERTIES OUTPUT_NAME wrft
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(wrft_python_module PRIVATE wrft_python_core wrft_harness_cli
