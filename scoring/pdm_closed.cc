@@ -2,10 +2,12 @@
 #include "scoring/pdm_closed.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "scoring/geometry2.h"
 #include "scoring/trajectory_sim.h"
 
 namespace wrft::scoring {
@@ -20,19 +22,28 @@ struct Forecast {
   bool is_static;
 };
 
-// Current agents within the radius, nearest first, at most the per-class limits.
-std::vector<Forecast> ForecastAgents(const ScoringScene& scene, const PdmClosedParams& p) {
+// Current agents within the radius, nearest first, at most the per-class limits. An agent whose
+// box already overlaps the ego's at planning time is left out, as NAVSIM's PDM-Closed puts it on
+// its ignore list (its observation's collided tracks: no NC, no TTC, no lead).
+std::vector<Forecast> ForecastAgents(const ScoringScene& scene, const PdmClosedParams& p,
+                                     const VehicleParams& vehicle) {
   struct Candidate {
     double distance_m;
     size_t index;
   };
   std::vector<Candidate> candidates;
   const Pose2& X = scene.ego.X_W_rear_axle;
+  const std::array<Point2, 4> ego_box = EgoCorners(X, vehicle);
   for (size_t i = 0; i < scene.agents.size(); ++i) {
     const AgentTrack& a = scene.agents[i];
     if (a.steps.empty() || !a.steps[0]) continue;
     const double d = std::hypot(a.steps[0]->X_W_center.x - X.x, a.steps[0]->X_W_center.y - X.y);
-    if (d <= p.forecast_radius_m) candidates.push_back({d, i});
+    if (d > p.forecast_radius_m) continue;
+    if (QuadsOverlap(ego_box,
+                     BoxCorners(a.steps[0]->X_W_center, 0.5 * a.length_m, 0.5 * a.width_m))) {
+      continue;
+    }
+    candidates.push_back({d, i});
   }
   std::stable_sort(
       candidates.begin(), candidates.end(),
@@ -100,7 +111,8 @@ std::vector<AgentTrack> ForecastTracks(const ScoringScene& scene, const std::vec
     AgentTrack t{a.id, a.cls, a.length_m, a.width_m, {}};
     t.steps.reserve(steps + 1);
     for (int k = 0; k <= steps; ++k) {
-      const double time = k * dt_s;
+      // NAVSIM's PDM-Closed forecasts every second step and reads step k from step k - k % 2.
+      const double time = (k - k % 2) * dt_s;
       AgentSample s;
       s.X_W_center = {f.X_W_center0.x + f.velocity_world_mps.x * time,
                       f.X_W_center0.y + f.velocity_world_mps.y * time, f.X_W_center0.yaw_rad};
@@ -180,7 +192,7 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
   const ScoringScene& scene = scorer.scene();
   const VehicleParams& veh = scorer.config().vehicle;
   const Centerline& centerline = scorer.centerline();
-  const std::vector<Forecast> agents = ForecastAgents(scene, params);
+  const std::vector<Forecast> agents = ForecastAgents(scene, params, veh);
   double limit = centerline.speed_limit_mps;
   if (!std::isfinite(limit) || limit <= 0.0) limit = params.fallback_speed_limit_mps;
 
@@ -242,9 +254,12 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
 
   // Execute the 4 s proposals and score them against PDM-Closed's own forecast (never the
   // scene's futures, which a real planner does not have); EP is normalised among them.
-  const std::unique_ptr<PdmScorer> own =
-      scorer.WithAgents(ForecastTracks(scene, agents, params.proposal_steps, dt));
+  // The forecast runs 10 steps past the proposals (NAVSIM's observation: max(proposal steps +
+  // 10, 50)), so the TTC look-aheads from the last states find agents to test.
+  const std::unique_ptr<PdmScorer> own = scorer.WithAgents(
+      ForecastTracks(scene, agents, std::max(params.proposal_steps + 10, 50), dt));
   const int n_ref = params.proposal_steps + 1;
+  std::vector<std::vector<Pose2>> references;  // per proposal, the poses its tracker follows
   for (size_t i = 0; i < progress.size(); ++i) {
     std::vector<Pose2> reference(n_ref);
     for (int t = 0; t < n_ref; ++t) reference[t] = proposal_path[i]->PoseAt(progress[i][t]);
@@ -252,6 +267,7 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
     std::vector<SimState> states =
         TrackReference(InitialSimState(scene.ego), reference, dt, veh, scorer.config().lqr);
     plan.proposals.push_back(own->EvaluateStates(std::move(states)));
+    references.push_back(std::move(reference));
   }
   own->NormaliseProgress(&plan.proposals);
   plan.chosen = ChooseProposal(
@@ -269,13 +285,20 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
     }
     return Trajectory(std::move(points));
   };
-  // The chosen plans, scored by the scene's own scorer (its futures): the EP references.
+  // The chosen proposals, tracked from their own reference as NAVSIM's EP reference is (its
+  // first pose on the path, where the proposal starts) and scored by the scene's own scorer (its
+  // futures): the EP references. A policy's plan, PDM-Closed's as a policy too, is tracked from
+  // the ego pose instead (PdmScorer::EvaluatePlan).
+  auto reference_score = [&](int chosen) {
+    return scorer.EvaluateStates(TrackReference(InitialSimState(scene.ego), references[chosen], dt,
+                                                veh, scorer.config().lqr));
+  };
   plan.traj_ego = output(plan.chosen);
-  plan.reference = scorer.EvaluatePlan(plan.traj_ego);
+  plan.reference = reference_score(plan.chosen);
   if (scorer.config().epdms) {
     plan.traj_ego_v2 = plan.chosen_v2 == plan.chosen ? plan.traj_ego : output(plan.chosen_v2);
     plan.reference_v2 =
-        plan.chosen_v2 == plan.chosen ? plan.reference : scorer.EvaluatePlan(plan.traj_ego_v2);
+        plan.chosen_v2 == plan.chosen ? plan.reference : reference_score(plan.chosen_v2);
   }
   return plan;
 }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -307,6 +309,45 @@ TEST(PdmClosed, ACenterlineMarginNeverChoosesACollision) {
   const PdmClosedPlan plan = PlanPdmClosed(scorer, params);
   EXPECT_EQ(plan.chosen, navsim.chosen);
   EXPECT_EQ(plan.chosen_v2, navsim.chosen_v2);
+}
+
+// NAVSIM's EP reference is PDM-Closed's chosen proposal tracked from its own first pose, the
+// ego's projection on the proposal's path; a policy's plan is tracked from the ego pose. With
+// the ego 0.6 m right of its lane's centre the two differ from the first step on.
+TEST(PdmClosed, TheEpReferenceIsTrackedFromTheProposalsFirstPoseOnItsPath) {
+  ScoringScene scene = StraightRoadScene(8.0);
+  scene.ego.X_W_rear_axle.y -= 0.6;
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan plan = PlanPdmClosed(scorer);
+  ASSERT_TRUE(plan.reference.valid);
+  const ProposalScore from_ego = scorer.EvaluatePlan(plan.traj_ego);
+  ASSERT_TRUE(from_ego.valid);
+  ASSERT_EQ(plan.reference.states.size(), from_ego.states.size());
+  // Both start at the ego's state; tracking the on-path first pose steers back sooner.
+  EXPECT_EQ(plan.reference.states[0].y_m, from_ego.states[0].y_m);
+  double largest_difference_m = 0.0;
+  for (size_t k = 1; k < from_ego.states.size(); ++k) {
+    largest_difference_m = std::max(
+        largest_difference_m, std::abs(plan.reference.states[k].y_m - from_ego.states[k].y_m));
+  }
+  EXPECT_GT(largest_difference_m, 1e-3);
+  EXPECT_GT(plan.reference.states[10].y_m, from_ego.states[10].y_m);  // nearer the centre
+}
+
+// An agent whose box already overlaps the ego's at planning time is on NAVSIM's PDM-Closed
+// ignore list: it neither zeroes the proposals' NC nor stops them as a lead.
+TEST(PdmClosed, AnAgentAlreadyOverlappingTheEgoIsIgnored) {
+  ScoringScene scene = StraightRoadScene(5.0);
+  // A car standing with its rear 1 m inside the ego's front bumper (4.05 m ahead of the axle).
+  scene.agents.push_back(ConstantVelocityAgent("inside", AgentClass::kCar,
+                                               {3.05 + 2.25, kLane0CenterY, 0.0}, {0.0, 0.0}));
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan plan = PlanPdmClosed(scorer);
+  for (const ProposalScore& p : plan.proposals) EXPECT_EQ(p.nc, 1.0);
+  // Nothing else on the road: the chosen proposal drives on (the lead would have stopped it).
+  EXPECT_GT(plan.traj_ego[39].x_m, 15.0);
+  // Scored against the scene itself, the ego drives into the car, as NAVSIM's reference would.
+  EXPECT_EQ(plan.reference.nc, 0.0);
 }
 
 TEST(PdmClosed, NoOffsetsOrNoSpeedsIsAClearError) {
