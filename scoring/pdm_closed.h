@@ -55,7 +55,10 @@ struct PdmClosedPlan {
   // Scored jointly against PDM-Closed's own constant-velocity forecast of the current agents
   // (path-major: offset, then speed).
   std::vector<ProposalScore> proposals;
-  // traj_ego executed and evaluated by the scene's scorer (true futures): the PDMS EP reference.
+  // The chosen proposal tracked from its own reference (its first pose the ego's projection on
+  // the proposal's path, as NAVSIM's EP reference starts) and evaluated by the scene's scorer
+  // (true futures): the PDMS EP reference. Its states are not traj_ego's as a policy's plan,
+  // which the scorer tracks from the ego pose.
   ProposalScore reference;
   // NAVSIM v2.2 picks its proposal by the EPDMS without EC (when config.epdms): that choice and
   // its evaluation, the EPDMS EP reference.
