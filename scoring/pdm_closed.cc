@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "scoring/geometry2.h"
 #include "scoring/trajectory_sim.h"
@@ -254,12 +255,18 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
 
   // Execute the 4 s proposals and score them against PDM-Closed's own forecast (never the
   // scene's futures, which a real planner does not have); EP is normalised among them.
-  // The forecast runs 10 steps past the proposals (NAVSIM's observation: max(proposal steps +
-  // 10, 50)), so the TTC look-aheads from the last states find agents to test.
+  // The forecast runs 10 steps past the proposals, or as far as the output when that is longer
+  // (NAVSIM's observation), so the TTC look-aheads from the last states find agents to test.
   const std::unique_ptr<PdmScorer> own = scorer.WithAgents(
-      ForecastTracks(scene, agents, std::max(params.proposal_steps + 10, 50), dt));
+      ForecastTracks(scene, agents, std::max(params.proposal_steps + 10, params.output_steps), dt));
   const int n_ref = params.proposal_steps + 1;
-  std::vector<std::vector<Pose2>> references;  // per proposal, the poses its tracker follows
+  if (n_ref != scorer.config().num_states || dt != scorer.config().dt_s) {
+    throw std::invalid_argument(
+        "PlanPdmClosed: proposal_steps + 1 = " + std::to_string(n_ref) + " states at " +
+        std::to_string(dt) + " s must be the scorer's num_states (" +
+        std::to_string(scorer.config().num_states) + ") at its dt_s (" +
+        std::to_string(scorer.config().dt_s) + " s): the EP reference is a proposal's states");
+  }
   for (size_t i = 0; i < progress.size(); ++i) {
     std::vector<Pose2> reference(n_ref);
     for (int t = 0; t < n_ref; ++t) reference[t] = proposal_path[i]->PoseAt(progress[i][t]);
@@ -267,7 +274,6 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
     std::vector<SimState> states =
         TrackReference(InitialSimState(scene.ego), reference, dt, veh, scorer.config().lqr);
     plan.proposals.push_back(own->EvaluateStates(std::move(states)));
-    references.push_back(std::move(reference));
   }
   own->NormaliseProgress(&plan.proposals);
   plan.chosen = ChooseProposal(
@@ -285,13 +291,12 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
     }
     return Trajectory(std::move(points));
   };
-  // The chosen proposals, tracked from their own reference as NAVSIM's EP reference is (its
-  // first pose on the path, where the proposal starts) and scored by the scene's own scorer (its
+  // The chosen proposals' own tracked states (their reference starting on the path, where
+  // NAVSIM's proposal states start, with navsim_quirks), scored by the scene's own scorer (its
   // futures): the EP references. A policy's plan, PDM-Closed's as a policy too, is tracked from
   // the ego pose instead (PdmScorer::EvaluatePlan).
   auto reference_score = [&](int chosen) {
-    return scorer.EvaluateStates(TrackReference(InitialSimState(scene.ego), references[chosen], dt,
-                                                veh, scorer.config().lqr));
+    return scorer.EvaluateStates(plan.proposals[chosen].states);
   };
   plan.traj_ego = output(plan.chosen);
   plan.reference = reference_score(plan.chosen);

@@ -56,7 +56,8 @@ struct PdmClosedPlan {
   // (path-major: offset, then speed).
   std::vector<ProposalScore> proposals;
   // The chosen proposal tracked from its own reference (its first pose the ego's projection on
-  // the proposal's path, as NAVSIM's EP reference starts) and evaluated by the scene's scorer
+  // the proposal's path, as NAVSIM's EP reference starts, with navsim_quirks; the ego pose
+  // without) and evaluated by the scene's scorer
   // (true futures): the PDMS EP reference. Its states are not traj_ego's as a policy's plan,
   // which the scorer tracks from the ego pose.
   ProposalScore reference;

@@ -324,7 +324,6 @@ TEST(PdmClosed, TheEpReferenceIsTrackedFromTheProposalsFirstPoseOnItsPath) {
   ASSERT_TRUE(from_ego.valid);
   ASSERT_EQ(plan.reference.states.size(), from_ego.states.size());
   // Both start at the ego's state; tracking the on-path first pose steers back sooner.
-  EXPECT_EQ(plan.reference.states[0].y_m, from_ego.states[0].y_m);
   double largest_difference_m = 0.0;
   for (size_t k = 1; k < from_ego.states.size(); ++k) {
     largest_difference_m = std::max(

@@ -91,6 +91,32 @@ TEST(PlanForward, AnInvalidPlanIsHandedOnAsItIs) {
   EXPECT_TRUE(std::isnan(held[1].x_m));
 }
 
+// A policy whose every plan backs up 0.5 m per pose, straight behind the ego.
+class BackingPolicy final : public Policy {
+ public:
+  std::string Name() const override { return "backing"; }
+  PolicyPlan Plan(const Observation&) override {
+    return {Straight({-0.5, -1.0, -1.5, -2.0, -2.5, -3.0, -3.5, -4.0}), {}, {}, {}};
+  }
+};
+
+TEST(PlanForward, TheForwardPolicyHoldsTheWrappedPolicysPlans) {
+  RegisterPolicyFactory("test-backing", [](const std::string&) {
+    return std::unique_ptr<Policy>(new BackingPolicy());
+  });
+  const std::unique_ptr<Policy> raw = MakePolicy("test-backing");
+  const std::unique_ptr<Policy> held = MakePolicy("forward:test-backing");
+  EXPECT_EQ(held->Name(), "forward:backing");
+  const Observation o;
+  ASSERT_EQ(raw->Plan(o).traj_ego[7].x_m, -4.0);
+  const Trajectory plan = held->Plan(o).traj_ego;
+  ASSERT_EQ(plan.size(), 8u);
+  for (size_t i = 0; i < plan.size(); ++i) {
+    EXPECT_EQ(plan[i].t_s, 0.5 * (i + 1));
+    EXPECT_EQ(plan[i].x_m, 0.0);
+  }
+}
+
 TEST(PlanForward, PolicySpecNamesTheHold) {
   EXPECT_EQ(MakePolicy("forward:constant-velocity")->Name(), "forward:constant-velocity");
   EXPECT_EQ(MakePolicy("tracked:2:across:forward:blended:0.5:path:constant-velocity")->Name(),
