@@ -349,6 +349,26 @@ TEST(PdmClosed, AnAgentAlreadyOverlappingTheEgoIsIgnored) {
   EXPECT_EQ(plan.reference.nc, 0.0);
 }
 
+// PDM-Closed scores its proposals against a forecast that runs 1 s past them (NAVSIM's
+// observation), so its TTC look-aheads from the last states meet a car that crosses the lane
+// ahead only after 4 s: no centerline proposal collides with it within the scored 4 s, and the
+// fastest one's TTC fails on it.
+TEST(PdmClosed, ItsOwnTtcCheckSeesTheForecastPastFourSeconds) {
+  ScoringScene scene = StraightRoadScene(10.0);
+  // From 10 m left of the ego's lane centre, crossing at 2.61 m/s: at the lane centre at 4.5 s.
+  scene.agents.push_back(ConstantVelocityAgent("crossing", AgentClass::kCar,
+                                               {46.0, testing::kLane0CenterY + 11.75, -M_PI / 2},
+                                               {0.0, -2.61}));
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan plan = PlanPdmClosed(scorer);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(plan.proposals[i].nc, 1.0) << "centerline proposal " << i;
+  const ProposalScore& fastest = plan.proposals[4];  // the centerline at 1.0 x the limit
+  EXPECT_EQ(fastest.ttc, 0.0);
+  // Found from a state whose 0.9 s look-ahead lies past the proposal's 4 s (step 40); with a 4 s
+  // forecast that look-ahead was skipped and this proposal's TTC was 1 (checked on the old code).
+  EXPECT_GT(fastest.ttc_violation_step + 9, 40);
+}
+
 TEST(PdmClosed, NoOffsetsOrNoSpeedsIsAClearError) {
   const ScoringScene scene = StraightRoadScene(10.0);  // the scorer keeps a reference to it
   const PdmScorer scorer(scene);
