@@ -41,16 +41,19 @@ std::vector<Pose2> TrackedPosesEgo(const EgoState& ego, const Trajectory& plan,
   return out;
 }
 
+// How far (x, y) lies from `pose` across its heading, along its left normal (m; left positive).
+double AcrossM(const TrajectoryPoint& pose, double x, double y) {
+  return (x - pose.x_m) * -std::sin(pose.yaw_rad) + (y - pose.y_m) * std::cos(pose.yaw_rad);
+}
+
 // The largest miss of the tracked poses from the target's: the distance, or with across_only
 // its part across the target pose's heading.
 double LargestMiss(const Trajectory& target, const std::vector<Pose2>& tracked, bool across_only) {
   double worst = 0.0;
   for (size_t j = 0; j < tracked.size(); ++j) {
-    const double dx = tracked[j].x - target[j].x_m, dy = tracked[j].y - target[j].y_m;
     const double miss_m =
-        across_only
-            ? std::abs(-dx * std::sin(target[j].yaw_rad) + dy * std::cos(target[j].yaw_rad))
-            : std::hypot(dx, dy);
+        across_only ? std::abs(AcrossM(target[j], tracked[j].x, tracked[j].y))
+                    : std::hypot(tracked[j].x - target[j].x_m, tracked[j].y - target[j].y_m);
     worst = std::max(worst, miss_m);
   }
   return worst;
@@ -86,11 +89,11 @@ TrackerInverseResult InvertTracker(const EgoState& ego, const Trajectory& plan_e
   for (int it = 0; it < options.iterations; ++it) {
     for (size_t j = 0; j < k.size(); ++j) {
       const TrajectoryPoint& want = plan_ego[j];
-      // The left normal of the planned heading; the new offset along it is the old one plus the
-      // tracked motion's miss along it.
+      // Along the left normal of the planned heading, the new offset is the old one plus the
+      // tracked motion's miss.
       const double nx = -std::sin(want.yaw_rad), ny = std::cos(want.yaw_rad);
-      const double miss_m = (want.x_m - tracked[j].x) * nx + (want.y_m - tracked[j].y) * ny;
-      const double offset_m = (current[j].x_m - want.x_m) * nx + (current[j].y_m - want.y_m) * ny;
+      const double miss_m = -AcrossM(want, tracked[j].x, tracked[j].y);
+      const double offset_m = AcrossM(want, current[j].x_m, current[j].y_m);
       const double across_m = std::clamp(offset_m + miss_m, -shift_cap_m[j], shift_cap_m[j]);
       current[j].x_m = want.x_m + across_m * nx;
       current[j].y_m = want.y_m + across_m * ny;
