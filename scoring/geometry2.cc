@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace wrft::scoring {
 
@@ -14,6 +15,18 @@ int Sign(double v) { return (v > 0.0) - (v < 0.0); }
 bool OnSegment(const Point2& a, const Point2& b, const Point2& p) {
   return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
          p.y <= std::max(a.y, b.y);
+}
+double PointSegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  const double u =
+      len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + u * dx), p.y - (a.y + u * dy));
+}
+double SegmentsDistance(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  if (SegmentsIntersect(a, b, c, d)) return 0.0;
+  return std::min({PointSegmentDistance(a, c, d), PointSegmentDistance(b, c, d),
+                   PointSegmentDistance(c, a, b), PointSegmentDistance(d, a, b)});
 }
 }  // namespace
 
@@ -62,6 +75,47 @@ bool QuadsOverlap(const std::array<Point2, 4>& a, const std::array<Point2, 4>& b
         bmin = std::min(bmin, nx * c.x + ny * c.y), bmax = std::max(bmax, nx * c.x + ny * c.y);
       if (amax < bmin || bmax < amin) return false;
     }
+  }
+  return true;
+}
+
+double QuadsDistance(const std::array<Point2, 4>& a, const std::array<Point2, 4>& b) {
+  if (QuadsOverlap(a, b)) return 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      d = std::min(d, SegmentsDistance(a[i], a[(i + 1) % 4], b[j], b[(j + 1) % 4]));
+    }
+  }
+  return d;
+}
+
+double QuadRingDistance(const std::array<Point2, 4>& quad, const std::vector<Point2>& ring) {
+  if (ring.empty()) return std::numeric_limits<double>::infinity();
+  if (QuadTouchesRing(quad, ring)) return 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    for (int k = 0; k < 4; ++k) {
+      d = std::min(d, SegmentsDistance(ring[j], ring[i], quad[k], quad[(k + 1) % 4]));
+    }
+  }
+  return d;
+}
+
+bool QuadWithinRing(const std::array<Point2, 4>& quad, const std::vector<Point2>& ring) {
+  if (ring.size() < 3) return false;
+  // A corner strictly outside, or a ring vertex strictly inside the quad, breaks containment.
+  const std::vector<Point2> q(quad.begin(), quad.end());
+  for (const Point2& c : quad) {
+    if (PointStrictlyInside(ring, c)) continue;
+    bool on_boundary = false;
+    for (size_t i = 0, j = ring.size() - 1; i < ring.size() && !on_boundary; j = i++) {
+      on_boundary = PointSegmentDistance(c, ring[j], ring[i]) == 0.0;
+    }
+    if (!on_boundary) return false;
+  }
+  for (const Point2& v : ring) {
+    if (PointStrictlyInside(q, v)) return false;
   }
   return true;
 }

@@ -23,6 +23,17 @@ bool SegmentIntersectsQuad(const Point2& a, const Point2& b, const std::array<Po
 bool QuadsOverlap(const std::array<Point2, 4>& a, const std::array<Point2, 4>& b);
 // The convex quadrilateral and a simple polygon (any winding) share a point, touching included.
 bool QuadTouchesRing(const std::array<Point2, 4>& quad, const std::vector<Point2>& ring);
+// Shortest distance between two convex quadrilaterals (corners in order), 0 where they overlap
+// or touch: Shapely's `distance` between the two boxes.
+double QuadsDistance(const std::array<Point2, 4>& a, const std::array<Point2, 4>& b);
+// Shortest distance between the convex quadrilateral and the area of a simple polygon (any
+// winding), 0 where they share a point.
+double QuadRingDistance(const std::array<Point2, 4>& quad, const std::vector<Point2>& ring);
+// Every corner of the quadrilateral lies inside the polygon or on its boundary and no vertex of
+// the polygon lies strictly inside the quad: Shapely's `within` for a convex quad in a simple
+// polygon, except that a notch of the polygon cutting through the quad between its corners,
+// with no vertex inside it, is not seen.
+bool QuadWithinRing(const std::array<Point2, 4>& quad, const std::vector<Point2>& ring);
 // Angle in degrees, [0, 180], between the heading of `from` and the direction from it to `to`
 // (0 when the points coincide): NAVSIM's and nuPlan's ahead / behind tests.
 double BearingDeg(const Pose2& from, const Point2& to);

@@ -17,6 +17,8 @@ class Path {
   bool empty() const { return points_.size() < 2; }
   double LengthM() const { return empty() ? 0.0 : s_.back(); }
   const std::vector<Point2>& points() const { return points_; }
+  // Arc length at each of points(), m.
+  const std::vector<double>& arc_lengths_m() const { return s_; }
 
   // Arc length of the point of the path closest to p (clamped to [0, length]).
   double Project(const Point2& p) const;

@@ -18,14 +18,18 @@ namespace {
 struct Forecast {
   size_t track;  // index into the scene's agents
   Pose2 X_W_center0;
+  // NAVSIM's forecast velocity: the speed along the agent's heading (turned round when its
+  // velocity points backwards), not its velocity vector.
   Point2 velocity_world_mps;
+  double speed_mps;  // |velocity|; 0 for a static object
   double half_length_m, half_width_m;
   bool is_static;
 };
 
-// Current agents within the radius, nearest first, at most the per-class limits. An agent whose
-// box already overlaps the ego's at planning time is left out, as NAVSIM's PDM-Closed puts it on
-// its ignore list (its observation's collided tracks: no NC, no TTC, no lead).
+// Current agents within the radius of the ego's box centre, nearest first, at most the per-class
+// limits. An agent whose box already overlaps the ego's at planning time counts towards the
+// limits and is then left out, as NAVSIM's PDM-Closed puts it on its ignore list (its
+// observation's collided tracks: no NC, no TTC, no lead).
 std::vector<Forecast> ForecastAgents(const ScoringScene& scene, const PdmClosedParams& p,
                                      const VehicleParams& vehicle) {
   struct Candidate {
@@ -34,16 +38,14 @@ std::vector<Forecast> ForecastAgents(const ScoringScene& scene, const PdmClosedP
   };
   std::vector<Candidate> candidates;
   const Pose2& X = scene.ego.X_W_rear_axle;
+  const Point2 centre = X * Point2{vehicle.RearAxleToCenterM(), 0.0};
   const std::array<Point2, 4> ego_box = EgoCorners(X, vehicle);
   for (size_t i = 0; i < scene.agents.size(); ++i) {
     const AgentTrack& a = scene.agents[i];
     if (a.steps.empty() || !a.steps[0]) continue;
-    const double d = std::hypot(a.steps[0]->X_W_center.x - X.x, a.steps[0]->X_W_center.y - X.y);
+    const double d =
+        std::hypot(a.steps[0]->X_W_center.x - centre.x, a.steps[0]->X_W_center.y - centre.y);
     if (d > p.forecast_radius_m) continue;
-    if (QuadsOverlap(ego_box,
-                     BoxCorners(a.steps[0]->X_W_center, 0.5 * a.length_m, 0.5 * a.width_m))) {
-      continue;
-    }
     candidates.push_back({d, i});
   }
   std::stable_sort(
@@ -61,43 +63,132 @@ std::vector<Forecast> ForecastAgents(const ScoringScene& scene, const PdmClosedP
     if (*count >= limit) continue;
     ++*count;
     const AgentSample& s = *a.steps[0];
+    if (QuadsOverlap(ego_box, BoxCorners(s.X_W_center, 0.5 * a.length_m, 0.5 * a.width_m))) {
+      continue;
+    }
     const bool is_static = IsStaticClass(a.cls);
-    out.push_back({c.index, s.X_W_center, is_static ? Point2{0.0, 0.0} : s.velocity_world_mps,
+    const double speed = is_static ? 0.0 : std::hypot(s.velocity_world_mps.x, s.velocity_world_mps.y);
+    double heading = s.X_W_center.yaw_rad;
+    if (speed > 0.0 && std::abs(WrapAngle(heading - std::atan2(s.velocity_world_mps.y,
+                                                                s.velocity_world_mps.x))) >=
+                           0.5 * kPi) {
+      heading = WrapAngle(heading + kPi);
+    }
+    out.push_back({c.index, s.X_W_center,
+                   Point2{speed * std::cos(heading), speed * std::sin(heading)}, speed,
                    0.5 * a.length_m, 0.5 * a.width_m, is_static});
   }
   return out;
 }
 
-// What an agent at one time is to a path: where it is along it and whether it blocks it.
-struct PathObstacle {
-  double s_rear_m;  // arc length of its nearest extent along the path
-  double s_center_m;
-  double speed_along_mps;
+// A red light PDM-Closed stops for: the polygon of an on-route lane behind a red signal.
+struct RedLight {
+  const std::vector<Point2>* ring;
+  Point2 centroid;
 };
 
-// Obstacles on `path` at time t_s: forecast agents overlapping a corridor of the ego's width,
-// and the starts of red-light lanes on the centerline.
-std::vector<PathObstacle> ObstaclesOnPath(const Path& path, const std::vector<Forecast>& agents,
-                                          const std::vector<double>& red_light_s, double t_s,
-                                          double ego_half_width_m) {
+// Area centroid of a simple polygon (its vertex mean when the area is 0).
+Point2 RingCentroid(const std::vector<Point2>& ring) {
+  double a2 = 0.0, cx = 0.0, cy = 0.0, mx = 0.0, my = 0.0;
+  for (size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const double c = ring[j].x * ring[i].y - ring[i].x * ring[j].y;
+    a2 += c;
+    cx += (ring[j].x + ring[i].x) * c;
+    cy += (ring[j].y + ring[i].y) * c;
+    mx += ring[i].x;
+    my += ring[i].y;
+  }
+  if (a2 == 0.0) return {mx / ring.size(), my / ring.size()};
+  return {cx / (3.0 * a2), cy / (3.0 * a2)};
+}
+
+// What blocks a path at one time: an agent's box or a red light's polygon, with the progress of
+// its centroid along the path (NAVSIM's ahead test).
+struct PathObstacle {
+  std::array<Point2, 4> box;
+  const std::vector<Point2>* ring = nullptr;  // set for a red light
+  double s_center_m = 0.0;
+  double speed_mps = 0.0;
+  double yaw_rad = 0.0;
+};
+
+// The points of `path` between arc lengths s_begin and s_end (clamped to the path).
+std::vector<Point2> PathPiece(const Path& path, double s_begin, double s_end) {
+  s_begin = std::clamp(s_begin, 0.0, path.LengthM());
+  s_end = std::clamp(s_end, s_begin, path.LengthM());
+  const Pose2 a = path.PoseAt(s_begin), b = path.PoseAt(s_end);
+  std::vector<Point2> out{{a.x, a.y}};
+  const std::vector<double>& s = path.arc_lengths_m();
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] > s_begin && s[i] < s_end) out.push_back(path.points()[i]);
+  }
+  out.push_back({b.x, b.y});
+  return out;
+}
+
+// NAVSIM's driving corridor: the path from the ego's progress on it as far as the fastest
+// proposal drives over the output horizon, grown by half the ego's width (round ends here,
+// square in NAVSIM's Shapely buffer).
+struct Corridor {
+  std::vector<Point2> centre;
+  double half_width_m;
+  double s_begin_m, s_end_m;
+};
+
+double PolylineQuadDistance(const std::vector<Point2>& line, const std::array<Point2, 4>& quad) {
+  double d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    const std::array<Point2, 4> seg{line[i], line[i + 1], line[i + 1], line[i]};
+    d = std::min(d, QuadsDistance(seg, quad));
+  }
+  return d;
+}
+
+bool InCorridor(const Corridor& c, const std::array<Point2, 4>& box) {
+  return PolylineQuadDistance(c.centre, box) <= c.half_width_m;
+}
+
+bool InCorridor(const Corridor& c, const std::vector<Point2>& ring) {
+  double d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < c.centre.size(); ++i) {
+    const std::array<Point2, 4> seg{c.centre[i], c.centre[i + 1], c.centre[i + 1], c.centre[i]};
+    d = std::min(d, QuadRingDistance(seg, ring));
+  }
+  return d <= c.half_width_m;
+}
+
+// Obstacles in the corridor of `path` at time t_s: forecast agents and red lights.
+std::vector<PathObstacle> ObstaclesOnPath(const Path& path, const Corridor& corridor,
+                                          const std::vector<Forecast>& agents,
+                                          const std::vector<RedLight>& red_lights, double t_s) {
   std::vector<PathObstacle> out;
   for (const Forecast& f : agents) {
-    const Point2 c{f.X_W_center0.x + f.velocity_world_mps.x * t_s,
-                   f.X_W_center0.y + f.velocity_world_mps.y * t_s};
-    const double s = path.Project(c);
-    const double lateral = path.LateralOffset(c);
-    const double h = path.PoseAt(s).yaw_rad;
-    const double rel = f.X_W_center0.yaw_rad - h;
-    const double half_across =
-        std::abs(f.half_length_m * std::sin(rel)) + std::abs(f.half_width_m * std::cos(rel));
-    if (std::abs(lateral) - half_across >= ego_half_width_m) continue;
-    const double half_along =
-        std::abs(f.half_length_m * std::cos(rel)) + std::abs(f.half_width_m * std::sin(rel));
-    const double v_along =
-        f.velocity_world_mps.x * std::cos(h) + f.velocity_world_mps.y * std::sin(h);
-    out.push_back({s - half_along, s, f.is_static ? 0.0 : v_along});
+    const Pose2 X{f.X_W_center0.x + f.velocity_world_mps.x * t_s,
+                  f.X_W_center0.y + f.velocity_world_mps.y * t_s, f.X_W_center0.yaw_rad};
+    const std::array<Point2, 4> box = BoxCorners(X, f.half_length_m, f.half_width_m);
+    // Far from the corridor's centre line by more than the box's half diagonal: out, cheaply.
+    const double reach = std::hypot(f.half_length_m, f.half_width_m) + corridor.half_width_m;
+    const double s = path.Project({X.x, X.y});
+    if (s + reach < corridor.s_begin_m || s - reach > corridor.s_end_m) continue;
+    if (std::abs(path.LateralOffset({X.x, X.y})) > reach + 1e-9 &&
+        s > corridor.s_begin_m && s < corridor.s_end_m) {
+      continue;
+    }
+    if (!InCorridor(corridor, box)) continue;
+    PathObstacle o;
+    o.box = box;
+    o.s_center_m = s;
+    o.speed_mps = f.speed_mps;
+    o.yaw_rad = X.yaw_rad;
+    out.push_back(o);
   }
-  for (double s : red_light_s) out.push_back({s, s, 0.0});
+  for (const RedLight& r : red_lights) {
+    if (!InCorridor(corridor, *r.ring)) continue;
+    PathObstacle o;
+    o.ring = r.ring;
+    o.s_center_m = path.Project(r.centroid);
+    out.push_back(o);
+  }
   return out;
 }
 
@@ -125,32 +216,51 @@ std::vector<AgentTrack> ForecastTracks(const ScoringScene& scene, const std::vec
   return out;
 }
 
+// NAVSIM's leading-agent entry: the lead's progress along the path, its speed along the ego's
+// heading and a length subtracted from the gap. The IDM's gap is progress - the ego's progress -
+// rear_length, so between lead updates it shrinks as the ego drives on.
 struct Lead {
-  double gap_m;
-  double speed_mps;
+  double progress_m = 0.0;
+  double speed_mps = 0.0;
+  double rear_length_m = 0.0;
 };
 
-Lead FindLead(const std::vector<PathObstacle>& obstacles, double s_rear_axle_m,
-              double path_length_m, const VehicleParams& veh) {
-  const double s_front = s_rear_axle_m + veh.front_length_m;
-  // Nothing ahead: the end of the path.
-  Lead lead{path_length_m - s_front, 0.0};
+// Sets `lead` (NAVSIM's one entry, shared in turn by the proposals on a path at one update, so a
+// field this one does not set keeps what the proposal before set) for an ego at progress
+// s_prev_m on `path`: the nearest obstacle ahead by the distance between boxes, or the path's
+// end.
+void UpdateLead(const std::vector<PathObstacle>& obstacles, const Path& path, double s_prev_m,
+                const VehicleParams& veh, Lead* lead) {
+  const Pose2 X_prev = path.PoseAt(s_prev_m);
+  const std::array<Point2, 4> ego_box = EgoCorners(X_prev, veh);
+  const PathObstacle* nearest = nullptr;
+  double nearest_m = std::numeric_limits<double>::infinity();
   for (const PathObstacle& o : obstacles) {
-    if (o.s_center_m <= s_rear_axle_m) continue;
-    const double gap = o.s_rear_m - s_front;
-    if (gap < lead.gap_m) lead = {gap, o.speed_along_mps};
+    if (o.s_center_m <= s_prev_m) continue;
+    const double d = o.ring ? QuadRingDistance(ego_box, *o.ring) : QuadsDistance(ego_box, o.box);
+    if (d < nearest_m) nearest_m = d, nearest = &o;
   }
-  return lead;
+  if (nearest) {
+    lead->progress_m = s_prev_m + nearest_m;
+    if (!nearest->ring) {
+      lead->speed_mps = nearest->speed_mps * std::cos(WrapAngle(nearest->yaw_rad - X_prev.yaw_rad));
+    }
+  } else {
+    lead->progress_m = path.LengthM();
+    lead->rear_length_m = veh.HalfLengthM();
+  }
 }
 
-double IdmAccel(double v, double v_target, const Lead& lead, const IdmParams& p) {
+double IdmAccel(double v, double v_target, double gap_m, double lead_speed_mps,
+                const IdmParams& p) {
   // As NAVSIM's batch IDM: no floor on the dynamic part of the desired gap (a faster lead shrinks
-  // it below min_gap). Speeds stay >= 0 because the rollout floors them (see PlanPdmClosed).
+  // it below min_gap), and none on the speed, which may turn slightly negative when braking hard
+  // to a stop (std::pow of a negative speed is NAVSIM's for its integer exponent).
   const double free_road = 1.0 - std::pow(v / v_target, p.exponent);
-  const double dv = v - lead.speed_mps;
+  const double dv = v - lead_speed_mps;
   const double desired_gap = p.min_gap_m + v * p.headway_s +
                              v * dv / (2.0 * std::sqrt(p.accel_max_mps2 * p.decel_max_mps2));
-  const double gap = std::max(lead.gap_m, p.min_gap_m);
+  const double gap = std::max(gap_m, p.min_gap_m);
   const double a = p.accel_max_mps2 * (free_road - (desired_gap / gap) * (desired_gap / gap));
   return std::clamp(a, -p.decel_max_mps2, p.accel_max_mps2);
 }
@@ -197,14 +307,19 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
   double limit = centerline.speed_limit_mps;
   if (!std::isfinite(limit) || limit <= 0.0) limit = params.fallback_speed_limit_mps;
 
-  std::vector<double> red_light_s;
-  for (const std::string& lane_id : centerline.lane_ids) {
+  // NAVSIM's red lights: the polygons of on-route lanes behind a red signal, less one the ego's
+  // box lies wholly inside now (its observation's collided list).
+  std::vector<RedLight> red_lights;
+  const std::array<Point2, 4> ego_box0 = EgoCorners(scene.ego.X_W_rear_axle, veh);
+  for (const std::string& lane_id : scene.route.lane_ids) {
     if (std::find(scene.red_light_lane_ids.begin(), scene.red_light_lane_ids.end(), lane_id) ==
         scene.red_light_lane_ids.end()) {
       continue;
     }
     const Lane* lane = scene.map.FindLane(lane_id);
-    if (lane) red_light_s.push_back(centerline.path.Project(lane->centerline.front()));
+    if (!lane || lane->polygon.ring.size() < 3) continue;
+    if (QuadWithinRing(ego_box0, lane->polygon.ring)) continue;
+    red_lights.push_back({&lane->polygon.ring, RingCentroid(lane->polygon.ring)});
   }
 
   const Pose2& X_ego = scene.ego.X_W_rear_axle;
@@ -224,31 +339,42 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
   for (double offset : params.lateral_offsets_m) {
     paths.push_back(offset == 0.0 ? centerline.path : centerline.path.Offset(offset));
   }
+  const size_t speeds = params.speed_fractions.size();
+  const double v_fastest_mps =
+      limit * *std::max_element(params.speed_fractions.begin(), params.speed_fractions.end());
   for (const Path& path : paths) {
-    // Obstacles per lead-update time, shared by the five speeds on this path.
-    std::vector<std::vector<PathObstacle>> obstacles(steps + 1);
-    for (int t = 0; t <= steps; t += params.lead_update_every_steps) {
-      obstacles[t] = ObstaclesOnPath(path, agents, red_light_s, t * dt, veh.HalfWidthM());
-    }
     const double s0 = path.Project({X_ego.x, X_ego.y});
-    for (double fraction : params.speed_fractions) {
-      const double v_target = fraction * limit;
-      std::vector<double> s(steps + 1), v(steps + 1);
-      s[0] = s0;
-      v[0] = v_ego;
-      Lead lead{0.0, 0.0};  // NAVSIM's zeroed lead array
-      for (int t = 1; t <= steps; ++t) {
-        const bool quirk_step = params.navsim_quirks && t == 1;
-        const int update = t - t % params.lead_update_every_steps;
-        if (!quirk_step && (t % params.lead_update_every_steps == 0 || t == 1)) {
-          lead = FindLead(obstacles[t == 1 ? 0 : update], s[t - 1], path.LengthM(), veh);
+    const double s_end = s0 + std::abs(v_fastest_mps) * params.output_steps * dt;
+    const Corridor corridor{PathPiece(path, s0, s_end), veh.HalfWidthM(), s0, s_end};
+    // The proposals on one path advance together, step by step, as NAVSIM's batch does: at a
+    // lead update they take the one lead entry in turn, slowest first.
+    std::vector<std::vector<double>> s(speeds, std::vector<double>(steps + 1, s0));
+    std::vector<std::vector<double>> v(speeds, std::vector<double>(steps + 1, v_ego));
+    std::vector<Lead> leads(speeds);  // NAVSIM's lead array starts zeroed
+    for (int t = 1; t <= steps; ++t) {
+      const bool quirk_step = params.navsim_quirks && t == 1;
+      if (!quirk_step && (t % params.lead_update_every_steps == 0 || t == 1)) {
+        const int at = t == 1 ? 0 : t;
+        const std::vector<PathObstacle> obstacles =
+            ObstaclesOnPath(path, corridor, agents, red_lights, (at - at % 2) * dt);
+        Lead shared;
+        for (size_t k = 0; k < speeds; ++k) {
+          // Past the proposals' horizon NAVSIM extends the chosen proposal alone: its own entry.
+          if (t > params.proposal_steps) shared = Lead{};
+          UpdateLead(obstacles, path, s[k][t - 1], veh, &shared);
+          leads[k] = shared;
         }
-        const double a = IdmAccel(v[t - 1], v_target, lead, params.idm);
-        s[t] = s[t - 1] + v[t - 1] * dt;
-        // wrft floors the speed at 0 so a proposal never reverses (NAVSIM does not).
-        v[t] = std::max(0.0, v[t - 1] + a * dt);
       }
-      progress.push_back(std::move(s));
+      for (size_t k = 0; k < speeds; ++k) {
+        const double v_target = params.speed_fractions[k] * limit;
+        const double gap = leads[k].progress_m - s[k][t - 1] - leads[k].rear_length_m;
+        const double a = IdmAccel(v[k][t - 1], v_target, gap, leads[k].speed_mps, params.idm);
+        s[k][t] = s[k][t - 1] + v[k][t - 1] * dt;
+        v[k][t] = v[k][t - 1] + a * dt;
+      }
+    }
+    for (size_t k = 0; k < speeds; ++k) {
+      progress.push_back(std::move(s[k]));
       proposal_path.push_back(&path);
     }
   }
@@ -276,6 +402,7 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
     plan.proposals.push_back(own->EvaluateStates(std::move(states)));
   }
   own->NormaliseProgress(&plan.proposals);
+  plan.progress_m = progress;
   plan.chosen = ChooseProposal(
       plan.proposals, params, [](const ProposalScore& p) { return p.pdms; },
       [](const ProposalScore& p) { return p.nc * p.dac; });

@@ -20,7 +20,7 @@ set_tests_properties(wrft_doctor PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION 
 wrft_add_test(scoring_test
   SOURCES scoring/scene_builder.cc scoring/pdm_scorer_test.cc scoring/lqr_tracker_test.cc
           scoring/savgol_test.cc scoring/scene_json_test.cc scoring/velocity_fit_fixture_test.cc
-          scoring/epdms_test.cc scoring/map_polygons_test.cc
+          scoring/epdms_test.cc scoring/map_polygons_test.cc scoring/geometry2_test.cc
   LIBS wrft_scoring nlohmann_json::nlohmann_json)
 target_include_directories(scoring_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(scoring_test PRIVATE

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <random>
 
+#include "scoring/map_polygons.h"
 #include "scoring/pdm_closed.h"
 #include "tests/scoring/scene_builder.h"
 
@@ -20,6 +22,7 @@ using testing::ConstantVelocityAgent;
 using testing::kLane0CenterY;
 using testing::kLane1CenterY;
 using testing::PlanFrom;
+using testing::RoadSpec;
 using testing::StraightRoadScene;
 
 using testing::ScoreOne;
@@ -367,6 +370,218 @@ TEST(PdmClosed, ItsOwnTtcCheckSeesTheForecastPastFourSeconds) {
   // Found from a state whose 0.9 s look-ahead lies past the proposal's 4 s (step 40); with a 4 s
   // forecast that look-ahead was skipped and this proposal's TTC was 1 (checked on the old code).
   EXPECT_GT(fastest.ttc_violation_step + 9, 40);
+}
+
+// NAVSIM's IDM rollout for one proposal on a straight path along +x, written out from
+// navsim/planning/simulation/planner/pdm_planner (batch_idm_policy.py, pdm_generator.py): the
+// lead entry starts zeroed and is renewed every second step t from `lead_at(t, s_prev)`, the
+// distance from the ego's box to the lead's and the lead's speed along the ego's heading, or
+// nothing for the free road (the path's end, less half the ego's length); the gap is the entry's
+// progress less the ego's, so it shrinks between renewals; the speed has no floor.
+struct LeadSeen {
+  double distance_m, speed_mps;
+};
+template <typename LeadAt>
+std::vector<double> NavsimIdmProgress(double s0_m, double v0_mps, double v_target_mps,
+                                      double path_length_m, LeadAt&& lead_at) {
+  const IdmParams p;
+  const VehicleParams veh;
+  double lead_progress = 0.0, lead_speed = 0.0, lead_rear = 0.0;
+  std::vector<double> s{s0_m};
+  double v = v0_mps;
+  for (int t = 1; t <= 50; ++t) {
+    if (t % 2 == 0) {
+      const std::optional<LeadSeen> lead = lead_at(t, s.back());
+      lead_speed = 0.0;
+      lead_rear = 0.0;
+      if (lead) {
+        lead_progress = s.back() + lead->distance_m;
+        lead_speed = lead->speed_mps;
+      } else {
+        lead_progress = path_length_m;
+        lead_rear = 0.5 * veh.LengthM();
+      }
+    }
+    const double s_star = p.min_gap_m + v * p.headway_s +
+                          v * (v - lead_speed) / (2.0 * std::sqrt(p.accel_max_mps2 * p.decel_max_mps2));
+    const double s_alpha = std::max(lead_progress - s.back() - lead_rear, p.min_gap_m);
+    double a = p.accel_max_mps2 *
+               (1.0 - std::pow(v / v_target_mps, p.exponent) - (s_star / s_alpha) * (s_star / s_alpha));
+    a = std::clamp(a, -p.decel_max_mps2, p.accel_max_mps2);
+    s.push_back(s.back() + v * 0.1);
+    v += a * 0.1;
+  }
+  return s;
+}
+
+// A car standing ahead: each centerline proposal's progress is NAVSIM's recurrence to 1e-9 m (the
+// gap between the boxes, shrinking between lead updates).
+TEST(PdmClosed, ItsIdmFollowsNavsimsRolloutBehindAStandingCar) {
+  ScoringScene scene = StraightRoadScene(3.0);
+  // Its rear 6 m ahead of the ego's front bumper (4.049 m ahead of the rear axle at x = 0).
+  scene.agents.push_back(ConstantVelocityAgent("standing", AgentClass::kCar,
+                                               {4.049 + 6.0 + 2.25, kLane0CenterY, 0.0}, {0.0, 0.0}));
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan plan = PlanPdmClosed(scorer);
+  ASSERT_EQ(plan.progress_m.size(), 15u);
+  const double s0 = plan.progress_m[0][0];
+  EXPECT_NEAR(s0, 50.0, 1e-12);  // the lane starts at x = -50
+  for (int k = 0; k < 5; ++k) {
+    const std::vector<double> expected =
+        NavsimIdmProgress(s0, 3.0, 0.2 * (k + 1) * 10.0, 350.0, [&](int, double s_prev) {
+          return std::optional<LeadSeen>({std::max(0.0, 6.0 - (s_prev - s0)), 0.0});
+        });
+    for (int t = 0; t <= 50; ++t) {
+      EXPECT_NEAR(plan.progress_m[k][t], expected[t], 1e-9) << "speed " << k << " step " << t;
+    }
+  }
+}
+
+// A car coming towards the ego in its lane is a lead with a negative speed: braking for it at the
+// limit from a crawl, NAVSIM's unfloored speed turns negative and the proposal rolls back.
+TEST(PdmClosed, ItsIdmSpeedIsNotFlooredAtZero) {
+  ScoringScene scene = StraightRoadScene(0.5);
+  // Facing the ego, its front 15 m ahead of the ego's front bumper, coming at 4 m/s.
+  const double x0 = 4.049 + 15.0 + 2.25;
+  scene.agents.push_back(
+      ConstantVelocityAgent("oncoming", AgentClass::kCar, {x0, kLane0CenterY, M_PI}, {-4.0, 0.0}));
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan plan = PlanPdmClosed(scorer);
+  const double s0 = plan.progress_m[0][0];
+  const std::vector<double> expected =
+      NavsimIdmProgress(s0, 0.5, 2.0, 350.0, [&](int t, double s_prev) {
+        const double gap = x0 - 2.25 - 4.0 * 0.1 * t - (s_prev - s0 + 4.049);
+        return std::optional<LeadSeen>({std::max(0.0, gap), -4.0});
+      });
+  bool rolled_back = false;
+  // Until the car reaches the ego (at step 30 the boxes touch): the slowest proposal stops and
+  // rolls back by a fraction of a millimetre at step 29.
+  for (int t = 0; t <= 29; ++t) {
+    EXPECT_NEAR(plan.progress_m[0][t], expected[t], 1e-9) << "step " << t;
+    if (t > 0) rolled_back |= plan.progress_m[0][t] < plan.progress_m[0][t - 1];
+  }
+  EXPECT_TRUE(rolled_back);
+}
+
+// With nothing ahead the lead is the path's end, less half the ego's length (NAVSIM's entry).
+TEST(PdmClosed, OnAFreeRoadItsIdmStopsHalfAnEgoBeforeThePathsEnd) {
+  RoadSpec road;
+  road.x_end_m = 20.0;
+  const ScoringScene scene = StraightRoadScene(8.0, road);
+  const PdmScorer scorer(scene);
+  const PdmClosedPlan plan = PlanPdmClosed(scorer);
+  for (int k = 0; k < 5; ++k) {
+    const std::vector<double> expected = NavsimIdmProgress(
+        50.0, 8.0, 0.2 * (k + 1) * 10.0, 70.0, [](int, double) { return std::optional<LeadSeen>(); });
+    for (int t = 0; t <= 50; ++t) {
+      EXPECT_NEAR(plan.progress_m[k][t], expected[t], 1e-9) << "speed " << k << " step " << t;
+    }
+  }
+}
+
+// NAVSIM looks for leads only in the corridor the fastest proposal covers in 5 s from the ego's
+// progress now: a car standing beyond it is no lead at all, not even once the ego nears it.
+TEST(PdmClosed, ACarStandingBeyondTheCorridorIsNoLead) {
+  const ScoringScene empty = StraightRoadScene(10.0);
+  ScoringScene far = empty;
+  // The corridor ends 10 m/s x 5 s = 50 m past the rear axle (51.15 m with its round end); this
+  // car's rear is at 52 m.
+  far.agents.push_back(
+      ConstantVelocityAgent("far", AgentClass::kCar, {54.25, kLane0CenterY, 0.0}, {0.0, 0.0}));
+  const PdmScorer a(empty), b(far);
+  const PdmClosedPlan pa = PlanPdmClosed(a), pb = PlanPdmClosed(b);
+  for (size_t k = 0; k < pa.progress_m.size(); ++k) {
+    for (size_t t = 0; t < pa.progress_m[k].size(); ++t) {
+      EXPECT_EQ(pa.progress_m[k][t], pb.progress_m[k][t]) << "proposal " << k << " step " << t;
+    }
+  }
+  // Within the corridor the same car is a lead.
+  ScoringScene near = empty;
+  near.agents.push_back(
+      ConstantVelocityAgent("near", AgentClass::kCar, {45.0, kLane0CenterY, 0.0}, {0.0, 0.0}));
+  const PdmScorer c(near);
+  EXPECT_LT(PlanPdmClosed(c).progress_m[4][40], pa.progress_m[4][40] - 1.0);
+}
+
+// NAVSIM forecasts an agent along its heading at its speed (turned round when it moves
+// backwards), not along its velocity vector: a pedestrian beside the road facing across it,
+// whose velocity points mostly along the road, walks into the ego's lane in PDM-Closed's eyes.
+TEST(PdmClosed, ItForecastsAnAgentAlongItsHeading) {
+  const ScoringScene empty = StraightRoadScene(10.0);
+  auto with_walker = [&](double yaw_rad) {
+    ScoringScene scene = empty;
+    scene.agents.push_back(ConstantVelocityAgent("walker", AgentClass::kPedestrian,
+                                                 {30.0, -7.0, yaw_rad}, {-2.0, 0.2}, 0.6, 0.6));
+    return scene;
+  };
+  const ScoringScene across = with_walker(M_PI / 2), along = with_walker(std::atan2(0.2, -2.0));
+  const PdmScorer a(empty), b(across), c(along);
+  const PdmClosedPlan pa = PlanPdmClosed(a), pb = PlanPdmClosed(b), pc = PlanPdmClosed(c);
+  // Facing across the road: it crosses lane 0 within 3 s at 2.01 m/s, so the fastest centerline
+  // proposal brakes for it.
+  EXPECT_LT(pb.progress_m[4][40], pa.progress_m[4][40] - 1.0);
+  // Facing where it moves: it stays beside the road (0.2 m/s towards it), no lead.
+  for (size_t t = 0; t < pa.progress_m[4].size(); ++t) {
+    EXPECT_EQ(pc.progress_m[4][t], pa.progress_m[4][t]) << "step " << t;
+  }
+}
+
+// A straight road with a connector in the middle: lane "in" to x = 20, connector ":j_0" to x =
+// 30, lane "out" on; all on the route, the connector behind a red light.
+ScoringScene RedConnectorScene(double ego_x_m) {
+  ScoringScene scene;
+  scene.token = "red_connector";
+  auto add = [&](const std::string& id, const std::string& seg, double x0, double x1,
+                 bool connector) {
+    Lane lane;
+    lane.id = id;
+    lane.road_segment_id = seg;
+    lane.is_connector = connector;
+    lane.centerline = {{x0, kLane0CenterY}, {x1, kLane0CenterY}};
+    lane.width_m = 3.5;
+    lane.speed_limit_mps = 10.0;
+    scene.map.lanes.push_back(lane);
+    scene.map.road_segments.push_back({seg, {id}, {}});
+    scene.route.edge_ids.push_back(seg);
+    scene.route.lane_ids.push_back(id);
+  };
+  add("in_0", "in", -50.0, 20.0, false);
+  add(":j_0", ":j", 20.0, 30.0, true);
+  add("out_0", "out", 30.0, 300.0, false);
+  scene.map.lanes[0].successor_ids = {":j_0"};
+  scene.map.lanes[1].predecessor_ids = {"in_0"};
+  scene.map.lanes[1].successor_ids = {"out_0"};
+  scene.map.lanes[2].predecessor_ids = {":j_0"};
+  CompleteMapPolygons(scene.map, "test scene");
+  scene.map.IndexLanes();
+  scene.red_light_lane_ids = {":j_0"};
+  scene.ego.X_W_rear_axle = {ego_x_m, kLane0CenterY, 0.0};
+  scene.ego.velocity_body_mps = {2.0, 0.0};
+  return scene;
+}
+
+// NAVSIM's PDM-Closed ignores a red light only when the ego's box lies wholly inside the
+// light's polygon; with its rear still outside, the light is a lead at distance 0 (its centroid
+// is ahead) and every proposal stops.
+TEST(PdmClosed, ARedLightIsIgnoredOnlyWhenTheEgoIsWhollyInsideItsPolygon) {
+  // Rear axle 0.5 m past the stop line, rear bumper 0.63 m before it.
+  const ScoringScene straddling = RedConnectorScene(20.5);
+  // Rear bumper 0.37 m past the stop line, front bumper 4.45 m before the connector's end.
+  const ScoringScene inside = RedConnectorScene(21.5);
+  const PdmScorer a(straddling), b(inside);
+  const PdmClosedPlan pa = PlanPdmClosed(a), pb = PlanPdmClosed(b);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_LT(pa.progress_m[k][40] - pa.progress_m[k][0], 1.5) << "speed " << k;
+  }
+  EXPECT_GT(pb.progress_m[4][40] - pb.progress_m[4][0], 15.0);
+  // Before the stop line the light is a lead at the distance from the ego's front bumper to its
+  // polygon: the fastest proposal stops short of x = 20 (rear axle short of 15.95 m).
+  const ScoringScene before = RedConnectorScene(5.0);
+  const PdmScorer c(before);
+  const PdmClosedPlan pc = PlanPdmClosed(c);
+  const double x_final = pc.progress_m[4][50] - pc.progress_m[4][0] + 5.0;
+  EXPECT_LT(x_final, 20.0 - 4.049);
+  EXPECT_GT(x_final, 20.0 - 4.049 - 3.0);
 }
 
 TEST(PdmClosed, NoOffsetsOrNoSpeedsIsAClearError) {

@@ -1313,16 +1313,19 @@ TEST(DataParallel, TwoRanksOnLoopbackTrainAsOneProcessWithTwoMicroBatches) {
   // RFT with two ranks: rank r drives the job's episodes r, r + 2 and the group noise is seeded
   // per state in the job, so two ranks update as one process does on the same states: the same
   // reward curve (relative tolerance 1e-5) and the same update (below), and the replicas
-  // identical bit for bit. The barely trained policy collides on smoke, so the rewards (and the
-  // GRPO objective) are not 0: with zero rewards the update is exactly 0 (at mu = mu_ref the KL
-  // and entropy gradients cancel). With --tune-encoder, every parameter moves: the planner-only
-  // default updates its parameters as closely after one iteration (largest difference 2.4e-4
-  // against 1.7e-4 with the encoder tuned, of a 2e-3 move), but at lr 1e-3 the rounding that
-  // Adam amplifies then sent one of the second iteration's closed-loop states elsewhere (KL
-  // 11.6381 against 11.6376), so the curve comparison uses the tuned run.
+  // identical bit for bit. --speed-spread draws samples that stop short of where the mean plan
+  // collides, so the group rewards differ and the GRPO objective is not 0 (where a group's rewards
+  // are all equal the update is exactly 0: at mu = mu_ref the KL and entropy gradients cancel;
+  // on demonstrations where the barely trained policy's samples all collided with its mean, the
+  // earlier flags gave no update at all). One iteration of one epoch: in a second epoch or
+  // iteration the ratio clip turns on or off with the rounding of the two gradient sums (with
+  // --speed-spread 92 % of the ratios were clipped in a second epoch), which moves the update by
+  // more than the rounding; the earlier run at lr 1e-3 saw a second iteration's closed-loop state
+  // go elsewhere (KL 11.6381 against 11.6376). With --tune-encoder, every parameter moves.
   const std::string rft = exe + " rft --init " + (dir / "one.ckpt").string() +
-                          " --suite smoke --iterations 2 --states 4 --states-per-episode 2 " +
-                          "--lr 1e-3 --seed 1 --threads 1 --checkpoint-every 2 --tune-encoder ";
+                          " --suite smoke --iterations 1 --states 4 --states-per-episode 2 " +
+                          "--lr 1e-3 --seed 1 --threads 1 --checkpoint-every 1 --tune-encoder " +
+                          "--epochs 1 --speed-spread 0.4 ";
   out.clear();
   ASSERT_EQ(Shell(rft + "--out " + (dir / "rft1.ckpt").string(), &out), 0) << out;
   out.clear();
@@ -1333,7 +1336,7 @@ TEST(DataParallel, TwoRanksOnLoopbackTrainAsOneProcessWithTwoMicroBatches) {
                   &out),
             0)
       << out;
-  EXPECT_THAT(out, HasSubstr("iteration 2/2"));
+  EXPECT_THAT(out, HasSubstr("iteration 1/1"));
   EXPECT_EQ(Parameters((dir / "rft.ckpt").string()), Parameters((dir / "rft.rank1.ckpt").string()));
   EXPECT_TRUE(fs::exists(dir / "rft.rft.csv"));
   EXPECT_FALSE(fs::exists(dir / "rft.rank1.rft.csv"));  // rank 0 alone logs
@@ -1351,19 +1354,19 @@ TEST(DataParallel, TwoRanksOnLoopbackTrainAsOneProcessWithTwoMicroBatches) {
     diff2 += std::pow(static_cast<double>(single[i]) - ranks[i], 2);
     moved2 += std::pow(static_cast<double>(single[i]) - init[i], 2);
   }
-  EXPECT_GT(std::sqrt(moved2), 0.1);  // the update moved the network (lr 1e-3, 4 Adam steps)
-  // Measured: the displacements differ by 0.7 % of their length, and 1,160 of the 688,428 moved
-  // parameters (0.17 %) by more than 1e-5; a wrong average (a sum, one rank's gradient, a rank's
+  EXPECT_GT(std::sqrt(moved2), 0.1);  // the update moved the network (lr 1e-3, one epoch)
+  // Measured: the displacements differ by 1.4 % of their length (0.01 of 0.71), and 217 of the
+  // 532,940 moved parameters (0.04 %) by more than 1e-5; a wrong average (a sum, one rank's gradient, a rank's
   // own states in the other's noise) moves most parameters elsewhere.
   EXPECT_LT(std::sqrt(diff2), 0.02 * std::sqrt(moved2))
       << std::sqrt(diff2) << " of " << std::sqrt(moved2);
   EXPECT_LT(differ, moved_n / 100) << differ << " of " << moved_n << " moved parameters differ";
   const CurveRows one_curve = ReadCurve(dir / "rft1.rft.csv");
   const CurveRows two_curve = ReadCurve(dir / "rft.rft.csv");
-  ASSERT_EQ(one_curve.size(), 2u);
-  ASSERT_EQ(two_curve.size(), 2u);
+  ASSERT_EQ(one_curve.size(), 1u);
+  ASSERT_EQ(two_curve.size(), 1u);
   double reward_sum = 0.0;
-  for (size_t k = 0; k < 2; ++k) {
+  for (size_t k = 0; k < 1; ++k) {
     for (const char* column : {"mean_reward", "sample_collision_rate", "episode_pdms", "kl"}) {
       EXPECT_NEAR(one_curve[k].at(column), two_curve[k].at(column),
                   1e-5 * std::max(1.0, std::abs(one_curve[k].at(column))))
@@ -1377,7 +1380,7 @@ TEST(DataParallel, TwoRanksOnLoopbackTrainAsOneProcessWithTwoMicroBatches) {
   // tuned the encoder, resumed without --tune-encoder, is refused by name.
   const std::string planner_only = exe + " rft --init " + (dir / "one.ckpt").string() +
                                    " --suite smoke --states 4 --states-per-episode 2 --lr 1e-3 " +
-                                   "--seed 1 --threads 1 ";
+                                   "--seed 1 --threads 1 --speed-spread 0.4 ";
   out.clear();
   ASSERT_EQ(Shell(planner_only + "--iterations 1 --out " + (dir / "frozen.ckpt").string(), &out), 0)
       << out;
