@@ -12,6 +12,23 @@ namespace wrft::scoring {
 
 namespace {
 
+// The heading at point i of a lane's centerline: towards the next point at least 1 um away, or
+// from the one before for the last (0 for a lane of one point).
+double LaneHeadingAt(const std::vector<Point2>& c, size_t i) {
+  auto far = [](const Point2& a, const Point2& b) { return std::hypot(b.x - a.x, b.y - a.y) >= 1e-6; };
+  for (size_t j = i + 1; j < c.size(); ++j) {
+    if (far(c[i], c[j])) return std::atan2(c[j].y - c[i].y, c[j].x - c[i].x);
+  }
+  for (size_t j = i; j-- > 0;) {
+    if (far(c[j], c[i])) return std::atan2(c[i].y - c[j].y, c[i].x - c[j].x);
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+namespace {
+
 double HeadingError(const Lane& lane, const Pose2& pose) {
   const Path path(lane.centerline);
   const Pose2 on_lane = path.PoseAt(path.Project({pose.x, pose.y}));
@@ -108,12 +125,20 @@ Centerline FindCenterline(const Map& map, const Route& route, const Pose2& X_W_r
   std::reverse(chain.begin(), chain.end());
 
   Centerline out;
+  // Each lane's points with their own headings, as NAVSIM joins its lanes' discrete paths: a
+  // point's heading is towards the lane's next distinct point (the last one's, from the one
+  // before), so the step from one lane's end to the next lane's start never sets a heading.
   std::vector<Point2> points;
+  std::vector<double> headings;
   for (int lane : chain) {
     out.lane_ids.push_back(map.lanes[lane].id);
-    for (const Point2& p : map.lanes[lane].centerline) points.push_back(p);
+    const std::vector<Point2>& c = map.lanes[lane].centerline;
+    for (size_t i = 0; i < c.size(); ++i) {
+      points.push_back(c[i]);
+      headings.push_back(LaneHeadingAt(c, i));
+    }
   }
-  out.path = Path(points);
+  out.path = Path(points, headings);
   out.speed_limit_mps = map.lanes[start].speed_limit_mps;
   return out;
 }

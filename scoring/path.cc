@@ -4,11 +4,21 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace wrft::scoring {
 
-Path::Path(const std::vector<Point2>& points) {
-  for (const Point2& p : points) {
+Path::Path(const std::vector<Point2>& points) : Path(points, {}) {}
+
+Path::Path(const std::vector<Point2>& points, const std::vector<double>& headings_rad) {
+  if (!headings_rad.empty() && headings_rad.size() != points.size()) {
+    throw std::invalid_argument("Path: " + std::to_string(headings_rad.size()) + " headings for " +
+                                std::to_string(points.size()) + " points");
+  }
+  std::vector<double> given;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Point2& p = points[i];
     if (!points_.empty() && std::hypot(p.x - points_.back().x, p.y - points_.back().y) < 1e-6) {
       continue;
     }
@@ -16,6 +26,19 @@ Path::Path(const std::vector<Point2>& points) {
                      ? 0.0
                      : s_.back() + std::hypot(p.x - points_.back().x, p.y - points_.back().y));
     points_.push_back(p);
+    if (!headings_rad.empty()) given.push_back(headings_rad[i]);
+  }
+  if (points_.size() < 2) return;
+  heading_.resize(points_.size());
+  for (size_t i = 0; i < points_.size(); ++i) {
+    if (!given.empty()) {
+      heading_[i] = given[i];
+    } else {
+      const size_t a = i + 1 < points_.size() ? i : i - 1;
+      heading_[i] = std::atan2(points_[a + 1].y - points_[a].y, points_[a + 1].x - points_[a].x);
+    }
+    // Unwrapped (numpy's unwrap): no step between neighbours larger than pi.
+    if (i > 0) heading_[i] = heading_[i - 1] + WrapAngle(heading_[i] - heading_[i - 1]);
   }
 }
 
@@ -55,16 +78,27 @@ Pose2 Path::PoseAt(double s_m) const {
   return Pose2{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), std::atan2(b.y - a.y, b.x - a.x)};
 }
 
+Pose2 Path::InterpolatedPoseAt(double s_m) const {
+  if (empty()) return PoseAt(s_m);
+  s_m = std::clamp(s_m, 0.0, s_.back());
+  size_t i = std::upper_bound(s_.begin(), s_.end(), s_m) - s_.begin();
+  i = std::clamp<size_t>(i, 1, points_.size() - 1) - 1;
+  const Point2& a = points_[i];
+  const Point2& b = points_[i + 1];
+  const double u = (s_m - s_[i]) / (s_[i + 1] - s_[i]);
+  return Pose2{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y),
+               WrapAngle(heading_[i] + u * (heading_[i + 1] - heading_[i]))};
+}
+
 Path Path::Offset(double offset_m) const {
+  if (empty()) return *this;
   std::vector<Point2> out;
   out.reserve(points_.size());
   for (size_t i = 0; i < points_.size(); ++i) {
-    const Point2& prev = points_[i == 0 ? 0 : i - 1];
-    const Point2& next = points_[i + 1 < points_.size() ? i + 1 : i];
-    const double h = std::atan2(next.y - prev.y, next.x - prev.x);
+    const double h = heading_[i];
     out.push_back({points_[i].x - std::sin(h) * offset_m, points_[i].y + std::cos(h) * offset_m});
   }
-  return Path(out);
+  return Path(out, heading_);
 }
 
 }  // namespace wrft::scoring

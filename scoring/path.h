@@ -12,7 +12,11 @@ class Path {
  public:
   Path() = default;
   // Consecutive duplicate points are dropped; needs at least 2 distinct points to be non-empty.
+  // Each vertex's heading is that of the segment leaving it (the last one's, the segment
+  // arriving), as nuPlan's discrete paths give their states.
   explicit Path(const std::vector<Point2>& points);
+  // With each point's heading given (rad; one per point, kept with its point).
+  Path(const std::vector<Point2>& points, const std::vector<double>& headings_rad);
 
   bool empty() const { return points_.size() < 2; }
   double LengthM() const { return empty() ? 0.0 : s_.back(); }
@@ -26,7 +30,11 @@ class Path {
   double LateralOffset(const Point2& p) const;
   // Pose at arc length s (clamped); heading of the segment there.
   Pose2 PoseAt(double s_m) const;
-  // The path shifted sideways by offset_m (left positive), vertices moved along the bisector.
+  // Pose at arc length s (clamped) with the heading interpolated linearly between the vertices'
+  // (unwrapped) headings: NAVSIM's PDMPath.interpolate, which PDM-Closed's proposals follow.
+  Pose2 InterpolatedPoseAt(double s_m) const;
+  // NAVSIM's parallel path: every vertex moved offset_m (left positive) along the normal of its
+  // own heading, keeping that heading.
   Path Offset(double offset_m) const;
 
  private:
@@ -37,7 +45,8 @@ class Path {
   Projection ProjectFull(const Point2& p) const;
 
   std::vector<Point2> points_;
-  std::vector<double> s_;  // cumulative arc length at each point
+  std::vector<double> s_;        // cumulative arc length at each point
+  std::vector<double> heading_;  // at each point, unwrapped, rad
 };
 
 }  // namespace wrft::scoring

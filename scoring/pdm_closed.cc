@@ -231,7 +231,7 @@ struct Lead {
 // end.
 void UpdateLead(const std::vector<PathObstacle>& obstacles, const Path& path, double s_prev_m,
                 const VehicleParams& veh, Lead* lead) {
-  const Pose2 X_prev = path.PoseAt(s_prev_m);
+  const Pose2 X_prev = path.InterpolatedPoseAt(s_prev_m);
   const std::array<Point2, 4> ego_box = EgoCorners(X_prev, veh);
   const PathObstacle* nearest = nullptr;
   double nearest_m = std::numeric_limits<double>::infinity();
@@ -395,7 +395,7 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
   }
   for (size_t i = 0; i < progress.size(); ++i) {
     std::vector<Pose2> reference(n_ref);
-    for (int t = 0; t < n_ref; ++t) reference[t] = proposal_path[i]->PoseAt(progress[i][t]);
+    for (int t = 0; t < n_ref; ++t) reference[t] = proposal_path[i]->InterpolatedPoseAt(progress[i][t]);
     if (!params.navsim_quirks) reference[0] = X_ego;
     std::vector<SimState> states =
         TrackReference(InitialSimState(scene.ego), reference, dt, veh, scorer.config().lqr);
@@ -413,7 +413,7 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
   auto output = [&](int chosen) {
     std::vector<TrajectoryPoint> points;
     for (int t = 1; t <= params.output_steps; ++t) {
-      const Pose2 X_E = WorldToEgo(X_ego, proposal_path[chosen]->PoseAt(progress[chosen][t]));
+      const Pose2 X_E = WorldToEgo(X_ego, proposal_path[chosen]->InterpolatedPoseAt(progress[chosen][t]));
       points.push_back({t * dt, X_E.x, X_E.y, X_E.yaw_rad});
     }
     return Trajectory(std::move(points));
