@@ -67,27 +67,28 @@ double Path::LateralOffset(const Point2& p) const {
   return empty() ? 0.0 : ProjectFull(p).lateral_m;
 }
 
-Pose2 Path::PoseAt(double s_m) const {
-  if (empty()) return points_.empty() ? Pose2{} : Pose2{points_[0].x, points_[0].y, 0.0};
+Path::Located Path::Locate(double s_m) const {
   s_m = std::clamp(s_m, 0.0, s_.back());
   size_t i = std::upper_bound(s_.begin(), s_.end(), s_m) - s_.begin();
   i = std::clamp<size_t>(i, 1, points_.size() - 1) - 1;
-  const Point2& a = points_[i];
-  const Point2& b = points_[i + 1];
-  const double u = (s_m - s_[i]) / (s_[i + 1] - s_[i]);
-  return Pose2{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), std::atan2(b.y - a.y, b.x - a.x)};
+  return {i, (s_m - s_[i]) / (s_[i + 1] - s_[i])};
+}
+
+Pose2 Path::PoseAt(double s_m) const {
+  if (empty()) return points_.empty() ? Pose2{} : Pose2{points_[0].x, points_[0].y, 0.0};
+  const Located l = Locate(s_m);
+  const Point2& a = points_[l.segment];
+  const Point2& b = points_[l.segment + 1];
+  return Pose2{a.x + l.u * (b.x - a.x), a.y + l.u * (b.y - a.y), std::atan2(b.y - a.y, b.x - a.x)};
 }
 
 Pose2 Path::InterpolatedPoseAt(double s_m) const {
   if (empty()) return PoseAt(s_m);
-  s_m = std::clamp(s_m, 0.0, s_.back());
-  size_t i = std::upper_bound(s_.begin(), s_.end(), s_m) - s_.begin();
-  i = std::clamp<size_t>(i, 1, points_.size() - 1) - 1;
-  const Point2& a = points_[i];
-  const Point2& b = points_[i + 1];
-  const double u = (s_m - s_[i]) / (s_[i + 1] - s_[i]);
-  return Pose2{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y),
-               WrapAngle(heading_[i] + u * (heading_[i + 1] - heading_[i]))};
+  const Located l = Locate(s_m);
+  const Point2& a = points_[l.segment];
+  const Point2& b = points_[l.segment + 1];
+  const double h0 = heading_[l.segment], h1 = heading_[l.segment + 1];
+  return Pose2{a.x + l.u * (b.x - a.x), a.y + l.u * (b.y - a.y), WrapAngle(h0 + l.u * (h1 - h0))};
 }
 
 Path Path::Offset(double offset_m) const {

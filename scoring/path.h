@@ -2,6 +2,7 @@
 // progress. PDM-Closed drives along it and EP measures progress on it.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "core/pose2.h"
@@ -43,6 +44,12 @@ class Path {
     double lateral_m;
   };
   Projection ProjectFull(const Point2& p) const;
+  // The segment holding arc length s (clamped; needs a non-empty path) and the fraction along it.
+  struct Located {
+    size_t segment;
+    double u;
+  };
+  Located Locate(double s_m) const;
 
   std::vector<Point2> points_;
   std::vector<double> s_;        // cumulative arc length at each point
