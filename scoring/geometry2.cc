@@ -16,13 +16,6 @@ bool OnSegment(const Point2& a, const Point2& b, const Point2& p) {
   return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
          p.y <= std::max(a.y, b.y);
 }
-double PointSegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  const double u =
-      len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - (a.x + u * dx), p.y - (a.y + u * dy));
-}
 double SegmentsDistance(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   if (SegmentsIntersect(a, b, c, d)) return 0.0;
   return std::min({PointSegmentDistance(a, c, d), PointSegmentDistance(b, c, d),
@@ -30,6 +23,13 @@ double SegmentsDistance(const Point2& a, const Point2& b, const Point2& c, const
 }
 }  // namespace
 
+double PointSegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  const double u =
+      len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + u * dx), p.y - (a.y + u * dy));
+}
 bool SegmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   const int d1 = Sign(Cross(c, d, a)), d2 = Sign(Cross(c, d, b));
   const int d3 = Sign(Cross(a, b, c)), d4 = Sign(Cross(a, b, d));

@@ -15,6 +15,8 @@ using ::wrft::BoundsOf;
 using ::wrft::Box2;
 using ::wrft::PointStrictlyInside;
 
+// Distance from p to the closed segment a-b (to a when a == b).
+double PointSegmentDistance(const Point2& p, const Point2& a, const Point2& b);
 // Closed segments a-b and c-d share a point.
 bool SegmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 // Segment a-b and the convex quadrilateral `quad` (either winding) share a point.

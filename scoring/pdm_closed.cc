@@ -132,63 +132,51 @@ std::vector<Point2> PathPiece(const Path& path, double s_begin, double s_end) {
 struct Corridor {
   std::vector<Point2> centre;
   double half_width_m;
-  double s_begin_m, s_end_m;
 };
 
-double PolylineQuadDistance(const std::vector<Point2>& line, const std::array<Point2, 4>& quad) {
-  double d = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i + 1 < line.size(); ++i) {
-    const std::array<Point2, 4> seg{line[i], line[i + 1], line[i + 1], line[i]};
-    d = std::min(d, QuadsDistance(seg, quad));
+// The box (centre, half diagonal) touches the corridor; segments farther from the centre than
+// the half diagonal and the half width are skipped unread.
+bool InCorridor(const Corridor& c, const std::array<Point2, 4>& box, const Point2& centre,
+                double half_diagonal_m) {
+  for (size_t i = 0; i + 1 < c.centre.size(); ++i) {
+    const Point2& a = c.centre[i];
+    const Point2& b = c.centre[i + 1];
+    if (PointSegmentDistance(centre, a, b) > half_diagonal_m + c.half_width_m) continue;
+    if (QuadsDistance({a, b, b, a}, box) <= c.half_width_m) return true;
   }
-  return d;
-}
-
-bool InCorridor(const Corridor& c, const std::array<Point2, 4>& box) {
-  return PolylineQuadDistance(c.centre, box) <= c.half_width_m;
+  return false;
 }
 
 bool InCorridor(const Corridor& c, const std::vector<Point2>& ring) {
-  double d = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i + 1 < c.centre.size(); ++i) {
-    const std::array<Point2, 4> seg{c.centre[i], c.centre[i + 1], c.centre[i + 1], c.centre[i]};
-    d = std::min(d, QuadRingDistance(seg, ring));
+    const Point2& a = c.centre[i];
+    const Point2& b = c.centre[i + 1];
+    if (QuadRingDistance({a, b, b, a}, ring) <= c.half_width_m) return true;
   }
-  return d <= c.half_width_m;
+  return false;
 }
 
-// Obstacles in the corridor of `path` at time t_s: forecast agents and red lights.
+// Obstacles in the corridor of `path` at time t_s: forecast agents, and the red lights found in
+// the corridor once per path (`red_lights_in_corridor`; they do not move).
 std::vector<PathObstacle> ObstaclesOnPath(const Path& path, const Corridor& corridor,
                                           const std::vector<Forecast>& agents,
-                                          const std::vector<RedLight>& red_lights, double t_s) {
+                                          const std::vector<PathObstacle>& red_lights_in_corridor,
+                                          double t_s) {
   std::vector<PathObstacle> out;
   for (const Forecast& f : agents) {
     const Pose2 X{f.X_W_center0.x + f.velocity_world_mps.x * t_s,
                   f.X_W_center0.y + f.velocity_world_mps.y * t_s, f.X_W_center0.yaw_rad};
     const std::array<Point2, 4> box = BoxCorners(X, f.half_length_m, f.half_width_m);
-    // Far from the corridor's centre line by more than the box's half diagonal: out, cheaply.
-    const double reach = std::hypot(f.half_length_m, f.half_width_m) + corridor.half_width_m;
-    const double s = path.Project({X.x, X.y});
-    if (s + reach < corridor.s_begin_m || s - reach > corridor.s_end_m) continue;
-    if (std::abs(path.LateralOffset({X.x, X.y})) > reach + 1e-9 &&
-        s > corridor.s_begin_m && s < corridor.s_end_m) {
-      continue;
-    }
-    if (!InCorridor(corridor, box)) continue;
+    const double half_diagonal = std::hypot(f.half_length_m, f.half_width_m);
+    if (!InCorridor(corridor, box, {X.x, X.y}, half_diagonal)) continue;
     PathObstacle o;
     o.box = box;
-    o.s_center_m = s;
+    o.s_center_m = path.Project({X.x, X.y});
     o.speed_mps = f.speed_mps;
     o.yaw_rad = X.yaw_rad;
     out.push_back(o);
   }
-  for (const RedLight& r : red_lights) {
-    if (!InCorridor(corridor, *r.ring)) continue;
-    PathObstacle o;
-    o.ring = r.ring;
-    o.s_center_m = path.Project(r.centroid);
-    out.push_back(o);
-  }
+  out.insert(out.end(), red_lights_in_corridor.begin(), red_lights_in_corridor.end());
   return out;
 }
 
@@ -345,7 +333,15 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
   for (const Path& path : paths) {
     const double s0 = path.Project({X_ego.x, X_ego.y});
     const double s_end = s0 + std::abs(v_fastest_mps) * params.output_steps * dt;
-    const Corridor corridor{PathPiece(path, s0, s_end), veh.HalfWidthM(), s0, s_end};
+    const Corridor corridor{PathPiece(path, s0, s_end), veh.HalfWidthM()};
+    std::vector<PathObstacle> red_lights_in_corridor;
+    for (const RedLight& r : red_lights) {
+      if (!InCorridor(corridor, *r.ring)) continue;
+      PathObstacle o;
+      o.ring = r.ring;
+      o.s_center_m = path.Project(r.centroid);
+      red_lights_in_corridor.push_back(o);
+    }
     // The proposals on one path advance together, step by step, as NAVSIM's batch does: at a
     // lead update they take the one lead entry in turn, slowest first.
     std::vector<std::vector<double>> s(speeds, std::vector<double>(steps + 1, s0));
@@ -356,7 +352,7 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
       if (!quirk_step && (t % params.lead_update_every_steps == 0 || t == 1)) {
         const int at = t == 1 ? 0 : t;
         const std::vector<PathObstacle> obstacles =
-            ObstaclesOnPath(path, corridor, agents, red_lights, (at - at % 2) * dt);
+            ObstaclesOnPath(path, corridor, agents, red_lights_in_corridor, (at - at % 2) * dt);
         Lead shared;
         for (size_t k = 0; k < speeds; ++k) {
           // Past the proposals' horizon NAVSIM extends the chosen proposal alone: its own entry.
