@@ -15,7 +15,9 @@ namespace {
 // The heading at point i of a lane's centerline: towards the next point at least 1 um away, or
 // from the one before for the last (0 for a lane of one point).
 double LaneHeadingAt(const std::vector<Point2>& c, size_t i) {
-  auto far = [](const Point2& a, const Point2& b) { return std::hypot(b.x - a.x, b.y - a.y) >= 1e-6; };
+  auto far = [](const Point2& a, const Point2& b) {
+    return std::hypot(b.x - a.x, b.y - a.y) >= 1e-6;
+  };
   for (size_t j = i + 1; j < c.size(); ++j) {
     if (far(c[i], c[j])) return std::atan2(c[j].y - c[i].y, c[j].x - c[i].x);
   }

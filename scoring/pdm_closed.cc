@@ -67,11 +67,12 @@ std::vector<Forecast> ForecastAgents(const ScoringScene& scene, const PdmClosedP
       continue;
     }
     const bool is_static = IsStaticClass(a.cls);
-    const double speed = is_static ? 0.0 : std::hypot(s.velocity_world_mps.x, s.velocity_world_mps.y);
+    const double speed =
+        is_static ? 0.0 : std::hypot(s.velocity_world_mps.x, s.velocity_world_mps.y);
     double heading = s.X_W_center.yaw_rad;
-    if (speed > 0.0 && std::abs(WrapAngle(heading - std::atan2(s.velocity_world_mps.y,
-                                                                s.velocity_world_mps.x))) >=
-                           0.5 * kPi) {
+    if (speed > 0.0 &&
+        std::abs(WrapAngle(heading - std::atan2(s.velocity_world_mps.y, s.velocity_world_mps.x))) >=
+            0.5 * kPi) {
       heading = WrapAngle(heading + kPi);
     }
     out.push_back({c.index, s.X_W_center,
@@ -182,8 +183,9 @@ std::vector<PathObstacle> ObstaclesOnPath(const Path& path, const Corridor& corr
 
 // PDM-Closed's observation as tracks for its scorer: each forecast agent at constant velocity
 // (heading held) over steps 0 .. steps, as NAVSIM's PDM-Closed sees the world.
-std::vector<AgentTrack> ForecastTracks(const ScoringScene& scene, const std::vector<Forecast>& agents,
-                                       int steps, double dt_s) {
+std::vector<AgentTrack> ForecastTracks(const ScoringScene& scene,
+                                       const std::vector<Forecast>& agents, int steps,
+                                       double dt_s) {
   std::vector<AgentTrack> out;
   out.reserve(agents.size());
   for (const Forecast& f : agents) {
@@ -274,9 +276,8 @@ int ChooseProposal(const std::vector<ProposalScore>& proposals, const PdmClosedP
   const int best = BestProposal(proposals, score, [](size_t) { return true; });
   if (params.centerline_margin <= 0.0) return best;
   const size_t speeds = params.speed_fractions.size();
-  const int centre = BestProposal(proposals, score, [&](size_t i) {
-    return params.lateral_offsets_m[i / speeds] == 0.0;
-  });
+  const int centre = BestProposal(
+      proposals, score, [&](size_t i) { return params.lateral_offsets_m[i / speeds] == 0.0; });
   if (centre >= 0 &&
       score(proposals[best]) - score(proposals[centre]) <= params.centerline_margin &&
       multiplier(proposals[centre]) >= multiplier(proposals[best])) {
@@ -316,8 +317,9 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
   const double dt = params.dt_s;
 
   if (params.lateral_offsets_m.empty() || params.speed_fractions.empty()) {
-    throw std::invalid_argument("PlanPdmClosed: lateral_offsets_m and speed_fractions must each "
-                                "hold at least one value (NAVSIM's: {0, -1, 1} m, 5 speeds)");
+    throw std::invalid_argument(
+        "PlanPdmClosed: lateral_offsets_m and speed_fractions must each "
+        "hold at least one value (NAVSIM's: {0, -1, 1} m, 5 speeds)");
   }
   PdmClosedPlan plan;
   std::vector<std::vector<double>> progress;  // [proposal] -> s at steps 0..steps
@@ -391,7 +393,8 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
   }
   for (size_t i = 0; i < progress.size(); ++i) {
     std::vector<Pose2> reference(n_ref);
-    for (int t = 0; t < n_ref; ++t) reference[t] = proposal_path[i]->InterpolatedPoseAt(progress[i][t]);
+    for (int t = 0; t < n_ref; ++t)
+      reference[t] = proposal_path[i]->InterpolatedPoseAt(progress[i][t]);
     if (!params.navsim_quirks) reference[0] = X_ego;
     std::vector<SimState> states =
         TrackReference(InitialSimState(scene.ego), reference, dt, veh, scorer.config().lqr);
@@ -409,7 +412,8 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
   auto output = [&](int chosen) {
     std::vector<TrajectoryPoint> points;
     for (int t = 1; t <= params.output_steps; ++t) {
-      const Pose2 X_E = WorldToEgo(X_ego, proposal_path[chosen]->InterpolatedPoseAt(progress[chosen][t]));
+      const Pose2 X_E =
+          WorldToEgo(X_ego, proposal_path[chosen]->InterpolatedPoseAt(progress[chosen][t]));
       points.push_back({t * dt, X_E.x, X_E.y, X_E.yaw_rad});
     }
     return Trajectory(std::move(points));

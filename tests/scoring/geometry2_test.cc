@@ -1,11 +1,12 @@
 // The box distances and containment PDM-Closed's lead search uses (Shapely's `distance` and
 // `within` in NAVSIM), on shapes whose answers are known by hand.
 #include "scoring/geometry2.h"
-#include "scoring/path.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "scoring/path.h"
 
 namespace wrft::scoring {
 namespace {

@@ -239,8 +239,8 @@ namespace {
 // plan must not depend on what the scene's futures hold.
 TEST(PdmClosed, ChoosesTheSamePlanWithTrueFuturesOrOnlyTheCurrentAgents) {
   ScoringScene with_future = StraightRoadScene(10.0);
-  AgentTrack lead = ConstantVelocityAgent("lead", AgentClass::kCar, {25.0, kLane0CenterY, 0.0},
-                                          {8.0, 0.0});
+  AgentTrack lead =
+      ConstantVelocityAgent("lead", AgentClass::kCar, {25.0, kLane0CenterY, 0.0}, {8.0, 0.0});
   // Its true future brakes hard after 1 s (an oracle would slow down for it).
   for (size_t k = 10; k < lead.steps.size(); ++k) {
     lead.steps[k]->X_W_center.x = lead.steps[9]->X_W_center.x + 0.2 * (k - 9);
@@ -259,9 +259,9 @@ TEST(PdmClosed, ChoosesTheSamePlanWithTrueFuturesOrOnlyTheCurrentAgents) {
     EXPECT_EQ(pa.traj_ego[i].y_m, pb.traj_ego[i].y_m);
     EXPECT_EQ(pa.traj_ego[i].yaw_rad, pb.traj_ego[i].yaw_rad);
   }
-  for (size_t i = 0; i < pa.proposals.size(); ++i) EXPECT_EQ(pa.proposals[i].pdms, pb.proposals[i].pdms);
+  for (size_t i = 0; i < pa.proposals.size(); ++i)
+    EXPECT_EQ(pa.proposals[i].pdms, pb.proposals[i].pdms);
 }
-
 
 // The centerline margin: an offset proposal wins only by more than the margin over the best
 // centerline proposal (proposals are path-major, the centerline's five speeds first).
@@ -291,8 +291,10 @@ TEST(PdmClosed, ACenterlineMarginKeepsNearTiesOnTheLanesCentre) {
     params.centerline_margin = 0.0;
     EXPECT_EQ(PlanPdmClosed(scorer, params).*chosen, navsim.*chosen);
   };
-  check("PDMS", [](const ProposalScore& p) { return p.pdms; }, &PdmClosedPlan::chosen);
-  check("EPDMS", [](const ProposalScore& p) { return p.v2.epdms; }, &PdmClosedPlan::chosen_v2);
+  check(
+      "PDMS", [](const ProposalScore& p) { return p.pdms; }, &PdmClosedPlan::chosen);
+  check(
+      "EPDMS", [](const ProposalScore& p) { return p.v2.epdms; }, &PdmClosedPlan::chosen_v2);
 }
 
 // The margin never trades a collision for PDMS: a car stopped 20 m ahead by the lane's right edge,
@@ -402,11 +404,12 @@ std::vector<double> NavsimIdmProgress(double s0_m, double v0_mps, double v_targe
         lead_rear = 0.5 * veh.LengthM();
       }
     }
-    const double s_star = p.min_gap_m + v * p.headway_s +
-                          v * (v - lead_speed) / (2.0 * std::sqrt(p.accel_max_mps2 * p.decel_max_mps2));
+    const double s_star =
+        p.min_gap_m + v * p.headway_s +
+        v * (v - lead_speed) / (2.0 * std::sqrt(p.accel_max_mps2 * p.decel_max_mps2));
     const double s_alpha = std::max(lead_progress - s.back() - lead_rear, p.min_gap_m);
-    double a = p.accel_max_mps2 *
-               (1.0 - std::pow(v / v_target_mps, p.exponent) - (s_star / s_alpha) * (s_star / s_alpha));
+    double a = p.accel_max_mps2 * (1.0 - std::pow(v / v_target_mps, p.exponent) -
+                                   (s_star / s_alpha) * (s_star / s_alpha));
     a = std::clamp(a, -p.decel_max_mps2, p.accel_max_mps2);
     s.push_back(s.back() + v * 0.1);
     v += a * 0.1;
@@ -419,8 +422,8 @@ std::vector<double> NavsimIdmProgress(double s0_m, double v0_mps, double v_targe
 TEST(PdmClosed, ItsIdmFollowsNavsimsRolloutBehindAStandingCar) {
   ScoringScene scene = StraightRoadScene(3.0);
   // Its rear 6 m ahead of the ego's front bumper (4.049 m ahead of the rear axle at x = 0).
-  scene.agents.push_back(ConstantVelocityAgent("standing", AgentClass::kCar,
-                                               {4.049 + 6.0 + 2.25, kLane0CenterY, 0.0}, {0.0, 0.0}));
+  scene.agents.push_back(ConstantVelocityAgent(
+      "standing", AgentClass::kCar, {4.049 + 6.0 + 2.25, kLane0CenterY, 0.0}, {0.0, 0.0}));
   const PdmScorer scorer(scene);
   const PdmClosedPlan plan = PlanPdmClosed(scorer);
   ASSERT_EQ(plan.progress_m.size(), 15u);
@@ -471,8 +474,9 @@ TEST(PdmClosed, OnAFreeRoadItsIdmStopsHalfAnEgoBeforeThePathsEnd) {
   const PdmScorer scorer(scene);
   const PdmClosedPlan plan = PlanPdmClosed(scorer);
   for (int k = 0; k < 5; ++k) {
-    const std::vector<double> expected = NavsimIdmProgress(
-        50.0, 8.0, 0.2 * (k + 1) * 10.0, 70.0, [](int, double) { return std::optional<LeadSeen>(); });
+    const std::vector<double> expected =
+        NavsimIdmProgress(50.0, 8.0, 0.2 * (k + 1) * 10.0, 70.0,
+                          [](int, double) { return std::optional<LeadSeen>(); });
     for (int t = 0; t <= 50; ++t) {
       EXPECT_NEAR(plan.progress_m[k][t], expected[t], 1e-9) << "speed " << k << " step " << t;
     }
