@@ -2,11 +2,14 @@
 #include "scoring/centerline.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <queue>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "scoring/geometry2.h"
 
 namespace wrft::scoring {
 
@@ -31,10 +34,16 @@ double LaneHeadingAt(const std::vector<Point2>& c, size_t i) {
 
 namespace {
 
+// NAVSIM's heading error of a starting-lane candidate: at the lane's point nearest the rear axle.
 double HeadingError(const Lane& lane, const Pose2& pose) {
-  const Path path(lane.centerline);
-  const Pose2 on_lane = path.PoseAt(path.Project({pose.x, pose.y}));
-  return std::abs(WrapAngle(on_lane.yaw_rad - pose.yaw_rad));
+  const std::vector<Point2>& c = lane.centerline;
+  size_t nearest = 0;
+  double nearest_m = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < c.size(); ++i) {
+    const double d = std::hypot(c[i].x - pose.x, c[i].y - pose.y);
+    if (d < nearest_m) nearest_m = d, nearest = i;
+  }
+  return std::abs(WrapAngle(LaneHeadingAt(c, nearest) - pose.yaw_rad));
 }
 
 }  // namespace
@@ -56,32 +65,35 @@ Centerline FindCenterline(const Map& map, const Route& route, const Pose2& X_W_r
   }
   if (lane_segment.empty()) throw std::invalid_argument("centerline: the route has no map lanes");
 
-  // Start: on-route lane under the rear axle with the smallest heading error; else one under the
-  // box center; else the nearest on-route lane.
+  // Start (NAVSIM's _get_starting_lane): the on-route lane under the rear axle with the smallest
+  // heading error; else the first on-route lane, in route order, holding the box centre; else the
+  // one whose polygon is nearest the ego's box.
   const Pose2& X = X_W_rear_axle;
   int start = -1;
   std::vector<int> under;
   index.route_lanes.Containing({X.x, X.y}, &under);
-  if (under.empty()) {
-    const Point2 center = X * Point2{vehicle.RearAxleToCenterM(), 0.0};
-    index.route_lanes.Containing(center, &under);
-  }
   double best = std::numeric_limits<double>::infinity();
   for (int lane : under) {
     const double err = HeadingError(map.lanes[lane], X);
     if (err < best) best = err, start = lane;
   }
   if (start < 0) {
-    for (const auto& [lane, order] : lane_segment) {
-      const Path path(map.lanes[lane].centerline);
-      const double d = std::abs(path.LateralOffset({X.x, X.y}));
-      const double s = path.Project({X.x, X.y});
-      const double d_end = s <= 0.0 || s >= path.LengthM()
-                               ? std::hypot(X.x - path.PoseAt(s).x, X.y - path.PoseAt(s).y)
-                               : d;
-      if (d_end < best || (d_end == best && lane < start)) best = d_end, start = lane;
+    const Point2 center = X * Point2{vehicle.RearAxleToCenterM(), 0.0};
+    const std::array<Point2, 4> ego_box = EgoCorners(X, vehicle);
+    double closest = std::numeric_limits<double>::infinity();
+    for (const std::string& id : route.lane_ids) {
+      const Lane* lane = map.FindLane(id);
+      if (!lane || lane->polygon.ring.size() < 3) continue;
+      const int index_of = static_cast<int>(lane - map.lanes.data());
+      if (PointStrictlyInside(lane->polygon.ring, center)) {
+        start = index_of;
+        break;
+      }
+      const double d = QuadRingDistance(ego_box, lane->polygon.ring);
+      if (d < closest) closest = d, start = index_of;
     }
   }
+  if (start < 0) throw std::invalid_argument("centerline: no on-route lane has a polygon");
 
   // Dijkstra by lane length over on-route successors, up to search_depth segments ahead.
   const int start_order = lane_segment.at(start);

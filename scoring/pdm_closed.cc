@@ -15,6 +15,11 @@ namespace wrft::scoring {
 
 namespace {
 
+// The spacing PDM-Closed draws its paths at (NAVSIM's maps: 2-30 cm between points).
+constexpr double kPdmPathSpacingM = 0.25;
+// Half the secant its points' headings follow: smooth through a polyline's corners over 2 m.
+constexpr double kPdmPathTangentHalfWindowM = 1.0;
+
 struct Forecast {
   size_t track;  // index into the scene's agents
   Pose2 X_W_center0;
@@ -113,23 +118,10 @@ struct PathObstacle {
   double yaw_rad = 0.0;
 };
 
-// The points of `path` between arc lengths s_begin and s_end (clamped to the path).
-std::vector<Point2> PathPiece(const Path& path, double s_begin, double s_end) {
-  s_begin = std::clamp(s_begin, 0.0, path.LengthM());
-  s_end = std::clamp(s_end, s_begin, path.LengthM());
-  const Pose2 a = path.PoseAt(s_begin), b = path.PoseAt(s_end);
-  std::vector<Point2> out{{a.x, a.y}};
-  const std::vector<double>& s = path.arc_lengths_m();
-  for (size_t i = 0; i < s.size(); ++i) {
-    if (s[i] > s_begin && s[i] < s_end) out.push_back(path.points()[i]);
-  }
-  out.push_back({b.x, b.y});
-  return out;
-}
-
-// NAVSIM's driving corridor: the path from the ego's progress on it as far as the fastest
-// proposal drives over the output horizon, grown by half the ego's width (round ends here,
-// square in NAVSIM's Shapely buffer).
+// NAVSIM's driving corridor: the path's states from the ego's progress on it as far as the
+// fastest proposal drives over the output horizon (Path::Substring, NAVSIM's: only the states in
+// that range when there are two), grown by half the ego's width (round ends here, square in
+// NAVSIM's Shapely buffer).
 struct Corridor {
   std::vector<Point2> centre;
   double half_width_m;
@@ -324,18 +316,31 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
   PdmClosedPlan plan;
   std::vector<std::vector<double>> progress;  // [proposal] -> s at steps 0..steps
   std::vector<const Path*> proposal_path;
-  std::vector<Path> paths;
-  paths.reserve(params.lateral_offsets_m.size());
-  for (double offset : params.lateral_offsets_m) {
-    paths.push_back(offset == 0.0 ? centerline.path : centerline.path.Offset(offset));
-  }
   const size_t speeds = params.speed_fractions.size();
   const double v_fastest_mps =
       limit * *std::max_element(params.speed_fractions.begin(), params.speed_fractions.end());
+  // NAVSIM's paths are nuPlan's discrete paths, drawn every 2-30 cm, on which its heading
+  // interpolation only smooths and its corridor's substring ends within a point of the exact
+  // range. Lanes here may run 50 m between points, so the centerline is drawn at that density
+  // where the proposals and the corridor can reach (arc lengths unchanged) before NAVSIM's
+  // headings, offsets and substring apply.
+  const double s_ego = centerline.path.Project({X_ego.x, X_ego.y});
+  const double reach_m = (std::max(std::abs(v_ego), std::abs(v_fastest_mps)) +
+                          params.idm.accel_max_mps2 * steps * dt) *
+                             steps * dt +
+                         20.0;
+  const Path dense = centerline.path.Densified(kPdmPathSpacingM, s_ego - 20.0, s_ego + reach_m,
+                                               kPdmPathTangentHalfWindowM);
+  std::vector<Path> paths;
+  paths.reserve(params.lateral_offsets_m.size());
+  for (double offset : params.lateral_offsets_m) {
+    paths.push_back(offset == 0.0 ? dense : dense.Offset(offset));
+  }
   for (const Path& path : paths) {
     const double s0 = path.Project({X_ego.x, X_ego.y});
     const double s_end = s0 + std::abs(v_fastest_mps) * params.output_steps * dt;
-    const Corridor corridor{PathPiece(path, s0, s_end), veh.HalfWidthM()};
+    const Corridor corridor{Path::WithoutCollinearPoints(path.Substring(s0, s_end)),
+                            veh.HalfWidthM()};
     std::vector<PathObstacle> red_lights_in_corridor;
     for (const RedLight& r : red_lights) {
       if (!InCorridor(corridor, *r.ring)) continue;

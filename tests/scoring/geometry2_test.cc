@@ -63,5 +63,51 @@ TEST(Path, InterpolatedHeadingsAndTheParallelPathAreNavsims) {
   EXPECT_NEAR(std::abs(west.InterpolatedPoseAt(15.0).yaw_rad), M_PI, 1e-2);
 }
 
+// Two lanes' discrete paths joined at a repeated point with a kink: NAVSIM's PDMPath keeps both
+// states, so the second lane's first segment turns from its own heading, the point itself has the
+// arriving one, the parallel path gets two points there, and the substring counts it twice.
+TEST(Path, AJoinedPointKeepsBothLanesHeadings) {
+  const double kink = 0.2;  // rad, the second lane's heading
+  const Point2 join{10.0, 0.0};
+  const Point2 end{10.0 + 10.0 * std::cos(kink), 10.0 * std::sin(kink)};
+  const Path p({{0.0, 0.0}, join, join, end}, {0.0, 0.0, kink, kink});
+  ASSERT_EQ(p.points().size(), 3u);
+  EXPECT_NEAR(p.InterpolatedPoseAt(15.0).yaw_rad, kink, 1e-12);  // not halfway from 0
+  EXPECT_NEAR(p.InterpolatedPoseAt(10.0).yaw_rad, 0.0, 1e-12);   // the arriving heading
+  const Path left = p.Offset(1.0);
+  ASSERT_EQ(left.points().size(), 4u);
+  EXPECT_NEAR(left.points()[1].x, 10.0, 1e-12);
+  EXPECT_NEAR(left.points()[2].x, 10.0 - std::sin(kink), 1e-12);
+  // Only the joined point lies in [9, 11]: as NAVSIM's two states it is a corridor of its own.
+  EXPECT_EQ(p.Substring(9.0, 11.0).size(), 2u);
+  // No state in [2, 8]: the exact piece between the two arc lengths.
+  const std::vector<Point2> piece = p.Substring(2.0, 8.0);
+  ASSERT_EQ(piece.size(), 2u);
+  EXPECT_DOUBLE_EQ(piece[0].x, 2.0);
+  EXPECT_DOUBLE_EQ(piece[1].x, 8.0);
+}
+
+// Densified keeps the polyline and its arc lengths, adds points, and heads them along the secant
+// over 1 m either side (a smooth curve's tangent: the corner is rounded over 2 m, not stepped);
+// WithoutCollinearPoints gives the original corners back.
+TEST(Path, DensifiedKeepsTheLineAndSmoothsItsHeadings) {
+  const Path l({{0.0, 0.0}, {10.0, 0.0}, {10.0, 10.0}});
+  const Path d = l.Densified(0.25, 0.0, 100.0, 1.0);
+  EXPECT_EQ(d.points().size(), 81u);  // 40 pieces on each segment
+  EXPECT_DOUBLE_EQ(d.LengthM(), 20.0);
+  EXPECT_NEAR(d.PoseAt(7.3).x, 7.3, 1e-12);
+  EXPECT_NEAR(d.InterpolatedPoseAt(5.0).yaw_rad, 0.0, 1e-12);
+  EXPECT_NEAR(d.InterpolatedPoseAt(8.5).yaw_rad, 0.0, 1e-12);  // the secant still on the chord
+  EXPECT_NEAR(d.InterpolatedPoseAt(9.5).yaw_rad, std::atan2(0.5, 1.5), 1e-12);
+  EXPECT_NEAR(d.InterpolatedPoseAt(10.0).yaw_rad, M_PI / 4, 1e-12);
+  EXPECT_NEAR(d.InterpolatedPoseAt(15.0).yaw_rad, M_PI / 2, 1e-12);
+  const std::vector<Point2> corners = Path::WithoutCollinearPoints(d.points());
+  ASSERT_EQ(corners.size(), 3u);
+  EXPECT_DOUBLE_EQ(corners[1].x, 10.0);
+  EXPECT_DOUBLE_EQ(corners[1].y, 0.0);
+  // Only where asked: the second segment stays as it was.
+  EXPECT_EQ(l.Densified(0.25, 0.0, 5.0, 1.0).points().size(), 42u);
+}
+
 }  // namespace
 }  // namespace wrft::scoring

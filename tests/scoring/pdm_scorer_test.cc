@@ -507,6 +507,32 @@ TEST(PdmClosed, ACarStandingBeyondTheCorridorIsNoLead) {
   EXPECT_LT(PlanPdmClosed(c).progress_m[4][40], pa.progress_m[4][40] - 1.0);
 }
 
+// NAVSIM's corridor is its path's states within reach (Path::Substring); its paths are drawn
+// every few centimetres, so the corridor ends within a point of the 5 s reach. PDM-Closed draws
+// a lane given with few points as densely first: on a lane with points at x = 20 and 30 only
+// between the ego and the corridor's end (x = 50), a car standing at x = 45 is still a lead (the
+// states at 20 and 30 alone would have ended the corridor at x = 30), one past x = 51.15 is not.
+TEST(PdmClosed, OnALaneDrawnWithFewPointsTheCorridorStillReachesFiveSeconds) {
+  ScoringScene empty = StraightRoadScene(10.0);
+  Lane& lane = empty.map.lanes[0];
+  lane.centerline = {
+      {-50.0, kLane0CenterY}, {20.0, kLane0CenterY}, {30.0, kLane0CenterY}, {300.0, kLane0CenterY}};
+  empty.map.IndexLanes();
+  auto with_car_at = [&](double x) {
+    ScoringScene scene = empty;
+    scene.agents.push_back(
+        ConstantVelocityAgent("standing", AgentClass::kCar, {x, kLane0CenterY, 0.0}, {0.0, 0.0}));
+    return scene;
+  };
+  const ScoringScene within = with_car_at(45.0), beyond = with_car_at(54.25);
+  const PdmScorer a(empty), b(within), c(beyond);
+  const PdmClosedPlan pa = PlanPdmClosed(a), pb = PlanPdmClosed(b), pc = PlanPdmClosed(c);
+  EXPECT_LT(pb.progress_m[4][40], pa.progress_m[4][40] - 5.0);
+  for (size_t t = 0; t < pa.progress_m[4].size(); ++t) {
+    EXPECT_EQ(pc.progress_m[4][t], pa.progress_m[4][t]) << "step " << t;
+  }
+}
+
 // NAVSIM forecasts an agent along its heading at its speed (turned round when it moves
 // backwards), not along its velocity vector: a pedestrian beside the road facing across it,
 // whose velocity points mostly along the road, walks into the ego's lane in PDM-Closed's eyes.
