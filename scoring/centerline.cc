@@ -30,10 +30,6 @@ double LaneHeadingAt(const std::vector<Point2>& c, size_t i) {
   return 0.0;
 }
 
-}  // namespace
-
-namespace {
-
 // NAVSIM's heading error of a starting-lane candidate: at the lane's point nearest the rear axle.
 double HeadingError(const Lane& lane, const Pose2& pose) {
   const std::vector<Point2>& c = lane.centerline;

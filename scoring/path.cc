@@ -112,8 +112,7 @@ Path Path::Offset(double offset_m) const {
     headings.push_back(h);
   };
   for (size_t i = 0; i < points_.size(); ++i) {
-    add(points_[i], heading_in_[i]);
-    if (heading_out_[i] != heading_in_[i]) add(points_[i], heading_out_[i]);
+    for (size_t k = 0; k < StateCount(i); ++k) add(points_[i], StateHeading(i, k));
   }
   return Path(out, headings);
 }
@@ -132,16 +131,10 @@ Path Path::Densified(double spacing_m, double s_from_m, double s_to_m,
   std::vector<Point2> out;
   std::vector<double> headings;
   for (size_t i = 0; i < points_.size(); ++i) {
-    if (inside(s_[i])) {
+    const bool drawn = inside(s_[i]);
+    for (size_t k = 0; k < (drawn ? 1 : StateCount(i)); ++k) {
       out.push_back(points_[i]);
-      headings.push_back(secant(s_[i]));
-    } else {
-      out.push_back(points_[i]);
-      headings.push_back(heading_in_[i]);
-      if (heading_out_[i] != heading_in_[i]) {
-        out.push_back(points_[i]);
-        headings.push_back(heading_out_[i]);
-      }
+      headings.push_back(drawn ? secant(s_[i]) : StateHeading(i, k));
     }
     if (i + 1 == points_.size()) break;
     const double length = s_[i + 1] - s_[i];
@@ -184,7 +177,7 @@ std::vector<Point2> Path::Substring(double s_begin_m, double s_end_m) const {
   for (size_t i = 0; i < points_.size(); ++i) {
     if (s_[i] < s_begin_m || s_[i] > s_end_m) continue;
     inside.push_back(points_[i]);
-    states += heading_out_[i] != heading_in_[i] ? 2 : 1;
+    states += StateCount(i);
   }
   if (states > 1) {
     if (inside.size() == 1) inside.push_back(inside.front());  // one joined point: both states

@@ -62,6 +62,11 @@ class Path {
     double u;
   };
   Located Locate(double s_m) const;
+  // Point i's states: one, or two at a joined point (state 0 arriving, state 1 leaving).
+  size_t StateCount(size_t i) const { return heading_out_[i] == heading_in_[i] ? 1 : 2; }
+  double StateHeading(size_t i, size_t state) const {
+    return state == 0 ? heading_in_[i] : heading_out_[i];
+  }
 
   std::vector<Point2> points_;
   std::vector<double> s_;            // cumulative arc length at each point

@@ -28,7 +28,6 @@ struct Forecast {
   Point2 velocity_world_mps;
   double speed_mps;  // |velocity|; 0 for a static object
   double half_length_m, half_width_m;
-  bool is_static;
 };
 
 // Current agents within the radius of the ego's box centre, nearest first, at most the per-class
@@ -82,7 +81,7 @@ std::vector<Forecast> ForecastAgents(const ScoringScene& scene, const PdmClosedP
     }
     out.push_back({c.index, s.X_W_center,
                    Point2{speed * std::cos(heading), speed * std::sin(heading)}, speed,
-                   0.5 * a.length_m, 0.5 * a.width_m, is_static});
+                   0.5 * a.length_m, 0.5 * a.width_m});
   }
   return out;
 }
@@ -314,7 +313,7 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
         "hold at least one value (NAVSIM's: {0, -1, 1} m, 5 speeds)");
   }
   PdmClosedPlan plan;
-  std::vector<std::vector<double>> progress;  // [proposal] -> s at steps 0..steps
+  std::vector<std::vector<double>>& progress = plan.progress_m;  // [proposal] -> s, steps 0..steps
   std::vector<const Path*> proposal_path;
   const size_t speeds = params.speed_fractions.size();
   const double v_fastest_mps =
@@ -406,7 +405,6 @@ PdmClosedPlan PlanPdmClosed(const PdmScorer& scorer, const PdmClosedParams& para
     plan.proposals.push_back(own->EvaluateStates(std::move(states)));
   }
   own->NormaliseProgress(&plan.proposals);
-  plan.progress_m = progress;
   plan.chosen = ChooseProposal(
       plan.proposals, params, [](const ProposalScore& p) { return p.pdms; },
       [](const ProposalScore& p) { return p.nc * p.dac; });

@@ -50,13 +50,14 @@ struct PdmClosedParams {
 };
 
 struct PdmClosedPlan {
-  Trajectory traj_ego;                   // output_steps poses, t = dt .. output_steps * dt
-  int chosen = -1;                       // index into proposals, by PDMS
+  Trajectory traj_ego;  // output_steps poses, t = dt .. output_steps * dt
+  int chosen = -1;      // index into proposals, by PDMS
   // Scored jointly against PDM-Closed's own constant-velocity forecast of the current agents
   // (path-major: offset, then speed).
   std::vector<ProposalScore> proposals;
   // Each proposal's IDM progress along its own path, m, at steps 0 .. max(proposal_steps,
-  // output_steps) (same order as proposals); past proposal_steps each as NAVSIM extends it when it is chosen.
+  // output_steps) (same order as proposals); past proposal_steps each as NAVSIM extends it when
+  // it is chosen.
   std::vector<std::vector<double>> progress_m;
   // The chosen proposal tracked from its own reference (its first pose the ego's projection on
   // the proposal's path, as NAVSIM's EP reference starts, with navsim_quirks; the ego pose
