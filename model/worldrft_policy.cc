@@ -55,6 +55,13 @@ WorldRftPlan PlanFromOutputs(const PlanOutputs& out, const WorldRftConfig& cfg, 
   const torch::Tensor path = out.path[b].to(torch::kDouble).contiguous();
   for (int i = 0; i < cfg.path_points; ++i)
     plan.path_ego.push_back({path[i][0].item<double>(), path[i][1].item<double>()});
+  if (out.lead.defined()) {
+    const torch::Tensor lead = out.lead[b].to(torch::kDouble);
+    plan.has_lead = true;
+    plan.lead.probability = torch::sigmoid(lead[0]).item<double>();
+    plan.lead.gap_m = lead[1].item<double>() * kLeadGapScaleM;
+    plan.lead.speed_mps = lead[2].item<double>() * kLeadSpeedScaleMps;
+  }
   return plan;
 }
 

@@ -22,11 +22,22 @@ struct EgoStatusInput {
   double accel_mps2 = 0.0;
 };
 
+// What the lead head (config.lead_head) reads off the images: the chance that an object stands or
+// drives in the ego's path within 60 m, its gap along the path from the rear axle to its rear
+// (m) and its ground speed (m/s). Plans do not read it; a wrapper may (harness/eval/plan_lead.h).
+struct LeadEstimate {
+  double probability = 0.0;
+  double gap_m = 0.0;
+  double speed_mps = 0.0;
+};
+
 struct WorldRftPlan {
   Trajectory traj_ego;           // traj_points poses at traj_interval_s
   Point2 target_mu_m;            // Laplace target region centre, ego frame
   Point2 target_b_m;             // its scale per axis
   std::vector<Point2> path_ego;  // path_points at path_spacing_m
+  bool has_lead = false;         // config.lead_head
+  LeadEstimate lead;
 };
 
 // The config stored in a checkpoint (throws model::CheckpointError-derived std::runtime_error).

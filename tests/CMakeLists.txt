@@ -176,6 +176,7 @@ wrft_add_test(harness_eval_test
           harness/eval/what_if_test.cc harness/eval/compare_test.cc
           harness/eval/policy_test.cc harness/eval/plan_blend_test.cc
           harness/eval/tracker_inverse_test.cc harness/eval/plan_forward_test.cc
+          harness/eval/plan_lead_stop_test.cc
           scoring/scene_builder.cc
   LIBS wrft_harness_eval wrft_scoring nlohmann_json::nlohmann_json)
 target_include_directories(harness_eval_test PRIVATE ${PROJECT_SOURCE_DIR})

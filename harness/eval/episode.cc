@@ -110,7 +110,7 @@ void FillDynamicsFromLog(std::vector<EgoState>* log, const scoring::VehicleParam
 // Debugging aid: with WRFT_DUMP_SCENES=DIR, every window's scene and plan, ready for `wrft score`
 // (DIR is created, or one clear error: never a silent run that writes nothing).
 void DumpSceneIfAsked(const std::string& scenario, int window, const scoring::ScoringScene& scene,
-                      const Trajectory& plan, const std::vector<Point2>& path_ego) {
+                      const Trajectory& plan, const PolicyPlan& policy_plan) {
   const char* dump = std::getenv("WRFT_DUMP_SCENES");
   if (!dump) return;
   std::error_code ec;
@@ -123,7 +123,12 @@ void DumpSceneIfAsked(const std::string& scenario, int window, const scoring::Sc
   std::ofstream(stem + ".scene.json") << scoring::SceneToJson(scene);
   nlohmann::json pj;
   for (const TrajectoryPoint& p : plan.points()) pj["points"].push_back({p.t_s, p.x_m, p.y_m, p.yaw_rad});
-  for (const Point2& p : path_ego) pj["path"].push_back({p.x, p.y});  // WorldRFT's spatial path
+  for (const Point2& p : policy_plan.path_ego) pj["path"].push_back({p.x, p.y});  // spatial path
+  if (policy_plan.lead) {  // WorldRFT's lead head
+    pj["lead"] = {{"probability", policy_plan.lead->probability},
+                  {"gap_m", policy_plan.lead->gap_m},
+                  {"speed_mps", policy_plan.lead->speed_mps}};
+  }
   std::ofstream(stem + ".plan.json") << pj.dump();
 }
 
@@ -367,7 +372,7 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
     w.window = static_cast<int>(r->windows.size());
     w.time_s = 0.1 * k;
     w.plan_ego = policy_plan.traj_ego;
-    DumpSceneIfAsked(s.name, w.window, scene, w.plan_ego, policy_plan.path_ego);
+    DumpSceneIfAsked(s.name, w.window, scene, w.plan_ego, policy_plan);
     w.score = scoring.Score(w.plan_ego, previous_states, 0.5);
     previous_states = w.score.states;
     if (policy && opt.scorer.epdms) {
@@ -570,7 +575,7 @@ class ClosedLoopEpisode final : public PlanForker {
   void Score(Tick* t) {
     const auto scoring_t0 = std::chrono::steady_clock::now();
     DumpSceneIfAsked(s_.name, static_cast<int>(r_.windows.size()), scene_, t->plan.traj_ego,
-                     t->plan.path_ego);
+                     t->plan);
     WindowResult& w = t->window;
     w.window = static_cast<int>(r_.windows.size());
     w.time_s = t->snap.time_s;

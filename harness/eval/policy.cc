@@ -11,6 +11,7 @@
 
 #include "harness/eval/plan_blend.h"
 #include "harness/eval/plan_forward.h"
+#include "harness/eval/plan_lead_stop.h"
 #include "harness/eval/rig_layout.h"
 #include "harness/eval/shard.h"
 #include "model/torchscript_policy.h"
@@ -206,6 +207,34 @@ class ForwardPolicy final : public WrappingPolicy {
   }
 };
 
+// Another policy's plans stopped short of a standing object its lead head sees (plan_lead_stop.h):
+// the wrapped policy must report a lead (PolicyPlan::lead: a WorldRFT checkpoint with the lead
+// head); one without it is refused at its first plan. spec_prefix ("leadstop:<p>:") names it.
+class LeadStopPolicy final : public WrappingPolicy {
+ public:
+  LeadStopPolicy(std::unique_ptr<Policy> base, double min_probability,
+                 const std::string& spec_prefix)
+      : WrappingPolicy(std::move(base), spec_prefix) {
+    options_.min_probability = min_probability;
+  }
+  PolicyPlan Plan(const Observation& o) override {
+    PolicyPlan p = base_->Plan(o);
+    if (!p.lead) {
+      throw std::invalid_argument("policy '" + Name() + "': " + base_->Name() +
+                                  " reports no lead (leadstop: needs a WorldRFT checkpoint whose "
+                                  "config has lead_head: true)");
+    }
+    LeadStopOptions options = options_;
+    if (o.scorer_config) options.front_length_m = o.scorer_config->vehicle.front_length_m;
+    p.traj_ego = StopShortOfStandingLead(p.traj_ego, p.lead->probability, p.lead->gap_m,
+                                         p.lead->speed_mps, options);
+    return p;
+  }
+
+ private:
+  LeadStopOptions options_;
+};
+
 // One policy's plans moved by a weight across the path of another's plan of the same tick (an
 // output ensemble of two planners; plan_blend.h, BlendWithGuidePlan): the base policy's speed
 // profile stays, only its path is pulled towards the guide's. Both see the same images, so they
@@ -281,7 +310,9 @@ class WorldRftPolicyAdapter final : public Policy {
     last_time_s_ = o.time_s;
     const model::WorldRftPlan p = policy_->Plan(
         views, {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x});
-    return {p.traj_ego, p.target_mu_m, p.target_b_m, p.path_ego};
+    PolicyPlan plan{p.traj_ego, p.target_mu_m, p.target_b_m, p.path_ego, std::nullopt};
+    if (p.has_lead) plan.lead = PlanLead{p.lead.probability, p.lead.gap_m, p.lead.speed_mps};
+    return plan;
   }
 
  private:
@@ -423,6 +454,16 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     return std::make_unique<TrackedPolicy>(MakePolicy(rest), static_cast<int>(n), across,
                                            spec.substr(0, spec.size() - rest.size()));
   }
+  if (spec.rfind("leadstop:", 0) == 0) {  // leadstop:<p>:<policy>
+    const std::string usage = "policy '" + spec +
+                              "': expected leadstop:<p>:<policy>, p in [0, 1] (the lead head's "
+                              "least probability)";
+    const std::string rest = spec.substr(9);
+    size_t colon = 0;
+    const double p = LeadingWeight(rest, usage, &colon);
+    return std::make_unique<LeadStopPolicy>(MakePolicy(rest.substr(colon + 1)), p,
+                                            spec.substr(0, 9 + colon + 1));
+  }
   if (spec.rfind("forward:", 0) == 0) {  // forward:<policy>
     return std::make_unique<ForwardPolicy>(MakePolicy(spec.substr(8)));
   }
@@ -498,8 +539,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "worldrft:<checkpoint>, torchscript:<file>[@rig[:scale]], "
                               "blended:<w>[:time|:path[<scale_m>]]:<policy>, "
                               "ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy>, "
-                              "tracked:<iterations>[:across]:<policy>, forward:<policy> or "
-                              "python:<file.py>:<class>");
+                              "tracked:<iterations>[:across]:<policy>, forward:<policy>, "
+                              "leadstop:<p>:<policy> or python:<file.py>:<class>");
 }
 
 }  // namespace wrft::harness

@@ -33,10 +33,20 @@ struct Observation {
   PlanForker* forker = nullptr;
 };
 
+// What a learned policy's lead head reads off its images (model/worldrft_policy.h's LeadEstimate):
+// the chance of an object in the ego's path within 60 m, its gap along the path from the rear axle
+// to its rear (m), its ground speed (m/s).
+struct PlanLead {
+  double probability = 0.0;
+  double gap_m = 0.0;
+  double speed_mps = 0.0;
+};
+
 struct PolicyPlan {
   Trajectory traj_ego;
   std::optional<Point2> target_mu_m, target_b_m;  // WorldRFT's target region
   std::vector<Point2> path_ego;                   // WorldRFT's spatial path
+  std::optional<PlanLead> lead;                   // WorldRFT's lead head (config.lead_head)
 };
 
 class Policy {

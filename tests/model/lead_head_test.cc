@@ -1,18 +1,21 @@
 // lead_head: a checkpoint without it initialises a model with it and plans the same (the head is
-// auxiliary), a strict load names the field, and the lead loss counts gap and speed only where a
-// lead is present (speed only where known).
+// auxiliary), a strict load names the field, the policy reports what the head says in metres and
+// m/s, and the lead loss counts gap and speed only where a lead is present (speed only where known).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
 #include "model/checkpoint.h"
 #include "model/losses.h"
 #include "model/networks.h"
+#include "model/plan_io.h"
+#include "model/worldrft_policy.h"
 #include "render/rig.h"
 
 namespace wrft::model {
@@ -60,6 +63,37 @@ TEST(LeadHead, CheckpointWithoutItInitialisesAModelWithItThatPlansTheSame) {
   EXPECT_TRUE(torch::equal(a.traj, c.traj));
   EXPECT_FALSE(torch::equal(b.lead, c.lead));
   std::filesystem::remove(path);
+}
+
+TEST(LeadHead, ThePolicyReportsWhatTheHeadSaysInMetresAndMetresPerSecond) {
+  torch::manual_seed(6);
+  const CameraLayout layout = StitchedLayout(render::LoadRig("navsim", 0.0625).rig);
+  WorldRftConfig cfg = LoadConfig("tiny");
+  const size_t bytes = static_cast<size_t>(layout.view_height_px) * layout.view_width_px * 3;
+  std::vector<uint8_t> image(bytes);
+  for (size_t i = 0; i < bytes; ++i) image[i] = static_cast<uint8_t>((i * 13) % 251);
+  const EgoStatusInput ego{DrivingCommand::kStraight, 5.0, 0.0};
+  for (const bool lead_head : {false, true}) {
+    cfg.lead_head = lead_head;
+    WorldRft model(cfg, layout);
+    model->eval();
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("wrft_lead_policy_" + std::to_string(getpid()) + ".ckpt"))
+                                 .string();
+    SaveCheckpoint(path, model);
+    auto policy = WorldRftPolicy::Load(path, layout, 1);
+    const WorldRftPlan plan = policy->Plan({image.data()}, ego);
+    EXPECT_EQ(plan.has_lead, lead_head);
+    if (lead_head) {
+      // The head's raw outputs on the same input, scaled as the loss reads them.
+      torch::NoGradGuard no_grad;
+      const PlanOutputs raw = model->forward(MakePlanInputs(layout, {image.data()}, ego), kPlanOnly);
+      EXPECT_NEAR(plan.lead.probability, torch::sigmoid(raw.lead[0][0]).item<double>(), 1e-6);
+      EXPECT_NEAR(plan.lead.gap_m, raw.lead[0][1].item<double>() * kLeadGapScaleM, 1e-4);
+      EXPECT_NEAR(plan.lead.speed_mps, raw.lead[0][2].item<double>() * kLeadSpeedScaleMps, 1e-4);
+    }
+    std::filesystem::remove(path);
+  }
 }
 
 TEST(LeadHead, LossCountsGapWhereALeadIsPresentAndSpeedWhereItIsKnown) {
