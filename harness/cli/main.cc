@@ -117,8 +117,8 @@ int main(int argc, char** argv) {
                   "constant-velocity, pdm-closed, pdm-closed-centerline, sumo-expert, worldrft, "
                   "worldrft-il, worldrft:CKPT, torchscript:FILE[@rig[:scale]], "
                   "blended:W[:time|:path[S]]:POLICY, ensemble:W[:gateS]:[GUIDE]:POLICY, "
-                  "tracked:N[:across]:POLICY, forward:POLICY, leadstop:P:POLICY or "
-                  "python:FILE.py:CLASS (default pdm-closed)");
+                  "tracked:N[:across]:POLICY, forward:POLICY, leadstop:P:POLICY, "
+                  "leadkeep:P[:trackK]:POLICY or python:FILE.py:CLASS (default pdm-closed)");
   run->add_option("--out", run_options.out_dir, "Results folder (e.g. results/navmini-pdm)")
       ->required();
   run->add_option("--jobs", run_options.jobs, "Worker processes (libsumo and GL are per process)");

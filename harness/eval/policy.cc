@@ -207,32 +207,48 @@ class ForwardPolicy final : public WrappingPolicy {
   }
 };
 
-// Another policy's plans stopped short of a standing object its lead head sees (plan_lead_stop.h):
-// the wrapped policy must report a lead (PolicyPlan::lead: a WorldRFT checkpoint with the lead
-// head); one without it is refused at its first plan. spec_prefix ("leadstop:<p>:") names it.
+// Another policy's plans kept behind the lead its lead head sees (plan_lead_stop.h): stopped
+// short of a standing one (leadstop:) or short of where it will be at its speed (leadkeep:), the
+// speed with track_plans > 0 the lower of the head's and its gap track's (LeadGapTrack). The
+// wrapped policy must report a lead (PolicyPlan::lead: a WorldRFT checkpoint with the lead head);
+// one without it is refused at its first plan. spec_prefix names it.
 class LeadStopPolicy final : public WrappingPolicy {
  public:
-  LeadStopPolicy(std::unique_ptr<Policy> base, double min_probability,
+  LeadStopPolicy(std::unique_ptr<Policy> base, const LeadStopOptions& options, int track_plans,
                  const std::string& spec_prefix)
-      : WrappingPolicy(std::move(base), spec_prefix) {
-    options_.min_probability = min_probability;
-  }
+      : WrappingPolicy(std::move(base), spec_prefix),
+        options_(options),
+        track_plans_(track_plans),
+        track_(track_plans) {}
   PolicyPlan Plan(const Observation& o) override {
     PolicyPlan p = base_->Plan(o);
     if (!p.lead) {
       throw std::invalid_argument("policy '" + Name() + "': " + base_->Name() +
-                                  " reports no lead (leadstop: needs a WorldRFT checkpoint whose "
-                                  "config has lead_head: true)");
+                                  " reports no lead (it needs a WorldRFT checkpoint whose config "
+                                  "has lead_head: true)");
     }
     LeadStopOptions options = options_;
     if (o.scorer_config) options.front_length_m = o.scorer_config->vehicle.front_length_m;
-    p.traj_ego = StopShortOfStandingLead(p.traj_ego, p.lead->probability, p.lead->gap_m,
-                                         p.lead->speed_mps, options);
+    double speed_mps = p.lead->speed_mps;
+    if (track_plans_ > 0) {
+      if (!(o.time_s > last_time_s_) || !(p.lead->probability >= options.min_probability)) {
+        track_.Lose();  // a new episode, or the lead is lost
+      }
+      last_time_s_ = o.time_s;
+      if (p.lead->probability >= options.min_probability) {
+        const double tracked = track_.Add(o.time_s, p.lead->gap_m, o.ego.velocity_body_mps.x);
+        if (tracked < speed_mps) speed_mps = tracked;  // NaN (too few plans) keeps the head's
+      }
+    }
+    p.traj_ego = KeepBehindLead(p.traj_ego, p.lead->probability, p.lead->gap_m, speed_mps, options);
     return p;
   }
 
  private:
   LeadStopOptions options_;
+  int track_plans_;
+  LeadGapTrack track_;
+  double last_time_s_ = std::numeric_limits<double>::infinity();
 };
 
 // One policy's plans moved by a weight across the path of another's plan of the same tick (an
@@ -454,15 +470,33 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     return std::make_unique<TrackedPolicy>(MakePolicy(rest), static_cast<int>(n), across,
                                            spec.substr(0, spec.size() - rest.size()));
   }
-  if (spec.rfind("leadstop:", 0) == 0) {  // leadstop:<p>:<policy>
+  if (spec.rfind("leadstop:", 0) == 0 || spec.rfind("leadkeep:", 0) == 0) {
+    // leadstop:<p>:<policy> or leadkeep:<p>[:track<K>]:<policy>
+    const bool keep = spec.rfind("leadkeep:", 0) == 0;
     const std::string usage = "policy '" + spec +
-                              "': expected leadstop:<p>:<policy>, p in [0, 1] (the lead head's "
-                              "least probability)";
-    const std::string rest = spec.substr(9);
+                              "': expected leadstop:<p>:<policy> or leadkeep:<p>[:track<K>]:"
+                              "<policy>, p in [0, 1] (the lead head's least probability), K 2 to "
+                              "10 plans";
+    std::string rest = spec.substr(9);
     size_t colon = 0;
-    const double p = LeadingWeight(rest, usage, &colon);
-    return std::make_unique<LeadStopPolicy>(MakePolicy(rest.substr(colon + 1)), p,
-                                            spec.substr(0, 9 + colon + 1));
+    LeadStopOptions options;
+    options.min_probability = LeadingWeight(rest, usage, &colon);
+    rest = rest.substr(colon + 1);
+    int track_plans = 0;
+    if (keep) {
+      options.lead_keeps_speed = true;
+      options.standing_below_mps = std::numeric_limits<double>::infinity();
+      if (rest.rfind("track", 0) == 0) {
+        const size_t c = rest.find(':');
+        const double k =
+            c == std::string::npos ? std::nan("") : WholeNumberOrNaN(rest.substr(5, c - 5));
+        if (!(k >= 2 && k <= 10 && k == std::floor(k))) throw std::invalid_argument(usage);
+        track_plans = static_cast<int>(k);
+        rest = rest.substr(c + 1);
+      }
+    }
+    return std::make_unique<LeadStopPolicy>(MakePolicy(rest), options, track_plans,
+                                            spec.substr(0, spec.size() - rest.size()));
   }
   if (spec.rfind("forward:", 0) == 0) {  // forward:<policy>
     return std::make_unique<ForwardPolicy>(MakePolicy(spec.substr(8)));
@@ -540,7 +574,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "blended:<w>[:time|:path[<scale_m>]]:<policy>, "
                               "ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy>, "
                               "tracked:<iterations>[:across]:<policy>, forward:<policy>, "
-                              "leadstop:<p>:<policy> or python:<file.py>:<class>");
+                              "leadstop:<p>:<policy>, leadkeep:<p>[:track<K>]:<policy> or "
+                              "python:<file.py>:<class>");
 }
 
 }  // namespace wrft::harness

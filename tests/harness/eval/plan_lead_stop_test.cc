@@ -1,4 +1,5 @@
-// Plans stopped short of a standing lead (harness/eval/plan_lead_stop.h) on hand-built plans.
+// Plans kept behind a lead (harness/eval/plan_lead_stop.h) on hand-built plans, and the gap
+// track's speed on hand-built gaps.
 #include "harness/eval/plan_lead_stop.h"
 
 #include <gtest/gtest.h>
@@ -21,7 +22,7 @@ const LeadStopOptions kOptions;  // p >= 0.9, standing below 3 m/s, bumper 4.049
 
 TEST(LeadStop, APlanDrivingIntoAStandingLeadStopsWithItsBumperAMetreShort) {
   const Trajectory plan = Straight({5, 10, 15, 20, 25, 30, 35, 40});
-  const Trajectory out = StopShortOfStandingLead(plan, 0.95, 20.0, 0.5, kOptions);
+  const Trajectory out = KeepBehindLead(plan, 0.95, 20.0, 0.5, kOptions);
   const double stop_m = 20.0 - 4.049 - 1.0;
   ASSERT_EQ(out.size(), plan.size());
   for (size_t i = 0; i < out.size(); ++i) {
@@ -39,18 +40,18 @@ TEST(LeadStop, ItLeavesThePlanWhenTheHeadIsUnsureOrTheLeadMovesOrThePlanStopsSho
     }
     return true;
   };
-  EXPECT_TRUE(same(StopShortOfStandingLead(plan, 0.89, 20.0, 0.0, kOptions)));  // unsure
-  EXPECT_TRUE(same(StopShortOfStandingLead(plan, 1.0, 20.0, 3.0, kOptions)));   // moves
-  EXPECT_TRUE(same(StopShortOfStandingLead(plan, 1.0, 50.0, 0.0, kOptions)));   // beyond the plan
-  EXPECT_TRUE(same(StopShortOfStandingLead(plan, std::numeric_limits<double>::quiet_NaN(), 20.0,
+  EXPECT_TRUE(same(KeepBehindLead(plan, 0.89, 20.0, 0.0, kOptions)));  // unsure
+  EXPECT_TRUE(same(KeepBehindLead(plan, 1.0, 20.0, 3.0, kOptions)));   // moves
+  EXPECT_TRUE(same(KeepBehindLead(plan, 1.0, 50.0, 0.0, kOptions)));   // beyond the plan
+  EXPECT_TRUE(same(KeepBehindLead(plan, std::numeric_limits<double>::quiet_NaN(), 20.0,
                                            0.0, kOptions)));
-  EXPECT_TRUE(same(StopShortOfStandingLead(
+  EXPECT_TRUE(same(KeepBehindLead(
       plan, 1.0, std::numeric_limits<double>::infinity(), 0.0, kOptions)));
 }
 
 TEST(LeadStop, ALeadCloserThanTheBumperHoldsThePlanAtTheEgo) {
   const Trajectory out =
-      StopShortOfStandingLead(Straight({1, 2, 3, 4, 5, 6, 7, 8}), 1.0, 3.0, 0.0, kOptions);
+      KeepBehindLead(Straight({1, 2, 3, 4, 5, 6, 7, 8}), 1.0, 3.0, 0.0, kOptions);
   for (size_t i = 0; i < out.size(); ++i) {
     EXPECT_EQ(out[i].x_m, 0.0);
     EXPECT_EQ(out[i].yaw_rad, 0.0);
@@ -68,7 +69,7 @@ TEST(LeadStop, OnABendThePlanStopsAlongItsOwnPath) {
   }
   const Trajectory plan(pts);
   const double gap_m = 20.0;
-  const Trajectory out = StopShortOfStandingLead(plan, 1.0, gap_m, 0.0, kOptions);
+  const Trajectory out = KeepBehindLead(plan, 1.0, gap_m, 0.0, kOptions);
   const double stop_m = gap_m - 4.049 - 1.0;
   // The stopping point lies on the plan's polyline stop_m from the origin; every pose beyond it
   // is moved there.
@@ -103,6 +104,48 @@ TEST(LeadStop, OnABendThePlanStopsAlongItsOwnPath) {
     stopped = true;
   }
   EXPECT_TRUE(stopped);
+}
+
+TEST(LeadKeep, APlanStaysShortOfWhereAMovingLeadWillBe) {
+  LeadStopOptions keep;
+  keep.lead_keeps_speed = true;
+  keep.standing_below_mps = std::numeric_limits<double>::infinity();
+  // 10 m/s behind a lead 10 m ahead driving 5 m/s: pose i at t = 0.5 (i + 1) may be at most
+  // 10 + 5 t - 5.049 m along.
+  const Trajectory plan = Straight({5, 10, 15, 20, 25, 30, 35, 40});
+  const Trajectory out = KeepBehindLead(plan, 0.95, 10.0, 5.0, keep);
+  for (size_t i = 0; i < out.size(); ++i) {
+    EXPECT_NEAR(out[i].x_m, std::min(plan[i].x_m, 10.0 + 5.0 * plan[i].t_s - 5.049), 1e-12) << i;
+  }
+  // A lead faster than the plan leaves it as it is; leadstop's options ignore a lead this fast.
+  const Trajectory fast = KeepBehindLead(plan, 0.95, 10.0, 12.0, keep);
+  for (size_t i = 0; i < fast.size(); ++i) EXPECT_EQ(fast[i].x_m, plan[i].x_m);
+  const Trajectory stop = KeepBehindLead(plan, 0.95, 10.0, 5.0, kOptions);
+  for (size_t i = 0; i < stop.size(); ++i) EXPECT_EQ(stop[i].x_m, plan[i].x_m);
+}
+
+TEST(LeadGapTrack, ItReadsTheLeadsSpeedFromTheGapsAndTheEgosSpeed) {
+  LeadGapTrack track(3);
+  // The ego drives 8 m/s behind a lead that stands: the gap shrinks 4 m per 0.5 s.
+  EXPECT_TRUE(std::isnan(track.Add(1.0, 30.0, 8.0)));
+  EXPECT_NEAR(track.Add(1.5, 26.0, 8.0), 0.0, 1e-9);
+  EXPECT_NEAR(track.Add(2.0, 22.0, 8.0), 0.0, 1e-9);
+  // A lead at 6 m/s: the gap shrinks 1 m per 0.5 s (the oldest plan drops out after three).
+  LeadGapTrack moving(3);
+  moving.Add(0.0, 20.0, 8.0);
+  moving.Add(0.5, 19.0, 8.0);
+  EXPECT_NEAR(moving.Add(1.0, 18.0, 8.0), 6.0, 1e-9);
+  EXPECT_NEAR(moving.Add(1.5, 17.0, 8.0), 6.0, 1e-9);
+  // A gap that jumps (another object, 12 m nearer than the ego's travel explains) restarts it.
+  EXPECT_TRUE(std::isnan(moving.Add(2.0, 5.0, 8.0)));
+  // So does a plan not after the last one (a new episode), and Lose().
+  EXPECT_TRUE(std::isnan(moving.Add(0.5, 4.0, 8.0)));
+  moving.Lose();
+  EXPECT_TRUE(std::isnan(moving.Add(1.0, 4.0, 8.0)));
+  // The speed is never below 0: a gap shrinking faster than the ego drives reads as standing.
+  LeadGapTrack fast(2);
+  fast.Add(0.0, 20.0, 2.0);
+  EXPECT_EQ(fast.Add(0.5, 17.0, 2.0), 0.0);
 }
 
 }  // namespace
