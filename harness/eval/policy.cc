@@ -1,6 +1,7 @@
 // The built-in policies.
 #include "harness/eval/policy.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -486,7 +487,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     if (keep) {
       options.lead_keeps_speed = true;
       options.standing_below_mps = std::numeric_limits<double>::infinity();
-      if (rest.rfind("track", 0) == 0) {
+      if (rest.rfind("track", 0) == 0 && rest.size() > 5 &&
+          std::isdigit(static_cast<unsigned char>(rest[5]))) {  // not a tracked:<policy>
         const size_t c = rest.find(':');
         const double k =
             c == std::string::npos ? std::nan("") : WholeNumberOrNaN(rest.substr(5, c - 5));

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "scoring/pdm_closed.h"
 #include "tests/scoring/scene_builder.h"
@@ -47,6 +49,31 @@ TEST(PdmClosedPolicy, TheCenterlineTeacherIsPrivilegedAndLeavesTheCentreOnlyForA
   scene.agents.back() = ConstantVelocityAgent("parked", AgentClass::kCar,
                                               {30.0, kLane0CenterY - 1.25, 0.0}, {0.0, 0.0});
   EXPECT_GT(centre->Plan(o).traj_ego.points().back().y_m, 0.5);
+}
+
+// The lead wrappers' names: a tracked:<policy> inside leadkeep: is the wrapped policy, not a track
+// length; a policy without a lead head is refused at its first plan, naming what it needs.
+TEST(LeadPolicies, TheirSpecsParseAndAPolicyWithoutALeadHeadIsRefused) {
+  for (const std::string spec :
+       {"leadkeep:0.9:tracked:2:pdm-closed", "leadkeep:0.9:track3:pdm-closed",
+        "leadstop:0.5:tracked:2:across:pdm-closed"}) {
+    const auto policy = MakePolicy(spec);
+    EXPECT_EQ(policy->Name(), spec);
+    EXPECT_TRUE(policy->Privileged());  // what the wrapped one needs
+    scoring::ScoringScene scene = StraightRoadScene(10.0);
+    Observation o;
+    o.scene = &scene;
+    try {
+      policy->Plan(o);
+      ADD_FAILURE() << spec << " planned without a lead";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("lead_head: true"), std::string::npos) << e.what();
+    }
+  }
+  for (const std::string bad : {"leadkeep:0.9:track1:pdm-closed", "leadkeep:0.9:track11:pdm-closed",
+                                "leadstop:1.5:pdm-closed", "leadkeep:pdm-closed"}) {
+    EXPECT_THROW(MakePolicy(bad), std::invalid_argument) << bad;
+  }
 }
 
 }  // namespace
