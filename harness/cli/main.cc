@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
                   "constant-velocity, pdm-closed, pdm-closed-centerline, sumo-expert, worldrft, "
                   "worldrft-il, worldrft:CKPT, torchscript:FILE[@rig[:scale]], "
                   "blended:W[:time|:path[S]]:POLICY, ensemble:W[:gateS]:[GUIDE]:POLICY, "
-                  "tracked:N[:across]:POLICY, forward:POLICY, leadstop:P:POLICY, "
+                  "tracked:N[:across]:POLICY, forward:POLICY, leadstop:P[:belowV]:POLICY, "
                   "leadkeep:P[:trackK]:POLICY or python:FILE.py:CLASS (default pdm-closed)");
   run->add_option("--out", run_options.out_dir, "Results folder (e.g. results/navmini-pdm)")
       ->required();

@@ -209,7 +209,8 @@ class ForwardPolicy final : public WrappingPolicy {
 };
 
 // Another policy's plans kept behind the lead its lead head sees (plan_lead_stop.h): stopped
-// short of a standing one (leadstop:) or short of where it will be at its speed (leadkeep:), the
+// short of one said to move slower than options.standing_below_mps (leadstop:, 3 m/s unless
+// below<V>) or short of where it will be at its speed (leadkeep:), the
 // speed with track_plans > 0 the lower of the head's and its gap track's (LeadGapTrack). The
 // wrapped policy must report a lead (PolicyPlan::lead: a WorldRFT checkpoint with the lead head);
 // one without it is refused at its first plan. spec_prefix names it.
@@ -384,6 +385,22 @@ double WholeNumberOrNaN(const std::string& text) {
 
 // The weight in [0, 1] that opens a wrapper's spec ("<w>:<more>") and, in *colon, where its ':'
 // is; throws `usage` without one.
+// A leading "<word><number>:" (the number's first character a digit, so "tracked:" is no
+// "track<K>:"): the number (NaN when it does not parse) and *rest past it; false and *rest as it
+// was when rest does not start so.
+bool NumberedWord(std::string* rest, const std::string& word, double* number) {
+  if (rest->rfind(word, 0) != 0 || rest->size() <= word.size() ||
+      !std::isdigit(static_cast<unsigned char>((*rest)[word.size()]))) {
+    return false;
+  }
+  const size_t colon = rest->find(':');
+  *number = colon == std::string::npos
+                ? std::nan("")
+                : WholeNumberOrNaN(rest->substr(word.size(), colon - word.size()));
+  *rest = colon == std::string::npos ? std::string() : rest->substr(colon + 1);
+  return true;
+}
+
 double LeadingWeight(const std::string& rest, const std::string& usage, size_t* colon) {
   *colon = rest.find(':');
   if (*colon == std::string::npos) throw std::invalid_argument(usage);
@@ -472,30 +489,31 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                                            spec.substr(0, spec.size() - rest.size()));
   }
   if (spec.rfind("leadstop:", 0) == 0 || spec.rfind("leadkeep:", 0) == 0) {
-    // leadstop:<p>:<policy> or leadkeep:<p>[:track<K>]:<policy>
+    // leadstop:<p>[:below<V>]:<policy> or leadkeep:<p>[:track<K>]:<policy>
     const bool keep = spec.rfind("leadkeep:", 0) == 0;
     const std::string usage = "policy '" + spec +
-                              "': expected leadstop:<p>:<policy> or leadkeep:<p>[:track<K>]:"
-                              "<policy>, p in [0, 1] (the lead head's least probability), K 2 to "
-                              "10 plans";
+                              "': expected leadstop:<p>[:below<V>]:<policy> or "
+                              "leadkeep:<p>[:track<K>]:<policy>, p in [0, 1] (the lead head's "
+                              "least probability), V in (0, 30] m/s, K 2 to 10 plans";
     std::string rest = spec.substr(9);
     size_t colon = 0;
     LeadStopOptions options;
     options.min_probability = LeadingWeight(rest, usage, &colon);
     rest = rest.substr(colon + 1);
     int track_plans = 0;
+    double value = 0.0;
     if (keep) {
       options.lead_keeps_speed = true;
       options.standing_below_mps = std::numeric_limits<double>::infinity();
-      if (rest.rfind("track", 0) == 0 && rest.size() > 5 &&
-          std::isdigit(static_cast<unsigned char>(rest[5]))) {  // not a tracked:<policy>
-        const size_t c = rest.find(':');
-        const double k =
-            c == std::string::npos ? std::nan("") : WholeNumberOrNaN(rest.substr(5, c - 5));
-        if (!(k >= 2 && k <= 10 && k == std::floor(k))) throw std::invalid_argument(usage);
-        track_plans = static_cast<int>(k);
-        rest = rest.substr(c + 1);
+      if (NumberedWord(&rest, "track", &value)) {
+        if (!(value >= 2 && value <= 10 && value == std::floor(value))) {
+          throw std::invalid_argument(usage);
+        }
+        track_plans = static_cast<int>(value);
       }
+    } else if (NumberedWord(&rest, "below", &value)) {
+      if (!(value > 0.0 && value <= 30.0)) throw std::invalid_argument(usage);
+      options.standing_below_mps = value;
     }
     return std::make_unique<LeadStopPolicy>(MakePolicy(rest), options, track_plans,
                                             spec.substr(0, spec.size() - rest.size()));
@@ -576,7 +594,7 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "blended:<w>[:time|:path[<scale_m>]]:<policy>, "
                               "ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy>, "
                               "tracked:<iterations>[:across]:<policy>, forward:<policy>, "
-                              "leadstop:<p>:<policy>, leadkeep:<p>[:track<K>]:<policy> or "
+                              "leadstop:<p>[:below<V>]:<policy>, leadkeep:<p>[:track<K>]:<policy> or "
                               "python:<file.py>:<class>");
 }
 

@@ -56,7 +56,7 @@ TEST(PdmClosedPolicy, TheCenterlineTeacherIsPrivilegedAndLeavesTheCentreOnlyForA
 TEST(LeadPolicies, TheirSpecsParseAndAPolicyWithoutALeadHeadIsRefused) {
   for (const std::string spec :
        {"leadkeep:0.9:tracked:2:pdm-closed", "leadkeep:0.9:track3:pdm-closed",
-        "leadstop:0.5:tracked:2:across:pdm-closed"}) {
+        "leadstop:0.5:tracked:2:across:pdm-closed", "leadstop:0.9:below5:pdm-closed"}) {
     const auto policy = MakePolicy(spec);
     EXPECT_EQ(policy->Name(), spec);
     EXPECT_TRUE(policy->Privileged());  // what the wrapped one needs
@@ -71,7 +71,8 @@ TEST(LeadPolicies, TheirSpecsParseAndAPolicyWithoutALeadHeadIsRefused) {
     }
   }
   for (const std::string bad : {"leadkeep:0.9:track1:pdm-closed", "leadkeep:0.9:track11:pdm-closed",
-                                "leadstop:1.5:pdm-closed", "leadkeep:pdm-closed"}) {
+                                "leadstop:1.5:pdm-closed", "leadkeep:pdm-closed",
+                                "leadstop:0.9:below0:pdm-closed", "leadstop:0.9:below5"}) {
     EXPECT_THROW(MakePolicy(bad), std::invalid_argument) << bad;
   }
 }
