@@ -350,7 +350,7 @@ Trajectory ShapeForTracker(const Observation& o, const Trajectory& plan_ego,
   return InvertTracker(o.ego, plan_ego, config.vehicle, config.lqr, options).plan_ego;
 }
 
-const char* const kShippedInference = "tracked:2:across:blended:0.5:path:";
+const char* const kShippedInference = "leadstop:0.9:below5:tracked:2:across:blended:0.5:path:";
 
 std::string ShippedWorldRftCheckpoint() {
   // The RFT checkpoint when shipped, else the imitation one.

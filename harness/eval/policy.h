@@ -95,8 +95,9 @@ using PolicyFactory = std::function<std::unique_ptr<Policy>(const std::string& r
 // Registers (or replaces) the factory of specs starting with `prefix`, e.g. "python:".
 void RegisterPolicyFactory(const std::string& prefix, PolicyFactory factory);
 // The inference "worldrft" and "worldrft-il" put before their checkpoint's spec
-// ("tracked:2:across:blended:0.5:path:": blended across the previous plan's path, then shaped
-// for the tracker, the shaping judged across the path).
+// ("leadstop:0.9:below5:tracked:2:across:blended:0.5:path:": blended across the previous plan's
+// path, shaped for the tracker with the shaping judged across the path, then stopped short of a
+// lead the lead head says stands; model/weights/README.md, stages AC, AO, AQ and AX).
 extern const char* const kShippedInference;
 // The shipped WorldRFT checkpoint, or "" when none has been trained and committed yet.
 std::string ShippedWorldRftCheckpoint();

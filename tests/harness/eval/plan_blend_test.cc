@@ -203,7 +203,8 @@ TEST(BlendedPolicy, TheShippedPoliciesBlendAndShapeAndACheckpointSpecDoesNeither
   ASSERT_FALSE(shipped.empty()) << "model/weights/ holds the shipped checkpoints";
   const std::unique_ptr<Policy> worldrft = MakePolicy("worldrft");
   EXPECT_EQ(worldrft->Name().rfind(kShippedInference, 0), 0u) << worldrft->Name();
-  EXPECT_EQ(worldrft->Name(), "tracked:2:across:blended:0.5:path:worldrft:worldrft_tiny_rft.ckpt");
+  EXPECT_EQ(worldrft->Name(),
+            "leadstop:0.9:below5:tracked:2:across:blended:0.5:path:worldrft:worldrft_tiny_rft.ckpt");
   EXPECT_EQ(worldrft->WeightFiles(), std::vector<std::string>{shipped});
   EXPECT_EQ(MakePolicy("worldrft-il")->Name().rfind(kShippedInference, 0), 0u);
   const std::unique_ptr<Policy> plain = MakePolicy("worldrft:" + shipped);
