@@ -186,6 +186,7 @@ int main(int argc, char** argv) {
   verbs.push_back(wrft::harness::AddTrainCommand(app));
   verbs.push_back(wrft::harness::AddTrainGeometryCommand(app));
   verbs.push_back(wrft::harness::AddTrainVarianceCommand(app));
+  verbs.push_back(wrft::harness::AddTrainLeadCommand(app));
   verbs.push_back(wrft::harness::AddRftCommand(app));
   verbs.push_back(wrft::harness::AddAverageCommand(app));
 

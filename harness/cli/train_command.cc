@@ -82,20 +82,39 @@ std::function<int()> AddTrainGeometryCommand(CLI::App& app) {
   return [c, o]() -> int { return *c ? train::RunTrainGeometry(*o, std::cout) : -1; };
 }
 
-std::function<int()> AddTrainVarianceCommand(CLI::App& app) {
+namespace {
+
+// train-variance and train-lead: one head of a checkpoint fitted, everything else unchanged.
+std::shared_ptr<train::VarianceFitOptions> AddHeadFitOptions(CLI::App* c) {
   auto o = std::make_shared<train::VarianceFitOptions>();
-  CLI::App* c = app.add_subcommand(
-      "train-variance",
-      "Fit an imitation checkpoint's variance head (RFT's sampling spread); nothing else changes");
   c->add_option("--data", o->data_dirs, "Dataset folder(s) (wrft collect)")->required();
-  c->add_option("--init", o->init_path, "Imitation checkpoint")->required();
+  c->add_option("--init", o->init_path, "The checkpoint whose head is fitted")->required();
   c->add_option("--out", o->out_path, "Checkpoint to write")->required();
   c->add_option("--steps", o->steps, "Optimizer steps (500)");
   c->add_option("--batch", o->batch, "Batch size (32)");
   c->add_option("--lr", o->lr, "Learning rate (1e-3)");
   c->add_option("--seed", o->seed, "Seed of the batches");
   c->add_option("--threads", o->threads, "Torch intra-op threads (0: every core)");
+  return o;
+}
+
+}  // namespace
+
+std::function<int()> AddTrainVarianceCommand(CLI::App& app) {
+  CLI::App* c = app.add_subcommand(
+      "train-variance",
+      "Fit an imitation checkpoint's variance head (RFT's sampling spread); nothing else changes");
+  auto o = AddHeadFitOptions(c);
   return [c, o]() -> int { return *c ? train::RunTrainVariance(*o, std::cout) : -1; };
+}
+
+std::function<int()> AddTrainLeadCommand(CLI::App& app) {
+  CLI::App* c = app.add_subcommand(
+      "train-lead",
+      "Fit a checkpoint's lead head (what leadstop: reads) to its own features; nothing else "
+      "changes, so it plans as before");
+  auto o = AddHeadFitOptions(c);
+  return [c, o]() -> int { return *c ? train::RunTrainLead(*o, std::cout) : -1; };
 }
 
 std::function<int()> AddRftCommand(CLI::App& app) {

@@ -13,6 +13,7 @@ namespace wrft::harness {
 std::function<int()> AddTrainCommand(CLI::App& app);
 std::function<int()> AddTrainGeometryCommand(CLI::App& app);
 std::function<int()> AddTrainVarianceCommand(CLI::App& app);
+std::function<int()> AddTrainLeadCommand(CLI::App& app);
 std::function<int()> AddRftCommand(CLI::App& app);
 std::function<int()> AddAverageCommand(CLI::App& app);
 

@@ -210,10 +210,10 @@ class ForwardPolicy final : public WrappingPolicy {
 
 // Another policy's plans kept behind the lead its lead head sees (plan_lead_stop.h): stopped
 // short of one said to move slower than options.standing_below_mps (leadstop:, 3 m/s unless
-// below<V>) or short of where it will be at its speed (leadkeep:), the
-// speed with track_plans > 0 the lower of the head's and its gap track's (LeadGapTrack). The
-// wrapped policy must report a lead (PolicyPlan::lead: a WorldRFT checkpoint with the lead head);
-// one without it is refused at its first plan. spec_prefix names it.
+// below<V>) or short of where it will be at its speed (leadkeep:), that speed with
+// track_plans > 0 the lower of the head's and its gap track's (LeadGapTrack). The wrapped policy
+// must report a lead (PolicyPlan::lead: a WorldRFT checkpoint with the lead head); one without it
+// is refused at its first plan. spec_prefix names it.
 class LeadStopPolicy final : public WrappingPolicy {
  public:
   LeadStopPolicy(std::unique_ptr<Policy> base, const LeadStopOptions& options, int track_plans,
@@ -383,8 +383,6 @@ double WholeNumberOrNaN(const std::string& text) {
   }
 }
 
-// The weight in [0, 1] that opens a wrapper's spec ("<w>:<more>") and, in *colon, where its ':'
-// is; throws `usage` without one.
 // A leading "<word><number>:" (the number's first character a digit, so "tracked:" is no
 // "track<K>:"): the number (NaN when it does not parse) and *rest past it; false and *rest as it
 // was when rest does not start so.
@@ -401,6 +399,8 @@ bool NumberedWord(std::string* rest, const std::string& word, double* number) {
   return true;
 }
 
+// The weight in [0, 1] that opens a wrapper's spec ("<w>:<more>") and, in *colon, where its ':'
+// is; throws `usage` without one.
 double LeadingWeight(const std::string& rest, const std::string& usage, size_t* colon) {
   *colon = rest.find(':');
   if (*colon == std::string::npos) throw std::invalid_argument(usage);

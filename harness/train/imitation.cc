@@ -5,7 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
+#include <map>
 #include <optional>
 #include <ostream>
 #include <random>
@@ -272,14 +274,31 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
   return 0;
 }
 
-int RunTrainVariance(const VarianceFitOptions& o, std::ostream& out) {
+namespace {
+
+// One head's fit on a frozen checkpoint (train-variance, train-lead): every parameter but the
+// head's and every buffer stay the checkpoint's bit for bit. `loss` gives a batch's scalar loss
+// and the figures logged beside it (named by `figures`); the log's first columns are "loss" and
+// "val_loss".
+struct HeadFit {
+  std::string verb;  // "train-variance"
+  std::string what;  // "the variance head"
+  std::string csv_suffix;  // ".variance"
+  std::vector<std::string> figures;
+  std::function<torch::nn::Module&(model::WorldRft&)> head;
+  std::function<std::pair<torch::Tensor, std::map<std::string, double>>(
+      model::WorldRft&, const TensorDataset&, const model::WorldRftConfig&, const torch::Tensor&)>
+      loss;
+};
+
+int RunHeadFit(const HeadFit& fit, const VarianceFitOptions& o, std::ostream& out) {
+  const std::string verb = "wrft " + fit.verb;
   if (o.init_path.empty() || o.out_path.empty())
-    throw std::invalid_argument("wrft train-variance: --init and --out are required");
+    throw std::invalid_argument(verb + ": --init and --out are required");
   if (o.steps < 1 || o.batch < 1)
-    throw std::invalid_argument("wrft train-variance: --steps and --batch must be >= 1");
+    throw std::invalid_argument(verb + ": --steps and --batch must be >= 1");
   if (fs::exists(o.out_path)) {
-    throw std::invalid_argument("wrft train-variance: '" + o.out_path +
-                                "' exists; choose another --out");
+    throw std::invalid_argument(verb + ": '" + o.out_path + "' exists; choose another --out");
   }
   torch::set_num_threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
   torch::manual_seed(o.seed);
@@ -287,74 +306,117 @@ int RunTrainVariance(const VarianceFitOptions& o, std::ostream& out) {
   const TensorDataset data = LoadTensorDatasets(o.data_dirs, 20);
   CheckDatasetFitsConfig(data, cfg, o.data_dirs.front());
   model::WorldRft net = model::LoadCheckpoint(o.init_path, harness::LayoutForConfig(cfg));
-  net->eval();  // BatchNorm statistics stay the imitation run's
+  net->eval();  // BatchNorm statistics stay the checkpoint's
   for (auto& p : net->parameters()) p.set_requires_grad(false);
-  for (auto& p : net->variance_head->parameters()) p.set_requires_grad(true);
-  torch::optim::AdamW optimizer(net->variance_head->parameters(),
+  torch::nn::Module& head = fit.head(net);
+  for (auto& p : head.parameters()) p.set_requires_grad(true);
+  torch::optim::AdamW optimizer(head.parameters(),
                                 torch::optim::AdamWOptions(o.lr).weight_decay(0.0));
-  struct Fit {
-    torch::Tensor nll, std_m;  // scalar; [T] mean std per point, m
-  };
-  auto fit = [&](const torch::Tensor& ids) {
-    const model::PlanOutputs po =
-        net->forward(BatchInputs(data, ids, cfg.previous_frame_input), model::kPlanOnly);
-    const torch::Tensor expert_xy = BatchTargets(data, ids).traj.narrow(-1, 0, 2);
-    const torch::Tensor mu = po.traj.narrow(-1, 0, 2).detach();
-    return Fit{-model::GaussianLogProb(expert_xy, mu, po.traj_log_std).mean(),
-               po.traj_log_std.detach().exp().mean(std::vector<int64_t>{0, 2})};
-  };
   fs::create_directories(fs::absolute(o.out_path).parent_path());
   const std::string stem = fs::path(o.out_path).replace_extension("").string();
-  CurveLog log(stem + ".variance.csv", {"nll", "val_nll", "std_first_m", "std_last_m"}, false, 0);
-  out << "wrft train-variance: " << data.train_ids.size() << " training and "
-      << data.val_ids.size() << " validation samples, " << o.steps << " steps of batch "
-      << o.batch << "; only the variance head trains\n";
+  std::vector<std::string> columns{"loss", "val_loss"};
+  columns.insert(columns.end(), fit.figures.begin(), fit.figures.end());
+  CurveLog log(stem + fit.csv_suffix + ".csv", columns, false, 0);
+  out << verb << ": " << data.train_ids.size() << " training and " << data.val_ids.size()
+      << " validation samples, " << o.steps << " steps of batch " << o.batch << "; only "
+      << fit.what << " trains\n";
   const auto t0 = std::chrono::steady_clock::now();
   double acc = 0.0;
   int acc_n = 0;
   for (int64_t step = 0; step < o.steps;) {
-    const Fit f = fit(DrawBatch(data.train_ids, o.batch, o.seed, step));
-    const double nll = f.nll.item<double>();
-    if (!std::isfinite(nll)) {
-      throw std::runtime_error("wrft train-variance: non-finite NLL at step " +
-                               std::to_string(step) + " (batch seed " + std::to_string(o.seed) +
-                               ")");
+    auto [loss, figures] = fit.loss(net, data, cfg, DrawBatch(data.train_ids, o.batch, o.seed, step));
+    const double value = loss.item<double>();
+    if (!std::isfinite(value)) {
+      throw std::runtime_error(verb + ": non-finite loss at step " + std::to_string(step) +
+                               " (batch seed " + std::to_string(o.seed) + ")");
     }
     optimizer.zero_grad();
-    f.nll.backward();
+    loss.backward();
     optimizer.step();
     ++step;
-    acc += nll;
+    acc += value;
     ++acc_n;
     if (step % 50 == 0 || step == o.steps) {
-      std::map<std::string, double> row{{"nll", acc / acc_n}};
-      torch::Tensor std_m = f.std_m;
+      std::map<std::string, double> row{{"loss", acc / acc_n}};
       if (!data.val_ids.empty()) {
         torch::NoGradGuard no_grad;
         std::vector<int64_t> v(data.val_ids.begin(),
                                data.val_ids.begin() + std::min<size_t>(256, data.val_ids.size()));
-        const Fit val = fit(torch::tensor(v, torch::kLong));
-        row["val_nll"] = val.nll.item<double>();
-        std_m = val.std_m;
+        auto [val_loss, val_figures] = fit.loss(net, data, cfg, torch::tensor(v, torch::kLong));
+        row["val_loss"] = val_loss.item<double>();
+        figures = val_figures;
       }
-      row["std_first_m"] = std_m[0].item<double>();
-      row["std_last_m"] = std_m[-1].item<double>();
+      for (const auto& [name, x] : figures) row[name] = x;
       log.Add(step, row);
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      out << "step " << step << "/" << o.steps << "  nll " << std::fixed << std::setprecision(4)
-          << row["nll"] << "  val nll " << row["val_nll"] << "  std " << row["std_first_m"]
-          << " m (first point) .. " << row["std_last_m"] << " m (last)  ETA "
-          << Eta(elapsed / step * (o.steps - step)) << "\n"
-          << std::flush;
+      out << "step " << step << "/" << o.steps << "  loss " << std::fixed << std::setprecision(4)
+          << row["loss"] << "  val loss " << row["val_loss"];
+      for (const std::string& name : fit.figures) out << "  " << name << " " << row[name];
+      out << "  ETA " << Eta(elapsed / step * (o.steps - step)) << "\n" << std::flush;
       acc = 0.0;
       acc_n = 0;
     }
   }
   model::SaveCheckpoint(o.out_path, net);
-  log.Plot(stem + ".variance.png", "wrft train-variance " + fs::path(o.out_path).filename().string());
+  log.Plot(stem + fit.csv_suffix + ".png", verb + " " + fs::path(o.out_path).filename().string());
   out << "wrote " << o.out_path << "\n";
   return 0;
+}
+
+}  // namespace
+
+int RunTrainVariance(const VarianceFitOptions& o, std::ostream& out) {
+  HeadFit fit;
+  fit.verb = "train-variance";
+  fit.what = "the variance head";
+  fit.csv_suffix = ".variance";
+  fit.figures = {"std_first_m", "std_last_m"};  // the mean std of the first and last points
+  fit.head = [](model::WorldRft& net) -> torch::nn::Module& { return *net->variance_head; };
+  fit.loss = [](model::WorldRft& net, const TensorDataset& data, const model::WorldRftConfig& cfg,
+                const torch::Tensor& ids) {
+    const model::PlanOutputs po =
+        net->forward(BatchInputs(data, ids, cfg.previous_frame_input), model::kPlanOnly);
+    const torch::Tensor expert_xy = BatchTargets(data, ids).traj.narrow(-1, 0, 2);
+    const torch::Tensor mu = po.traj.narrow(-1, 0, 2).detach();
+    const torch::Tensor std_m = po.traj_log_std.detach().exp().mean(std::vector<int64_t>{0, 2});
+    return std::make_pair(-model::GaussianLogProb(expert_xy, mu, po.traj_log_std).mean(),
+                          std::map<std::string, double>{{"std_first_m", std_m[0].item<double>()},
+                                                        {"std_last_m", std_m[-1].item<double>()}});
+  };
+  return RunHeadFit(fit, o, out);
+}
+
+int RunTrainLead(const VarianceFitOptions& o, std::ostream& out) {
+  const model::WorldRftConfig cfg = model::ReadCheckpointConfig(o.init_path);
+  if (!cfg.lead_head) {
+    throw std::invalid_argument("wrft train-lead: '" + o.init_path +
+                                "' has no lead head (its config's lead_head is false)");
+  }
+  HeadFit fit;
+  fit.verb = "train-lead";
+  fit.what = "the lead head";
+  fit.csv_suffix = ".lead";
+  // Of the samples with a lead standing (label speed below 1 m/s) within 30 m: the share the
+  // head calls there (p >= 0.5) and slower than 5 m/s, leadstop:'s reading.
+  fit.figures = {"standing_called"};
+  fit.head = [](model::WorldRft& net) -> torch::nn::Module& { return *net->lead_head; };
+  fit.loss = [](model::WorldRft& net, const TensorDataset& data, const model::WorldRftConfig& c,
+                const torch::Tensor& ids) {
+    const model::PlanOutputs po =
+        net->forward(BatchInputs(data, ids, c.previous_frame_input), model::kPlanOnly);
+    const torch::Tensor label = BatchTargets(data, ids).lead;
+    const torch::Tensor lead = po.lead.detach();
+    const torch::Tensor standing = (label.select(1, 0) > 0.5) & (label.select(1, 3) > 0.5) &
+                                   (label.select(1, 2) < 1.0) & (label.select(1, 1) < 30.0);
+    const torch::Tensor called = (lead.select(1, 0) >= 0.0) &
+                                 (lead.select(1, 2) * model::kLeadSpeedScaleMps < 5.0);
+    const double n = standing.sum().item<double>();
+    const double share = n > 0 ? (standing & called).sum().item<double>() / n : std::nan("");
+    return std::make_pair(model::LeadLoss(po.lead, label),
+                          std::map<std::string, double>{{"standing_called", share}});
+  };
+  return RunHeadFit(fit, o, out);
 }
 
 int RunTrainGeometry(const GeometryTrainOptions& o, std::ostream& out) {

@@ -86,4 +86,12 @@ struct VarianceFitOptions {
 
 int RunTrainVariance(const VarianceFitOptions& options, std::ostream& out);
 
+// `wrft train-lead`: fits the lead head of a checkpoint with one (config.lead_head) by its loss
+// (model/losses.h, LeadLoss) on the dataset's lead labels, every other parameter and buffer the
+// checkpoint's bit for bit: the plans do not read the head, so the policy drives as before, while
+// `leadstop:` reads a head fitted to this checkpoint's own features (GRPO rounds and checkpoint
+// averages move the features an imitation run fitted the head on, and never train the head).
+// The same options as train-variance.
+int RunTrainLead(const VarianceFitOptions& options, std::ostream& out);
+
 }  // namespace wrft::train

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "harness/eval/episode.h"
 #include "harness/eval/rig_layout.h"
@@ -31,6 +32,7 @@
 #include "harness/train/tensor_dataset.h"
 #include "model/checkpoint.h"
 #include "model/grpo.h"
+#include "model/losses.h"
 #include "model/networks.h"
 #include "render/rig.h"
 #include "scenarios/scenario_loader.h"
@@ -657,6 +659,33 @@ model::WorldRft LoadForItsRig(const std::string& checkpoint) {
                                harness::LayoutForRig(render::LoadRig(cfg.rig, cfg.rig_scale)));
 }
 
+// A head fit (train-variance, train-lead) from checkpoint `before` to `after` moved some of the
+// parameters whose names start with head_prefix and no other, and plans the same on every sample
+// of `data`; the two checkpoints' outputs on it (eval mode).
+std::pair<model::PlanOutputs, model::PlanOutputs> OutputsAroundAHeadFit(
+    const std::string& before_path, const std::string& after_path, const std::string& head_prefix,
+    const TensorDataset& data) {
+  model::WorldRft before = LoadForItsRig(before_path);
+  model::WorldRft after = LoadForItsRig(after_path);
+  const auto pb = before->named_parameters(), pa = after->named_parameters();
+  int head_changed = 0, others_changed = 0;
+  for (const auto& item : pb) {
+    const bool same = torch::equal(item.value(), pa[item.key()]);
+    (item.key().rfind(head_prefix, 0) == 0 ? head_changed : others_changed) += !same;
+  }
+  EXPECT_GT(head_changed, 0) << head_prefix;
+  EXPECT_EQ(others_changed, 0) << head_prefix;
+  before->eval();
+  after->eval();
+  torch::NoGradGuard no_grad;
+  const model::PlanInputs in =
+      BatchInputs(data, torch::arange(data.size()), before->config.previous_frame_input);
+  std::pair<model::PlanOutputs, model::PlanOutputs> out{before->forward(in, model::kPlanOnly),
+                                                        after->forward(in, model::kPlanOnly)};
+  EXPECT_TRUE(torch::equal(out.first.traj, out.second.traj)) << head_prefix;
+  return out;
+}
+
 HalvesChange ChangeByHalf(const std::string& a, const std::string& b) {
   model::WorldRft na = LoadForItsRig(a), nb = LoadForItsRig(b);
   const std::vector<torch::Tensor> encoder = na->EncoderParameters();
@@ -782,31 +811,48 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   v.threads = 1;
   ASSERT_EQ(RunTrainVariance(v, log), 0);
   {
-    model::WorldRft before = LoadForItsRig(t.out_path);
-    model::WorldRft after = LoadForItsRig(v.out_path);
-    const auto pb = before->named_parameters(), pa = after->named_parameters();
-    int head_changed = 0, others_changed = 0;
-    for (const auto& item : pb) {
-      const bool same = torch::equal(item.value(), pa[item.key()]);
-      (item.key().rfind("variance_head.", 0) == 0 ? head_changed : others_changed) += !same;
-    }
-    EXPECT_GT(head_changed, 0);
-    EXPECT_EQ(others_changed, 0);
-    before->eval();
-    after->eval();
+    const auto [ob, oa] = OutputsAroundAHeadFit(t.out_path, v.out_path, "variance_head.", data);
     torch::NoGradGuard no_grad;
-    const torch::Tensor ids = torch::arange(data.size());
-    const model::PlanInputs in = BatchInputs(data, ids);
-    const torch::Tensor expert = BatchTargets(data, ids).traj.narrow(-1, 0, 2);
-    const model::PlanOutputs ob = before->forward(in, model::kPlanOnly);
-    const model::PlanOutputs oa = after->forward(in, model::kPlanOnly);
-    EXPECT_TRUE(torch::equal(ob.traj, oa.traj));
+    const torch::Tensor expert =
+        BatchTargets(data, torch::arange(data.size())).traj.narrow(-1, 0, 2);
     auto nll = [&](const model::PlanOutputs& o) {
       return -model::GaussianLogProb(expert, o.traj.narrow(-1, 0, 2), o.traj_log_std)
                   .mean()
                   .item<double>();
     };
     EXPECT_LT(nll(oa), nll(ob) - 0.1) << nll(oa) << " vs " << nll(ob);
+  }
+
+  // train-lead fits the lead head alone on a checkpoint that has one: every other parameter and
+  // the plans stay the checkpoint's bit for bit and the lead loss on the data falls; a checkpoint
+  // without the head is refused, naming it.
+  {
+    VarianceFitOptions none = v;
+    none.out_path = (dir / "lead_none.ckpt").string();
+    try {
+      RunTrainLead(none, log);
+      ADD_FAILURE() << "train-lead ran on a checkpoint without a lead head";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr("has no lead head"));
+    }
+    TrainOptions with_lead = t;
+    with_lead.config = "tiny_previous_frame_lead";
+    with_lead.init_path = t.out_path;
+    with_lead.geometry_path.clear();
+    with_lead.steps = 2;
+    with_lead.out_path = (dir / "with_lead.ckpt").string();
+    ASSERT_EQ(RunTrain(with_lead, log), 0);
+    VarianceFitOptions l = v;
+    l.init_path = with_lead.out_path;
+    l.out_path = (dir / "lead_fit.ckpt").string();
+    l.lr = 3e-3;
+    ASSERT_EQ(RunTrainLead(l, log), 0);
+    const auto [ob, oa] = OutputsAroundAHeadFit(with_lead.out_path, l.out_path, "lead_head.", data);
+    torch::NoGradGuard no_grad;
+    const torch::Tensor label = BatchTargets(data, torch::arange(data.size())).lead;
+    const double loss_before = model::LeadLoss(ob.lead, label).item<double>();
+    const double loss_after = model::LeadLoss(oa.lead, label).item<double>();
+    EXPECT_LT(loss_after, loss_before) << loss_after << " vs " << loss_before;
   }
 
   // previous_frame_input: the imitation checkpoint widens into the config with the previous
