@@ -110,7 +110,7 @@ void FillDynamicsFromLog(std::vector<EgoState>* log, const scoring::VehicleParam
 // Debugging aid: with WRFT_DUMP_SCENES=DIR, every window's scene and plan, ready for `wrft score`
 // (DIR is created, or one clear error: never a silent run that writes nothing).
 void DumpSceneIfAsked(const std::string& scenario, int window, const scoring::ScoringScene& scene,
-                      const Trajectory& plan, const PolicyPlan& policy_plan) {
+                      const PolicyPlan& policy_plan) {
   const char* dump = std::getenv("WRFT_DUMP_SCENES");
   if (!dump) return;
   std::error_code ec;
@@ -122,7 +122,9 @@ void DumpSceneIfAsked(const std::string& scenario, int window, const scoring::Sc
   const std::string stem = std::string(dump) + "/" + scenario + "_" + std::to_string(window);
   std::ofstream(stem + ".scene.json") << scoring::SceneToJson(scene);
   nlohmann::json pj;
-  for (const TrajectoryPoint& p : plan.points()) pj["points"].push_back({p.t_s, p.x_m, p.y_m, p.yaw_rad});
+  for (const TrajectoryPoint& p : policy_plan.traj_ego.points()) {
+    pj["points"].push_back({p.t_s, p.x_m, p.y_m, p.yaw_rad});
+  }
   for (const Point2& p : policy_plan.path_ego) pj["path"].push_back({p.x, p.y});  // spatial path
   if (policy_plan.lead) {  // WorldRFT's lead head
     pj["lead"] = {{"probability", policy_plan.lead->probability},
@@ -372,7 +374,7 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
     w.window = static_cast<int>(r->windows.size());
     w.time_s = 0.1 * k;
     w.plan_ego = policy_plan.traj_ego;
-    DumpSceneIfAsked(s.name, w.window, scene, w.plan_ego, policy_plan);
+    DumpSceneIfAsked(s.name, w.window, scene, policy_plan);
     w.score = scoring.Score(w.plan_ego, previous_states, 0.5);
     previous_states = w.score.states;
     if (policy && opt.scorer.epdms) {
@@ -574,8 +576,7 @@ class ClosedLoopEpisode final : public PlanForker {
   // PDMS of the plan against PDM-Closed's reference, from the scene's futures.
   void Score(Tick* t) {
     const auto scoring_t0 = std::chrono::steady_clock::now();
-    DumpSceneIfAsked(s_.name, static_cast<int>(r_.windows.size()), scene_, t->plan.traj_ego,
-                     t->plan);
+    DumpSceneIfAsked(s_.name, static_cast<int>(r_.windows.size()), scene_, t->plan);
     WindowResult& w = t->window;
     w.window = static_cast<int>(r_.windows.size());
     w.time_s = t->snap.time_s;
