@@ -399,13 +399,14 @@ bool NumberedWord(std::string* rest, const std::string& word, double* number) {
   return true;
 }
 
-// The weight in [0, 1] that opens a wrapper's spec ("<w>:<more>") and, in *colon, where its ':'
-// is; throws `usage` without one.
-double LeadingWeight(const std::string& rest, const std::string& usage, size_t* colon) {
-  *colon = rest.find(':');
-  if (*colon == std::string::npos) throw std::invalid_argument(usage);
-  const double w = WholeNumberOrNaN(rest.substr(0, *colon));
+// The weight in [0, 1] that opens a wrapper's spec ("<w>:<more>"), with *rest moved past its
+// ':'; throws `usage` without one.
+double TakeLeadingWeight(std::string* rest, const std::string& usage) {
+  const size_t colon = rest->find(':');
+  if (colon == std::string::npos) throw std::invalid_argument(usage);
+  const double w = WholeNumberOrNaN(rest->substr(0, colon));
   if (!(w >= 0.0 && w <= 1.0)) throw std::invalid_argument(usage);
+  *rest = rest->substr(colon + 1);
   return w;
 }
 
@@ -453,12 +454,10 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "': expected blended:<w>[:time|:path[<scale_m>]]:<policy>, w in "
                               "[0, 1], scale_m > 0";
     std::string rest = spec.substr(8);
-    size_t colon = 0;
     PlanBlendOptions options;
-    options.weight_previous = LeadingWeight(rest, usage, &colon);
-    rest = rest.substr(colon + 1);
+    options.weight_previous = TakeLeadingWeight(&rest, usage);
     options.mode = PlanBlendMode::kTime;
-    colon = rest.find(':');
+    const size_t colon = rest.find(':');
     const std::string word = colon == std::string::npos ? "" : rest.substr(0, colon);
     if (word == "time") {
       rest = rest.substr(colon + 1);
@@ -496,10 +495,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "leadkeep:<p>[:track<K>]:<policy>, p in [0, 1] (the lead head's "
                               "least probability), V in (0, 30] m/s, K 2 to 10 plans";
     std::string rest = spec.substr(9);
-    size_t colon = 0;
     LeadStopOptions options;
-    options.min_probability = LeadingWeight(rest, usage, &colon);
-    rest = rest.substr(colon + 1);
+    options.min_probability = TakeLeadingWeight(&rest, usage);
     int track_plans = 0;
     double value = 0.0;
     if (keep) {
@@ -525,21 +522,16 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     const std::string usage = "policy '" + spec +
                               "': expected ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy>,"
                               " w in [0, 1] (the guide's weight), scale_m > 0";
-    const std::string rest = spec.substr(9);
-    size_t colon = 0;
-    const double w = LeadingWeight(rest, usage, &colon);
+    std::string rest = spec.substr(9);
+    const double w = TakeLeadingWeight(&rest, usage);
     double gate_scale_m = 0.0;
-    if (rest.compare(colon + 1, 4, "gate") == 0) {
-      const size_t next = rest.find(':', colon + 1);
-      if (next == std::string::npos) throw std::invalid_argument(usage);
-      gate_scale_m = WholeNumberOrNaN(rest.substr(colon + 5, next - colon - 5));
-      if (!(gate_scale_m > 0.0)) throw std::invalid_argument(usage);
-      colon = next;
+    if (NumberedWord(&rest, "gate", &gate_scale_m) && !(gate_scale_m > 0.0)) {
+      throw std::invalid_argument(usage);
     }
-    if (colon + 1 >= rest.size() || rest[colon + 1] != '[') throw std::invalid_argument(usage);
+    if (rest.empty() || rest[0] != '[') throw std::invalid_argument(usage);
     // The guide's spec runs to the ']' that closes its '[' (it may hold brackets of its own).
     size_t close = std::string::npos;
-    for (size_t i = colon + 1, depth = 0; i < rest.size(); ++i) {
+    for (size_t i = 0, depth = 0; i < rest.size(); ++i) {
       if (rest[i] == '[') ++depth;
       if (rest[i] == ']' && --depth == 0) {
         close = i;
@@ -549,7 +541,7 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
     if (close == std::string::npos || close + 1 >= rest.size() || rest[close + 1] != ':') {
       throw std::invalid_argument(usage);
     }
-    const std::string guide = rest.substr(colon + 2, close - colon - 2);
+    const std::string guide = rest.substr(1, close - 1);
     const std::string base = rest.substr(close + 2);
     return std::make_unique<EnsemblePolicy>(MakePolicy(base), MakePolicy(guide), w, gate_scale_m,
                                             spec.substr(0, spec.size() - base.size()));
