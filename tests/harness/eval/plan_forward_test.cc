@@ -11,16 +11,12 @@
 
 #include "harness/eval/policy.h"
 #include "scoring/trajectory_sim.h"
+#include "tests/harness/eval/plan_along_x.h"
 
 namespace wrft::harness {
 namespace {
 
-// 8 poses 0.5 s apart with these x (m), straight along +x.
-Trajectory Straight(const std::vector<double>& x_m) {
-  std::vector<TrajectoryPoint> pts;
-  for (size_t i = 0; i < x_m.size(); ++i) pts.push_back({0.5 * (i + 1), x_m[i], 0.0, 0.0});
-  return Trajectory(std::move(pts));
-}
+using testing::PlanAlongX;
 
 // The smallest x (m) of the tracked motion of `plan` from a standing ego at the origin.
 double LeastTrackedX(const Trajectory& plan) {
@@ -50,7 +46,7 @@ TEST(PlanForward, APlanThatNeverBacksUpIsHandedOnBitForBit) {
 }
 
 TEST(PlanForward, APlanBackingUpFromStandstillStandsAndTheTrackerNoLongerReverses) {
-  const Trajectory backing = Straight({-0.1, -0.4, -0.9, -1.6, -2.5, -3.4, -4.3, -5.2});
+  const Trajectory backing = PlanAlongX({-0.1, -0.4, -0.9, -1.6, -2.5, -3.4, -4.3, -5.2});
   ASSERT_LT(LeastTrackedX(backing), -2.0);  // the tracker drives the raw plan backwards
   const Trajectory held = HoldForward(backing);
   for (size_t i = 0; i < held.size(); ++i) {
@@ -64,7 +60,7 @@ TEST(PlanForward, APlanBackingUpFromStandstillStandsAndTheTrackerNoLongerReverse
 
 TEST(PlanForward, PosesAheadOfWhereThePlanStandsStayAsPlanned) {
   // Backs up 1 m, then drives on past its start; then one pose falls back behind the last kept.
-  const Trajectory plan = Straight({-0.5, -1.0, -0.5, 0.5, 2.0, 1.5, 3.0, 4.0});
+  const Trajectory plan = PlanAlongX({-0.5, -1.0, -0.5, 0.5, 2.0, 1.5, 3.0, 4.0});
   const Trajectory held = HoldForward(plan);
   const std::vector<double> want = {0.0, 0.0, 0.0, 0.5, 2.0, 2.0, 3.0, 4.0};
   for (size_t i = 0; i < want.size(); ++i) EXPECT_EQ(held[i].x_m, want[i]) << "pose " << i;
@@ -85,7 +81,7 @@ TEST(PlanForward, BehindIsMeasuredAlongTheKeptPoseHeading) {
 
 TEST(PlanForward, AnInvalidPlanIsHandedOnAsItIs) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const Trajectory plan = Straight({-1.0, nan, -2.0, -3.0, -4.0, -5.0, -6.0, -7.0});
+  const Trajectory plan = PlanAlongX({-1.0, nan, -2.0, -3.0, -4.0, -5.0, -6.0, -7.0});
   const Trajectory held = HoldForward(plan);
   EXPECT_EQ(held[0].x_m, -1.0);
   EXPECT_TRUE(std::isnan(held[1].x_m));
@@ -96,7 +92,7 @@ class BackingPolicy final : public Policy {
  public:
   std::string Name() const override { return "backing"; }
   PolicyPlan Plan(const Observation&) override {
-    return {Straight({-0.5, -1.0, -1.5, -2.0, -2.5, -3.0, -3.5, -4.0}), {}, {}, {}};
+    return {PlanAlongX({-0.5, -1.0, -1.5, -2.0, -2.5, -3.0, -3.5, -4.0}), {}, {}, {}};
   }
 };
 

@@ -8,20 +8,17 @@
 #include <limits>
 #include <vector>
 
+#include "tests/harness/eval/plan_along_x.h"
+
 namespace wrft::harness {
 namespace {
 
-// 8 poses 0.5 s apart with these x (m), straight along +x.
-Trajectory Straight(const std::vector<double>& x_m) {
-  std::vector<TrajectoryPoint> pts;
-  for (size_t i = 0; i < x_m.size(); ++i) pts.push_back({0.5 * (i + 1), x_m[i], 0.0, 0.0});
-  return Trajectory(std::move(pts));
-}
+using testing::PlanAlongX;
 
 const LeadStopOptions kOptions;  // p >= 0.9, standing below 3 m/s, bumper 4.049 m, margin 1 m
 
 TEST(LeadStop, APlanDrivingIntoAStandingLeadStopsWithItsBumperAMetreShort) {
-  const Trajectory plan = Straight({5, 10, 15, 20, 25, 30, 35, 40});
+  const Trajectory plan = PlanAlongX({5, 10, 15, 20, 25, 30, 35, 40});
   const Trajectory out = KeepBehindLead(plan, 0.95, 20.0, 0.5, kOptions);
   const double stop_m = 20.0 - 4.049 - 1.0;
   ASSERT_EQ(out.size(), plan.size());
@@ -33,7 +30,7 @@ TEST(LeadStop, APlanDrivingIntoAStandingLeadStopsWithItsBumperAMetreShort) {
 }
 
 TEST(LeadStop, ItLeavesThePlanWhenTheHeadIsUnsureOrTheLeadMovesOrThePlanStopsShort) {
-  const Trajectory plan = Straight({5, 10, 15, 20, 25, 30, 35, 40});
+  const Trajectory plan = PlanAlongX({5, 10, 15, 20, 25, 30, 35, 40});
   auto same = [&](const Trajectory& t) {
     for (size_t i = 0; i < t.size(); ++i) {
       if (t[i].x_m != plan[i].x_m || t[i].y_m != plan[i].y_m) return false;
@@ -51,7 +48,7 @@ TEST(LeadStop, ItLeavesThePlanWhenTheHeadIsUnsureOrTheLeadMovesOrThePlanStopsSho
 
 TEST(LeadStop, ALeadCloserThanTheBumperHoldsThePlanAtTheEgo) {
   const Trajectory out =
-      KeepBehindLead(Straight({1, 2, 3, 4, 5, 6, 7, 8}), 1.0, 3.0, 0.0, kOptions);
+      KeepBehindLead(PlanAlongX({1, 2, 3, 4, 5, 6, 7, 8}), 1.0, 3.0, 0.0, kOptions);
   for (size_t i = 0; i < out.size(); ++i) {
     EXPECT_EQ(out[i].x_m, 0.0);
     EXPECT_EQ(out[i].yaw_rad, 0.0);
@@ -112,7 +109,7 @@ TEST(LeadKeep, APlanStaysShortOfWhereAMovingLeadWillBe) {
   keep.standing_below_mps = std::numeric_limits<double>::infinity();
   // 10 m/s behind a lead 10 m ahead driving 5 m/s: pose i at t = 0.5 (i + 1) may be at most
   // 10 + 5 t - 5.049 m along.
-  const Trajectory plan = Straight({5, 10, 15, 20, 25, 30, 35, 40});
+  const Trajectory plan = PlanAlongX({5, 10, 15, 20, 25, 30, 35, 40});
   const Trajectory out = KeepBehindLead(plan, 0.95, 10.0, 5.0, keep);
   for (size_t i = 0; i < out.size(); ++i) {
     EXPECT_NEAR(out[i].x_m, std::min(plan[i].x_m, 10.0 + 5.0 * plan[i].t_s - 5.049), 1e-12) << i;
