@@ -76,4 +76,17 @@ double LeadGapTrack::Add(double time_s, double gap_m, double ego_speed_mps) {
   return std::max(0.0, mv + stg / stt);
 }
 
+double LeadSpeedReader::Read(double time_s, double probability, double gap_m, double head_speed_mps,
+                             double ego_speed_mps) {
+  if (check_ == LeadSpeedCheck::kHeadOnly) return head_speed_mps;
+  const bool sure = probability >= min_probability_;
+  if (!(time_s > last_time_s_) || !sure) track_.Lose();  // a new episode, or the lead is lost
+  last_time_s_ = time_s;
+  if (!sure) return head_speed_mps;
+  const double tracked = track_.Add(time_s, gap_m, ego_speed_mps);
+  if (std::isnan(tracked)) return head_speed_mps;  // fewer than two plans tracked
+  return check_ == LeadSpeedCheck::kLowerOfBoth ? std::min(head_speed_mps, tracked)
+                                                : std::max(head_speed_mps, tracked);
+}
+
 }  // namespace wrft::harness

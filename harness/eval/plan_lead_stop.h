@@ -5,6 +5,7 @@
 #pragma once
 
 #include <deque>
+#include <limits>
 
 #include "core/trajectory.h"
 
@@ -50,6 +51,33 @@ class LeadGapTrack {
   };
   int plans_;
   std::deque<Entry> entries_;
+};
+
+// Which speed a plan is kept behind: the head's alone, or the lower or the higher of the head's
+// and its gap track's (LeadGapTrack).
+enum class LeadSpeedCheck {
+  kHeadOnly,
+  kLowerOfBoth,   // leadkeep:/leadstop: track<K>: a standing car the head calls moving is caught
+  kHigherOfBoth,  // leadstop: confirm<K>: a car counts as standing only when both say so
+};
+
+// The lead speed for each plan of a closed loop, called once per plan in time order. With a
+// check other than kHeadOnly it tracks the head's gaps over the last `plans` plans: the track
+// restarts at a new episode (a time not after the last call's) and whenever the head is unsure
+// (probability below min_probability; such a plan returns the head's speed), and while it holds
+// fewer than two plans the head's speed is returned.
+class LeadSpeedReader {
+ public:
+  LeadSpeedReader(LeadSpeedCheck check, int plans, double min_probability)
+      : check_(check), track_(plans), min_probability_(min_probability) {}
+  double Read(double time_s, double probability, double gap_m, double head_speed_mps,
+              double ego_speed_mps);
+
+ private:
+  LeadSpeedCheck check_;
+  LeadGapTrack track_;
+  double min_probability_;
+  double last_time_s_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace wrft::harness

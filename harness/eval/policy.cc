@@ -210,18 +210,17 @@ class ForwardPolicy final : public WrappingPolicy {
 
 // Another policy's plans kept behind the lead its lead head sees (plan_lead_stop.h): stopped
 // short of one said to move slower than options.standing_below_mps (leadstop:, 3 m/s unless
-// below<V>) or short of where it will be at its speed (leadkeep:), that speed with
-// track_plans > 0 the lower of the head's and its gap track's (LeadGapTrack). The wrapped policy
-// must report a lead (PolicyPlan::lead: a WorldRFT checkpoint with the lead head); one without it
-// is refused at its first plan. spec_prefix names it.
+// below<V>) or short of where it will be at its speed (leadkeep:), that speed read by a
+// LeadSpeedReader (the head's, or with track<K> / confirm<K> the lower / higher of the head's and
+// its gap track's). The wrapped policy must report a lead (PolicyPlan::lead: a WorldRFT checkpoint
+// with the lead head); one without it is refused at its first plan. spec_prefix names it.
 class LeadStopPolicy final : public WrappingPolicy {
  public:
-  LeadStopPolicy(std::unique_ptr<Policy> base, const LeadStopOptions& options, int track_plans,
-                 const std::string& spec_prefix)
+  LeadStopPolicy(std::unique_ptr<Policy> base, const LeadStopOptions& options, LeadSpeedCheck check,
+                 int track_plans, const std::string& spec_prefix)
       : WrappingPolicy(std::move(base), spec_prefix),
         options_(options),
-        track_plans_(track_plans),
-        track_(track_plans) {}
+        speed_(check, track_plans, options.min_probability) {}
   PolicyPlan Plan(const Observation& o) override {
     PolicyPlan p = base_->Plan(o);
     if (!p.lead) {
@@ -231,26 +230,15 @@ class LeadStopPolicy final : public WrappingPolicy {
     }
     LeadStopOptions options = options_;
     if (o.scorer_config) options.front_length_m = o.scorer_config->vehicle.front_length_m;
-    double speed_mps = p.lead->speed_mps;
-    if (track_plans_ > 0) {
-      if (!(o.time_s > last_time_s_) || !(p.lead->probability >= options.min_probability)) {
-        track_.Lose();  // a new episode, or the lead is lost
-      }
-      last_time_s_ = o.time_s;
-      if (p.lead->probability >= options.min_probability) {
-        const double tracked = track_.Add(o.time_s, p.lead->gap_m, o.ego.velocity_body_mps.x);
-        if (tracked < speed_mps) speed_mps = tracked;  // NaN (too few plans) keeps the head's
-      }
-    }
+    const double speed_mps = speed_.Read(o.time_s, p.lead->probability, p.lead->gap_m,
+                                         p.lead->speed_mps, o.ego.velocity_body_mps.x);
     p.traj_ego = KeepBehindLead(p.traj_ego, p.lead->probability, p.lead->gap_m, speed_mps, options);
     return p;
   }
 
  private:
   LeadStopOptions options_;
-  int track_plans_;
-  LeadGapTrack track_;
-  double last_time_s_ = std::numeric_limits<double>::infinity();
+  LeadSpeedReader speed_;
 };
 
 // One policy's plans moved by a weight across the path of another's plan of the same tick (an
@@ -488,31 +476,37 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                                            spec.substr(0, spec.size() - rest.size()));
   }
   if (spec.rfind("leadstop:", 0) == 0 || spec.rfind("leadkeep:", 0) == 0) {
-    // leadstop:<p>[:below<V>]:<policy> or leadkeep:<p>[:track<K>]:<policy>
+    // leadstop:<p>[:below<V>][:track<K>|:confirm<K>]:<policy> or leadkeep:<p>[:track<K>]:<policy>
     const bool keep = spec.rfind("leadkeep:", 0) == 0;
     const std::string usage = "policy '" + spec +
-                              "': expected leadstop:<p>[:below<V>]:<policy> or "
-                              "leadkeep:<p>[:track<K>]:<policy>, p in [0, 1] (the lead head's "
+                              "': expected leadstop:<p>[:below<V>][:track<K>|:confirm<K>]:<policy> "
+                              "or leadkeep:<p>[:track<K>]:<policy>, p in [0, 1] (the lead head's "
                               "least probability), V in (0, 30] m/s, K 2 to 10 plans";
     std::string rest = spec.substr(9);
     LeadStopOptions options;
     options.min_probability = TakeLeadingWeight(&rest, usage);
-    int track_plans = 0;
     double value = 0.0;
     if (keep) {
       options.lead_keeps_speed = true;
       options.standing_below_mps = std::numeric_limits<double>::infinity();
-      if (NumberedWord(&rest, "track", &value)) {
-        if (!(value >= 2 && value <= 10 && value == std::floor(value))) {
-          throw std::invalid_argument(usage);
-        }
-        track_plans = static_cast<int>(value);
-      }
     } else if (NumberedWord(&rest, "below", &value)) {
       if (!(value > 0.0 && value <= 30.0)) throw std::invalid_argument(usage);
       options.standing_below_mps = value;
     }
-    return std::make_unique<LeadStopPolicy>(MakePolicy(rest), options, track_plans,
+    LeadSpeedCheck check = LeadSpeedCheck::kHeadOnly;
+    int track_plans = 0;
+    if (NumberedWord(&rest, "track", &value)) {
+      check = LeadSpeedCheck::kLowerOfBoth;
+    } else if (!keep && NumberedWord(&rest, "confirm", &value)) {
+      check = LeadSpeedCheck::kHigherOfBoth;
+    }
+    if (check != LeadSpeedCheck::kHeadOnly) {
+      if (!(value >= 2 && value <= 10 && value == std::floor(value))) {
+        throw std::invalid_argument(usage);
+      }
+      track_plans = static_cast<int>(value);
+    }
+    return std::make_unique<LeadStopPolicy>(MakePolicy(rest), options, check, track_plans,
                                             spec.substr(0, spec.size() - rest.size()));
   }
   if (spec.rfind("forward:", 0) == 0) {  // forward:<policy>
@@ -586,7 +580,8 @@ std::unique_ptr<Policy> MakePolicy(const std::string& spec) {
                               "blended:<w>[:time|:path[<scale_m>]]:<policy>, "
                               "ensemble:<w>[:gate<scale_m>]:[<guide policy>]:<policy>, "
                               "tracked:<iterations>[:across]:<policy>, forward:<policy>, "
-                              "leadstop:<p>[:below<V>]:<policy>, leadkeep:<p>[:track<K>]:<policy> or "
+                              "leadstop:<p>[:below<V>][:track<K>|:confirm<K>]:<policy>, "
+                              "leadkeep:<p>[:track<K>]:<policy> or "
                               "python:<file.py>:<class>");
 }
 

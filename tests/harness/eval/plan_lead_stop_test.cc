@@ -40,10 +40,10 @@ TEST(LeadStop, ItLeavesThePlanWhenTheHeadIsUnsureOrTheLeadMovesOrThePlanStopsSho
   EXPECT_TRUE(same(KeepBehindLead(plan, 0.89, 20.0, 0.0, kOptions)));  // unsure
   EXPECT_TRUE(same(KeepBehindLead(plan, 1.0, 20.0, 3.0, kOptions)));   // moves
   EXPECT_TRUE(same(KeepBehindLead(plan, 1.0, 50.0, 0.0, kOptions)));   // beyond the plan
-  EXPECT_TRUE(same(KeepBehindLead(plan, std::numeric_limits<double>::quiet_NaN(), 20.0,
-                                           0.0, kOptions)));
-  EXPECT_TRUE(same(KeepBehindLead(
-      plan, 1.0, std::numeric_limits<double>::infinity(), 0.0, kOptions)));
+  EXPECT_TRUE(
+      same(KeepBehindLead(plan, std::numeric_limits<double>::quiet_NaN(), 20.0, 0.0, kOptions)));
+  EXPECT_TRUE(
+      same(KeepBehindLead(plan, 1.0, std::numeric_limits<double>::infinity(), 0.0, kOptions)));
 }
 
 TEST(LeadStop, ALeadCloserThanTheBumperHoldsThePlanAtTheEgo) {
@@ -143,6 +143,35 @@ TEST(LeadGapTrack, ItReadsTheLeadsSpeedFromTheGapsAndTheEgosSpeed) {
   LeadGapTrack fast(2);
   fast.Add(0.0, 20.0, 2.0);
   EXPECT_EQ(fast.Add(0.5, 17.0, 2.0), 0.0);
+}
+
+// The speed a plan is kept behind, plan by plan: the head's, the lower of the head's and the gap
+// track's (a standing car the head calls moving is caught), or the higher (a car counts as standing
+// only when both say so). An unsure head or a new episode restarts the track.
+TEST(LeadSpeedReader, ItCombinesTheHeadWithItsGapTrackAsAsked) {
+  // The ego at 8 m/s behind a standing car (the gap shrinks 4 m per 0.5 s) that the head says
+  // moves at 6 m/s.
+  LeadSpeedReader head(LeadSpeedCheck::kHeadOnly, 3, 0.9);
+  LeadSpeedReader lower(LeadSpeedCheck::kLowerOfBoth, 3, 0.9);
+  for (LeadSpeedReader* r : {&head, &lower}) EXPECT_EQ(r->Read(1.0, 0.95, 30.0, 6.0, 8.0), 6.0);
+  EXPECT_EQ(head.Read(1.5, 0.95, 26.0, 6.0, 8.0), 6.0);
+  EXPECT_NEAR(lower.Read(1.5, 0.95, 26.0, 6.0, 8.0), 0.0, 1e-9);
+  // An unsure head: its own speed, and the track starts again (one plan is not a track).
+  EXPECT_EQ(lower.Read(2.0, 0.5, 22.0, 6.0, 8.0), 6.0);
+  EXPECT_EQ(lower.Read(2.5, 0.95, 18.0, 6.0, 8.0), 6.0);
+  EXPECT_NEAR(lower.Read(3.0, 0.95, 14.0, 6.0, 8.0), 0.0, 1e-9);
+  // A new episode (time not after the last plan's) starts again too.
+  EXPECT_EQ(lower.Read(0.0, 0.95, 10.0, 6.0, 8.0), 6.0);
+
+  // The ego at 8 m/s behind a car at 8 m/s (the gap stays) that the head says stands.
+  LeadSpeedReader higher(LeadSpeedCheck::kHigherOfBoth, 3, 0.9);
+  EXPECT_EQ(higher.Read(1.0, 0.95, 20.0, 0.5, 8.0), 0.5);
+  EXPECT_NEAR(higher.Read(1.5, 0.95, 20.0, 0.5, 8.0), 8.0, 1e-9);
+  EXPECT_NEAR(higher.Read(2.0, 0.95, 20.0, 0.5, 8.0), 8.0, 1e-9);
+  // Both saying it stands: it stands.
+  LeadSpeedReader both(LeadSpeedCheck::kHigherOfBoth, 3, 0.9);
+  both.Read(1.0, 0.95, 30.0, 0.5, 8.0);
+  EXPECT_EQ(both.Read(1.5, 0.95, 26.0, 0.5, 8.0), 0.5);
 }
 
 }  // namespace

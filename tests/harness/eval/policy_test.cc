@@ -40,7 +40,7 @@ TEST(PdmClosedPolicy, TheCenterlineTeacherIsPrivilegedAndLeavesTheCentreOnlyForA
   margin.centerline_margin = 0.1;
   const scoring::PdmClosedPlan by_hand = scoring::PlanPdmClosed(scorer, margin);
   EXPECT_NEAR(b.points().back().y_m, 0.0, 0.05);  // on the centre
-  EXPECT_LT(by_hand.chosen, 5);                    // a centerline proposal
+  EXPECT_LT(by_hand.chosen, 5);                   // a centerline proposal
   EXPECT_EQ(b.points().back().y_m, by_hand.traj_ego.points().back().y_m);
   EXPECT_EQ(b.points().back().x_m, by_hand.traj_ego.points().back().x_m);
 
@@ -56,7 +56,8 @@ TEST(PdmClosedPolicy, TheCenterlineTeacherIsPrivilegedAndLeavesTheCentreOnlyForA
 TEST(LeadPolicies, TheirSpecsParseAndAPolicyWithoutALeadHeadIsRefused) {
   for (const std::string spec :
        {"leadkeep:0.9:tracked:2:pdm-closed", "leadkeep:0.9:track3:pdm-closed",
-        "leadstop:0.5:tracked:2:across:pdm-closed", "leadstop:0.9:below5:pdm-closed"}) {
+        "leadstop:0.5:tracked:2:across:pdm-closed", "leadstop:0.9:below5:pdm-closed",
+        "leadstop:0.9:below5:confirm3:pdm-closed", "leadstop:0.9:track4:tracked:2:pdm-closed"}) {
     const auto policy = MakePolicy(spec);
     EXPECT_EQ(policy->Name(), spec);
     EXPECT_TRUE(policy->Privileged());  // what the wrapped one needs
@@ -70,9 +71,11 @@ TEST(LeadPolicies, TheirSpecsParseAndAPolicyWithoutALeadHeadIsRefused) {
       EXPECT_NE(std::string(e.what()).find("lead_head: true"), std::string::npos) << e.what();
     }
   }
-  for (const std::string bad : {"leadkeep:0.9:track1:pdm-closed", "leadkeep:0.9:track11:pdm-closed",
-                                "leadstop:1.5:pdm-closed", "leadkeep:pdm-closed",
-                                "leadstop:0.9:below0:pdm-closed", "leadstop:0.9:below5"}) {
+  for (const std::string bad :
+       {"leadkeep:0.9:track1:pdm-closed", "leadkeep:0.9:track11:pdm-closed",
+        "leadstop:1.5:pdm-closed", "leadkeep:pdm-closed", "leadstop:0.9:below0:pdm-closed",
+        "leadstop:0.9:below5", "leadstop:0.9:confirm1:pdm-closed",
+        "leadkeep:0.9:confirm3:pdm-closed", "leadstop:0.9:below5:confirm11:pdm-closed"}) {
     EXPECT_THROW(MakePolicy(bad), std::invalid_argument) << bad;
   }
 }
