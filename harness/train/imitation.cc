@@ -286,6 +286,8 @@ struct HeadFit {
   std::string csv_suffix;  // ".variance"
   std::vector<std::string> figures;
   std::function<torch::nn::Module&(model::WorldRft&)> head;
+  // Refuses a checkpoint whose config lacks the head (throws); none: every config has it.
+  std::function<void(const model::WorldRftConfig&)> check_config;
   std::function<std::pair<torch::Tensor, std::map<std::string, double>>(
       model::WorldRft&, const TensorDataset&, const model::WorldRftConfig&, const torch::Tensor&)>
       loss;
@@ -303,6 +305,7 @@ int RunHeadFit(const HeadFit& fit, const VarianceFitOptions& o, std::ostream& ou
   torch::set_num_threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency()));
   torch::manual_seed(o.seed);
   const model::WorldRftConfig cfg = model::ReadCheckpointConfig(o.init_path);
+  if (fit.check_config) fit.check_config(cfg);
   const TensorDataset data = LoadTensorDatasets(o.data_dirs, 20);
   CheckDatasetFitsConfig(data, cfg, o.data_dirs.front());
   model::WorldRft net = model::LoadCheckpoint(o.init_path, harness::LayoutForConfig(cfg));
@@ -388,15 +391,16 @@ int RunTrainVariance(const VarianceFitOptions& o, std::ostream& out) {
 }
 
 int RunTrainLead(const VarianceFitOptions& o, std::ostream& out) {
-  const model::WorldRftConfig cfg = model::ReadCheckpointConfig(o.init_path);
-  if (!cfg.lead_head) {
-    throw std::invalid_argument("wrft train-lead: '" + o.init_path +
-                                "' has no lead head (its config's lead_head is false)");
-  }
   HeadFit fit;
   fit.verb = "train-lead";
   fit.what = "the lead head";
   fit.csv_suffix = ".lead";
+  fit.check_config = [&o](const model::WorldRftConfig& cfg) {
+    if (!cfg.lead_head) {
+      throw std::invalid_argument("wrft train-lead: '" + o.init_path +
+                                  "' has no lead head (its config's lead_head is false)");
+    }
+  };
   // Of the samples with a lead standing (label speed below 1 m/s) within 30 m: the share the
   // head calls there (p >= 0.5) and slower than 5 m/s, leadstop:'s reading.
   fit.figures = {"standing_called"};

@@ -42,6 +42,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 fs::path TempDir(const std::string& name) {
   const fs::path p = fs::temp_directory_path() /
@@ -537,12 +538,9 @@ TEST(RftSettings, AFlagTheRunDidNotRecordIsItsDefault) {
   EXPECT_TRUE(CheckRftSettings(o, path));
   RftOptions other = o;
   other.ttc_reward = 0.5;
-  try {
-    CheckRftSettings(other, path);
-    ADD_FAILURE() << "accepted --ttc-reward 0.5 against a run that had none";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("--ttc-reward: 0.0 when it started, 0.5 now"));
-  }
+  EXPECT_THAT([&] { CheckRftSettings(other, path); },  // against a run that had none
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("--ttc-reward: 0.0 when it started, 0.5 now")));
   fs::remove_all(dir);
 }
 
@@ -829,12 +827,8 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
   {
     VarianceFitOptions none = v;
     none.out_path = (dir / "lead_none.ckpt").string();
-    try {
-      RunTrainLead(none, log);
-      ADD_FAILURE() << "train-lead ran on a checkpoint without a lead head";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_THAT(e.what(), HasSubstr("has no lead head"));
-    }
+    EXPECT_THAT([&] { RunTrainLead(none, log); },
+                ThrowsMessage<std::invalid_argument>(HasSubstr("has no lead head")));
     TrainOptions with_lead = t;
     with_lead.config = "tiny_previous_frame_lead";
     with_lead.init_path = t.out_path;
@@ -1180,12 +1174,8 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     EXPECT_THAT(refusal(too_many), HasSubstr("--best 3 must lie in 1..2"));
     AverageOptions junk = avg;
     junk.inputs[1] = (dir / "rft_points.rft.csv").string();
-    try {
-      RunAverage(junk, avg_log);
-      ADD_FAILURE() << "a CSV was averaged as a checkpoint";
-    } catch (const model::CheckpointError& e) {
-      EXPECT_THAT(e.what(), HasSubstr("rft_points.rft.csv"));
-    }
+    EXPECT_THAT([&] { RunAverage(junk, avg_log); },  // a CSV is not a checkpoint
+                ThrowsMessage<model::CheckpointError>(HasSubstr("rft_points.rft.csv")));
   }
   // --speed-spread: the same point noise plus each sample driven at 1 + z times the mean plan's
   // speed, z ~ N(0, 0.5^2): where the mean plan drives, the last point strays about 0.4 of its
