@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -107,6 +108,23 @@ class Fields {
     if (!(v >= 0.0)) Fail(map[key], Join(path, key), "must be >= 0");
     return v;
   }
+  // A seed: a whole number in [0, 2^64), read exactly (a double would round seeds above 2^53).
+  uint64_t SeedOr(const YAML::Node& map, const std::string& key, const std::string& path,
+                  uint64_t fallback) const {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull()) return fallback;
+    if (n.IsScalar()) {
+      const std::string& text = n.Scalar();
+      uint64_t v = 0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (ec == std::errc() && end == text.data() + text.size()) return v;
+    }
+    const double v = Number(n, Join(path, key));  // 1e3, 12.0: whole numbers written otherwise
+    if (!(v >= 0.0 && v < 18446744073709551616.0) || v != std::floor(v)) {
+      Fail(n, Join(path, key), "must be a whole number from 0 to 18446744073709551615");
+    }
+    return static_cast<uint64_t>(v);
+  }
   // A value in [lo, hi] ((lo, hi] when !lo_inclusive), finite; the error names the range.
   double InRangeOr(const YAML::Node& map, const std::string& key, const std::string& path,
                    double fallback, double lo, double hi, bool lo_inclusive,
@@ -199,11 +217,7 @@ ScenarioSpec ParseScenario(const YAML::Node& doc, const Fields& f) {
   // A plan covers 4 s: a longer period would execute past its end.
   s.planning_period_s = f.InRangeOr(doc, "planning_period_s", "", s.planning_period_s, 0.0, 4.0,
                                     false, "s (the plan's 4 s horizon)");
-  const double seed = f.NonNegativeOr(doc, "seed", "", 0.0);
-  if (seed != static_cast<double>(static_cast<uint64_t>(seed))) {
-    f.Fail(doc["seed"], "seed", "must be a whole number");
-  }
-  s.seed = static_cast<uint64_t>(seed);
+  s.seed = f.SeedOr(doc, "seed", "", 0);
   if (doc["mode"].IsDefined()) {
     try {
       s.mode = EvalModeFromString(f.String(doc["mode"], "mode"));
@@ -396,7 +410,7 @@ std::vector<ScenarioSpec> LoadFamilyFileUnchecked(const std::string& path, int c
   const YAML::Node base = f.Required(doc, "base", "");
   const int count =
       count_override >= 0 ? count_override : f.WholeInRangeOr(doc, "count", "", 1, 1, kMaxCount);
-  const uint64_t seed_base = static_cast<uint64_t>(f.NonNegativeOr(doc, "seed_base", "", 0.0));
+  const uint64_t seed_base = f.SeedOr(doc, "seed_base", "", 0);
   {
     // Validate base once where its nodes still carry their line numbers (clones do not), so an
     // unknown or bad field of base points at its own line.

@@ -214,7 +214,7 @@ add_test(NAME sumo_gui_run_in_xvfb
 set_tests_properties(sumo_gui_run_in_xvfb PROPERTIES TIMEOUT 300)
 
 wrft_add_test(scenarios_test
-  SOURCES scenarios/scenario_loader_test.cc
+  SOURCES scenarios/scenario_loader_test.cc scenarios/scenario_writer_test.cc
   LIBS wrft_scenarios)
 
 # Every shipped suite loads and each scenario runs 2 s in SUMO.

@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
   scen_rank->add_option("--hard", rank_hard, "How many of the hardest go to --out-hard");
   scen_rank->add_option("--out-tagged", rank_tagged, "Every scenario, tagged by difficulty");
   scen_rank->add_option("--out-hard", rank_hard_out, "The hardest scenarios");
-  CLI::App* scen_show = scen->add_subcommand("show", "Print a scenario's resolved parameters");
+  CLI::App* scen_show = scen->add_subcommand(
+      "show", "Print one scenario of a suite as a scenario file (it loads back unchanged)");
   scen_show->add_option("--suite", scen_suite, "Suite name or file")->required();
   scen_show->add_option("scenario", scen_name, "Scenario name")->required();
 

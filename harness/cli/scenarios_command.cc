@@ -15,6 +15,7 @@
 
 #include "harness/sim/world.h"
 #include "scenarios/scenario_loader.h"
+#include "scenarios/scenario_writer.h"
 
 namespace wrft::harness {
 
@@ -191,28 +192,7 @@ int RunScenariosRank(const std::string& suite_name, const std::vector<std::strin
 int RunScenariosShow(const std::string& suite, const std::string& name, std::ostream& out) {
   for (const scenarios::ScenarioSpec& s : scenarios::LoadSuite(suite).scenarios) {
     if (s.name != name) continue;
-    out << "name: " << s.name << "\nsource: " << s.source << "\nfamily: " << s.family
-        << "\nnetwork: " << s.network_path << "\nmode: " << scenarios::EvalModeName(s.mode)
-        << "\nseed: " << s.seed << "\nduration_s: " << s.duration_s
-        << "\nplanning_period_s: " << s.planning_period_s << "\ntags: [" << Join(s.tags)
-        << "]\ntraffic:\n  warmup_s: " << s.warmup_s << "\n  flows:\n";
-    for (const auto& f : s.flows) {
-      out << "    - {from: " << f.from_edge << ", to: " << f.to_edge
-          << ", vehicles_per_hour: " << f.vehicles_per_hour << ", type: " << f.vehicle_type
-          << ", depart_lane: " << f.depart_lane << "}\n";
-    }
-    out << "  pedestrians:\n";
-    for (const auto& p : s.pedestrian_flows) {
-      out << "    - {from: " << p.from_edge << ", to: " << p.to_edge
-          << ", persons_per_hour: " << p.persons_per_hour << "}\n";
-    }
-    out << "ego:\n  route: [" << Join(s.ego.route_edges)
-        << "]\n  start: {lane: " << s.ego.start_lane_index
-        << ", position_m: " << s.ego.start_position_m << ", speed_mps: " << s.ego.start_speed_mps
-        << "}\nevents:\n";
-    for (const auto& e : s.events) {
-      out << "  - {type: " << e.type << ", time_s: " << e.time_s << "}\n";
-    }
+    out << scenarios::ScenarioToYaml(s);
     return 0;
   }
   throw std::runtime_error("no scenario '" + name + "' in suite '" + suite +

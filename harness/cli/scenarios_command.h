@@ -1,5 +1,5 @@
 // `wrft scenarios list|check|show`: what suites and scenarios exist, whether their files are
-// valid (and, with --run, whether SUMO runs them), and a scenario's resolved parameters.
+// valid (and, with --run, whether SUMO runs them), and one scenario as a file that loads back.
 #pragma once
 
 #include <iosfwd>

@@ -77,6 +77,24 @@ TEST_F(ScenarioFiles, LoadsEveryField) {
   EXPECT_TRUE(fs::path(s.network_path).is_absolute());
 }
 
+TEST_F(ScenarioFiles, SeedsAreReadExactlyAndMustBeWholeNumbers) {
+  std::string big = kValid;
+  big.replace(big.find("seed: 4"), 7, "seed: 18446744073709551000");
+  EXPECT_EQ(LoadScenarioFile(Write("big.yaml", big)).seed, 18446744073709551000ull);
+  std::string sci = kValid;
+  sci.replace(sci.find("seed: 4"), 7, "seed: 1e3");
+  EXPECT_EQ(LoadScenarioFile(Write("sci.yaml", sci)).seed, 1000u);
+  for (const char* bad : {"-1", "1.5", "1e30", ".nan", "four"}) {
+    std::string text = kValid;
+    text.replace(text.find("seed: 4"), 7, std::string("seed: ") + bad);
+    const std::string why = ErrorOf(Write("seed.yaml", text));
+    EXPECT_THAT(why, HasSubstr("seed.yaml:4: seed: ")) << bad;
+    EXPECT_THAT(why, ::testing::AnyOf(HasSubstr("must be a whole number from 0 to"),
+                                      HasSubstr("expected a number, got 'four'")))
+        << bad;
+  }
+}
+
 TEST_F(ScenarioFiles, TypeErrorNamesFileLineAndField) {
   std::string text = kValid;
   text.replace(text.find("speed_mps: 8"), 12, "speed_mps: fast");
