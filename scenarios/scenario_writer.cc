@@ -36,10 +36,14 @@ std::string ScenarioToYaml(const ScenarioSpec& s) {
 
   out << YAML::Key << "traffic" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "warmup_s" << YAML::Value << Number(s.warmup_s);
-  out << YAML::Key << "route_files" << YAML::Value << YAML::BeginSeq;
+  out << YAML::Key << "route_files" << YAML::Value;
+  if (s.route_files.empty()) out << YAML::Flow;  // "[]" on the key's line
+  out << YAML::BeginSeq;
   for (const std::string& f : s.route_files) out << f;
   out << YAML::EndSeq;
-  out << YAML::Key << "flows" << YAML::Value << YAML::BeginSeq;
+  out << YAML::Key << "flows" << YAML::Value;
+  if (s.flows.empty()) out << YAML::Flow;  // "[]" on the key's line
+  out << YAML::BeginSeq;
   for (const FlowSpec& f : s.flows) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "from" << YAML::Value << f.from_edge
         << YAML::Key << "to" << YAML::Value << f.to_edge << YAML::Key << "vehicles_per_hour"
@@ -50,7 +54,9 @@ std::string ScenarioToYaml(const ScenarioSpec& s) {
         << f.depart_speed << YAML::EndMap;
   }
   out << YAML::EndSeq;
-  out << YAML::Key << "pedestrians" << YAML::Value << YAML::BeginSeq;
+  out << YAML::Key << "pedestrians" << YAML::Value;
+  if (s.pedestrian_flows.empty()) out << YAML::Flow;  // "[]" on the key's line
+  out << YAML::BeginSeq;
   for (const PedestrianFlowSpec& p : s.pedestrian_flows) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "from" << YAML::Value << p.from_edge
         << YAML::Key << "to" << YAML::Value << p.to_edge << YAML::Key << "persons_per_hour"
@@ -69,7 +75,9 @@ std::string ScenarioToYaml(const ScenarioSpec& s) {
       << Number(s.ego.start_speed_mps) << YAML::EndMap;
   out << YAML::EndMap;
 
-  out << YAML::Key << "events" << YAML::Value << YAML::BeginSeq;
+  out << YAML::Key << "events" << YAML::Value;
+  if (s.events.empty()) out << YAML::Flow;  // "[]" on the key's line
+  out << YAML::BeginSeq;
   for (const EventSpec& e : s.events) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << e.type
         << YAML::Key << "time_s" << YAML::Value << Number(e.time_s);

@@ -99,8 +99,13 @@ int main(int argc, char** argv) {
 
   wrft::harness::RenderCommandOptions render_options;
   CLI::App* render = app.add_subcommand("render", "Debug frames of a scenario at a time");
-  render->add_option("--scenario", render_options.scenario, "Scenario file or shipped name")
+  render
+      ->add_option("--scenario", render_options.scenario,
+                   "Scenario file, or a name in --suite (default: navmini, hard, smoke)")
       ->required();
+  render->add_option("--suite", render_options.suite,
+                     "Find --scenario by name in this suite (name or file; default: navmini, "
+                     "hard, smoke)");
   render->add_option("--time", render_options.time_s, "Seconds after the start");
   render->add_option("--rig", render_options.rig, "navsim, nuscenes, bev or a rig YAML file");
   render->add_option("--scale", render_options.scale, "Override the rig's scale (0.0625: tiny)");

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <ostream>
 #include <stdexcept>
+#include <vector>
 
 #include "harness/eval/frame_images.h"
 #include "harness/sim/route_follower.h"
@@ -19,21 +20,32 @@ namespace wrft::harness {
 
 namespace fs = std::filesystem;
 
-scenarios::ScenarioSpec FindScenario(const std::string& name_or_path) {
-  if (fs::exists(name_or_path)) return scenarios::LoadScenarioFile(name_or_path);
-  for (const char* suite : {"navmini", "hard", "smoke"}) {
-    for (const scenarios::ScenarioSpec& s : scenarios::LoadSuite(suite).scenarios) {
-      if (s.name == name_or_path) return s;
+namespace {
+
+scenarios::ScenarioSpec FindScenario(const std::string& name_or_path, const std::string& suite) {
+  if (suite.empty() && fs::exists(name_or_path)) return scenarios::LoadScenarioFile(name_or_path);
+  const std::vector<std::string> suites =
+      suite.empty() ? std::vector<std::string>{"navmini", "hard", "smoke"}
+                    : std::vector<std::string>{suite};
+  for (const std::string& s : suites) {
+    for (const scenarios::ScenarioSpec& spec : scenarios::LoadSuite(s).scenarios) {
+      if (spec.name == name_or_path) return spec;
     }
   }
+  if (!suite.empty()) {
+    throw std::runtime_error("no scenario '" + name_or_path + "' in suite '" + suite +
+                             "' (see: wrft scenarios list --suite " + suite + ")");
+  }
   throw std::runtime_error("unknown scenario '" + name_or_path +
-                           "': not a file and not in the shipped suites (wrft scenarios list "
-                           "--suite navmini)");
+                           "': not a file and not in navmini, hard or smoke; for another "
+                           "suite's scenario add --suite SUITE");
 }
+
+}  // namespace
 
 int RunRenderCommand(const RenderCommandOptions& o, std::ostream& out) {
   if (o.out_dir.empty()) throw std::runtime_error("wrft render: --out is required");
-  const scenarios::ScenarioSpec scenario = FindScenario(o.scenario);
+  const scenarios::ScenarioSpec scenario = FindScenario(o.scenario, o.suite);
   const render::RigSpec rig = render::LoadRig(o.rig, o.scale);
   std::unique_ptr<World> world = World::Open(scenario, scenario.seed);
   RouteFollower follower(*world, std::max(3.0, scenario.ego.start_speed_mps));

@@ -8,7 +8,8 @@
 namespace wrft::harness {
 
 struct RenderCommandOptions {
-  std::string scenario;  // a scenario file, or a scenario name in a shipped suite
+  std::string scenario;  // a scenario file, or a scenario's name in `suite`
+  std::string suite;     // a suite name or file; empty: navmini, hard and smoke are searched
   double time_s = 3.0;
   std::string rig = "navsim";
   double scale = 0.0;  // overrides the rig's scale when > 0
