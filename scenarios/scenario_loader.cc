@@ -289,10 +289,8 @@ ScenarioSpec ParseScenario(const YAML::Node& doc, const Fields& f) {
   if (s.ego.route_edges.empty()) f.Fail(ego["route"], "ego.route", "needs at least one edge");
   if (const YAML::Node st = ego["start"]; st.IsDefined() && !st.IsNull()) {
     f.OnlyKeys(st, "ego.start", {"lane", "position_m", "speed_mps"});
-    const double lane = f.NonNegativeOr(st, "lane", "ego.start", 0.0);
-    if (lane != static_cast<int>(lane))
-      f.Fail(st["lane"], "ego.start.lane", "must be a lane index");
-    s.ego.start_lane_index = static_cast<int>(lane);
+    // A lane index (SUMO's edges have at most a few dozen lanes; 1e30 was cast undefined).
+    s.ego.start_lane_index = f.WholeInRangeOr(st, "lane", "ego.start", 0, 0, 255);
     s.ego.start_position_m =
         f.InRangeOr(st, "position_m", "ego.start", 0.0, 0.0, 1e5, true, "m (along the lane)");
     s.ego.start_speed_mps =

@@ -95,6 +95,16 @@ TEST_F(ScenarioFiles, SeedsAreReadExactlyAndMustBeWholeNumbers) {
   }
 }
 
+TEST_F(ScenarioFiles, EgoLaneMustBeAWholeLaneIndex) {
+  for (const char* bad : {"1.5", "-1", "1e30", "256"}) {
+    std::string text = kValid;
+    text.replace(text.find("lane: 1,"), 8, std::string("lane: ") + bad + ",");
+    EXPECT_THAT(ErrorOf(Write("lane.yaml", text)),
+                HasSubstr("lane.yaml:13: ego.start.lane: must be a whole number in 0 .. 255"))
+        << bad;
+  }
+}
+
 TEST_F(ScenarioFiles, TypeErrorNamesFileLineAndField) {
   std::string text = kValid;
   text.replace(text.find("speed_mps: 8"), 12, "speed_mps: fast");
