@@ -8,6 +8,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -122,6 +123,10 @@ class Fields {
     const double v = Number(n, Join(path, key));  // 1e3, 12.0: whole numbers written otherwise
     if (!(v >= 0.0 && v < 18446744073709551616.0) || v != std::floor(v)) {
       Fail(n, Join(path, key), "must be a whole number from 0 to 18446744073709551615");
+    }
+    // Above 2^53 a double has already rounded what was written.
+    if (v > 9007199254740992.0) {
+      Fail(n, Join(path, key), "above 2^53 write it in plain digits (a double would round it)");
     }
     return static_cast<uint64_t>(v);
   }
@@ -432,6 +437,10 @@ std::vector<ScenarioSpec> LoadFamilyFileUnchecked(const std::string& path, int c
       ranges[key] = {lo, hi};
       range_nodes[key] = kv.second;
     }
+  }
+  if (count > 0 && seed_base > UINT64_MAX - static_cast<uint64_t>(first_index + count - 1)) {
+    f.Fail(doc["seed_base"], "seed_base",
+           "seed_base + the last instance index would pass 18446744073709551615");
   }
   std::vector<ScenarioSpec> out;
   for (int i = first_index; i < first_index + count; ++i) {

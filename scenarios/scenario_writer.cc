@@ -4,22 +4,33 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <system_error>
 
 namespace wrft::scenarios {
 
 namespace {
 
-// The shortest decimal that reads back as the same double (16.888, not 16.888000000000002).
+// The shortest decimal that reads back as the same double (16.888, not 16.888000000000002);
+// YAML's own spellings for the infinities (the loader takes an endless flow's end_s: .inf).
 std::string Number(double v) {
-  char buffer[32];
+  if (std::isnan(v)) return ".nan";
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  char buffer[32];  // the longest shortest form, -2.2250738585072014e-308, takes 24
   const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return r.ec == std::errc() ? std::string(buffer, r.ptr) : std::to_string(v);
+  if (r.ec != std::errc()) throw std::logic_error("ScenarioToYaml: cannot write a number");
+  return std::string(buffer, r.ptr);
 }
 
-// The loader's default for an event that lasts to the end (a key it does not accept as a value).
-constexpr double kEventLastsToTheEnd = 1e9;
+// A comment's text on one line: a newline in a name would end the comment.
+std::string OneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return text;
+}
 
 }  // namespace
 
@@ -83,7 +94,7 @@ std::string ScenarioToYaml(const ScenarioSpec& s) {
         << YAML::Key << "time_s" << YAML::Value << Number(e.time_s);
     if (!e.lane.empty()) out << YAML::Key << "lane" << YAML::Value << e.lane;
     out << YAML::Key << "position_m" << YAML::Value << Number(e.position_m);
-    if (e.duration_s != kEventLastsToTheEnd) {
+    if (e.duration_s != EventSpec{}.duration_s) {  // the default: to the end of the scenario
       out << YAML::Key << "duration_s" << YAML::Value << Number(e.duration_s);
     }
     if (!e.tls.empty()) out << YAML::Key << "tls" << YAML::Value << e.tls;
@@ -94,11 +105,13 @@ std::string ScenarioToYaml(const ScenarioSpec& s) {
   out << YAML::EndSeq;
   out << YAML::EndMap;
 
+  if (!out.good()) throw std::logic_error("ScenarioToYaml: " + out.GetLastError());
+  std::ostringstream header;
+  header << s.name;
+  if (!s.family.empty()) header << ": instance " << s.family_index << " of family " << s.family;
+  if (!s.source.empty()) header << ", from " << s.source;
   std::ostringstream text;
-  text << "# " << s.name;
-  if (!s.family.empty()) text << ": instance " << s.family_index << " of family " << s.family;
-  if (!s.source.empty()) text << ", from " << s.source;
-  text << "\n" << out.c_str() << "\n";
+  text << "# " << OneLine(header.str()) << "\n" << out.c_str() << "\n";
   return text.str();
 }
 

@@ -222,11 +222,12 @@ add_test(NAME wrft_scenarios_check COMMAND wrft scenarios check --run 2)
 set_tests_properties(wrft_scenarios_check PROPERTIES PASS_REGULAR_EXPRESSION "0 problems" TIMEOUT 300)
 
 # A scenario of a suite render does not search by default: refused with the way to find it,
-# rendered with --suite, and shown to a file and rendered from that file.
+# rendered with --suite, and shown to a file and rendered from that file (the same frame). Fails
+# by exit code: every step must succeed and the refusal must say what to do.
 add_test(NAME wrft_scenarios_show_then_render
-         COMMAND bash -c "D=${CMAKE_BINARY_DIR}/show-render && rm -rf $D && mkdir -p $D && $<TARGET_FILE:wrft> render --scenario rural_curves_3000 --out $D/x 2>&1; $<TARGET_FILE:wrft> render --suite navval --scenario rural_curves_3000 --time 0.5 --scale 0.0625 --out $D/by-suite 2>&1 && $<TARGET_FILE:wrft> scenarios show rural_curves_3000 --suite navval > $D/rc.yaml && $<TARGET_FILE:wrft> render --scenario $D/rc.yaml --time 0.5 --scale 0.0625 --out $D/frames 2>&1 && cmp $D/by-suite/front_rgb.png $D/frames/front_rgb.png && echo same-frames")
-set_tests_properties(wrft_scenarios_show_then_render PROPERTIES TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "not in navmini, hard or smoke; for another suite's scenario add --suite SUITE.*rural_curves_3000 at t = 0.50 s.*rural_curves_3000 at t = 0.50 s.*same-frames")
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/show_then_render.sh $<TARGET_FILE:wrft>
+                 ${CMAKE_BINARY_DIR}/show-render)
+set_tests_properties(wrft_scenarios_show_then_render PROPERTIES TIMEOUT 120)
 
 wrft_add_test(render_test
   SOURCES render/renderer_test.cc

@@ -78,21 +78,29 @@ TEST_F(ScenarioFiles, LoadsEveryField) {
 }
 
 TEST_F(ScenarioFiles, SeedsAreReadExactlyAndMustBeWholeNumbers) {
-  std::string big = kValid;
-  big.replace(big.find("seed: 4"), 7, "seed: 18446744073709551000");
-  EXPECT_EQ(LoadScenarioFile(Write("big.yaml", big)).seed, 18446744073709551000ull);
-  std::string sci = kValid;
-  sci.replace(sci.find("seed: 4"), 7, "seed: 1e3");
-  EXPECT_EQ(LoadScenarioFile(Write("sci.yaml", sci)).seed, 1000u);
-  for (const char* bad : {"-1", "1.5", "1e30", ".nan", "four"}) {
+  const auto seed_of = [&](const std::string& value) {
     std::string text = kValid;
-    text.replace(text.find("seed: 4"), 7, std::string("seed: ") + bad);
-    const std::string why = ErrorOf(Write("seed.yaml", text));
-    EXPECT_THAT(why, HasSubstr("seed.yaml:4: seed: ")) << bad;
-    EXPECT_THAT(why, ::testing::AnyOf(HasSubstr("must be a whole number from 0 to"),
-                                      HasSubstr("expected a number, got 'four'")))
+    text.replace(text.find("seed: 4"), 7, "seed: " + value);
+    return LoadScenarioFile(Write("seed.yaml", text)).seed;
+  };
+  const auto error_of = [&](const std::string& value) {
+    std::string text = kValid;
+    text.replace(text.find("seed: 4"), 7, "seed: " + value);
+    return ErrorOf(Write("seed.yaml", text));
+  };
+  EXPECT_EQ(seed_of("18446744073709551000"), 18446744073709551000ull);  // above 2^53
+  EXPECT_EQ(seed_of("18446744073709551615"), 18446744073709551615ull);
+  EXPECT_EQ(seed_of("1e3"), 1000u);
+  EXPECT_EQ(seed_of("+5"), 5u);
+  for (const char* bad : {"-1", "1.5", "1e30", ".nan", "18446744073709551616"}) {
+    EXPECT_THAT(error_of(bad),
+                HasSubstr("seed.yaml:4: seed: must be a whole number from 0 to 18446744073709551615"))
         << bad;
   }
+  EXPECT_THAT(error_of("1.2345678901234567e19"),
+              HasSubstr("seed.yaml:4: seed: above 2^53 write it in plain digits"));
+  EXPECT_THAT(error_of("four"), HasSubstr("seed.yaml:4: seed: expected a number, got 'four'"));
+  EXPECT_THAT(error_of("0x10"), HasSubstr("seed.yaml:4: seed: expected a number, got '0x10'"));
 }
 
 TEST_F(ScenarioFiles, EgoLaneMustBeAWholeLaneIndex) {

@@ -5,7 +5,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <string>
 
@@ -17,7 +20,15 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-// Every field but where it came from; doubles compared exactly.
+// Doubles compared bit for bit (-0.0 is not 0.0 here).
+void ExpectSameBits(double a, double b) {
+  uint64_t bits_a = 0, bits_b = 0;
+  std::memcpy(&bits_a, &a, sizeof a);
+  std::memcpy(&bits_b, &b, sizeof b);
+  EXPECT_EQ(bits_a, bits_b) << a << " against " << b;
+}
+
+// Every field but where it came from.
 void ExpectSameScenario(const ScenarioSpec& a, const ScenarioSpec& b) {
   SCOPED_TRACE(a.name);
   EXPECT_EQ(a.name, b.name);
@@ -25,17 +36,17 @@ void ExpectSameScenario(const ScenarioSpec& a, const ScenarioSpec& b) {
   EXPECT_EQ(a.route_files, b.route_files);
   EXPECT_EQ(a.mode, b.mode);
   EXPECT_EQ(a.seed, b.seed);
-  EXPECT_EQ(a.duration_s, b.duration_s);
-  EXPECT_EQ(a.planning_period_s, b.planning_period_s);
+  ExpectSameBits(a.duration_s, b.duration_s);
+  ExpectSameBits(a.planning_period_s, b.planning_period_s);
   EXPECT_EQ(a.tags, b.tags);
-  EXPECT_EQ(a.warmup_s, b.warmup_s);
+  ExpectSameBits(a.warmup_s, b.warmup_s);
   ASSERT_EQ(a.flows.size(), b.flows.size());
   for (size_t i = 0; i < a.flows.size(); ++i) {
     EXPECT_EQ(a.flows[i].from_edge, b.flows[i].from_edge);
     EXPECT_EQ(a.flows[i].to_edge, b.flows[i].to_edge);
-    EXPECT_EQ(a.flows[i].vehicles_per_hour, b.flows[i].vehicles_per_hour);
-    EXPECT_EQ(a.flows[i].begin_s, b.flows[i].begin_s);
-    EXPECT_EQ(a.flows[i].end_s, b.flows[i].end_s);
+    ExpectSameBits(a.flows[i].vehicles_per_hour, b.flows[i].vehicles_per_hour);
+    ExpectSameBits(a.flows[i].begin_s, b.flows[i].begin_s);
+    ExpectSameBits(a.flows[i].end_s, b.flows[i].end_s);
     EXPECT_EQ(a.flows[i].vehicle_type, b.flows[i].vehicle_type);
     EXPECT_EQ(a.flows[i].depart_lane, b.flows[i].depart_lane);
     EXPECT_EQ(a.flows[i].depart_speed, b.flows[i].depart_speed);
@@ -44,21 +55,21 @@ void ExpectSameScenario(const ScenarioSpec& a, const ScenarioSpec& b) {
   for (size_t i = 0; i < a.pedestrian_flows.size(); ++i) {
     EXPECT_EQ(a.pedestrian_flows[i].from_edge, b.pedestrian_flows[i].from_edge);
     EXPECT_EQ(a.pedestrian_flows[i].to_edge, b.pedestrian_flows[i].to_edge);
-    EXPECT_EQ(a.pedestrian_flows[i].persons_per_hour, b.pedestrian_flows[i].persons_per_hour);
-    EXPECT_EQ(a.pedestrian_flows[i].begin_s, b.pedestrian_flows[i].begin_s);
-    EXPECT_EQ(a.pedestrian_flows[i].end_s, b.pedestrian_flows[i].end_s);
+    ExpectSameBits(a.pedestrian_flows[i].persons_per_hour, b.pedestrian_flows[i].persons_per_hour);
+    ExpectSameBits(a.pedestrian_flows[i].begin_s, b.pedestrian_flows[i].begin_s);
+    ExpectSameBits(a.pedestrian_flows[i].end_s, b.pedestrian_flows[i].end_s);
   }
   EXPECT_EQ(a.ego.route_edges, b.ego.route_edges);
   EXPECT_EQ(a.ego.start_lane_index, b.ego.start_lane_index);
-  EXPECT_EQ(a.ego.start_position_m, b.ego.start_position_m);
-  EXPECT_EQ(a.ego.start_speed_mps, b.ego.start_speed_mps);
+  ExpectSameBits(a.ego.start_position_m, b.ego.start_position_m);
+  ExpectSameBits(a.ego.start_speed_mps, b.ego.start_speed_mps);
   ASSERT_EQ(a.events.size(), b.events.size());
   for (size_t i = 0; i < a.events.size(); ++i) {
     EXPECT_EQ(a.events[i].type, b.events[i].type);
-    EXPECT_EQ(a.events[i].time_s, b.events[i].time_s);
+    ExpectSameBits(a.events[i].time_s, b.events[i].time_s);
     EXPECT_EQ(a.events[i].lane, b.events[i].lane);
-    EXPECT_EQ(a.events[i].position_m, b.events[i].position_m);
-    EXPECT_EQ(a.events[i].duration_s, b.events[i].duration_s);
+    ExpectSameBits(a.events[i].position_m, b.events[i].position_m);
+    ExpectSameBits(a.events[i].duration_s, b.events[i].duration_s);
     EXPECT_EQ(a.events[i].tls, b.events[i].tls);
     EXPECT_EQ(a.events[i].from_edge, b.events[i].from_edge);
     EXPECT_EQ(a.events[i].to_edge, b.events[i].to_edge);
@@ -97,21 +108,21 @@ TEST_F(ScenarioYaml, AwkwardNamesNumbersAndEveryOptionalFieldSurvive) {
   std::ofstream(dir_ / "net #1 [a].net.xml") << "<net/>";
   std::ofstream(dir_ / "extra.rou.xml") << "<routes/>";
   ScenarioSpec s;
-  s.name = "odd: name # with a comment sign";
+  s.name = " odd: name # with a comment sign, 'quotes' \"and\"\na newline ";
   s.network_path = (dir_ / "net #1 [a].net.xml").string();
   s.route_files = {(dir_ / "extra.rou.xml").string()};
   s.mode = EvalMode::kOpenLoop;
   s.seed = 18446744073709551000ull;  // above 2^53: a double would round it
   s.duration_s = 0.1 + 0.2;          // 0.30000000000000004
   s.planning_period_s = 1.0 / 3.0;
-  s.tags = {"yes", "null", "1e3", "-"};
+  s.tags = {"yes", "null", "1e3", "-", "", "~", "ü"};
   s.warmup_s = 12.5;
   FlowSpec f;
   f.from_edge = "-123#0";
   f.to_edge = ":J1_0";
   f.vehicles_per_hour = 329.14712345678;
   f.begin_s = 1e-7;
-  f.end_s = 7200;
+  f.end_s = std::numeric_limits<double>::infinity();  // an endless flow
   f.vehicle_type = "bicycle";
   f.depart_lane = "random";
   f.depart_speed = "0";
@@ -120,11 +131,13 @@ TEST_F(ScenarioYaml, AwkwardNamesNumbersAndEveryOptionalFieldSurvive) {
   p.from_edge = "true";
   p.to_edge = "~";
   p.persons_per_hour = 42.0;
+  p.begin_s = 5e-324;  // the smallest subnormal
+  p.end_s = 5e20;
   s.pedestrian_flows = {p};
   s.ego.route_edges = {"-123#0", "456", "[x]"};
   s.ego.start_lane_index = 2;
   s.ego.start_position_m = 16.888;
-  s.ego.start_speed_mps = 0.0;
+  s.ego.start_speed_mps = -0.0;
   EventSpec red;
   red.type = "red_light";
   red.time_s = 2.25;
