@@ -318,8 +318,8 @@ ScenarioSpec ParseScenario(const YAML::Node& doc, const Fields& f) {
       e.time_s = f.InRangeOr(n, "time_s", p, 0.0, 0.0, kMaxDurationS, true, "s");
       e.lane = f.StringOr(n, "lane", p, "");
       e.position_m = f.NonNegativeOr(n, "position_m", p, 0.0);
-      // Absent: for the rest of the scenario.
-      if (n["duration_s"].IsDefined())
+      // Absent (or null, as every other optional field): for the rest of the scenario.
+      if (n["duration_s"].IsDefined() && !n["duration_s"].IsNull())
         e.duration_s = f.InRangeOr(n, "duration_s", p, e.duration_s, 0.0, kMaxDurationS, false, "s");
       e.tls = f.StringOr(n, "tls", p, "");
       e.from_edge = f.StringOr(n, "from", p, "");

@@ -113,6 +113,17 @@ TEST_F(ScenarioFiles, EgoLaneMustBeAWholeLaneIndex) {
   }
 }
 
+TEST_F(ScenarioFiles, AnEventWithoutADurationLastsToTheEnd) {
+  for (const char* duration : {"", ", duration_s: ~"}) {
+    const ScenarioSpec s = LoadScenarioFile(
+        Write("event.yaml", std::string(kValid) +
+                                "events:\n  - {type: stopped_vehicle, lane: e0_0, position_m: 40" +
+                                duration + "}\n"));
+    ASSERT_EQ(s.events.size(), 1u);
+    EXPECT_EQ(s.events[0].duration_s, EventSpec{}.duration_s) << duration;
+  }
+}
+
 TEST_F(ScenarioFiles, TypeErrorNamesFileLineAndField) {
   std::string text = kValid;
   text.replace(text.find("speed_mps: 8"), 12, "speed_mps: fast");
