@@ -355,7 +355,7 @@ TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
     EXPECT_EQ(families.size(), training == std::string("navtrain") ? 12u : 13u);  // every family
     EXPECT_EQ(seeds.size(), train.scenarios.size());
     for (const char* bench : {"navmini", "hard", "smoke", "navtest", "probe_stopped_ahead",
-                              "probe_stopped_ahead_speed"}) {
+                              "probe_stopped_ahead_speed", "probe_stopped_bend"}) {
       if (SkippedAsMissing(bench)) continue;
       for (const ScenarioSpec& s : LoadSuite(bench).scenarios) {
         EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << bench << " " << s.name;
@@ -387,7 +387,8 @@ TEST(ShippedSuites, SpeedStopDaggerSuiteMeetsNoOtherSuite) {
   EXPECT_EQ(seeds.size(), 270u);
   for (const char* other : {"navtrain", "navtrain_dagger", "navtrain_stop", "navval",
                             "navval_large", "navmini", "hard", "smoke", "navtest",
-                            "probe_stopped_ahead", "probe_stopped_ahead_speed"}) {
+                            "probe_stopped_ahead", "probe_stopped_ahead_speed",
+                            "probe_stopped_bend"}) {
     if (SkippedAsMissing(other)) continue;
     for (const ScenarioSpec& s : LoadSuite(other).scenarios)
       EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << other << " " << s.name;
@@ -453,7 +454,8 @@ TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
   }
   for (const char* other : {"navtrain", "navtrain_dagger", "navtrain_stop", "navtrain_dagger_stop",
                             "navtrain_speed_stop", "navmini", "hard", "smoke", "navtest",
-                            "probe_stopped_ahead", "probe_stopped_ahead_speed"}) {
+                            "probe_stopped_ahead", "probe_stopped_ahead_speed",
+                            "probe_stopped_bend"}) {
     for (const ScenarioSpec& s : LoadSuite(other).scenarios) {
       for (const auto& [suite, keys] : val)
         EXPECT_EQ(keys.count({s.family, s.seed}), 0u)
@@ -503,6 +505,7 @@ TEST(ShippedSuites, LoadWithTheirSizes) {
   EXPECT_EQ(LoadSuite("navmini").scenarios.size(), 100u);
   EXPECT_EQ(LoadSuite("hard").scenarios.size(), 100u);
   EXPECT_EQ(LoadSuite("navtest").scenarios.size(), 600u);
+  EXPECT_EQ(LoadSuite("probe_stopped_bend").scenarios.size(), 48u);
   try {
     LoadSuite("nosuch");
     FAIL();
