@@ -650,4 +650,12 @@ SuiteSpec LoadSuite(const std::string& name_or_path, int limit) {
                       " (or give a path to a suite file)");
 }
 
+ScenarioSpec FindScenarioInSuite(const std::string& suite, const std::string& name) {
+  for (const ScenarioSpec& s : LoadSuite(suite).scenarios) {
+    if (s.name == name) return s;
+  }
+  throw ScenarioError("no scenario '" + name + "' in suite '" + suite +
+                      "' (see: wrft scenarios list --suite " + suite + ")");
+}
+
 }  // namespace wrft::scenarios

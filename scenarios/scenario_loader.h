@@ -31,6 +31,8 @@ std::vector<ScenarioSpec> LoadFamilyFile(const std::string& path, int count_over
 SuiteSpec LoadSuiteFile(const std::string& path, int limit = 0);
 // A suite by name from the shipped folder (smoke, navmini, hard), or a path to a suite file.
 SuiteSpec LoadSuite(const std::string& name_or_path, int limit = 0);
+// The scenario called `name` in that suite; throws naming the suite and how to list it.
+ScenarioSpec FindScenarioInSuite(const std::string& suite, const std::string& name);
 // The shipped scenarios/ folder (compiled in; WRFT_SCENARIOS_DIR overrides).
 std::string ScenariosDir();
 

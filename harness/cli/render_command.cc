@@ -8,7 +8,6 @@
 #include <opencv2/imgproc.hpp>
 #include <ostream>
 #include <stdexcept>
-#include <vector>
 
 #include "harness/eval/frame_images.h"
 #include "harness/sim/route_follower.h"
@@ -23,18 +22,12 @@ namespace fs = std::filesystem;
 namespace {
 
 scenarios::ScenarioSpec FindScenario(const std::string& name_or_path, const std::string& suite) {
-  if (suite.empty() && fs::exists(name_or_path)) return scenarios::LoadScenarioFile(name_or_path);
-  const std::vector<std::string> suites =
-      suite.empty() ? std::vector<std::string>{"navmini", "hard", "smoke"}
-                    : std::vector<std::string>{suite};
-  for (const std::string& s : suites) {
-    for (const scenarios::ScenarioSpec& spec : scenarios::LoadSuite(s).scenarios) {
+  if (!suite.empty()) return scenarios::FindScenarioInSuite(suite, name_or_path);
+  if (fs::exists(name_or_path)) return scenarios::LoadScenarioFile(name_or_path);
+  for (const char* shipped : {"navmini", "hard", "smoke"}) {
+    for (const scenarios::ScenarioSpec& spec : scenarios::LoadSuite(shipped).scenarios) {
       if (spec.name == name_or_path) return spec;
     }
-  }
-  if (!suite.empty()) {
-    throw std::runtime_error("no scenario '" + name_or_path + "' in suite '" + suite +
-                             "' (see: wrft scenarios list --suite " + suite + ")");
   }
   throw std::runtime_error("unknown scenario '" + name_or_path +
                            "': not a file and not in navmini, hard or smoke; for another "

@@ -190,13 +190,8 @@ int RunScenariosRank(const std::string& suite_name, const std::vector<std::strin
 }
 
 int RunScenariosShow(const std::string& suite, const std::string& name, std::ostream& out) {
-  for (const scenarios::ScenarioSpec& s : scenarios::LoadSuite(suite).scenarios) {
-    if (s.name != name) continue;
-    out << scenarios::ScenarioToYaml(s);
-    return 0;
-  }
-  throw std::runtime_error("no scenario '" + name + "' in suite '" + suite +
-                           "' (see: wrft scenarios list --suite " + suite + ")");
+  out << scenarios::ScenarioToYaml(scenarios::FindScenarioInSuite(suite, name));
+  return 0;
 }
 
 }  // namespace wrft::harness

@@ -500,6 +500,16 @@ TEST(ShippedSuites, ALimitBuildsOnlyItsScenariosAndAHugeSuiteIsRefusedUpFront) {
   fs::remove_all(dir);
 }
 
+TEST(ShippedSuites, FindScenarioInSuiteNamesTheSuiteWhenTheNameIsAbsent) {
+  const ScenarioSpec s = FindScenarioInSuite("navval", "rural_curves_3000");
+  EXPECT_EQ(s.name, "rural_curves_3000");
+  EXPECT_EQ(s.family, "rural_curves");
+  EXPECT_THAT([] { FindScenarioInSuite("navmini", "rural_curves_3000"); },
+              ::testing::ThrowsMessage<ScenarioError>(
+                  HasSubstr("no scenario 'rural_curves_3000' in suite 'navmini' (see: wrft "
+                            "scenarios list --suite navmini)")));
+}
+
 TEST(ShippedSuites, LoadWithTheirSizes) {
   EXPECT_EQ(LoadSuite("smoke").scenarios.size(), 5u);
   EXPECT_EQ(LoadSuite("navmini").scenarios.size(), 100u);
