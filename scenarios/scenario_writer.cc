@@ -32,6 +32,12 @@ std::string OneLine(std::string text) {
   return text;
 }
 
+// Starts a list under the key just written: an empty one as "[]" on the key's line.
+void BeginList(YAML::Emitter& out, bool empty) {
+  if (empty) out << YAML::Flow;
+  out << YAML::BeginSeq;
+}
+
 }  // namespace
 
 std::string ScenarioToYaml(const ScenarioSpec& s) {
@@ -48,13 +54,11 @@ std::string ScenarioToYaml(const ScenarioSpec& s) {
   out << YAML::Key << "traffic" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "warmup_s" << YAML::Value << Number(s.warmup_s);
   out << YAML::Key << "route_files" << YAML::Value;
-  if (s.route_files.empty()) out << YAML::Flow;  // "[]" on the key's line
-  out << YAML::BeginSeq;
+  BeginList(out, s.route_files.empty());
   for (const std::string& f : s.route_files) out << f;
   out << YAML::EndSeq;
   out << YAML::Key << "flows" << YAML::Value;
-  if (s.flows.empty()) out << YAML::Flow;  // "[]" on the key's line
-  out << YAML::BeginSeq;
+  BeginList(out, s.flows.empty());
   for (const FlowSpec& f : s.flows) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "from" << YAML::Value << f.from_edge
         << YAML::Key << "to" << YAML::Value << f.to_edge << YAML::Key << "vehicles_per_hour"
@@ -66,8 +70,7 @@ std::string ScenarioToYaml(const ScenarioSpec& s) {
   }
   out << YAML::EndSeq;
   out << YAML::Key << "pedestrians" << YAML::Value;
-  if (s.pedestrian_flows.empty()) out << YAML::Flow;  // "[]" on the key's line
-  out << YAML::BeginSeq;
+  BeginList(out, s.pedestrian_flows.empty());
   for (const PedestrianFlowSpec& p : s.pedestrian_flows) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "from" << YAML::Value << p.from_edge
         << YAML::Key << "to" << YAML::Value << p.to_edge << YAML::Key << "persons_per_hour"
@@ -87,8 +90,7 @@ std::string ScenarioToYaml(const ScenarioSpec& s) {
   out << YAML::EndMap;
 
   out << YAML::Key << "events" << YAML::Value;
-  if (s.events.empty()) out << YAML::Flow;  // "[]" on the key's line
-  out << YAML::BeginSeq;
+  BeginList(out, s.events.empty());
   for (const EventSpec& e : s.events) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << e.type
         << YAML::Key << "time_s" << YAML::Value << Number(e.time_s);
