@@ -344,15 +344,19 @@ bool SkippedAsMissing(const char* suite) {
 }
 
 TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
-  // navtrain_stop: navtrain plus GRPO states of a car standing ahead (stopped_ahead_train).
-  for (const char* training : {"navtrain", "navtrain_stop"}) {
+  // navtrain_stop: navtrain plus GRPO states of a car standing ahead (stopped_ahead_train);
+  // navtrain_places: navtrain plus stopped_vehicle moved to two other bends.
+  const std::map<std::string, size_t> family_count = {
+      {"navtrain", 12}, {"navtrain_stop", 13}, {"navtrain_places", 14}};
+  for (const auto& [training_name, want_families] : family_count) {
+    const char* training = training_name.c_str();
     SCOPED_TRACE(training);
     const SuiteSpec train = LoadSuite(training);
     EXPECT_GE(train.scenarios.size(), 1000u);
     const std::set<std::pair<std::string, uint64_t>> seeds = SeedsOf(train);
     std::set<std::string> families;
     for (const ScenarioSpec& s : train.scenarios) families.insert(s.family);
-    EXPECT_EQ(families.size(), training == std::string("navtrain") ? 12u : 13u);  // every family
+    EXPECT_EQ(families.size(), want_families);  // every family
     EXPECT_EQ(seeds.size(), train.scenarios.size());
     for (const char* bench : {"navmini", "hard", "smoke", "navtest", "probe_stopped_ahead",
                               "probe_stopped_ahead_speed", "probe_stopped_bend"}) {
@@ -416,6 +420,33 @@ TEST(ShippedSuites, StoppingMixIsNavtrainAndTheSpeedStopSuite) {
   for (size_t i = 0; i < in_order.size(); ++i) {
     EXPECT_EQ(mix.scenarios[i].name, in_order[i].name) << i;
     EXPECT_EQ(mix.scenarios[i].seed, in_order[i].seed) << i;
+  }
+}
+
+// navtrain_places (stage BB's GRPO states) is navtrain, navtrain_speed_stop's stop_and_go and the
+// two moved stopped_vehicle families; the moved cars stand in neither of the probe's untrained
+// bends (stopped_bend_mirror, stopped_bend_period), whose cars stand 400-510 m and 633-743 m along
+// the same lane.
+TEST(ShippedSuites, PlacesSuiteIsNavtrainPlusTheMovedCars) {
+  const SuiteSpec places = LoadSuite("navtrain_places");
+  const std::set<std::pair<std::string, uint64_t>> navtrain = SeedsOf(LoadSuite("navtrain"));
+  std::map<std::string, size_t> added;  // family -> scenarios beyond navtrain
+  for (const ScenarioSpec& s : places.scenarios) {
+    if (navtrain.count({s.family, s.seed}) == 0) ++added[s.family];
+  }
+  EXPECT_EQ(places.scenarios.size(), navtrain.size() + 270u);
+  EXPECT_EQ(SeedsOf(places).size(), places.scenarios.size());
+  EXPECT_EQ(added, (std::map<std::string, size_t>{{"stop_and_go", 90},
+                                                  {"stopped_vehicle_left_bend", 90},
+                                                  {"stopped_vehicle_right_bend_ahead", 90}}));
+  for (const ScenarioSpec& s : places.scenarios) {
+    if (s.family.rfind("stopped_vehicle_", 0) != 0) continue;
+    ASSERT_EQ(s.events.size(), 1u) << s.name;
+    const double car_m = s.events[0].position_m;
+    EXPECT_TRUE(car_m < 400.0 || (car_m > 510.0 && car_m < 633.0)) << s.name << " " << car_m;
+    const double gap_m = car_m - s.ego.start_position_m;
+    EXPECT_GE(gap_m, 90.0) << s.name;
+    EXPECT_LE(gap_m, 200.0) << s.name;
   }
 }
 
