@@ -56,6 +56,7 @@ const std::vector<Field>& Fields() {
       MakeField("weight_reconstruction", &WorldRftConfig::weight_reconstruction),
       MakeField("weight_target", &WorldRftConfig::weight_target),
       MakeField("weight_trajectory", &WorldRftConfig::weight_trajectory),
+      MakeField("weight_path", &WorldRftConfig::weight_path),
       MakeField("log_std_min", &WorldRftConfig::log_std_min),
       MakeField("log_std_max", &WorldRftConfig::log_std_max),
       MakeField("grpo_clip_eps", &WorldRftConfig::grpo_clip_eps),
@@ -79,7 +80,7 @@ bool IsTrainingOnlyField(const std::string& field) {
   static const char* const kFields[] = {
       "weight_semantic", "weight_reconstruction", "weight_target", "weight_trajectory",
       "grpo_clip_eps",   "kl_coef",               "reference_coef", "entropy_coef",
-      "group_size",      "deep_supervision",      "weight_lead"};
+      "group_size",      "deep_supervision",      "weight_lead",    "weight_path"};
   for (const char* f : kFields) {
     if (field == f) return true;
   }
@@ -107,6 +108,7 @@ void WorldRftConfig::ValidateOrThrow() const {
   demand(log_std_min < log_std_max, "log_std_min must be < log_std_max");
   demand(grpo_clip_eps > 0.0 && grpo_clip_eps < 1.0, "grpo_clip_eps must be in (0, 1)");
   demand(weight_lead >= 0.0, "weight_lead must be >= 0");
+  demand(weight_path >= 0.0, "weight_path must be >= 0");
   demand(group_size >= 2, "group_size must be >= 2");
   demand(rig_scale > 0.0, "rig_scale must be > 0");
   demand(trajectory_prior == "straight" || trajectory_prior == "path",

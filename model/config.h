@@ -55,6 +55,9 @@ struct WorldRftConfig {
   double weight_reconstruction = 0.2;
   double weight_target = 0.001;
   double weight_trajectory = 1.0;
+  // The spatial path's share of L_traj (not the paper's: it sums the two L1s, weight 1). The path's
+  // 50 points reach 100 m and its L1 runs about 4x the trajectory's early in training.
+  double weight_path = 1.0;
 
   // RFT (GRPO): per-point log std bounds, clip range, coefficients (paper: 0.1 / 0.12 / 0.1).
   // The std is a sigmoid between the bounds: with KL and entropy both 0.1 their log-det and

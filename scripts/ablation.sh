@@ -7,7 +7,8 @@
 # DATA: a `wrft collect` dataset of navtrain (pdm-closed); OUT: where checkpoints and runs go.
 # One torch thread per process (run it beside other work on a 2-core machine); override with
 # THREADS, STEPS (2000), RFT_ITERATIONS (5); SEED (0) seeds the imitation run (initialisation and
-# batch order), and a rung trained with SEED=N is named RUNG_seedN.
+# batch order), and a rung trained with SEED=N is named RUNG_seedN. WEIGHT_PATH=W trains every
+# rung with `weight_path: W` added to its config (written to OUT/configs/; the paper's 1 if unset).
 set -euo pipefail
 DATA=${1:?usage: scripts/ablation.sh DATA OUT [RUNG ...]}
 OUT=${2:?usage: scripts/ablation.sh DATA OUT [RUNG ...]}
@@ -19,6 +20,7 @@ THREADS=${THREADS:-1}
 STEPS=${STEPS:-2000}
 RFT_ITERATIONS=${RFT_ITERATIONS:-5}
 SEED=${SEED:-0}
+WEIGHT_PATH=${WEIGHT_PATH:-}
 CONFIGS=$(dirname "$0")/../model/configs/ablation
 mkdir -p "$OUT"
 export WRFT_TORCH_THREADS=$THREADS
@@ -30,11 +32,17 @@ for config in "${RUNGS[@]}"; do
   rung=$config
   [ "$SEED" != 0 ] && rung=${config}_seed$SEED
   [ -f "$OUT/$rung-navmini/summary.json" ] && continue
+  config_file=$CONFIGS/$config.yaml
+  if [ -n "$WEIGHT_PATH" ]; then
+    mkdir -p "$OUT/configs"
+    config_file=$OUT/configs/$config.yaml
+    { cat "$CONFIGS/$config.yaml"; echo "weight_path: $WEIGHT_PATH"; } > "$config_file"
+  fi
   geometry=(--geometry "$OUT/geo.pt")
   [ "$config" = no_geometry ] && geometry=()
   resume=()
   [ -f "$OUT/$rung.ckpt" ] && resume=(--resume)
-  "$WRFT" train --data "$DATA" --config "$CONFIGS/$config.yaml" "${geometry[@]}" --out "$OUT/$rung.ckpt" \
+  "$WRFT" train --data "$DATA" --config "$config_file" "${geometry[@]}" --out "$OUT/$rung.ckpt" \
     --steps "$STEPS" --batch 16 --lr 1e-3 --warmup 200 --threads "$THREADS" --checkpoint-every 500 \
     --seed "$SEED" \
     "${resume[@]}"

@@ -100,6 +100,29 @@ PlanTargets TargetsFor(WorldRft& model, const PlanInputs& in, int B) {
   return t;
 }
 
+// weight_path scales the path's L1 inside the total and nothing else (default 1: the paper's sum).
+TEST(WorldRft, PathWeightScalesOnlyThePathTermOfTheTotal) {
+  torch::manual_seed(3);
+  WorldRftConfig cfg = LoadConfig("tiny");
+  EXPECT_EQ(cfg.weight_path, 1.0);
+  const CameraLayout layout = NavsimLayout(cfg.rig_scale);
+  WorldRft model(cfg, layout);
+  model->eval();
+  torch::NoGradGuard no_grad;
+  const PlanInputs in = RandomInputs(layout, 2);
+  const PlanTargets tg = TargetsFor(model, in, 2);
+  const PlanOutputs out = model->forward(in);
+  const auto paper = Losses(out, tg, cfg);
+  cfg.weight_path = 0.25;
+  const auto light = Losses(out, tg, cfg);
+  const double path = paper.at("path").item<double>();
+  ASSERT_GT(path, 0.0);
+  EXPECT_EQ(light.at("path").item<double>(), path);  // the logged term is the unweighted L1
+  EXPECT_EQ(light.at("trajectory").item<double>(), paper.at("trajectory").item<double>());
+  EXPECT_NEAR(paper.at("total").item<double>() - light.at("total").item<double>(),
+              0.75 * cfg.weight_trajectory * path, 1e-4 * paper.at("total").item<double>());
+}
+
 TEST(WorldRft, GradientsReachEveryTrainableParameterNotTheFrozenGeometry) {
   torch::manual_seed(1);
   const WorldRftConfig cfg = LoadConfig("tiny");
