@@ -40,7 +40,7 @@ class ConstantVelocityPolicy final : public Policy {
     std::vector<TrajectoryPoint> pts;
     const double v = o.ego.velocity_body_mps.x;
     for (int i = 1; i <= 8; ++i) pts.push_back({0.5 * i, v * 0.5 * i, 0.0, 0.0});
-    return {Trajectory(std::move(pts)), std::nullopt, std::nullopt, {}};
+    return {Trajectory(std::move(pts)), std::nullopt, std::nullopt, {}, std::nullopt};
   }
 };
 
@@ -63,7 +63,8 @@ class PdmClosedPolicy final : public Policy {
                                     o.scorer_config ? *o.scorer_config : scoring::ScorerConfig());
     scoring::PdmClosedPlan plan = scoring::PlanPdmClosed(scorer, params_);
     const bool by_epdms = scorer.config().epdms && scorer.config().pdm_closed_drives_by_epdms;
-    return {by_epdms ? plan.traj_ego_v2 : plan.traj_ego, std::nullopt, std::nullopt, {}};
+    return {by_epdms ? plan.traj_ego_v2 : plan.traj_ego, std::nullopt, std::nullopt, {},
+            std::nullopt};
   }
 
  private:
@@ -109,7 +110,8 @@ class TorchScriptPolicyAdapter final : public Policy {
                           {o.command, o.ego.velocity_body_mps.x, o.ego.acceleration_body_mps2.x}),
             std::nullopt,
             std::nullopt,
-            {}};
+            {},
+            std::nullopt};
   }
 
  private:

@@ -267,7 +267,8 @@ class LivePolicy final : public harness::Policy {
       if (previous_) previous_->push_back(std::move(used));
     }
     executed = harness::ShapeForTracker(o, executed, shape_);  // --plan-shape (0: as it is)
-    return {executed, p.target_mu_m, p.target_b_m, p.path_ego};
+    // No lead: GRPO's loop runs no lead stop (leadstop: is an inference wrapper, harness/eval).
+    return {executed, p.target_mu_m, p.target_b_m, p.path_ego, std::nullopt};
   }
 
  private:
