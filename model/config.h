@@ -55,8 +55,9 @@ struct WorldRftConfig {
   double weight_reconstruction = 0.2;
   double weight_target = 0.001;
   double weight_trajectory = 1.0;
-  // The spatial path's share of L_traj (not the paper's: it sums the two L1s, weight 1). The path's
-  // 50 points reach 100 m and its L1 runs about 4x the trajectory's early in training.
+  // The spatial path's share of L_traj (not the paper's: it sums the two L1s, weight 1). The
+  // path's 50 points reach 100 m and its L1 starts at about 4.6 times the trajectory's
+  // (results/ablation.md).
   double weight_path = 1.0;
 
   // RFT (GRPO): per-point log std bounds, clip range, coefficients (paper: 0.1 / 0.12 / 0.1).

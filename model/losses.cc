@@ -140,7 +140,8 @@ std::map<std::string, torch::Tensor> Losses(const PlanOutputs& out, const PlanTa
   l["semantic"] = semantic;
   l["reconstruction"] = reconstruction;
   l["total"] = cfg.weight_semantic * semantic + cfg.weight_reconstruction * reconstruction +
-               cfg.weight_target * target_loss + cfg.weight_trajectory * (traj_loss + cfg.weight_path * path_loss) +
+               cfg.weight_target * target_loss +
+               cfg.weight_trajectory * (traj_loss + cfg.weight_path * path_loss) +
                cfg.weight_lead * lead;
   if (cfg.lead_head) l["lead"] = lead;
   return l;
