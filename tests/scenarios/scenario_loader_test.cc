@@ -338,9 +338,19 @@ std::set<std::pair<std::string, uint64_t>> SeedsOf(const SuiteSpec& suite) {
 }
 
 // navtest's suite file may be missing from a checkout; the seed checks then skip it.
-bool SkippedAsMissing(const char* suite) {
-  return suite == std::string("navtest") &&
+bool SkippedAsMissing(const std::string& suite) {
+  return suite == "navtest" &&
          !std::filesystem::exists(ScenariosDir() + "/suites/navtest.yaml");
+}
+
+// The given suites followed by every probe suite (diagnostics no training or validation suite
+// may meet); the tests below check against them all, so a new probe is added here once.
+std::vector<std::string> AndTheProbes(std::vector<std::string> suites) {
+  for (const char* probe : {"probe_stopped_ahead", "probe_stopped_ahead_speed",
+                            "probe_stopped_bend"}) {
+    suites.push_back(probe);
+  }
+  return suites;
 }
 
 TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
@@ -348,8 +358,7 @@ TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
   // navtrain_places: navtrain plus stopped_vehicle moved to two other bends.
   const std::map<std::string, size_t> family_count = {
       {"navtrain", 12}, {"navtrain_stop", 13}, {"navtrain_places", 14}};
-  for (const auto& [training_name, want_families] : family_count) {
-    const char* training = training_name.c_str();
+  for (const auto& [training, want_families] : family_count) {
     SCOPED_TRACE(training);
     const SuiteSpec train = LoadSuite(training);
     EXPECT_GE(train.scenarios.size(), 1000u);
@@ -358,13 +367,12 @@ TEST(ShippedSuites, TrainingSeedsAreDisjointFromEveryBenchmark) {
     for (const ScenarioSpec& s : train.scenarios) families.insert(s.family);
     EXPECT_EQ(families.size(), want_families);  // every family
     EXPECT_EQ(seeds.size(), train.scenarios.size());
-    for (const char* bench : {"navmini", "hard", "smoke", "navtest", "probe_stopped_ahead",
-                              "probe_stopped_ahead_speed", "probe_stopped_bend"}) {
+    for (const std::string& bench : AndTheProbes({"navmini", "hard", "smoke", "navtest"})) {
       if (SkippedAsMissing(bench)) continue;
       for (const ScenarioSpec& s : LoadSuite(bench).scenarios) {
         EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << bench << " " << s.name;
         // The probe's families are not training families (their seeds differ as well).
-        if (std::string(bench).rfind("probe_", 0) == 0) {
+        if (bench.rfind("probe_", 0) == 0) {
           EXPECT_EQ(families.count(s.family), 0u);
         }
       }
@@ -389,10 +397,9 @@ TEST(ShippedSuites, SpeedStopDaggerSuiteMeetsNoOtherSuite) {
   EXPECT_EQ(dagger.scenarios.size(), 270u);
   const std::set<std::pair<std::string, uint64_t>> seeds = SeedsOf(dagger);
   EXPECT_EQ(seeds.size(), 270u);
-  for (const char* other : {"navtrain", "navtrain_dagger", "navtrain_stop", "navval",
-                            "navval_large", "navmini", "hard", "smoke", "navtest",
-                            "probe_stopped_ahead", "probe_stopped_ahead_speed",
-                            "probe_stopped_bend"}) {
+  for (const std::string& other :
+       AndTheProbes({"navtrain", "navtrain_dagger", "navtrain_stop", "navval", "navval_large",
+                     "navmini", "hard", "smoke", "navtest"})) {
     if (SkippedAsMissing(other)) continue;
     for (const ScenarioSpec& s : LoadSuite(other).scenarios)
       EXPECT_EQ(seeds.count({s.family, s.seed}), 0u) << other << " " << s.name;
@@ -483,10 +490,9 @@ TEST(ShippedSuites, ValidationSeedsMeetNoOtherSuite) {
     EXPECT_EQ(val["navval"].count(key), 0u) << key.first << " " << key.second;
     EXPECT_EQ(val["navval_large"].count(key), 0u) << key.first << " " << key.second;
   }
-  for (const char* other : {"navtrain", "navtrain_dagger", "navtrain_stop", "navtrain_dagger_stop",
-                            "navtrain_speed_stop", "navmini", "hard", "smoke", "navtest",
-                            "probe_stopped_ahead", "probe_stopped_ahead_speed",
-                            "probe_stopped_bend"}) {
+  for (const std::string& other :
+       AndTheProbes({"navtrain", "navtrain_dagger", "navtrain_stop", "navtrain_dagger_stop",
+                     "navtrain_speed_stop", "navmini", "hard", "smoke", "navtest"})) {
     for (const ScenarioSpec& s : LoadSuite(other).scenarios) {
       for (const auto& [suite, keys] : val)
         EXPECT_EQ(keys.count({s.family, s.seed}), 0u)
