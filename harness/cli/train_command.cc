@@ -55,6 +55,9 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
                 "Add this x the plan's and path's mean cross-track error (the part across the "
                 "expert's direction) to their L1 (0: the paper's loss; docs/worldrft.md)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--trainable", o->trainable,
+                "Which parameters train: all (default), or a comma list of encoder and top-level "
+                "module names, e.g. encoder,lead_head; the rest keep --init's values");
   c->add_option("--threads", o->threads, "Torch intra-op threads (0: every core)");
   c->add_option("--checkpoint-every", o->checkpoint_every, "Steps between checkpoints (250)");
   c->add_flag("--resume", o->resume, "Continue from --out's checkpoint (same result as uninterrupted)");

@@ -11,6 +11,8 @@
 #include <optional>
 #include <ostream>
 #include <random>
+#include <set>
+#include <sstream>
 #include <thread>
 
 #include "harness/eval/rig_layout.h"
@@ -73,6 +75,36 @@ void LoadGeometry(const std::string& path, model::GeometryEncoder& g) {
   }
 }
 
+// Freezes every parameter that `spec` (TrainOptions::trainable) does not name. An unknown name is
+// refused with the names there are.
+void KeepOnlyTrainable(const std::string& spec, model::WorldRft& net) {
+  if (spec == "all") return;
+  std::set<std::string> names;
+  std::stringstream ss(spec);
+  for (std::string part; std::getline(ss, part, ',');)
+    if (!part.empty()) names.insert(part);
+  std::set<const void*> encoder;
+  for (const torch::Tensor& p : net->EncoderParameters()) encoder.insert(p.unsafeGetTensorImpl());
+  std::set<std::string> known{"encoder"};
+  for (const auto& m : net->named_children()) known.insert(m.key());
+  for (const auto& p : net->named_parameters(false)) known.insert(p.key());
+  for (const std::string& n : names) {
+    if (known.count(n)) continue;
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw std::invalid_argument("wrft train: --trainable names '" + n +
+                                "', which is not a part of this config's network (one of: all, " +
+                                list + ")");
+  }
+  if (names.empty()) throw std::invalid_argument("wrft train: --trainable is empty");
+  for (auto& p : net->named_parameters()) {
+    const std::string top = p.key().substr(0, p.key().find('.'));
+    const bool keep = names.count(top) > 0 ||
+                      (names.count("encoder") > 0 && encoder.count(p.value().unsafeGetTensorImpl()) > 0);
+    if (!keep) p.value().set_requires_grad(false);
+  }
+}
+
 }  // namespace
 
 int RunTrain(const TrainOptions& o, std::ostream& root_out) {
@@ -105,6 +137,7 @@ int RunTrain(const TrainOptions& o, std::ostream& root_out) {
     LoadGeometry(o.geometry_path, net->geometry);
   }
   net->FreezeGeometry();
+  KeepOnlyTrainable(o.trainable, net);
   DataParallel dp(where);
   std::ostream& out = dp.RootOnly(root_out);  // rank 0 alone logs and writes
   // The geometry prior stays frozen: no parameter of it may train.

@@ -36,6 +36,11 @@ struct TrainOptions {
   // > 0: the trajectory and path terms add this x their mean cross-track error
   // (model::PlanTargets::cross_track_extra); 0: the paper's L1.
   double cross_track_weight = 0.0;
+  // Which parameters train: "all" (the default), or a comma-separated list of "encoder" (the
+  // perception half, WorldRftImpl::EncoderParameters) and top-level module names (e.g.
+  // "encoder,lead_head"); every other parameter keeps --init's value bit for bit. The geometry
+  // prior never trains.
+  std::string trainable = "all";
   uint64_t seed = 0;
   int threads = 0;  // torch intra-op threads (0: every core)
   int checkpoint_every = 250;

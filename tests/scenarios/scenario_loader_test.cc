@@ -457,6 +457,19 @@ TEST(ShippedSuites, PlacesSuiteIsNavtrainPlusTheMovedCars) {
   }
 }
 
+// navtrain_moved_cars (stage BC's imitation data) is navtrain_places's two moved stopped_vehicle
+// families, scenario for scenario, so it inherits their disjointness from every other suite.
+TEST(ShippedSuites, MovedCarsSuiteIsThePlacesSuitesMovedCars) {
+  const SuiteSpec moved = LoadSuite("navtrain_moved_cars");
+  std::set<std::pair<std::string, uint64_t>> want;
+  for (const auto& key : SeedsOf(LoadSuite("navtrain_places"))) {
+    if (key.first == "stopped_vehicle_left_bend" || key.first == "stopped_vehicle_right_bend_ahead")
+      want.insert(key);
+  }
+  EXPECT_EQ(moved.scenarios.size(), 180u);
+  EXPECT_EQ(SeedsOf(moved), want);
+}
+
 // navtrain_mix_noturns (stage X2's GRPO states) holds the scenarios of navtrain_mix without
 // ramp_merge and unprotected_left (as a set), so it too meets no benchmark, probe or validation
 // scenario.

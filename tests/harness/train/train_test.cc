@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <utility>
 
@@ -41,6 +42,7 @@ namespace wrft::train {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
@@ -841,12 +843,44 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     l.out_path = (dir / "lead_fit.ckpt").string();
     l.lr = 3e-3;
     ASSERT_EQ(RunTrainLead(l, log), 0);
-    const auto [ob, oa] = OutputsAroundAHeadFit(with_lead.out_path, l.out_path, "lead_head.", data);
-    torch::NoGradGuard no_grad;
-    const torch::Tensor label = BatchTargets(data, torch::arange(data.size())).lead;
-    const double loss_before = model::LeadLoss(ob.lead, label).item<double>();
-    const double loss_after = model::LeadLoss(oa.lead, label).item<double>();
-    EXPECT_LT(loss_after, loss_before) << loss_after << " vs " << loss_before;
+    {
+      const auto [ob, oa] =
+          OutputsAroundAHeadFit(with_lead.out_path, l.out_path, "lead_head.", data);
+      torch::NoGradGuard no_grad;
+      const torch::Tensor label = BatchTargets(data, torch::arange(data.size())).lead;
+      const double loss_before = model::LeadLoss(ob.lead, label).item<double>();
+      const double loss_after = model::LeadLoss(oa.lead, label).item<double>();
+      EXPECT_LT(loss_after, loss_before) << loss_after << " vs " << loss_before;
+    }
+
+    // --trainable encoder,lead_head: the encoder and the lead head move, every other parameter
+    // (the planner) stays --init's bit for bit; a name the network does not have is refused.
+    TrainOptions part = with_lead;
+    part.init_path = with_lead.out_path;
+    part.trainable = "encoder,lead_head";
+    part.out_path = (dir / "encoder_lead.ckpt").string();
+    ASSERT_EQ(RunTrain(part, log), 0);
+    const HalvesChange halves = ChangeByHalf(with_lead.out_path, part.out_path);
+    EXPECT_GT(halves.encoder, 1e-6);
+    model::WorldRft before = LoadForItsRig(with_lead.out_path);
+    model::WorldRft after = LoadForItsRig(part.out_path);
+    const auto pa = after->named_parameters();
+    int lead_changed = 0, planner_changed = 0;
+    std::set<const void*> encoder;
+    for (const torch::Tensor& p : before->EncoderParameters()) encoder.insert(p.unsafeGetTensorImpl());
+    for (const auto& item : before->named_parameters()) {
+      if (encoder.count(item.value().unsafeGetTensorImpl())) continue;
+      const bool same = torch::equal(item.value(), pa[item.key()]);
+      (item.key().rfind("lead_head.", 0) == 0 ? lead_changed : planner_changed) += !same;
+    }
+    EXPECT_GT(lead_changed, 0);
+    EXPECT_EQ(planner_changed, 0);
+    TrainOptions unknown = part;
+    unknown.trainable = "encoder,planner_typo";
+    unknown.out_path = (dir / "unknown.ckpt").string();
+    EXPECT_THAT([&] { RunTrain(unknown, log); },
+                ThrowsMessage<std::invalid_argument>(
+                    AllOf(HasSubstr("--trainable"), HasSubstr("planner_typo"), HasSubstr("lead_head"))));
   }
 
   // previous_frame_input: the imitation checkpoint widens into the config with the previous
