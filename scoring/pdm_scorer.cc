@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "scoring/epdms.h"
 #include "scoring/geometry2.h"
@@ -100,9 +101,15 @@ PdmScorer::PdmScorer(const ScoringScene& scene, const ScorerConfig& config)
         scene_.red_light_lane_ids_per_frame.empty()
             ? std::vector<std::vector<std::string>>{scene_.red_light_lane_ids}
             : scene_.red_light_lane_ids_per_frame;
+    // As NAVSIM's observation: only red connectors on the ego's route count (its
+    // route_lane_dict); the red connector of a crossing movement the ego drives over on green is
+    // no violation.
+    const std::set<std::string> on_route(scene_.route.lane_ids.begin(),
+                                         scene_.route.lane_ids.end());
     for (const std::vector<std::string>& ids : frames) {
       std::vector<const std::vector<Point2>*> rings;
       for (const std::string& id : ids) {
+        if (on_route.count(id) == 0) continue;
         if (const Lane* lane = scene_.map.FindLane(id)) rings.push_back(&lane->polygon.ring);
       }
       red_rings_per_frame_.push_back(std::move(rings));
@@ -179,8 +186,12 @@ PdmScorer::PdmScorer(const PdmScorer& base, std::vector<AgentTrack> agents)
       index_(base.index_),
       centerline_(base.centerline_),
       owned_tracks_(std::make_unique<std::vector<AgentTrack>>(std::move(agents))),
-      history_states_(base.history_states_),
-      red_rings_per_frame_(base.red_rings_per_frame_) {
+      // As NAVSIM's PDM-Closed scores its own proposals: without the ego's history (HC 1), and
+      // with the signals of now held over the horizon (its observation is updated once).
+      history_states_(),
+      red_rings_per_frame_() {
+  if (!base.red_rings_per_frame_.empty())
+    red_rings_per_frame_.push_back(base.red_rings_per_frame_.front());
   tracks_ = owned_tracks_.get();
   agents_ = BuildAgentGeometry(*tracks_);
 }

@@ -92,8 +92,9 @@ class PdmScorer {
   double EpdmsMultiplier(const ProposalScore& s) const;
 
   // A scorer of the same scene, map index, centerline and settings that judges plans against
-  // `agents` instead of the scene's (PDM-Closed's own constant-velocity forecast). Cheap: the
-  // map index is shared. Outlives neither this scorer's scene.
+  // `agents` instead of the scene's (PDM-Closed's own constant-velocity forecast), as NAVSIM's
+  // PDM-Closed judges its proposals: no ego history (HC is 1) and the red lights of frame 0
+  // held over the horizon. Cheap: the map index is shared. Outlives neither this scorer's scene.
   std::unique_ptr<PdmScorer> WithAgents(std::vector<AgentTrack> agents) const;
 
   const ScoringScene& scene() const { return scene_; }

@@ -353,7 +353,7 @@ void RunLoggedEpisode(const scenarios::ScenarioSpec& s, Policy* policy, const Ep
                                    ego[std::min<size_t>(k + 5 * i, ego.size() - 1)].X_W_rear_axle);
       pts.push_back({0.5 * i, X_E.x, X_E.y, X_E.yaw_rad});
     }
-    PolicyPlan policy_plan{Trajectory(pts), std::nullopt, std::nullopt, {}};
+    PolicyPlan policy_plan{Trajectory(pts), std::nullopt, std::nullopt, {}, std::nullopt};
     render::Frames frames;
     if (policy) {
       Observation obs;

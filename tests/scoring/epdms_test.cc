@@ -52,6 +52,10 @@ TEST(Epdms, DrivingThroughARedConnectorFailsTrafficLightCompliance) {
   const ProposalScore green = ScoreOne(scene, ConstantSpeedPlan(10.0));
   EXPECT_EQ(green.v2.tlc, 1.0);
   scene.red_light_lane_ids = {":junction_0_0"};
+  // Off the ego's route (a crossing movement's connector it drives over on green) a red light is
+  // no violation: NAVSIM's observation keeps only the red connectors of its route_lane_dict.
+  EXPECT_EQ(ScoreOne(scene, ConstantSpeedPlan(10.0)).v2.tlc, 1.0);
+  scene.route.lane_ids.push_back(":junction_0_0");
   const ProposalScore red = ScoreOne(scene, ConstantSpeedPlan(10.0));
   EXPECT_EQ(red.v2.tlc, 0.0);
   EXPECT_EQ(red.v2.epdms, 0.0);
@@ -66,6 +70,38 @@ TEST(Epdms, DrivingThroughARedConnectorFailsTrafficLightCompliance) {
   // Red from the frame at 2.5 s: the box still covers x = 25 .. 29.05.
   scene.red_light_lane_ids_per_frame = {{}, {}, {}, {}, {}, {":junction_0_0"}};
   EXPECT_EQ(ScoreOne(scene, ConstantSpeedPlan(10.0)).v2.red_light_step, 25);
+}
+
+// PDM-Closed judges its own proposals as NAVSIM's does: without the ego's history (so HC is 1
+// for them all) and with the signals of now held over its horizon; the scene's scorer, which
+// judges a policy's plan, uses both.
+TEST(Epdms, PdmClosedsOwnScorerHasNoHistoryAndHoldsTheSignalsOfNow) {
+  ScoringScene scene = StraightRoadScene(10.0);
+  scene.map.lanes.push_back(ConnectorAcrossLane0(":junction_0_0", 20.0, 30.0));
+  scene.map.IndexLanes();
+  scene.route.lane_ids.push_back(":junction_0_0");
+  for (int f = 0; f < 4; ++f) {  // 10 m/s for 1.5 s, braking at 6 m/s^2 until 0.5 s ago
+    EgoState e = scene.ego;
+    e.time_s = -1.5 + 0.5 * f;
+    e.X_W_rear_axle.x = 10.0 * e.time_s;
+    if (f < 3) e.acceleration_body_mps2.x = -6.0;
+    scene.ego_history.push_back(e);
+  }
+  scene.red_light_lane_ids_per_frame = {{}, {}, {}, {}, {}, {":junction_0_0"}};  // red from 2.5 s
+  const std::vector<SimState> states = StraightStates([](int) { return 0.0; });
+  {
+    const PdmScorer scorer(scene);
+    const ProposalScore judged = scorer.EvaluateStates(states);
+    EXPECT_EQ(judged.v2.hc, 0.0);
+    EXPECT_EQ(judged.v2.tlc, 0.0);
+    const ProposalScore own = scorer.WithAgents(scene.agents)->EvaluateStates(states);
+    EXPECT_EQ(own.v2.hc, 1.0);
+    EXPECT_EQ(own.v2.tlc, 1.0);  // green now, and held
+  }
+  scene.red_light_lane_ids_per_frame = {{":junction_0_0"}, {}};  // red now, green from 0.5 s
+  const PdmScorer scorer(scene);
+  EXPECT_EQ(scorer.EvaluateStates(states).v2.tlc, 1.0);  // past it by the time the box gets there
+  EXPECT_EQ(scorer.WithAgents(scene.agents)->EvaluateStates(states).v2.tlc, 0.0);  // held red
 }
 
 TEST(Epdms, LaneKeepingFailsAtTwentySamplesOffTheCenterlineNotNineteen) {
