@@ -99,8 +99,8 @@ void KeepOnlyTrainable(const std::string& spec, model::WorldRft& net) {
   if (names.empty()) throw std::invalid_argument("wrft train: --trainable is empty");
   for (auto& p : net->named_parameters()) {
     const std::string top = p.key().substr(0, p.key().find('.'));
-    const bool keep = names.count(top) > 0 ||
-                      (names.count("encoder") > 0 && encoder.count(p.value().unsafeGetTensorImpl()) > 0);
+    const bool in_encoder = encoder.count(p.value().unsafeGetTensorImpl()) > 0;
+    const bool keep = names.count(top) > 0 || (names.count("encoder") > 0 && in_encoder);
     if (!keep) p.value().set_requires_grad(false);
   }
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "scoring/pdm_closed.h"
 #include "scoring/pdm_scorer.h"
@@ -31,6 +32,19 @@ std::vector<SimState> StraightStates(F&& lateral_at, double speed_mps = 10.0) {
     states[k].vx_mps = speed_mps;
   }
   return states;
+}
+
+// A calm history: `now`'s state at -1.5, -1.0, -0.5 and 0 s, driving along x at 10 m/s to reach
+// x = 0 now.
+std::vector<EgoState> TenMpsHistory(const EgoState& now) {
+  std::vector<EgoState> history;
+  for (int f = 0; f < 4; ++f) {
+    EgoState e = now;
+    e.time_s = -1.5 + 0.5 * f;
+    e.X_W_rear_axle.x = 10.0 * e.time_s;
+    history.push_back(e);
+  }
+  return history;
 }
 
 // A lane connector polygon across lane 0 at x in [x0, x1].
@@ -80,13 +94,8 @@ TEST(Epdms, PdmClosedsOwnScorerHasNoHistoryAndHoldsTheSignalsOfNow) {
   scene.map.lanes.push_back(ConnectorAcrossLane0(":junction_0_0", 20.0, 30.0));
   scene.map.IndexLanes();
   scene.route.lane_ids.push_back(":junction_0_0");
-  for (int f = 0; f < 4; ++f) {  // 10 m/s for 1.5 s, braking at 6 m/s^2 until 0.5 s ago
-    EgoState e = scene.ego;
-    e.time_s = -1.5 + 0.5 * f;
-    e.X_W_rear_axle.x = 10.0 * e.time_s;
-    if (f < 3) e.acceleration_body_mps2.x = -6.0;
-    scene.ego_history.push_back(e);
-  }
+  scene.ego_history = TenMpsHistory(scene.ego);  // braking at 6 m/s^2 until 0.5 s ago
+  for (int f = 0; f < 3; ++f) scene.ego_history[f].acceleration_body_mps2.x = -6.0;
   scene.red_light_lane_ids_per_frame = {{}, {}, {}, {}, {}, {":junction_0_0"}};  // red from 2.5 s
   const std::vector<SimState> states = StraightStates([](int) { return 0.0; });
   {
@@ -147,13 +156,7 @@ TEST(Epdms, TtcCountsOnlyStepsWhoseLookaheadStaysInTheHorizon) {
 TEST(Epdms, HistoryThatBreaksAComfortBoundFailsHistoryComfort) {
   ScoringScene scene = StraightRoadScene(10.0);
   EXPECT_EQ(ScoreOne(scene, ConstantSpeedPlan(10.0)).v2.hc, 1.0);  // no history
-  // A calm history: 10 m/s for 1.5 s.
-  for (int f = 0; f < 4; ++f) {
-    EgoState e = scene.ego;
-    e.time_s = -1.5 + 0.5 * f;
-    e.X_W_rear_axle.x = 10.0 * e.time_s;
-    scene.ego_history.push_back(e);
-  }
+  scene.ego_history = TenMpsHistory(scene.ego);  // a calm history: 10 m/s for 1.5 s
   EXPECT_EQ(ScoreOne(scene, ConstantSpeedPlan(10.0)).v2.hc, 1.0);
   // The same history braking at 6 m/s^2 (beyond -4.05) until 0.5 s ago.
   for (int f = 0; f < 3; ++f) scene.ego_history[f].acceleration_body_mps2.x = -6.0;

@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
 #include <utility>
 
@@ -648,9 +647,10 @@ std::vector<float> Parameters(const std::string& checkpoint) {
 }
 
 // The largest absolute change from checkpoint a to checkpoint b (one config) of the encoder's
-// parameters (WorldRftImpl::EncoderParameters) and of all others (the planner's).
+// parameters (WorldRftImpl::EncoderParameters), of the planner's whose names start with
+// ChangeByHalf's `apart_prefix` (none without it), and of all others (the rest of the planner).
 struct HalvesChange {
-  double encoder = 0.0, planner = 0.0;
+  double encoder = 0.0, apart = 0.0, planner = 0.0;
 };
 // A checkpoint loaded for the rig its config names.
 model::WorldRft LoadForItsRig(const std::string& checkpoint) {
@@ -686,16 +686,19 @@ std::pair<model::PlanOutputs, model::PlanOutputs> OutputsAroundAHeadFit(
   return out;
 }
 
-HalvesChange ChangeByHalf(const std::string& a, const std::string& b) {
+HalvesChange ChangeByHalf(const std::string& a, const std::string& b,
+                          const std::string& apart_prefix = "") {
   model::WorldRft na = LoadForItsRig(a), nb = LoadForItsRig(b);
   const std::vector<torch::Tensor> encoder = na->EncoderParameters();
-  const std::vector<torch::Tensor> pa = na->parameters(), pb = nb->parameters();
+  const auto pa = na->named_parameters(), pb = nb->named_parameters();
   HalvesChange c;
-  for (size_t i = 0; i < pa.size(); ++i) {
-    const double d = (pa[i] - pb[i]).abs().max().item<double>();
+  for (const auto& item : pa) {
+    const torch::Tensor& p = item.value();
+    const double d = (p - pb[item.key()]).abs().max().item<double>();
     const bool is_encoder = std::any_of(encoder.begin(), encoder.end(),
-                                        [&](const torch::Tensor& e) { return e.is_same(pa[i]); });
-    double& slot = is_encoder ? c.encoder : c.planner;
+                                        [&](const torch::Tensor& e) { return e.is_same(p); });
+    const bool is_apart = !apart_prefix.empty() && item.key().rfind(apart_prefix, 0) == 0;
+    double& slot = is_encoder ? c.encoder : is_apart ? c.apart : c.planner;
     slot = std::max(slot, d);
   }
   return c;
@@ -860,27 +863,17 @@ TEST(Train, CollectTrainResumeAndRftEndToEndOnSmoke) {
     part.trainable = "encoder,lead_head";
     part.out_path = (dir / "encoder_lead.ckpt").string();
     ASSERT_EQ(RunTrain(part, log), 0);
-    const HalvesChange halves = ChangeByHalf(with_lead.out_path, part.out_path);
-    EXPECT_GT(halves.encoder, 1e-6);
-    model::WorldRft before = LoadForItsRig(with_lead.out_path);
-    model::WorldRft after = LoadForItsRig(part.out_path);
-    const auto pa = after->named_parameters();
-    int lead_changed = 0, planner_changed = 0;
-    std::set<const void*> encoder;
-    for (const torch::Tensor& p : before->EncoderParameters()) encoder.insert(p.unsafeGetTensorImpl());
-    for (const auto& item : before->named_parameters()) {
-      if (encoder.count(item.value().unsafeGetTensorImpl())) continue;
-      const bool same = torch::equal(item.value(), pa[item.key()]);
-      (item.key().rfind("lead_head.", 0) == 0 ? lead_changed : planner_changed) += !same;
-    }
-    EXPECT_GT(lead_changed, 0);
-    EXPECT_EQ(planner_changed, 0);
+    const HalvesChange moved = ChangeByHalf(with_lead.out_path, part.out_path, "lead_head.");
+    EXPECT_GT(moved.encoder, 1e-6);
+    EXPECT_GT(moved.apart, 0.0);     // the lead head
+    EXPECT_EQ(moved.planner, 0.0);   // the rest of the planner, bit for bit
     TrainOptions unknown = part;
     unknown.trainable = "encoder,planner_typo";
     unknown.out_path = (dir / "unknown.ckpt").string();
     EXPECT_THAT([&] { RunTrain(unknown, log); },
                 ThrowsMessage<std::invalid_argument>(
-                    AllOf(HasSubstr("--trainable"), HasSubstr("planner_typo"), HasSubstr("lead_head"))));
+                    AllOf(HasSubstr("--trainable"), HasSubstr("planner_typo"),
+                          HasSubstr("lead_head"))));
   }
 
   // previous_frame_input: the imitation checkpoint widens into the config with the previous
